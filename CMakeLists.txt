@@ -1,0 +1,26 @@
+cmake_minimum_required(VERSION 3.25)
+project(fovea VERSION 0.1.0 LANGUAGES CXX)
+
+# Every dependency comes from Debian packages (tools/setup.sh); nothing is
+# downloaded at configure time and nothing third-party is vendored.
+set(CMAKE_CXX_STANDARD 23)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(FOVEA_WERROR "Treat compiler warnings as errors (CI)" OFF)
+option(FOVEA_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(FOVEA_BUILD_TESTS "Build the tests" ON)
+
+include(cmake/FoveaWarnings.cmake)
+include(cmake/FoveaDependencies.cmake)
+
+# Where the engine finds its GLSL sources at run time (overridable with FOVEA_SHADER_DIR).
+set(FOVEA_SHADER_DIR "${CMAKE_CURRENT_SOURCE_DIR}/shaders")
+
+add_subdirectory(engine)
+add_subdirectory(tools)
+if(FOVEA_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

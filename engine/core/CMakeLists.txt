@@ -1,0 +1,3 @@
+target_sources(fovea_engine PRIVATE
+  log.cpp
+  file.cpp)

@@ -1,0 +1,31 @@
+include(GoogleTest)
+
+# fovea_add_gtest(NAME LABEL unit|gpu|numerics SOURCES a.cpp ... [LIBS x ...])
+# One executable per module; every TEST becomes its own ctest entry with the label.
+function(fovea_add_gtest name)
+  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE fovea::engine fovea_warnings GTest::gtest GTest::gmock
+                                        ${ARG_LIBS})
+  if(NOT ARG_LIBS MATCHES "fovea_gl_test_main")
+    target_link_libraries(${name} PRIVATE GTest::gtest_main)
+  endif()
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    FOVEA_TEST_DATA_DIR="${CMAKE_CURRENT_FUNCTION_LIST_DIR}/data"
+    FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(gpu/support)
+
+# Each module's tests live in tests/<kind>/<module>/ with their own CMakeLists.txt.
+file(GLOB test_lists CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/unit/*/CMakeLists.txt
+  ${CMAKE_CURRENT_SOURCE_DIR}/gpu/*/CMakeLists.txt
+  ${CMAKE_CURRENT_SOURCE_DIR}/numerics/*/CMakeLists.txt)
+list(REMOVE_ITEM test_lists ${CMAKE_CURRENT_SOURCE_DIR}/gpu/support/CMakeLists.txt)
+foreach(list ${test_lists})
+  get_filename_component(dir ${list} DIRECTORY)
+  add_subdirectory(${dir})
+endforeach()

@@ -1,0 +1,1 @@
+fovea_add_gtest(core_tests LABEL unit SOURCES result_test.cpp file_test.cpp)

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Installs the Debian packages that fovea's build, tests and demo need.
+# Idempotent: quiet when everything is present, prints what it installed.
+# Works as root, or as a user through sudo.
+set -euo pipefail
+
+packages=(
+  # toolchain
+  build-essential cmake ninja-build pkg-config git clang-format
+  # OpenGL: libepoxy for entry points, EGL + Mesa (llvmpipe) for headless runs
+  libepoxy-dev libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libgbm1
+  # windowing, maths, assets, images
+  libglfw3-dev libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
+  libopenmesh-dev libopenimageio-dev openimageio-tools
+  # tests and benchmarks
+  libgtest-dev libgmock-dev libbenchmark-dev glslang-tools
+  # windowed tests of the game run under a virtual X server
+  xvfb xauth
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+
+if [ "$(id -u)" -eq 0 ]; then
+  as_root=()
+elif command -v sudo >/dev/null 2>&1; then
+  as_root=(sudo)
+else
+  echo "setup.sh: need root or sudo to install: ${missing[*]}" >&2
+  exit 1
+fi
+
+echo "setup.sh: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+"${as_root[@]}" apt-get update -qq
+"${as_root[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+echo "setup.sh: installed ${missing[*]}"
