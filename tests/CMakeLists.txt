@@ -19,11 +19,12 @@ endfunction()
 
 add_subdirectory(gpu/support)
 
-# Each module's tests live in tests/<kind>/<module>/ with their own CMakeLists.txt.
+# Each module's tests live in tests/<kind>/<module>/ (kind: unit, gpu, numerics, bench) with their own CMakeLists.txt.
 file(GLOB test_lists CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/unit/*/CMakeLists.txt
   ${CMAKE_CURRENT_SOURCE_DIR}/gpu/*/CMakeLists.txt
-  ${CMAKE_CURRENT_SOURCE_DIR}/numerics/*/CMakeLists.txt)
+  ${CMAKE_CURRENT_SOURCE_DIR}/numerics/*/CMakeLists.txt
+  ${CMAKE_CURRENT_SOURCE_DIR}/bench/*/CMakeLists.txt)
 list(REMOVE_ITEM test_lists ${CMAKE_CURRENT_SOURCE_DIR}/gpu/support/CMakeLists.txt)
 foreach(list ${test_lists})
   get_filename_component(dir ${list} DIRECTORY)

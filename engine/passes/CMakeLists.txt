@@ -1,0 +1,2 @@
+target_sources(fovea_engine PRIVATE
+  shader_catalog.cpp)
