@@ -1,0 +1,1 @@
+fovea_add_gtest(foveation_geometry_tests LABEL unit SOURCES display_geometry_test.cpp)
