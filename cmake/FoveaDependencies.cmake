@@ -14,3 +14,8 @@ if(FOVEA_BUILD_TESTS)
   find_package(benchmark REQUIRED)
   find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 endif()
+# Eye trackers (engine/gaze): Pupil Labs Core speaks ZeroMQ + msgpack.
+find_package(cppzmq REQUIRED)
+find_package(msgpack CONFIG REQUIRED)
+# Asset pipeline (tools/assets): zlib inflates .ply.gz scans such as the Stanford dragon.
+find_package(ZLIB REQUIRED)

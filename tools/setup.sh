@@ -16,6 +16,10 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev glslang-tools
   # windowed tests of the game run under a virtual X server
   xvfb xauth
+  # eye trackers: Pupil Labs network API (ZeroMQ + msgpack)
+  cppzmq-dev libzmq3-dev libmsgpack-cxx-dev
+  # asset pipeline: zlib inflates .ply.gz scans (npm, for the dragon, is optional)
+  zlib1g-dev
 )
 
 missing=()
