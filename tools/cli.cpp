@@ -76,7 +76,8 @@ core::Result<std::pair<int, int>> parseSize(const std::string& text, const std::
   char extra = 0;
   if (std::sscanf(text.c_str(), "%d%c%d%c", &width, &separator, &height, &extra) != 3 ||
       separator != 'x' || width <= 0 || height <= 0)
-    return core::fail(what, ": expected WIDTHxHEIGHT with positive integers, e.g. 1280x720, found \"",
+    return core::fail(what,
+                      ": expected WIDTHxHEIGHT with positive integers, e.g. 1280x720, found \"",
                       text, "\"");
   return std::pair{width, height};
 }

@@ -1,3 +1,1 @@
-target_sources(fovea_engine PRIVATE
-  log.cpp
-  file.cpp)
+target_sources(fovea_engine PRIVATE log.cpp file.cpp)

@@ -1,10 +1,10 @@
 #include "engine/core/file.hpp"
 
+#include <unistd.h>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
 #include <iterator>
-#include <unistd.h>
 
 namespace fovea::core {
 

@@ -1,2 +1,1 @@
-target_sources(fovea_engine PRIVATE
-  shader_catalog.cpp)
+target_sources(fovea_engine PRIVATE shader_catalog.cpp)

@@ -6,8 +6,9 @@ namespace fovea::core {
 namespace {
 
 std::filesystem::path scratchDir() {
-  auto dir = std::filesystem::temp_directory_path() /
-             ("fovea_core_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+  auto dir =
+      std::filesystem::temp_directory_path() /
+      ("fovea_core_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
   std::filesystem::create_directories(dir);
   return dir;
 }

@@ -1,0 +1,34 @@
+#pragma once
+// Immutable-storage buffers (glNamedBufferStorage), labelled.
+#include <cstddef>
+#include <span>
+#include <string>
+
+#include "engine/gpu/handle.hpp"
+
+namespace fovea::gpu {
+
+class Buffer {
+ public:
+  // dynamic: may be rewritten with update() (GL_DYNAMIC_STORAGE_BIT).
+  Buffer(const std::string& label, std::span<const std::byte> data, bool dynamic = false);
+  Buffer(const std::string& label, std::size_t sizeBytes, bool dynamic = true);
+
+  template <class T>
+  static Buffer fromSpan(const std::string& label, std::span<const T> values,
+                         bool dynamic = false) {
+    return Buffer(label, std::as_bytes(values), dynamic);
+  }
+
+  GLuint id() const { return handle_.get(); }
+  std::size_t sizeBytes() const { return size_; }
+  void update(std::size_t offsetBytes, std::span<const std::byte> data);
+
+ private:
+  void allocate(const std::string& label, const void* data, bool dynamic);
+  static void destroy(GLuint name) { glDeleteBuffers(1, &name); }
+  GlHandle<destroy> handle_;
+  std::size_t size_ = 0;
+};
+
+}  // namespace fovea::gpu

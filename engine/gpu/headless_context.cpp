@@ -1,0 +1,129 @@
+#include "engine/gpu/headless_context.hpp"
+
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include <epoxy/egl.h>
+
+#include "engine/core/log.hpp"
+
+namespace fovea::gpu {
+namespace {
+
+bool hasExtension(const char* list, const char* name) {
+  if (!list) return false;
+  const size_t length = std::strlen(name);
+  for (const char* p = list; (p = std::strstr(p, name)); p += length)
+    if ((p == list || p[-1] == ' ') && (p[length] == ' ' || p[length] == '\0')) return true;
+  return false;
+}
+
+const char* orText(const char* text, const char* fallback) { return text ? text : fallback; }
+
+struct DisplayChoice {
+  EGLDisplay display = EGL_NO_DISPLAY;
+  std::string platform;
+};
+
+// Surfaceless Mesa first (what CI has), then each EGL device.
+DisplayChoice openDisplay(std::string& tried) {
+  const char* clientExtensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+  if (hasExtension(clientExtensions, "EGL_MESA_platform_surfaceless")) {
+    EGLDisplay display =
+        eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+    if (display != EGL_NO_DISPLAY && eglInitialize(display, nullptr, nullptr))
+      return {display, "EGL surfaceless (Mesa)"};
+    tried += " surfaceless(failed)";
+  }
+  if (hasExtension(clientExtensions, "EGL_EXT_platform_device") &&
+      hasExtension(clientExtensions, "EGL_EXT_device_enumeration")) {
+    EGLDeviceEXT devices[16];
+    EGLint count = 0;
+    if (eglQueryDevicesEXT(16, devices, &count)) {
+      for (EGLint i = 0; i < count; ++i) {
+        EGLDisplay display = eglGetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr);
+        if (display != EGL_NO_DISPLAY && eglInitialize(display, nullptr, nullptr))
+          return {display, core::concat("EGL device ", i)};
+      }
+    }
+    tried += " device(failed)";
+  }
+  return {};
+}
+
+class HeadlessContext final : public Context {
+ public:
+  HeadlessContext(EGLDisplay display, EGLContext context) : display_(display), context_(context) {}
+  ~HeadlessContext() override {
+    eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    eglDestroyContext(display_, context_);
+    eglTerminate(display_);
+  }
+  glm::ivec2 drawableSize() const override { return {0, 0}; }
+  void makeCurrent() override {
+    eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_);
+  }
+  void setInfo(ContextInfo info) { info_ = std::move(info); }
+
+ private:
+  EGLDisplay display_;
+  EGLContext context_;
+};
+
+}  // namespace
+
+core::Result<std::unique_ptr<Context>> createHeadlessContext(const HeadlessOptions& options) {
+  std::string tried;
+  auto [display, platform] = openDisplay(tried);
+  if (display == EGL_NO_DISPLAY)
+    return core::fail("headless EGL: no usable platform (tried:", tried.empty() ? " none" : tried,
+                      "); client extensions: '",
+                      orText(eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS), "(none)"),
+                      "'. Install Mesa: apt-get install libegl-mesa0 libgl1-mesa-dri");
+  const std::string eglVendor = orText(eglQueryString(display, EGL_VENDOR), "(unknown)");
+  const char* displayExtensions = eglQueryString(display, EGL_EXTENSIONS);
+  auto giveUp = [&](const std::string& why) {
+    eglTerminate(display);
+    return core::fail("headless EGL (", platform, ", vendor '", eglVendor, "'): ", why,
+                      ". Install Mesa: apt-get install libegl-mesa0 libgl1-mesa-dri");
+  };
+  if (!hasExtension(displayExtensions, "EGL_KHR_surfaceless_context"))
+    return giveUp("EGL_KHR_surfaceless_context is missing");
+  if (!eglBindAPI(EGL_OPENGL_API)) return giveUp("desktop OpenGL is not offered (eglBindAPI)");
+
+  const EGLint configAttributes[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+  EGLConfig config = nullptr;
+  EGLint configCount = 0;
+  const bool noConfig = hasExtension(displayExtensions, "EGL_KHR_no_config_context");
+  if (!noConfig &&
+      (!eglChooseConfig(display, configAttributes, &config, 1, &configCount) || configCount == 0))
+    return giveUp("no EGL config renders desktop OpenGL");
+
+  const EGLint contextAttributes[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                      4,
+                                      EGL_CONTEXT_MINOR_VERSION,
+                                      5,
+                                      EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                                      EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                      EGL_CONTEXT_OPENGL_DEBUG,
+                                      options.debugContext ? EGL_TRUE : EGL_FALSE,
+                                      EGL_NONE};
+  EGLContext context = eglCreateContext(display, noConfig ? EGL_NO_CONFIG_KHR : config,
+                                        EGL_NO_CONTEXT, contextAttributes);
+  if (context == EGL_NO_CONTEXT)
+    return giveUp(core::concat("cannot create an OpenGL 4.5 core context (EGL error 0x", std::hex,
+                               eglGetError(), ")"));
+  if (!eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context)) {
+    eglDestroyContext(display, context);
+    return giveUp("eglMakeCurrent without a surface failed");
+  }
+  auto headless = std::make_unique<HeadlessContext>(display, context);
+  auto info = queryCurrentContext(platform, eglVendor);
+  if (!info) return std::unexpected(info.error());  // the context's destructor cleans up
+  core::logDebug("headless context: ", describe(*info));
+  headless->setInfo(std::move(*info));
+  return std::unique_ptr<Context>(std::move(headless));
+}
+
+}  // namespace fovea::gpu

@@ -1,0 +1,6 @@
+target_sources(fovea_engine PRIVATE
+  executor.cpp
+  graph_dump.cpp
+  render_graph.cpp
+  texture_desc.cpp
+  texture_pool.cpp)

@@ -1,0 +1,460 @@
+#include "engine/graph/render_graph.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cassert>
+#include <limits>
+#include <set>
+
+#include "engine/gpu/debug.hpp"
+#include "engine/gpu/framebuffer.hpp"
+#include "engine/gpu/texture.hpp"
+#include "engine/graph/executor.hpp"
+
+namespace fovea::graph {
+namespace {
+
+// Graph ids start at 1 so that a default-constructed handle is invalid.
+std::atomic<std::uint32_t> nextGraphId{1};
+
+}  // namespace
+
+RenderGraph::RenderGraph(glm::ivec2 outputSize) : id_(nextGraphId++), outputSize_(outputSize) {}
+RenderGraph::~RenderGraph() = default;
+
+// ---- setup ------------------------------------------------------------------
+
+std::uint32_t RenderGraph::beginPass(const std::string& name,
+                                     std::unique_ptr<PassCallback> callback) {
+  compiledOk_ = false;
+  Pass pass;
+  pass.name = name;
+  pass.callback = std::move(callback);
+  passes_.push_back(std::move(pass));
+  return static_cast<std::uint32_t>(passes_.size() - 1);
+}
+
+std::string RenderGraph::versionName(std::uint32_t resource, std::uint32_t version) const {
+  return core::concat("'", resources_[resource].name, "' v", version);
+}
+
+bool RenderGraph::checkHandle(std::uint32_t pass, Texture texture, const char* action) {
+  const std::string& passName = passes_[pass].name;
+  if (!texture.valid()) {
+    setupErrors_.push_back(
+        core::concat("pass '", passName, "' ", action, "s an empty texture handle"));
+    return false;
+  }
+  if (texture.graph_ != id_ || texture.resource_ >= resources_.size()) {
+    setupErrors_.push_back(core::concat("pass '", passName, "' ", action,
+                                        "s a texture handle from another render graph (graph ",
+                                        texture.graph_, ", this is graph ", id_, ")"));
+    return false;
+  }
+  return true;
+}
+
+Texture PassBuilder::create(const std::string& name, const TextureDesc& desc) {
+  RenderGraph::Resource resource;
+  resource.name = name;
+  resource.desc = desc;
+  resource.creator = static_cast<int>(pass_);
+  graph_.resources_.push_back(std::move(resource));
+  const auto index = static_cast<std::uint32_t>(graph_.resources_.size() - 1);
+  graph_.passes_[pass_].creates.push_back(index);
+  return Texture(graph_.id_, index, 0);
+}
+
+Texture PassBuilder::read(Texture texture) {
+  if (!graph_.checkHandle(pass_, texture, "read")) return texture;
+  const auto& resource = graph_.resources_[texture.resource_];
+  const auto latest = static_cast<std::uint32_t>(resource.versions.size() - 1);
+  if (texture.version_ < latest) {
+    // Passes run in an order that respects their dependencies; a read of an
+    // overwritten version would see the newer content.
+    const auto& overwriter = graph_.passes_[static_cast<size_t>(resource.versions[latest].writer)];
+    graph_.setupErrors_.push_back(core::concat(
+        "pass '", graph_.passes_[pass_].name, "' reads ",
+        graph_.versionName(texture.resource_, texture.version_), " but pass '", overwriter.name,
+        "' has already written ", graph_.versionName(texture.resource_, latest)));
+    return texture;
+  }
+  graph_.resources_[texture.resource_].versions[texture.version_].readers.push_back(pass_);
+  graph_.passes_[pass_].reads.push_back(texture);
+  return texture;
+}
+
+Texture PassBuilder::write(Texture texture) {
+  if (!graph_.checkHandle(pass_, texture, "write")) return texture;
+  auto& resource = graph_.resources_[texture.resource_];
+  const auto latest = static_cast<std::uint32_t>(resource.versions.size() - 1);
+  if (texture.version_ != latest) {
+    const auto& other =
+        graph_.passes_[static_cast<size_t>(resource.versions[texture.version_ + 1].writer)];
+    graph_.setupErrors_.push_back(
+        core::concat("passes '", other.name, "' and '", graph_.passes_[pass_].name, "' both write ",
+                     graph_.versionName(texture.resource_, texture.version_ + 1),
+                     " (each write must use the latest version's handle)"));
+    return texture;
+  }
+  RenderGraph::Version version;
+  version.writer = static_cast<int>(pass_);
+  resource.versions.push_back(version);
+  Texture written(graph_.id_, texture.resource_, latest + 1);
+  graph_.passes_[pass_].writes.push_back(written);
+  return written;
+}
+
+void PassBuilder::sideEffect() { graph_.passes_[pass_].sideEffect = true; }
+void PassBuilder::keep() { graph_.passes_[pass_].keep = true; }
+
+Texture RenderGraph::importTexture(const std::string& name, const gpu::Texture2D& texture) {
+  compiledOk_ = false;
+  Resource resource;
+  resource.name = name;
+  resource.imported = true;
+  resource.externalTexture = &texture;
+  resource.desc = TextureDesc::absolute(texture.format(), texture.width(), texture.height());
+  resources_.push_back(std::move(resource));
+  return Texture(id_, static_cast<std::uint32_t>(resources_.size() - 1), 0);
+}
+
+Texture RenderGraph::importFramebuffer(const std::string& name,
+                                       const gpu::Framebuffer& framebuffer) {
+  compiledOk_ = false;
+  Resource resource;
+  resource.name = name;
+  resource.imported = true;
+  resource.externalFramebuffer = &framebuffer;
+  resource.desc =
+      TextureDesc::absolute(gpu::TextureFormat::rgba8, framebuffer.width(), framebuffer.height());
+  resources_.push_back(std::move(resource));
+  return Texture(id_, static_cast<std::uint32_t>(resources_.size() - 1), 0);
+}
+
+void RenderGraph::markOutput(Texture texture) {
+  compiledOk_ = false;
+  if (!texture.valid() || texture.graph_ != id_ || texture.resource_ >= resources_.size()) {
+    setupErrors_.push_back("markOutput: the handle is empty or belongs to another render graph");
+    return;
+  }
+  resources_[texture.resource_].outputVersions.push_back(texture.version_);
+}
+
+std::string RenderGraph::resourceName(Texture texture) const {
+  if (texture.graph_ != id_ || texture.resource_ >= resources_.size()) return "(foreign handle)";
+  return resources_[texture.resource_].name;
+}
+
+bool RenderGraph::isOutputVersion(const Resource& resource, std::uint32_t version) const {
+  if (resource.imported) return version > 0;
+  return std::find(resource.outputVersions.begin(), resource.outputVersions.end(), version) !=
+         resource.outputVersions.end();
+}
+
+// ---- compile ----------------------------------------------------------------
+
+core::Result<void> RenderGraph::validate(const GraphLimits& limits) const {
+  std::vector<std::string> errors = setupErrors_;
+  for (std::uint32_t r = 0; r < resources_.size(); ++r) {
+    const Resource& resource = resources_[r];
+    // Version 0 of a transient has no content: only a write gives it some.
+    if (!resource.imported) {
+      for (std::uint32_t reader : resource.versions[0].readers)
+        errors.push_back(core::concat("pass '", passes_[reader].name, "' reads ", versionName(r, 0),
+                                      " but no pass writes it before"));
+      const auto size = resource.desc.resolve(outputSize_);
+      const std::string creator =
+          resource.creator >= 0 ? passes_[static_cast<size_t>(resource.creator)].name : "?";
+      if (size.width <= 0 || size.height <= 0)
+        errors.push_back(core::concat("texture '", resource.name, "' (created by pass '", creator,
+                                      "') has size ", size.width, "x", size.height,
+                                      "; expected at least 1x1"));
+      else if (size.width > limits.maxTextureSize || size.height > limits.maxTextureSize)
+        errors.push_back(core::concat("texture '", resource.name, "' (created by pass '", creator,
+                                      "') has size ", size.width, "x", size.height,
+                                      ", above GL_MAX_TEXTURE_SIZE ", limits.maxTextureSize));
+    }
+    for (std::uint32_t version : resource.outputVersions)
+      if (version >= resource.versions.size() || (version == 0 && !resource.imported))
+        errors.push_back(
+            core::concat("markOutput: ", versionName(r, version), " is never written by any pass"));
+  }
+  if (errors.empty()) return {};
+  std::string message =
+      core::concat("render graph: ", errors.size(), " error", errors.size() == 1 ? "" : "s", ":");
+  for (const auto& error : errors) message += "\n  " + error;
+  return core::fail(message);
+}
+
+core::Result<std::vector<std::uint32_t>> RenderGraph::topologicalOrder() const {
+  const size_t count = passes_.size();
+  std::vector<std::set<std::uint32_t>> successors(count);
+  auto addEdge = [&](int from, std::uint32_t to) {
+    if (from >= 0) successors[static_cast<size_t>(from)].insert(to);
+  };
+  for (std::uint32_t p = 0; p < count; ++p) {
+    for (const Texture& read : passes_[p].reads)
+      addEdge(resources_[read.resource_].versions[read.version_].writer, p);
+    for (const Texture& written : passes_[p].writes) {
+      const Resource& resource = resources_[written.resource_];
+      // The previous version's writer and readers come first (write after write / after read).
+      const Version& previous = resource.versions[written.version_ - 1];
+      addEdge(previous.writer, p);
+      for (std::uint32_t reader : previous.readers)
+        if (reader != p) addEdge(static_cast<int>(reader), p);
+    }
+  }
+  std::vector<int> inDegree(count, 0);
+  for (const auto& next : successors)
+    for (std::uint32_t s : next) ++inDegree[s];
+  // Kahn's algorithm, always taking the earliest-declared ready pass, so the
+  // order is the declaration order wherever dependencies allow.
+  std::set<std::uint32_t> ready;
+  for (std::uint32_t p = 0; p < count; ++p)
+    if (inDegree[p] == 0) ready.insert(p);
+  std::vector<std::uint32_t> order;
+  while (!ready.empty()) {
+    const std::uint32_t p = *ready.begin();
+    ready.erase(ready.begin());
+    order.push_back(p);
+    for (std::uint32_t s : successors[p])
+      if (--inDegree[s] == 0) ready.insert(s);
+  }
+  if (order.size() == count) return order;
+
+  // Name one cycle: walk successors among the passes left until one repeats.
+  std::uint32_t start = 0;
+  while (inDegree[start] == 0) ++start;
+  std::vector<std::uint32_t> path{start};
+  std::vector<int> seenAt(count, -1);
+  seenAt[start] = 0;
+  for (;;) {
+    std::uint32_t next = 0;
+    for (std::uint32_t s : successors[path.back()])
+      if (inDegree[s] > 0) {
+        next = s;
+        break;
+      }
+    if (seenAt[next] >= 0) {
+      std::string cycle;
+      for (size_t i = static_cast<size_t>(seenAt[next]); i < path.size(); ++i)
+        cycle += "'" + passes_[path[i]].name + "' -> ";
+      cycle += "'" + passes_[next].name + "'";
+      return core::fail("render graph: cycle between passes: ", cycle);
+    }
+    seenAt[next] = static_cast<int>(path.size());
+    path.push_back(next);
+  }
+}
+
+void RenderGraph::cull(std::vector<bool>& live) {
+  // Reference counting as in Filament / skaarj1989's FrameGraph: a version is
+  // needed while a live pass reads it or it is an output; a pass is needed
+  // while one of its written versions is, or it has a side effect.
+  const size_t count = passes_.size();
+  std::vector<std::vector<int>> versionRefs(resources_.size());
+  for (std::uint32_t r = 0; r < resources_.size(); ++r) {
+    const Resource& resource = resources_[r];
+    versionRefs[r].resize(resource.versions.size());
+    for (std::uint32_t v = 0; v < resource.versions.size(); ++v)
+      versionRefs[r][v] = static_cast<int>(resource.versions[v].readers.size()) +
+                          (isOutputVersion(resource, v) ? 1 : 0);
+  }
+  std::vector<int> passRefs(count, 0);
+  std::vector<std::uint32_t> unneeded;
+  for (std::uint32_t p = 0; p < count; ++p) {
+    const Pass& pass = passes_[p];
+    passRefs[p] = (pass.sideEffect || pass.keep) ? 1 : 0;
+    for (const Texture& w : pass.writes) passRefs[p] += versionRefs[w.resource_][w.version_] > 0;
+    if (passRefs[p] == 0) unneeded.push_back(p);
+  }
+  live.assign(count, true);
+  while (!unneeded.empty()) {
+    const std::uint32_t p = unneeded.back();
+    unneeded.pop_back();
+    live[p] = false;
+    std::string reason;
+    for (const Texture& w : passes_[p].writes) {
+      const auto& readers = resources_[w.resource_].versions[w.version_].readers;
+      std::string why = versionName(w.resource_, w.version_);
+      if (readers.empty()) {
+        why += " is read by no pass and is not an output";
+      } else {
+        why += " is read only by culled pass";
+        for (std::uint32_t reader : readers) why += " '" + passes_[reader].name + "'";
+      }
+      reason += (reason.empty() ? "" : "; ") + why;
+    }
+    if (reason.empty()) reason = "writes nothing and has no side effect";
+    compiled_.culled.push_back({p, passes_[p].name, reason});
+    for (const Texture& read : passes_[p].reads) {
+      if (--versionRefs[read.resource_][read.version_] > 0) continue;
+      const int writer = resources_[read.resource_].versions[read.version_].writer;
+      if (writer >= 0 && live[static_cast<size_t>(writer)] &&
+          --passRefs[static_cast<size_t>(writer)] == 0)
+        unneeded.push_back(static_cast<std::uint32_t>(writer));
+    }
+  }
+  // Report culled passes in declaration order.
+  std::sort(compiled_.culled.begin(), compiled_.culled.end(),
+            [](const CulledPass& a, const CulledPass& b) { return a.pass < b.pass; });
+}
+
+void RenderGraph::assignTextures(const std::vector<bool>& live) {
+  const int end = static_cast<int>(compiled_.order.size());
+  std::vector<int> first(resources_.size(), std::numeric_limits<int>::max());
+  std::vector<int> last(resources_.size(), -1);
+  for (int position = 0; position < end; ++position) {
+    const Pass& pass = passes_[compiled_.order[static_cast<size_t>(position)]];
+    auto touch = [&](std::uint32_t r) {
+      first[r] = std::min(first[r], position);
+      last[r] = std::max(last[r], position);
+    };
+    for (std::uint32_t r : pass.creates) touch(r);
+    for (const Texture& t : pass.reads) touch(t.resource_);
+    for (const Texture& t : pass.writes) touch(t.resource_);
+  }
+  (void)live;
+  slotOfResource_.assign(resources_.size(), -1);
+  std::vector<int> slotBusyUntil;
+  for (std::uint32_t r = 0; r < resources_.size(); ++r) {
+    const Resource& resource = resources_[r];
+    if (resource.imported || last[r] < 0) continue;
+    TransientTexture transient;
+    transient.name = resource.name;
+    transient.desc = resource.desc.resolve(outputSize_);
+    transient.firstUse = first[r];
+    // Outputs are read after the frame, so their texture is never reused in it.
+    transient.lastUse = resource.outputVersions.empty() ? last[r] : end;
+    compiled_.transients.push_back(transient);
+  }
+  // Greedy interval assignment in order of first use: a slot of the same
+  // descriptor is reused once its previous occupant's last use is over.
+  std::vector<size_t> byFirstUse(compiled_.transients.size());
+  for (size_t i = 0; i < byFirstUse.size(); ++i) byFirstUse[i] = i;
+  std::stable_sort(byFirstUse.begin(), byFirstUse.end(), [&](size_t a, size_t b) {
+    return compiled_.transients[a].firstUse < compiled_.transients[b].firstUse;
+  });
+  for (size_t i : byFirstUse) {
+    TransientTexture& transient = compiled_.transients[i];
+    for (size_t s = 0; s < compiled_.slots.size(); ++s) {
+      if (compiled_.slots[s] == transient.desc && slotBusyUntil[s] < transient.firstUse) {
+        transient.slot = static_cast<int>(s);
+        break;
+      }
+    }
+    if (transient.slot < 0) {
+      compiled_.slots.push_back(transient.desc);
+      slotBusyUntil.push_back(-1);
+      transient.slot = static_cast<int>(compiled_.slots.size() - 1);
+    }
+    slotBusyUntil[static_cast<size_t>(transient.slot)] = transient.lastUse;
+  }
+  size_t next = 0;
+  for (std::uint32_t r = 0; r < resources_.size(); ++r)
+    if (!resources_[r].imported && last[r] >= 0)
+      slotOfResource_[r] = compiled_.transients[next++].slot;
+}
+
+core::Result<void> RenderGraph::compile(const GraphLimits& limits) {
+  compiledOk_ = false;
+  compiled_ = {};
+  if (auto valid = validate(limits); !valid) return valid;
+  auto order = topologicalOrder();
+  if (!order) return std::unexpected(order.error());
+  std::vector<bool> live;
+  cull(live);
+  for (std::uint32_t p : *order)
+    if (live[p]) compiled_.order.push_back(p);
+  assignTextures(live);
+  compiledOk_ = true;
+  return {};
+}
+
+// ---- execute ----------------------------------------------------------------
+
+const gpu::Texture2D* RenderGraph::physicalTexture(std::uint32_t resource) const {
+  const Resource& r = resources_[resource];
+  if (r.imported) return r.externalTexture;
+  const int slot = slotOfResource_[resource];
+  if (slot < 0 || static_cast<size_t>(slot) >= slotTextures_.size()) return nullptr;
+  return slotTextures_[static_cast<size_t>(slot)];
+}
+
+core::Result<void> RenderGraph::execute(Executor& executor) {
+  if (!compiledOk_) return core::fail("render graph: execute() before a successful compile()");
+  executor.beginFrame();
+  slotTextures_.clear();
+  for (size_t s = 0; s < compiled_.slots.size(); ++s) {
+    std::string label = "graph:";
+    for (const auto& transient : compiled_.transients)
+      if (transient.slot == static_cast<int>(s)) label += " " + transient.name;
+    auto texture = executor.pool().acquire(compiled_.slots[s], label);
+    if (!texture) return std::unexpected(texture.error());
+    slotTextures_.push_back(*texture);
+  }
+  gpu::PassTimer& timer = executor.timer();
+  timer.beginFrame();
+  {
+    gpu::DebugGroup frameGroup("frame");
+    for (std::uint32_t p : compiled_.order) {
+      gpu::DebugGroup group(passes_[p].name);
+      timer.beginPass(passes_[p].name);
+      PassResources resources(*this, executor, p);
+      passes_[p].callback->execute(resources);
+      timer.endPass();
+    }
+  }
+  timer.endFrame();
+  return {};
+}
+
+const gpu::Texture2D& RenderGraph::outputTexture(Texture texture) const {
+  assert(texture.graph_ == id_ && texture.resource_ < resources_.size());
+  const gpu::Texture2D* physical = physicalTexture(texture.resource_);
+  assert(physical &&
+         "outputTexture: not an imported texture or a marked output of an executed graph");
+  return *physical;
+}
+
+// ---- pass resources ---------------------------------------------------------
+
+void PassResources::checkDeclared(Texture handle) const {
+  const auto& pass = graph_.passes_[pass_];
+  const bool declared =
+      std::any_of(pass.reads.begin(), pass.reads.end(),
+                  [&](const Texture& t) { return t.resource() == handle.resource(); }) ||
+      std::any_of(pass.writes.begin(), pass.writes.end(),
+                  [&](const Texture& t) { return t.resource() == handle.resource(); });
+  (void)declared;
+  assert(declared && "a pass used a texture it did not declare in setup");
+}
+
+const gpu::Texture2D& PassResources::texture(Texture handle) const {
+  checkDeclared(handle);
+  const gpu::Texture2D* physical = graph_.physicalTexture(handle.resource());
+  assert(physical && "texture() of an imported framebuffer; use framebuffer()");
+  return *physical;
+}
+
+glm::ivec2 PassResources::size(Texture handle) const {
+  const auto desc = graph_.resources_[handle.resource()].desc.resolve(graph_.outputSize_);
+  return {desc.width, desc.height};
+}
+
+glm::ivec2 PassResources::outputSize() const { return graph_.outputSize_; }
+
+const gpu::Framebuffer& PassResources::framebuffer(const std::vector<Texture>& colors,
+                                                   Texture depth) {
+  if (colors.size() == 1 && !depth.valid()) {
+    checkDeclared(colors[0]);
+    if (const auto* external = graph_.resources_[colors[0].resource()].externalFramebuffer)
+      return *external;
+  }
+  std::vector<const gpu::Texture2D*> colorTextures;
+  for (const Texture& color : colors) colorTextures.push_back(&texture(color));
+  return executor_.framebuffer(colorTextures, depth.valid() ? &texture(depth) : nullptr);
+}
+
+}  // namespace fovea::graph

@@ -1,0 +1,226 @@
+#pragma once
+// A frame's render graph in the style of Filament's FrameGraph:
+//
+//   struct BlurData { graph::Texture input, output; };
+//   auto& blur = graph.addPass<BlurData>("blur",
+//       [&](graph::PassBuilder& b, BlurData& d) {
+//         d.input = b.read(ao);
+//         d.output = b.write(b.create("ao blurred", TextureDesc::sameAsOutput(R8)));
+//       },
+//       [=](const BlurData& d, graph::PassResources& r) { ... draw into r.framebuffer({d.output})
+//       });
+//
+// Setup runs at once and only records: no GL. compile() validates, culls what
+// no output needs, orders and assigns physical textures (transients whose
+// lifetimes do not overlap share one). execute() runs the live passes, each in
+// a debug group with a timer, on textures from the Executor's pool.
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "engine/core/result.hpp"
+#include "engine/graph/texture_desc.hpp"
+
+namespace fovea::gpu {
+class Framebuffer;
+class Texture2D;
+}  // namespace fovea::gpu
+
+namespace fovea::graph {
+
+class Executor;
+class RenderGraph;
+
+// A versioned handle to a graph texture: each write makes a new version.
+class Texture {
+ public:
+  Texture() = default;
+  bool valid() const { return graph_ != 0; }
+  std::uint32_t resource() const { return resource_; }
+  std::uint32_t version() const { return version_; }
+  bool operator==(const Texture&) const = default;
+
+ private:
+  friend class RenderGraph;
+  friend class PassBuilder;
+  Texture(std::uint32_t graph, std::uint32_t resource, std::uint32_t version)
+      : graph_(graph), resource_(resource), version_(version) {}
+  std::uint32_t graph_ = 0;
+  std::uint32_t resource_ = 0;
+  std::uint32_t version_ = 0;
+};
+
+class PassBuilder {
+ public:
+  Texture create(const std::string& name, const TextureDesc& desc);
+  Texture read(Texture texture);
+  // Returns the new version; later readers must use it.
+  Texture write(Texture texture);
+  // The pass does something outside the graph (a read-back, a file): never culled.
+  void sideEffect();
+  // Keep the pass even when nothing uses its outputs (debugging, benchmarks).
+  void keep();
+
+ private:
+  friend class RenderGraph;
+  PassBuilder(RenderGraph& graph, std::uint32_t pass) : graph_(graph), pass_(pass) {}
+  RenderGraph& graph_;
+  std::uint32_t pass_;
+};
+
+// What a pass's execute callback may touch: the textures it declared.
+class PassResources {
+ public:
+  const gpu::Texture2D& texture(Texture handle) const;
+  glm::ivec2 size(Texture handle) const;
+  // A framebuffer over the given targets (cached across frames by the Executor).
+  // An imported framebuffer (e.g. the window's) is returned as it is.
+  const gpu::Framebuffer& framebuffer(const std::vector<Texture>& colors, Texture depth = {});
+  glm::ivec2 outputSize() const;
+
+ private:
+  friend class RenderGraph;
+  PassResources(RenderGraph& graph, Executor& executor, std::uint32_t pass)
+      : graph_(graph), executor_(executor), pass_(pass) {}
+  void checkDeclared(Texture handle) const;
+  RenderGraph& graph_;
+  Executor& executor_;
+  std::uint32_t pass_;
+};
+
+struct GraphLimits {
+  int maxTextureSize = 16384;  // GL_MAX_TEXTURE_SIZE of the context that will execute
+};
+
+struct CulledPass {
+  std::uint32_t pass = 0;  // declaration index
+  std::string name;
+  std::string reason;  // which unused resource made it unneeded
+};
+
+struct TransientTexture {
+  std::string name;
+  ResolvedTextureDesc desc;
+  int firstUse = 0;  // index into CompiledGraph::order
+  int lastUse = 0;   // order.size() when it is a graph output (lives past the frame)
+  int slot = -1;     // physical texture; equal slots share one texture
+};
+
+struct CompiledGraph {
+  std::vector<std::uint32_t> order;  // live passes in execution order (declaration indices)
+  std::vector<CulledPass> culled;
+  std::vector<TransientTexture> transients;  // live transients, by resource index
+  std::vector<ResolvedTextureDesc> slots;    // one physical texture each
+};
+
+class RenderGraph {
+ public:
+  explicit RenderGraph(glm::ivec2 outputSize);
+  ~RenderGraph();
+  RenderGraph(const RenderGraph&) = delete;
+  RenderGraph& operator=(const RenderGraph&) = delete;
+
+  template <class Data, class Setup, class Execute>
+  const Data& addPass(const std::string& name, Setup&& setup, Execute&& execute);
+
+  // External textures: writes to them are the graph's outputs.
+  Texture importTexture(const std::string& name, const gpu::Texture2D& texture);
+  Texture importFramebuffer(const std::string& name, const gpu::Framebuffer& framebuffer);
+  // Keeps a transient alive after execute() so the caller can read it (tests,
+  // debug views): the pass that writes this version becomes an output.
+  void markOutput(Texture texture);
+
+  core::Result<void> compile(const GraphLimits& limits = {});
+  core::Result<void> execute(Executor& executor);
+
+  // After execute(): the texture behind an imported handle or a marked output,
+  // valid until the executor runs its next graph.
+  const gpu::Texture2D& outputTexture(Texture texture) const;
+
+  const CompiledGraph& compiled() const { return compiled_; }
+  bool isCompiled() const { return compiledOk_; }
+  glm::ivec2 outputSize() const { return outputSize_; }
+  std::string resourceName(Texture texture) const;
+  std::size_t passCount() const { return passes_.size(); }
+
+  // The compiled graph as text and as Graphviz (passes that ran, passes culled
+  // and why, which transients share a texture).
+  std::string dump() const;
+  std::string dumpGraphviz() const;
+
+ private:
+  friend class PassBuilder;
+  friend class PassResources;
+
+  struct PassCallback {
+    virtual ~PassCallback() = default;
+    virtual void execute(PassResources& resources) = 0;
+  };
+  template <class Data, class Execute>
+  struct TypedPass final : PassCallback {
+    explicit TypedPass(Execute&& e) : execute_(std::forward<Execute>(e)) {}
+    void execute(PassResources& resources) override { execute_(data, resources); }
+    Data data{};
+    std::decay_t<Execute> execute_;
+  };
+
+  struct Version {
+    int writer = -1;  // pass index, -1: version 0 of a resource (imported content or nothing)
+    std::vector<std::uint32_t> readers;
+  };
+  struct Resource {
+    std::string name;
+    bool imported = false;
+    TextureDesc desc;
+    const gpu::Texture2D* externalTexture = nullptr;
+    const gpu::Framebuffer* externalFramebuffer = nullptr;
+    int creator = -1;
+    std::vector<Version> versions{1};
+    std::vector<std::uint32_t> outputVersions;  // from markOutput
+  };
+  struct Pass {
+    std::string name;
+    std::vector<Texture> reads;
+    std::vector<Texture> writes;  // the new versions
+    std::vector<std::uint32_t> creates;
+    bool sideEffect = false;
+    bool keep = false;
+    std::unique_ptr<PassCallback> callback;
+  };
+
+  std::uint32_t beginPass(const std::string& name, std::unique_ptr<PassCallback> callback);
+  bool checkHandle(std::uint32_t pass, Texture texture, const char* action);
+  bool isOutputVersion(const Resource& resource, std::uint32_t version) const;
+  std::string versionName(std::uint32_t resource, std::uint32_t version) const;
+  core::Result<void> validate(const GraphLimits& limits) const;
+  core::Result<std::vector<std::uint32_t>> topologicalOrder() const;
+  void cull(std::vector<bool>& live);
+  void assignTextures(const std::vector<bool>& live);
+  const gpu::Texture2D* physicalTexture(std::uint32_t resource) const;
+
+  std::uint32_t id_;
+  glm::ivec2 outputSize_;
+  std::vector<Resource> resources_;
+  std::vector<Pass> passes_;
+  std::vector<std::string> setupErrors_;
+  CompiledGraph compiled_;
+  bool compiledOk_ = false;
+  std::vector<int> slotOfResource_;            // -1 when not a live transient
+  std::vector<gpu::Texture2D*> slotTextures_;  // during and after execute
+};
+
+template <class Data, class Setup, class Execute>
+const Data& RenderGraph::addPass(const std::string& name, Setup&& setup, Execute&& execute) {
+  auto callback = std::make_unique<TypedPass<Data, Execute>>(std::forward<Execute>(execute));
+  Data& data = callback->data;
+  const std::uint32_t pass = beginPass(name, std::move(callback));
+  PassBuilder builder(*this, pass);
+  setup(builder, data);
+  return data;
+}
+
+}  // namespace fovea::graph

@@ -1,0 +1,32 @@
+#include "engine/graph/texture_pool.hpp"
+
+namespace fovea::graph {
+
+std::vector<GLuint> TexturePool::beginFrame() {
+  ++frame_;
+  std::vector<GLuint> freed;
+  std::erase_if(entries_, [&](Entry& entry) {
+    entry.inUse = false;
+    if (frame_ - entry.lastUsedFrame <= static_cast<std::uint64_t>(retainFrames_)) return false;
+    freed.push_back(entry.texture->id());
+    return true;
+  });
+  return freed;
+}
+
+core::Result<gpu::Texture2D*> TexturePool::acquire(const ResolvedTextureDesc& desc,
+                                                   const std::string& label) {
+  for (Entry& entry : entries_) {
+    if (entry.inUse || entry.desc != desc) continue;
+    entry.inUse = true;
+    entry.lastUsedFrame = frame_;
+    entry.texture->relabel(label);
+    return entry.texture.get();
+  }
+  auto texture = gpu::Texture2D::create(label, {desc.width, desc.height, desc.format, 1});
+  if (!texture) return std::unexpected(texture.error());
+  entries_.push_back({desc, std::make_unique<gpu::Texture2D>(std::move(*texture)), frame_, true});
+  return entries_.back().texture.get();
+}
+
+}  // namespace fovea::graph
