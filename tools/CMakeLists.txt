@@ -4,3 +4,4 @@ file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands
 add_executable(fovea main.cpp cli.cpp ${command_sources})
 target_link_libraries(fovea PRIVATE fovea::engine fovea_warnings)
 target_include_directories(fovea PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+include(${CMAKE_CURRENT_SOURCE_DIR}/assets/CMakeLists.txt)

@@ -1,0 +1,267 @@
+#include "tools/assets/mesh_reader.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <optional>
+#include <sstream>
+
+#include <zlib.h>
+#include <OpenMesh/Core/IO/MeshIO.hh>
+#include <OpenMesh/Core/IO/importer/ImporterT.hh>
+
+#include "engine/core/file.hpp"
+#include "tools/assets/openmesh_types.hpp"
+
+namespace fovea::assets {
+namespace {
+
+constexpr std::int64_t kInvalidIndex = -1;
+
+// Records every polygon exactly as the file lists it, instead of letting
+// OpenMesh's ImporterT build a halfedge mesh: ImporterT silently drops faces
+// with repeated vertices and splits non-manifold ones, and cleaning wants to
+// count both. Vertices still go into the PointStore through ImporterT.
+class SoupImporter : public OpenMesh::IO::ImporterT<PointStore> {
+ public:
+  SoupImporter(PointStore& store, std::vector<std::vector<std::int64_t>>& polygons)
+      : ImporterT(store), polygons_(polygons) {}
+
+  using ImporterT::add_face;
+  OpenMesh::FaceHandle add_face(const VHandles& indices) override {
+    std::vector<std::int64_t> polygon;
+    polygon.reserve(indices.size());
+    for (const auto& vh : indices) polygon.push_back(vh.idx() < 0 ? kInvalidIndex : vh.idx());
+    polygons_.push_back(std::move(polygon));
+    return OpenMesh::FaceHandle();  // no halfedge face exists yet
+  }
+  // Per-corner data needs a halfedge face, which this importer does not build.
+  void add_face_texcoords(OpenMesh::FaceHandle, OpenMesh::VertexHandle,
+                          const std::vector<OpenMesh::Vec2f>&) override {}
+  void add_face_texcoords(OpenMesh::FaceHandle, OpenMesh::VertexHandle,
+                          const std::vector<OpenMesh::Vec3f>&) override {}
+  size_t n_faces() const override { return polygons_.size(); }
+
+ private:
+  std::vector<std::vector<std::int64_t>>& polygons_;
+};
+
+// OpenMesh reports problems on its own streams; the pipeline reports them as
+// Result errors instead, so the streams are muted while a file is read.
+class MutedOpenMeshStreams {
+ public:
+  MutedOpenMeshStreams() {
+    omerr().disable();
+    omlog().disable();
+    omout().disable();
+  }
+  ~MutedOpenMeshStreams() {
+    omerr().enable();
+    omlog().enable();
+    omout().enable();
+  }
+  MutedOpenMeshStreams(const MutedOpenMeshStreams&) = delete;
+  MutedOpenMeshStreams& operator=(const MutedOpenMeshStreams&) = delete;
+};
+
+std::string lowercase(std::string text) {
+  std::transform(text.begin(), text.end(), text.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return text;
+}
+
+core::Result<std::string> gunzip(const std::filesystem::path& path, const std::string& bytes) {
+  if (bytes.size() < 2 || static_cast<unsigned char>(bytes[0]) != 0x1f ||
+      static_cast<unsigned char>(bytes[1]) != 0x8b)
+    return core::fail(path.string(), ": does not start with the gzip signature 1f 8b");
+  z_stream stream{};
+  if (inflateInit2(&stream, 16 + MAX_WBITS) != Z_OK)  // 16: expect a gzip wrapper
+    return core::fail(path.string(), ": zlib could not start decompressing");
+  stream.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(bytes.data()));
+  stream.avail_in = static_cast<uInt>(bytes.size());
+  std::string out;
+  char chunk[1 << 16];
+  int status = Z_OK;
+  while (status == Z_OK) {
+    stream.next_out = reinterpret_cast<Bytef*>(chunk);
+    stream.avail_out = sizeof(chunk);
+    status = inflate(&stream, Z_NO_FLUSH);
+    out.append(chunk, sizeof(chunk) - stream.avail_out);
+    if (status == Z_BUF_ERROR && stream.avail_in == 0) break;  // input ended early
+  }
+  const std::string message = stream.msg ? stream.msg : "";
+  inflateEnd(&stream);
+  if (status != Z_STREAM_END)
+    return core::fail(path.string(), ": gzip data is ",
+                      status == Z_BUF_ERROR ? "truncated (ends before the end of the stream)"
+                                            : "corrupt: " + message,
+                      ", after ", out.size(), " decompressed bytes");
+  return out;
+}
+
+// The element counts a header declares, to detect files cut short: OpenMesh's
+// ASCII readers stop quietly at the end of the data.
+struct DeclaredCounts {
+  std::optional<std::size_t> vertices;
+  std::optional<std::size_t> faces;
+};
+
+DeclaredCounts plyHeaderCounts(const std::string& bytes) {
+  DeclaredCounts counts;
+  std::istringstream in(bytes.substr(0, std::min<std::size_t>(bytes.size(), 64 * 1024)));
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream words(line);
+    std::string keyword, element;
+    std::size_t count = 0;
+    words >> keyword;
+    if (keyword == "end_header") break;
+    if (keyword != "element" || !(words >> element >> count)) continue;
+    if (element == "vertex") counts.vertices = count;
+    if (element == "face") counts.faces = count;
+  }
+  return counts;
+}
+
+DeclaredCounts offHeaderCounts(const std::string& bytes) {
+  DeclaredCounts counts;
+  std::istringstream in(bytes);
+  std::string line;
+  bool seenKeyword = false;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream words(line);
+    if (!seenKeyword) {
+      std::string keyword;
+      words >> keyword;
+      seenKeyword = true;
+      if (keyword.find("OFF") != std::string::npos) {
+        if (keyword != "OFF") return counts;  // binary or attribute variants: no check
+        if (!(words >> std::ws) || words.eof()) continue;
+      }
+    }
+    std::size_t vertices = 0, faces = 0;
+    if (words >> vertices >> faces) {
+      counts.vertices = vertices;
+      counts.faces = faces;
+    }
+    return counts;
+  }
+  return counts;
+}
+
+// A binary STL is an 80-byte header, a 32-bit triangle count and 50 bytes per
+// triangle; a file whose size disagrees was cut short or is not one.
+core::Result<void> checkStlSize(const std::filesystem::path& path, const std::string& bytes) {
+  const bool ascii = bytes.rfind("solid", 0) == 0 && bytes.find("facet") != std::string::npos;
+  if (ascii) {
+    if (bytes.find("endsolid") == std::string::npos)
+      return core::fail(path.string(), ": ASCII STL has no 'endsolid', the file is truncated");
+    return {};
+  }
+  if (bytes.size() < 84)
+    return core::fail(path.string(), ": ", bytes.size(),
+                      " bytes, a binary STL needs at least 84 (header and triangle count)");
+  std::uint32_t triangles = 0;
+  std::memcpy(&triangles, bytes.data() + 80, sizeof(triangles));
+  const std::size_t expected = 84 + 50 * static_cast<std::size_t>(triangles);
+  if (bytes.size() < expected)
+    return core::fail(path.string(), ": binary STL declares ", triangles, " triangles (", expected,
+                      " bytes) but the file has ", bytes.size(), " bytes");
+  return {};
+}
+
+core::Result<void> checkDeclared(const std::filesystem::path& path, const DeclaredCounts& declared,
+                                 std::size_t vertices, std::size_t faces) {
+  if (declared.vertices && *declared.vertices != vertices)
+    return core::fail(path.string(), ": header declares ", *declared.vertices, " vertices but ",
+                      vertices, " were read (file truncated or malformed)");
+  if (declared.faces && *declared.faces != faces)
+    return core::fail(path.string(), ": header declares ", *declared.faces, " faces but ", faces,
+                      " were read (file truncated or malformed)");
+  return {};
+}
+
+core::Result<MeshSoup> toSoup(const std::filesystem::path& path, const PointStore& store,
+                              const std::vector<std::vector<std::int64_t>>& polygons) {
+  MeshSoup soup;
+  soup.positions.reserve(store.n_vertices());
+  for (const auto vh : store.vertices()) {
+    const auto& p = store.point(vh);
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+      return core::fail(path.string(), ": vertex ", vh.idx(), " is (", p[0], ", ", p[1], ", ", p[2],
+                        "), expected finite coordinates");
+    soup.positions.emplace_back(p[0], p[1], p[2]);
+  }
+  const auto vertexCount = static_cast<std::int64_t>(soup.positions.size());
+  soup.polygons.reserve(polygons.size());
+  for (std::size_t f = 0; f < polygons.size(); ++f) {
+    std::vector<std::uint32_t> polygon;
+    polygon.reserve(polygons[f].size());
+    for (const auto index : polygons[f]) {
+      if (index < 0 || index >= vertexCount)
+        return core::fail(path.string(), ": face ", f, " refers to vertex ", index,
+                          ", expected an index below the vertex count ", vertexCount);
+      polygon.push_back(static_cast<std::uint32_t>(index));
+    }
+    soup.polygons.push_back(std::move(polygon));
+  }
+  return soup;
+}
+
+}  // namespace
+
+core::Result<MeshSoup> readMeshFile(const std::filesystem::path& path) {
+  auto bytes = core::readTextFile(path);
+  if (!bytes) return std::unexpected(bytes.error());
+
+  std::string name = lowercase(path.filename().string());
+  const bool compressed = name.size() > 3 && name.ends_with(".gz");
+  if (compressed) {
+    name.resize(name.size() - 3);
+    auto inflated = gunzip(path, *bytes);
+    if (!inflated) return std::unexpected(inflated.error());
+    bytes = std::move(inflated);
+  }
+  const std::string extension = std::filesystem::path(name).extension().string();
+  if (extension != ".ply" && extension != ".obj" && extension != ".off" && extension != ".stl")
+    return core::fail(path.string(), ": extension '", extension,
+                      "' is not supported, expected .ply, .obj, .off or .stl (optionally .gz)");
+  if (bytes->empty()) return core::fail(path.string(), ": file is empty");
+
+  DeclaredCounts declared;
+  if (extension == ".ply") {
+    if (bytes->rfind("ply", 0) != 0)
+      return core::fail(path.string(), ": does not start with 'ply', not a PLY file");
+    declared = plyHeaderCounts(*bytes);
+  } else if (extension == ".off") {
+    declared = offHeaderCounts(*bytes);
+  } else if (extension == ".stl") {
+    if (auto ok = checkStlSize(path, *bytes); !ok) return std::unexpected(ok.error());
+  }
+
+  PointStore store;
+  std::vector<std::vector<std::int64_t>> polygons;
+  SoupImporter importer(store, polygons);
+  OpenMesh::IO::Options options;
+  bool read = false;
+  {
+    MutedOpenMeshStreams muted;
+    std::istringstream in(*bytes, std::ios::binary);
+    read = OpenMesh::IO::IOManager().read(in, extension.substr(1), importer, options);
+  }
+  if (!read)
+    return core::fail(path.string(), ": OpenMesh's ", extension.substr(1),
+                      " reader could not parse the file (corrupt or not a ", extension.substr(1),
+                      " mesh)");
+  if (auto ok = checkDeclared(path, declared, store.n_vertices(), polygons.size()); !ok)
+    return std::unexpected(ok.error());
+  if (store.n_vertices() == 0 || polygons.empty())
+    return core::fail(path.string(), ": contains ", store.n_vertices(), " vertices and ",
+                      polygons.size(), " faces, expected a mesh with faces");
+  return toSoup(path, store, polygons);
+}
+
+}  // namespace fovea::assets

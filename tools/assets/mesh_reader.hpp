@@ -1,0 +1,15 @@
+#pragma once
+// Reading PLY, OBJ, OFF and STL files (optionally gzip-compressed, `.ply.gz`)
+// through OpenMesh's readers into a MeshSoup, with checks OpenMesh does not
+// make: the file exists, the element counts its header declares were all
+// read, every index names a vertex, every coordinate is finite.
+#include <filesystem>
+
+#include "engine/core/result.hpp"
+#include "tools/assets/mesh_soup.hpp"
+
+namespace fovea::assets {
+
+core::Result<MeshSoup> readMeshFile(const std::filesystem::path& path);
+
+}  // namespace fovea::assets
