@@ -1,0 +1,3 @@
+#version 450 core
+#include "has_version.glsl"
+void main() {}

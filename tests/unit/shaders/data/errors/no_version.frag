@@ -1,0 +1,4 @@
+// This shader forgot its #version line.
+
+layout(location = 0) out vec4 color;
+void main() { color = vec4(1.0); }

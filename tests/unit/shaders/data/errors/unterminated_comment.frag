@@ -1,0 +1,3 @@
+#version 450 core
+#include "open_comment.glsl"
+void main() {}

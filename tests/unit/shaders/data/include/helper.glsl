@@ -1,0 +1,1 @@
+float helperFromIncludeFolder() { return 0.0; }

@@ -1,0 +1,2 @@
+#include "base.glsl"
+float leftValue() { return baseValue(); }

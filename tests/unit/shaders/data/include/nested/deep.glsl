@@ -1,0 +1,3 @@
+// Includes its sibling by a path relative to this folder.
+#include "sibling.glsl"
+float deepValue() { return siblingValue(); }

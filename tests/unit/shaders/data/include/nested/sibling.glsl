@@ -1,0 +1,1 @@
+float siblingValue() { return 3.0; }

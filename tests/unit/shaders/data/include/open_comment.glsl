@@ -1,0 +1,2 @@
+float g() { return 0.0; }
+/* this comment never ends

@@ -1,0 +1,2 @@
+#include "base.glsl"
+float rightValue() { return baseValue() * 2.0; }

@@ -1,0 +1,1 @@
+float helperFromLocalFolder() { return 1.0; }

@@ -1,0 +1,3 @@
+#version 450 core
+#include "helper.glsl"
+void main() {}
