@@ -1,0 +1,6 @@
+fovea_add_gtest(scene_tests LABEL unit SOURCES
+  transform_test.cpp
+  camera_test.cpp
+  aabb_test.cpp
+  material_test.cpp
+  mesh_data_test.cpp)
