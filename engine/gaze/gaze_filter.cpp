@@ -39,6 +39,7 @@ Gaze GazeFilter::update(std::span<const GazeSample> samples, double frameTimeSec
   double newestValidSec = 0.0;
   double newestVelocity = gaze_.velocityDegPerSec;
   bool anyValid = false;
+  bool stateChanged = false;  // within this frame's samples
   for (const GazeSample& sample : samples) {
     ++counters_.samples;
     if (!std::isfinite(sample.timeSec) || (lastTimeSec_ && sample.timeSec < *lastTimeSec_)) {
@@ -56,7 +57,10 @@ Gaze GazeFilter::update(std::span<const GazeSample> samples, double frameTimeSec
       poolSum = {0.0, 0.0};
       poolCount = 0;
     }
-    if (state != sampleState_) enterState(state);
+    if (state != sampleState_) {
+      enterState(state);
+      stateChanged = true;
+    }
     sampleState_ = state;
     poolSum += sample.positionPx;
     ++poolCount;
@@ -69,9 +73,11 @@ Gaze GazeFilter::update(std::span<const GazeSample> samples, double frameTimeSec
   if (anyValid) {
     glm::dvec2 position = poolSum / double(poolCount);
     if (settings_.oneEuro) {
-      // Filter in degrees so the settings are screen-independent.
+      // Filter in degrees so the settings are screen-independent. A new
+      // fixation starts the filter afresh at its own position, so the filter
+      // smooths the jitter within fixations and never drags a landing saccade.
       const glm::dvec2 degrees = position * degreesPerPixel_;
-      if (sampleState_ == GazeState::saccade)
+      if (sampleState_ == GazeState::saccade || stateChanged)
         oneEuro_.resetTo(degrees, newestValidSec);
       else
         position = oneEuro_.filter(degrees, newestValidSec) / degreesPerPixel_;

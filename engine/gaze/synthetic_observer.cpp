@@ -112,7 +112,9 @@ SyntheticGazeDevice::SyntheticGazeDevice(const foveation::DisplayGeometry& displ
 void SyntheticGazeDevice::poll(std::vector<GazeSample>& out) {
   constexpr double kMaxPerPoll = 4096;
   const double now = clock_();
-  const double pending = std::floor((now - observer_.nextTimeSec()) * observer_.settings().rateHz);
+  // How many samples are due (those at or before now), give or take rounding.
+  const double pending =
+      std::floor((now - observer_.nextTimeSec()) * observer_.settings().rateHz) + 1.0;
   // A stalled frame loop: skip the oldest samples, like a full queue would.
   for (double skip = pending - kMaxPerPoll; skip > 0; --skip) {
     observer_.next();
