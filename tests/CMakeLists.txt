@@ -1,18 +1,22 @@
 include(GoogleTest)
 
 # fovea_add_gtest(NAME LABEL unit|gpu|numerics SOURCES a.cpp ... [LIBS x ...])
+# (label gpu: runs on the headless EGL context, see tests/gpu/support)
 # One executable per module; every TEST becomes its own ctest entry with the label.
 function(fovea_add_gtest name)
   cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE fovea::engine fovea_warnings GTest::gtest GTest::gmock
                                         ${ARG_LIBS})
-  if(NOT ARG_LIBS MATCHES "fovea_gl_test_main")
+  # gpu tests share a main that makes the headless context and fails on GL errors.
+  if(ARG_LABEL STREQUAL "gpu")
+    target_link_libraries(${name} PRIVATE fovea_gl_test_main)
+  else()
     target_link_libraries(${name} PRIVATE GTest::gtest_main)
   endif()
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
-    FOVEA_TEST_DATA_DIR="${CMAKE_CURRENT_FUNCTION_LIST_DIR}/data"
+    FOVEA_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_TIMEOUT 60)
 endfunction()

@@ -40,7 +40,7 @@ core::Result<Args> Args::parse(const std::string& command, const std::vector<std
     } else if (i + 1 < argv.size()) {
       value = argv[++i];
     } else {
-      return core::fail("fovea ", command, ": option --", key, " expects a value");
+      return core::fail("option --", key, " expects a value");
     }
     args.values_[key] = value;
   }
@@ -65,8 +65,7 @@ core::Result<void> Args::checkAllUsed() const {
   for (const auto& [key, value] : values_)
     if (!used_.count(key)) unknown += (unknown.empty() ? "--" : ", --") + key;
   if (!unknown.empty())
-    return core::fail("fovea ", command_, ": unknown option ", unknown,
-                      " (see `fovea help` for the accepted options)");
+    return core::fail("unknown option ", unknown, " (see `fovea help` for the accepted options)");
   return {};
 }
 

@@ -36,6 +36,12 @@ void GLAPIENTRY onDebugMessage(GLenum source, GLenum type, GLuint id, GLenum sev
                  std::string(message, static_cast<size_t>(length)),
                  currentDebugGroupPath()};
   const std::string where = m.groupPath.empty() ? "" : " in [" + m.groupPath + "]";
+  // Compile and link failures come back as Results with the mapped log;
+  // Mesa also sends them here as "errors", which would be reported twice.
+  if (source == GL_DEBUG_SOURCE_SHADER_COMPILER) {
+    core::logDebug("GL shader compiler", where, ": ", m.text);
+    return;
+  }
   if (m.isError()) {
     ++errorCount;
     core::logError("GL error", where, ": ", m.text);

@@ -27,13 +27,15 @@ std::string mapLine(const std::string& line, const PreprocessedShader& shader) {
   for (const auto& style : logStyles()) {
     std::smatch match;
     if (!std::regex_match(line, match, style)) continue;
-    const std::string number = match[2].str();
-    // A number we did not hand out (or an absurdly long one) stays as it is.
-    if (number.size() > 6) return line;
-    const size_t source = std::stoul(number);
+    // The line number carries the file (see shaderLinesPerSource); the
+    // printed source number is not trusted. Numbers we did not hand out stay.
+    const std::string number = match[3].str();
+    if (number.size() > 9) return line;
+    const long reported = std::stol(number);
+    const auto source = static_cast<size_t>(reported / shaderLinesPerSource);
     if (source >= shader.sourceNames.size()) return line;
-    return match[1].str() + "shaders/" + shader.sourceNames[source] + ":" + match[3].str() +
-           match[4].str();
+    return match[1].str() + "shaders/" + shader.sourceNames[source] + ":" +
+           std::to_string(reported % shaderLinesPerSource) + match[4].str();
   }
   return line;
 }

@@ -116,6 +116,9 @@ class Expander {
   core::Result<void> expand(const std::string& name, const std::vector<std::string>& lines,
                             size_t first, bool& inBlock) {
     const int number = sourceNumberOf(name);
+    if (lines.size() >= static_cast<size_t>(shaderLinesPerSource))
+      return core::fail(name, ": has ", lines.size(), " lines; expected fewer than ",
+                        shaderLinesPerSource, " (the #line numbering gives each file that range)");
     stack_.push_back(name);
     for (size_t index = first; index < lines.size(); ++index) {
       const int lineNumber = static_cast<int>(index) + 1;
@@ -192,12 +195,14 @@ class Expander {
     auto source = core::readTextFile(*found);
     if (!source) return core::prefixed(source.error(), where);
     names_.push_back(*name);
-    text_ += core::concat("#line 1 ", names_.size() - 1, "\n");
+    const int number = static_cast<int>(names_.size() - 1);
+    text_ += core::concat("#line ", number * shaderLinesPerSource + 1, " ", number, "\n");
     bool inBlock = false;
     auto expanded = expand(*name, splitLines(*source), 0, inBlock);
     if (!expanded) return expanded;
     // Back in the including file, on the line after the #include.
-    text_ += core::concat("#line ", lineNumber + 1, " ", fromNumber, "\n");
+    text_ += core::concat("#line ", fromNumber * shaderLinesPerSource + lineNumber + 1, " ",
+                          fromNumber, "\n");
     return {};
   }
 

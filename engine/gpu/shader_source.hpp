@@ -34,6 +34,13 @@ struct ShaderProgramDesc {
   std::string variantKey() const;
 };
 
+// Each file's lines are numbered from sourceNumber × shaderLinesPerSource in
+// the `#line` directives, so the line alone names the file. Drivers honour
+// #line's line numbers, but Mesa 22 sometimes reports a stale source-string
+// number (seen: an error in source 1 printed as "0:4(12)"); mapping by the
+// line number works everywhere.
+inline constexpr int shaderLinesPerSource = 100000;
+
 struct PreprocessedShader {
   ShaderStage stage;
   std::string path;                      // relative path of the top-level file

@@ -2,7 +2,9 @@
 // An independent reading of GLSL 4.50 §3.4 for the tests: lines are counted
 // from 1 in source string 0; after a `#line L N` directive the next line is
 // line L of source string N. Used to check where a preprocessed line came
-// from without trusting the preprocessor's own bookkeeping.
+// from without trusting the preprocessor's own bookkeeping. fovea numbers
+// source N's lines from N * 100000 (so the line alone names the file, see
+// shaderLinesPerSource); the line within the file is what remains.
 #include <optional>
 #include <sstream>
 #include <string>
@@ -26,7 +28,7 @@ inline std::optional<LineOrigin> originOfLineContaining(const std::string& text,
   while (std::getline(lines, line)) {
     if (line.find(needle) != std::string::npos) {
       if (sourceNumber >= names.size()) return std::nullopt;
-      return LineOrigin{names[sourceNumber], lineNumber};
+      return LineOrigin{names[sourceNumber], lineNumber - static_cast<int>(sourceNumber) * 100000};
     }
     if (line.rfind("#line ", 0) == 0) {
       std::istringstream directive(line.substr(6));

@@ -26,15 +26,18 @@ PreprocessedShader twoFileShader() {
 TEST(ShaderLogMapping, MesaLocations) {
   const std::string log =
       "0:12(5): error: `foo' undeclared\n"
-      "1:3(10): warning: unused variable\n";
+      "1:100003(10): warning: unused variable\n"
+      // Mesa 22 can print a stale source number; the line number decides.
+      "0:100004(1): error: stale source number\n";
   EXPECT_EQ(mapShaderLog(log, twoFileShader()),
             "shaders/ssao.frag:12(5): error: `foo' undeclared\n"
-            "shaders/include/common.glsl:3(10): warning: unused variable\n");
+            "shaders/include/common.glsl:3(10): warning: unused variable\n"
+            "shaders/include/common.glsl:4(1): error: stale source number\n");
 }
 
 TEST(ShaderLogMapping, NvidiaLocations) {
   const std::string log =
-      "1(7) : error C1008: undefined variable \"x\"\n"
+      "1(100007) : error C1008: undefined variable \"x\"\n"
       "0(2) : warning C7050: \"y\" might be used before being initialized\n";
   EXPECT_EQ(mapShaderLog(log, twoFileShader()),
             "shaders/include/common.glsl:7 : error C1008: undefined variable \"x\"\n"
@@ -44,7 +47,7 @@ TEST(ShaderLogMapping, NvidiaLocations) {
 TEST(ShaderLogMapping, GlslangLocationsKeepSeverityAndSummaryLines) {
   const std::string log =
       "ssao.frag\n"
-      "ERROR: 1:4: 'x' : undeclared identifier \n"
+      "ERROR: 1:100004: 'x' : undeclared identifier \n"
       "WARNING: 0:9: 'y' : unused\n"
       "ERROR: 1 compilation errors.  No code generated.";
   EXPECT_EQ(mapShaderLog(log, twoFileShader()),
@@ -56,8 +59,8 @@ TEST(ShaderLogMapping, GlslangLocationsKeepSeverityAndSummaryLines) {
 
 TEST(ShaderLogMapping, UnknownSourceNumbersAndOtherLinesAreKept) {
   const std::string log =
-      "7:12(5): error: from nowhere\n"
-      "3(1) : error C0000: also nowhere\n"
+      "7:700012(5): error: from nowhere\n"
+      "3(300001) : error C0000: also nowhere\n"
       "link failed\n";
   EXPECT_EQ(mapShaderLog(log, twoFileShader()), log);
 }

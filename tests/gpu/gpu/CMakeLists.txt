@@ -1,0 +1,6 @@
+fovea_add_gtest(gpu_tests LABEL gpu SOURCES
+  context_test.cpp
+  texture_test.cpp
+  program_test.cpp
+  timer_test.cpp
+  debug_test.cpp)

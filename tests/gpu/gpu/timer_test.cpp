@@ -1,0 +1,76 @@
+#include <gtest/gtest.h>
+
+#include "engine/gpu/texture.hpp"
+#include "engine/gpu/timer.hpp"
+#include "tests/gpu/support/gl_test.hpp"
+
+namespace fovea::gpu {
+namespace {
+
+// Some GL work to time: clears of a texture.
+void work(const Texture2D& target) {
+  const float value[] = {0.25f, 0.5f, 0.75f, 1.0f};
+  for (int i = 0; i < 4; ++i) glClearTexImage(target.id(), 0, GL_RGBA, GL_FLOAT, value);
+}
+
+TEST(PassTimer, ChoosesFencedTimingOnSoftwareRasterisers) {
+  ContextInfo software;
+  software.softwareRenderer = true;
+  ContextInfo hardware;
+  EXPECT_EQ(chooseTimingMode(software), TimingMode::fenced);
+  EXPECT_EQ(chooseTimingMode(hardware), TimingMode::gpuQueries);
+  EXPECT_EQ(chooseTimingMode(software, TimingMode::gpuQueries), TimingMode::gpuQueries);
+  EXPECT_EQ(chooseTimingMode(test::glContext().info()), test::glContext().info().softwareRenderer
+                                                            ? TimingMode::fenced
+                                                            : TimingMode::gpuQueries);
+}
+
+TEST(PassTimer, FencedModeReportsEveryPassOfTheFrame) {
+  auto target = Texture2D::create("timed", {256, 256, TextureFormat::rgba8});
+  ASSERT_TRUE(target);
+  PassTimer timer(TimingMode::fenced);
+  timer.beginFrame();
+  timer.beginPass("first");
+  work(*target);
+  timer.endPass();
+  timer.beginPass("second");
+  work(*target);
+  timer.endPass();
+  timer.endFrame();
+  const FrameTimings& t = timer.latest();
+  EXPECT_EQ(t.mode, TimingMode::fenced);
+  EXPECT_EQ(t.frame, 1u);
+  ASSERT_EQ(t.passes.size(), 2u);
+  EXPECT_EQ(t.passes[0].name, "first");
+  EXPECT_EQ(t.passes[1].name, "second");
+  EXPECT_GT(t.passes[0].milliseconds, 0.0);
+  EXPECT_DOUBLE_EQ(t.totalMs(), t.passes[0].milliseconds + t.passes[1].milliseconds);
+  EXPECT_FALSE(t.passMs("third").has_value());
+}
+
+TEST(PassTimer, QueryModeDeliversFramesLaterWithoutStalling) {
+  auto target = Texture2D::create("timed", {64, 64, TextureFormat::rgba8});
+  ASSERT_TRUE(target);
+  PassTimer timer(TimingMode::gpuQueries);
+  for (int frame = 0; frame < 6; ++frame) {
+    timer.beginFrame();
+    timer.beginPass("clear");
+    work(*target);
+    timer.endPass();
+    timer.endFrame();
+  }
+  glFinish();
+  // Frames 1..6 were recorded; after a finish at least the frames before the
+  // last are collected on the next endFrame, so some frame >= 4 is published.
+  timer.beginFrame();
+  timer.endFrame();
+  const FrameTimings& t = timer.latest();
+  EXPECT_EQ(t.mode, TimingMode::gpuQueries);
+  EXPECT_GE(t.frame, 4u);
+  ASSERT_EQ(t.passes.size(), 1u);
+  EXPECT_EQ(t.passes[0].name, "clear");
+  EXPECT_GE(t.passes[0].milliseconds, 0.0);
+}
+
+}  // namespace
+}  // namespace fovea::gpu
