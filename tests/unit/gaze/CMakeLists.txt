@@ -5,4 +5,5 @@ fovea_add_gtest(gaze_tests LABEL unit SOURCES
   sample_queue_test.cpp
   synthetic_observer_test.cpp
   trace_test.cpp)
-fovea_add_gtest(gaze_network_tests LABEL unit SOURCES opengaze_test.cpp)
+fovea_add_gtest(gaze_network_tests LABEL unit SOURCES opengaze_test.cpp pupil_test.cpp
+  LIBS cppzmq msgpackc-cxx)
