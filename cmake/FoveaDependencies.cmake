@@ -7,7 +7,9 @@ find_package(glm REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(TinyGLTF REQUIRED)
 find_package(OpenMesh REQUIRED)
-find_package(OpenImageIO REQUIRED)
+# Debian's OpenImageIOConfig.cmake lists /usr/include/opencv4 (absent without
+# libopencv-dev) as an include path, so OpenImageIO comes through pkg-config.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(Threads REQUIRED)
 if(FOVEA_BUILD_TESTS)
   find_package(GTest REQUIRED)

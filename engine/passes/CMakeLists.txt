@@ -1,1 +1,3 @@
-target_sources(fovea_engine PRIVATE shader_catalog.cpp)
+target_sources(fovea_engine PRIVATE
+  demo_frame.cpp
+  shader_catalog.cpp)

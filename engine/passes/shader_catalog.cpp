@@ -1,10 +1,19 @@
 #include "engine/passes/shader_catalog.hpp"
 
+#include "engine/passes/demo_frame.hpp"
+
 namespace fovea::passes {
 
 std::vector<gpu::ShaderProgramDesc> declaredShaderPrograms() {
   std::vector<gpu::ShaderProgramDesc> programs;
   // Each pass appends its variants here (one line per pass).
+  auto append = [&](const std::vector<gpu::ShaderProgramDesc>& more) {
+    programs.insert(programs.end(), more.begin(), more.end());
+  };
+  append(demoFrameShaderPrograms());
+  // The render-graph gpu tests' pattern passes (tests/gpu/graph).
+  append({{"test fill", "fullscreen.vert", "test/fill_pattern.frag", "", {}},
+          {"test combine", "fullscreen.vert", "test/combine_pattern.frag", "", {{"SCALE", "3u"}}}});
   return programs;
 }
 

@@ -1,0 +1,4 @@
+target_sources(fovea_engine PRIVATE
+  image_file.cpp)
+# OpenImageIO only in engine/image (DESIGN.md).
+target_link_libraries(fovea_engine PRIVATE PkgConfig::OIIO)
