@@ -6,7 +6,15 @@ target_sources(fovea_engine PRIVATE
   mesh_data.cpp
   mesh_renderer.cpp
   scene_systems.cpp
-  transform.cpp)
+  transform.cpp
+  gltf_accessor.cpp
+  gltf_import.cpp
+  gltf_load.cpp
+  gltf_material.cpp
+  gltf_primitive.cpp)
+# Debian's libtinygltf is a shared library with the implementation (and stb
+# image decoding) built in: no TINYGLTF_IMPLEMENTATION here.
+target_link_libraries(fovea_engine PRIVATE TinyGLTF::TinyGLTF)
 
 # The .glb writer (another module owner) adds its sources here.
 include(${CMAKE_CURRENT_LIST_DIR}/gltf_export.cmake OPTIONAL)

@@ -3,4 +3,6 @@ fovea_add_gtest(scene_tests LABEL unit SOURCES
   camera_test.cpp
   aabb_test.cpp
   material_test.cpp
-  mesh_data_test.cpp)
+  mesh_data_test.cpp
+  gltf_import_test.cpp
+  gltf_broken_test.cpp)

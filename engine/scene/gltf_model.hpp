@@ -1,0 +1,49 @@
+#pragma once
+// Internal to the glTF importer (tinygltf stays inside scene/gltf*): the
+// loaded model with the name of its file, and the conversions from it.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <tiny_gltf.h>
+
+#include "engine/core/result.hpp"
+#include "engine/scene/material.hpp"
+#include "engine/scene/mesh_data.hpp"
+#include "engine/scene/texture_data.hpp"
+
+namespace fovea::scene::gltf {
+
+struct Source {
+  std::string file;  // as given, for messages
+  tinygltf::Model model;
+  std::vector<std::string> warnings;
+};
+
+// Reads and parses the file; checks the .glb container (magic, version,
+// total length, chunk lengths) before tinygltf sees it.
+core::Result<Source> loadModel(const std::filesystem::path& file);
+
+// "accessor 3 (\"name\")" and the like, for messages.
+std::string describe(const char* kind, int index, const std::string& name);
+
+// Accessor `index` as count × components(type) floats; integer components
+// are normalised when the accessor says so, sparse values are applied.
+// `usage` says who reads it ("mesh 0 primitive 1 POSITION").
+core::Result<std::vector<float>> readFloats(const Source& source, int index, int expectedType,
+                                            const std::string& usage);
+// An index accessor (SCALAR of unsigned byte, short or int) as uint32.
+core::Result<std::vector<std::uint32_t>> readIndices(const Source& source, int index,
+                                                     const std::string& usage);
+
+// A triangle primitive as a MeshData, validated (finite values, indices
+// below the vertex count, whole triangles); missing normals are computed.
+core::Result<MeshData> convertPrimitive(const Source& source, int meshIndex, int primitiveIndex);
+
+// Image `index` as RGBA8.
+core::Result<TextureData> convertImage(const Source& source, int index);
+// Material `index` (its base-colour texture as the image index it uses, or -1).
+core::Result<Material> convertMaterial(const Source& source, int index, int& baseColorImage);
+
+}  // namespace fovea::scene::gltf
