@@ -11,7 +11,9 @@ target_sources(fovea_engine PRIVATE
   gltf_import.cpp
   gltf_load.cpp
   gltf_material.cpp
-  gltf_primitive.cpp)
+  gltf_primitive.cpp
+  scene_description.cpp
+  scene_json.cpp)
 # Debian's libtinygltf is a shared library with the implementation (and stb
 # image decoding) built in: no TINYGLTF_IMPLEMENTATION here.
 target_link_libraries(fovea_engine PRIVATE TinyGLTF::TinyGLTF)

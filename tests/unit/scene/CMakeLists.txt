@@ -5,4 +5,5 @@ fovea_add_gtest(scene_tests LABEL unit SOURCES
   material_test.cpp
   mesh_data_test.cpp
   gltf_import_test.cpp
-  gltf_broken_test.cpp)
+  gltf_broken_test.cpp
+  scene_description_test.cpp)
