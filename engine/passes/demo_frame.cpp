@@ -10,9 +10,9 @@ namespace fovea::passes {
 namespace {
 
 const gpu::ShaderProgramDesc sceneProgram{
-    "demo scene", "fullscreen.vert", "demo/analytic_scene.frag", "", {}};
+    "demo_scene", "fullscreen.vert", "demo/analytic_scene.frag", "", {}};
 const gpu::ShaderProgramDesc tonemapProgram{
-    "demo tonemap", "fullscreen.vert", "demo/tonemap.frag", "", {}};
+    "demo_tonemap", "fullscreen.vert", "demo/tonemap.frag", "", {}};
 
 }  // namespace
 

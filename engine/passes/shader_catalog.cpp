@@ -12,8 +12,8 @@ std::vector<gpu::ShaderProgramDesc> declaredShaderPrograms() {
   };
   append(demoFrameShaderPrograms());
   // The render-graph gpu tests' pattern passes (tests/gpu/graph).
-  append({{"test fill", "fullscreen.vert", "test/fill_pattern.frag", "", {}},
-          {"test combine", "fullscreen.vert", "test/combine_pattern.frag", "", {{"SCALE", "3u"}}}});
+  append({{"test_fill", "fullscreen.vert", "test/fill_pattern.frag", "", {}},
+          {"test_combine", "fullscreen.vert", "test/combine_pattern.frag", "", {{"SCALE", "3u"}}}});
   return programs;
 }
 

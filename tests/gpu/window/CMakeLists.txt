@@ -1,0 +1,10 @@
+# The GLFW window context, in a real window under a virtual X server
+# (xvfb-run from Debian's xvfb). One ctest entry runs the whole binary.
+add_executable(window_tests window_test.cpp)
+target_link_libraries(window_tests PRIVATE fovea::engine fovea_warnings GTest::gtest GTest::gtest_main)
+target_include_directories(window_tests PRIVATE ${PROJECT_SOURCE_DIR})
+find_program(XVFB_RUN xvfb-run REQUIRED)
+add_test(NAME window_context_under_xvfb
+         COMMAND ${XVFB_RUN} --auto-servernum --server-args=-screen\ 0\ 640x480x24
+                 $<TARGET_FILE:window_tests>)
+set_tests_properties(window_context_under_xvfb PROPERTIES LABELS "gpu;window" TIMEOUT 120)

@@ -1,0 +1,58 @@
+// The windowed context: GLFW + GL 4.5 core in a real X window (Xvfb), drawing
+// through the render graph into the imported default framebuffer.
+#include <gtest/gtest.h>
+
+#include "engine/gpu/debug.hpp"
+#include "engine/gpu/framebuffer.hpp"
+#include "engine/gpu/window.hpp"
+#include "engine/graph/executor.hpp"
+#include "engine/graph/render_graph.hpp"
+
+namespace fovea::gpu {
+namespace {
+
+TEST(Window, GivesAGl45CoreContextAndDrawsThroughTheGraph) {
+  auto window = Window::create({.title = "fovea window test", .size = {64, 48}, .vsync = false});
+  ASSERT_TRUE(window) << window.error().message;
+  const ContextInfo& info = (*window)->info();
+  EXPECT_TRUE(info.major > 4 || (info.major == 4 && info.minor >= 5)) << info.version;
+  EXPECT_TRUE(info.coreProfile);
+  std::printf("%s\n", describe(info).c_str());
+  enableDebugOutput();
+  std::uint64_t errorsBefore = debugErrorCount();
+
+  const glm::ivec2 size = (*window)->drawableSize();
+  ASSERT_EQ(size, glm::ivec2(64, 48));
+  Framebuffer screen = Framebuffer::defaultFramebuffer(size.x, size.y);
+  graph::Executor executor(info);
+  graph::RenderGraph frame(size);
+  graph::Texture backbuffer = frame.importFramebuffer("window", screen);
+  struct Clear {
+    graph::Texture target;
+  };
+  frame.addPass<Clear>(
+      "clear", [&](graph::PassBuilder& b, Clear& d) { d.target = b.write(backbuffer); },
+      [](const Clear& d, graph::PassResources& r) {
+        r.framebuffer({d.target}).bind();
+        glClearColor(0.0f, 1.0f, 0.0f, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+      });
+  ASSERT_TRUE(frame.compile(executor.limits()));
+  ASSERT_EQ(frame.compiled().order.size(), 1u) << "a write to the window is an output";
+  ASSERT_TRUE(frame.execute(executor));
+
+  std::uint8_t pixel[4] = {};
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  glReadPixels(10, 10, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pixel);
+  EXPECT_EQ(pixel[0], 0);
+  EXPECT_EQ(pixel[1], 255);
+  EXPECT_EQ(pixel[2], 0);
+  (*window)->swapBuffers();
+  (*window)->pollEvents();
+  (*window)->setVsync(true);
+  EXPECT_FALSE((*window)->shouldClose());
+  EXPECT_EQ(debugErrorCount(), errorsBefore);
+}
+
+}  // namespace
+}  // namespace fovea::gpu
