@@ -13,6 +13,7 @@ target_sources(fovea_engine PRIVATE
   gltf_material.cpp
   gltf_primitive.cpp
   scene_description.cpp
+  scene_instantiate.cpp
   scene_json.cpp)
 # Debian's libtinygltf is a shared library with the implementation (and stb
 # image decoding) built in: no TINYGLTF_IMPLEMENTATION here.

@@ -6,4 +6,5 @@ fovea_add_gtest(scene_tests LABEL unit SOURCES
   mesh_data_test.cpp
   gltf_import_test.cpp
   gltf_broken_test.cpp
-  scene_description_test.cpp)
+  scene_description_test.cpp
+  scene_instantiate_test.cpp)
