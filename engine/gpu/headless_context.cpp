@@ -6,6 +6,8 @@
 
 #include <epoxy/egl.h>
 
+#include "engine/gpu/gl.hpp"
+
 #include "engine/core/log.hpp"
 
 namespace fovea::gpu {
@@ -50,6 +52,23 @@ DisplayChoice openDisplay(std::string& tried) {
     tried += " device(failed)";
   }
   return {};
+}
+
+// What the driver gives without a version request, to name it in the error.
+std::string describeDefaultContext(EGLDisplay display, EGLConfig config) {
+  EGLContext fallback = eglCreateContext(display, config, EGL_NO_CONTEXT, nullptr);
+  if (fallback == EGL_NO_CONTEXT) return "no OpenGL context of any version could be created";
+  std::string found = "no context at all could be made current";
+  if (eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, fallback)) {
+    auto text = [](GLenum name) {
+      const auto* value = reinterpret_cast<const char*>(glGetString(name));
+      return std::string(value ? value : "(none)");
+    };
+    found = "the driver offers GL " + text(GL_VERSION) + " on '" + text(GL_RENDERER) + "'";
+    eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+  }
+  eglDestroyContext(display, fallback);
+  return found;
 }
 
 class HeadlessContext final : public Context {
@@ -111,9 +130,12 @@ core::Result<std::unique_ptr<Context>> createHeadlessContext(const HeadlessOptio
                                       EGL_NONE};
   EGLContext context = eglCreateContext(display, noConfig ? EGL_NO_CONFIG_KHR : config,
                                         EGL_NO_CONTEXT, contextAttributes);
-  if (context == EGL_NO_CONTEXT)
-    return giveUp(core::concat("cannot create an OpenGL 4.5 core context (EGL error 0x", std::hex,
-                               eglGetError(), ")"));
+  if (context == EGL_NO_CONTEXT) {
+    const EGLint error = eglGetError();
+    return giveUp(core::concat(
+        "cannot create an OpenGL 4.5 core context (EGL error 0x", std::hex, error, std::dec, "); ",
+        describeDefaultContext(display, noConfig ? EGL_NO_CONFIG_KHR : config)));
+  }
   if (!eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context)) {
     eglDestroyContext(display, context);
     return giveUp("eglMakeCurrent without a surface failed");

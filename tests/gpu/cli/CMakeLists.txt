@@ -1,0 +1,25 @@
+# Bad input to the CLI on the headless context: a clear message, a non-zero
+# exit, never a crash.
+set(expect ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.sh)
+set(fovea $<TARGET_FILE:fovea>)
+function(fovea_cli_failure name regex)
+  add_test(NAME cli_${name} COMMAND ${expect} ${regex} ${ARGN})
+  set_tests_properties(cli_${name} PROPERTIES LABELS gpu TIMEOUT 60)
+endfunction()
+
+fovea_cli_failure(no_gl45 "cannot create an OpenGL 4.5 core context.*driver offers GL 3.3.*Install Mesa"
+  ${CMAKE_COMMAND} -E env MESA_GL_VERSION_OVERRIDE=3.3 ${fovea} demo-frame --out ${CMAKE_CURRENT_BINARY_DIR}/never.png)
+fovea_cli_failure(missing_shader_dir "shader program 'demo_scene': .*/no-such-dir/fullscreen.vert: file not found"
+  ${CMAKE_COMMAND} -E env FOVEA_SHADER_DIR=/no-such-dir ${fovea} demo-frame --out ${CMAKE_CURRENT_BINARY_DIR}/never.png)
+fovea_cli_failure(empty_size "--size: expected WIDTHxHEIGHT" ${fovea} demo-frame --size 0x5)
+fovea_cli_failure(oversized_frame "above GL_MAX_TEXTURE_SIZE"
+  ${fovea} demo-frame --size 100000x8 --out ${CMAKE_CURRENT_BINARY_DIR}/never.png)
+fovea_cli_failure(unwritable_output "/no-such-dir/x.png: writing failed" ${fovea} demo-frame --size 8x8 --out /no-such-dir/x.png)
+fovea_cli_failure(unknown_option "unknown option --bogus" ${fovea} demo-frame --bogus 1)
+fovea_cli_failure(unknown_command "unknown command" ${fovea} no-such-command)
+
+# The demo frame itself renders and is written (image_tests cover PNG read-back).
+add_test(NAME cli_demo_frame_writes_png
+         COMMAND ${fovea} demo-frame --size 96x54 --out ${CMAKE_CURRENT_BINARY_DIR}/demo.png)
+set_tests_properties(cli_demo_frame_writes_png PROPERTIES LABELS gpu TIMEOUT 60
+                     PASS_REGULAR_EXPRESSION "wrote .*demo.png \\(96x54\\)")
