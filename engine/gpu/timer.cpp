@@ -3,6 +3,8 @@
 #include <cassert>
 
 #include "engine/core/clock.hpp"
+#include "engine/core/result.hpp"
+#include "engine/gpu/debug.hpp"
 
 namespace fovea::gpu {
 
@@ -60,6 +62,8 @@ void PassTimer::beginPass(const std::string& name) {
   if (slot.names.size() == slot.queries.size()) {
     GLuint query = 0;
     glCreateQueries(GL_TIME_ELAPSED, 1, &query);
+    labelObject(GL_QUERY, query,
+                core::concat("timer query ", frame_ % ringSize, ".", slot.queries.size()));
     slot.queries.push_back(query);
   }
   glBeginQuery(GL_TIME_ELAPSED, slot.queries[slot.names.size()]);
