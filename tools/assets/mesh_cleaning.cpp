@@ -27,16 +27,6 @@ Triangle sorted(Triangle t) {
   return t;
 }
 
-double squaredBoundsDiagonal(const MeshSoup& soup) {
-  glm::dvec3 lo = soup.positions[0], hi = soup.positions[0];
-  for (const auto& p : soup.positions) {
-    lo = glm::min(lo, p);
-    hi = glm::max(hi, p);
-  }
-  const glm::dvec3 d = hi - lo;
-  return glm::dot(d, d);
-}
-
 }  // namespace
 
 core::Result<CleanedMesh> cleanMesh(const MeshSoup& soup, const std::string& source) {
@@ -47,10 +37,11 @@ core::Result<CleanedMesh> cleanMesh(const MeshSoup& soup, const std::string& sou
   if (soup.positions.empty() || soup.polygons.empty())
     return core::fail(source, ": no vertices or no faces to clean");
 
-  // Zero area relative to the model's size: a scanned model in millimetres and
-  // one in metres get the same test. 1e-12 of the squared diagonal is far
-  // below any triangle a scanner or modeller makes on purpose.
-  const double areaEpsilon = 1e-12 * squaredBoundsDiagonal(soup);
+  // Zero area at the precision of the file: relative to the triangle's own
+  // longest edge, so millimetres and metres are treated alike, and loose
+  // enough (1e-6, float rounding of collinear points) that three collinear
+  // points stored as floats still count as a line, not a sliver.
+  constexpr double kRelativeArea = 1e-6;
 
   std::vector<Triangle> kept;
   kept.reserve(soup.polygons.size());
@@ -67,7 +58,10 @@ core::Result<CleanedMesh> cleanMesh(const MeshSoup& soup, const std::string& sou
       const Triangle t{polygon[0], polygon[k], polygon[k + 1]};
       const glm::dvec3 a = soup.positions[t[0]], b = soup.positions[t[1]], c = soup.positions[t[2]];
       const double twiceArea = glm::length(glm::cross(b - a, c - a));
-      if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] || twiceArea <= 2.0 * areaEpsilon) {
+      const double longest =
+          std::max({glm::distance(a, b), glm::distance(b, c), glm::distance(c, a)});
+      if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] ||
+          twiceArea <= kRelativeArea * longest * longest) {
         ++report.degenerateTriangles;
         continue;
       }

@@ -125,31 +125,44 @@ DeclaredCounts plyHeaderCounts(const std::string& bytes) {
   return counts;
 }
 
-DeclaredCounts offHeaderCounts(const std::string& bytes) {
+// OFF starts with a keyword ending in "OFF" (OFF, COFF, NOFF, STOFF, 4OFF, ...)
+// and, for plain ASCII OFF, the vertex and face counts.
+core::Result<DeclaredCounts> offHeaderCounts(const std::filesystem::path& path,
+                                             const std::string& bytes) {
   DeclaredCounts counts;
-  std::istringstream in(bytes);
-  std::string line;
-  bool seenKeyword = false;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream words(line);
-    if (!seenKeyword) {
-      std::string keyword;
-      words >> keyword;
-      seenKeyword = true;
-      if (keyword.find("OFF") != std::string::npos) {
-        if (keyword != "OFF") return counts;  // binary or attribute variants: no check
-        if (!(words >> std::ws) || words.eof()) continue;
-      }
+  std::istringstream in(bytes.substr(0, std::min<std::size_t>(bytes.size(), 64 * 1024)));
+  std::string keyword;
+  in >> keyword;
+  if (keyword.size() < 3 || keyword.compare(keyword.size() - 3, 3, "OFF") != 0)
+    return core::fail(path.string(), ": does not start with an OFF keyword, not an OFF file");
+  if (keyword != "OFF") return counts;  // variants with colours, normals or dimensions
+  std::string word;
+  std::size_t values[2] = {0, 0};
+  for (int k = 0; k < 2;) {
+    if (!(in >> word)) return counts;
+    if (word[0] == '#') {
+      std::getline(in, word);
+      continue;
     }
-    std::size_t vertices = 0, faces = 0;
-    if (words >> vertices >> faces) {
-      counts.vertices = vertices;
-      counts.faces = faces;
-    }
-    return counts;
+    if (word.find_first_not_of("0123456789") != std::string::npos)
+      return core::fail(path.string(), ": OFF header has '", word,
+                        "' where a vertex or face count was expected");
+    values[k++] = std::stoull(word);
   }
+  counts.vertices = values[0];
+  counts.faces = values[1];
   return counts;
+}
+
+// Every vertex and face takes at least one byte, so larger counts in a header
+// are garbage; OpenMesh would otherwise try to read billions of elements.
+core::Result<void> checkPlausible(const std::filesystem::path& path, const DeclaredCounts& counts,
+                                  std::size_t size) {
+  const std::size_t vertices = counts.vertices.value_or(0), faces = counts.faces.value_or(0);
+  if (vertices > size || faces > size || vertices + faces > size)
+    return core::fail(path.string(), ": header declares ", vertices, " vertices and ", faces,
+                      " faces, more than a file of ", size, " bytes can hold");
+  return {};
 }
 
 // A binary STL is an 80-byte header, a 32-bit triangle count and 50 bytes per
@@ -237,10 +250,15 @@ core::Result<MeshSoup> readMeshFile(const std::filesystem::path& path) {
       return core::fail(path.string(), ": does not start with 'ply', not a PLY file");
     declared = plyHeaderCounts(*bytes);
   } else if (extension == ".off") {
-    declared = offHeaderCounts(*bytes);
+    auto counts = offHeaderCounts(path, *bytes);
+    if (!counts) return std::unexpected(counts.error());
+    declared = *counts;
   } else if (extension == ".stl") {
     if (auto ok = checkStlSize(path, *bytes); !ok) return std::unexpected(ok.error());
   }
+
+  if (auto ok = checkPlausible(path, declared, bytes->size()); !ok)
+    return std::unexpected(ok.error());
 
   PointStore store;
   std::vector<std::vector<std::int64_t>> polygons;
