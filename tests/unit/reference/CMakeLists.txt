@@ -1,0 +1,1 @@
+fovea_add_gtest(reference_tests LABEL unit SOURCES octahedral_test.cpp)
