@@ -134,6 +134,14 @@ void Program::set(std::string_view u, const glm::mat4& v) const {
   glProgramUniformMatrix4fv(id(), uniformLocation(u), 1, GL_FALSE, glm::value_ptr(v));
 }
 
+void Program::set(std::string_view u, std::span<const float> v) const {
+  glProgramUniform1fv(id(), uniformLocation(u), static_cast<GLsizei>(v.size()), v.data());
+}
+void Program::set(std::string_view u, std::span<const glm::vec3> v) const {
+  glProgramUniform3fv(id(), uniformLocation(u), static_cast<GLsizei>(v.size()),
+                      glm::value_ptr(v.front()));
+}
+
 ShaderLibrary::ShaderLibrary(std::filesystem::path root) : root_(std::move(root)) {}
 
 core::Result<const Program*> ShaderLibrary::program(const ShaderProgramDesc& desc) {

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -37,6 +38,8 @@ class Program {
   void set(std::string_view uniform, const glm::vec4& value) const;
   void set(std::string_view uniform, const glm::ivec2& value) const;
   void set(std::string_view uniform, const glm::mat4& value) const;
+  void set(std::string_view uniform, std::span<const float> values) const;  // float array
+  void set(std::string_view uniform, std::span<const glm::vec3> values) const;
 
  private:
   Program(GLuint name, std::string label) : handle_(name), name_(std::move(label)) {}

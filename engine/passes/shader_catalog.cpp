@@ -11,6 +11,7 @@ std::vector<gpu::ShaderProgramDesc> declaredShaderPrograms() {
     programs.insert(programs.end(), more.begin(), more.end());
   };
   append(demoFrameShaderPrograms());
+  append({{"sample_count_map", "fullscreen.vert", "foveation/sample_count_map.frag", "", {}}});
   // The render-graph gpu tests' pattern passes (tests/gpu/graph).
   append({{"test_fill", "fullscreen.vert", "test/fill_pattern.frag", "", {}},
           {"test_combine", "fullscreen.vert", "test/combine_pattern.frag", "", {{"SCALE", "3u"}}}});

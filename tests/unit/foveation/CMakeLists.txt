@@ -1,1 +1,1 @@
-fovea_add_gtest(foveation_geometry_tests LABEL unit SOURCES display_geometry_test.cpp)
+fovea_add_gtest(foveation_tests LABEL unit SOURCES gd_csf_test.cpp display_geometry_test.cpp)

@@ -1,0 +1,47 @@
+// The per-pixel SSAO sample budget N(E) of GD-SSAO (paper Sect. 3.2), the GPU
+// twin of fovea::foveation::sampleCountAt (engine/foveation/sample_budget.*).
+// Both use only float multiplications and additions in the same order, and
+// `precise` forbids the compiler to fuse or reorder them, so the two give
+// equal integers at every pixel. The uniforms come from
+// foveation::SampleBudget (set by passes::setFoveationUniforms).
+#ifndef FOVEA_FOVEATION_GLSL
+#define FOVEA_FOVEATION_GLSL
+
+#define FOVEA_MAX_THRESHOLDS 64
+
+uniform vec2 foveaCmPerPx;
+uniform vec2 foveaHalfSizePx;
+uniform float foveaDistanceCm;
+uniform vec3 foveaGazeCm;
+uniform int foveaMinSamples;
+uniform int foveaMaxSamples;
+// tan²(E_k) for k = Nmin+1 .. Nmax; -1 where N >= k is never reached.
+uniform float foveaTan2Thresholds[FOVEA_MAX_THRESHOLDS];
+
+// pixel: integer pixel, origin top-left (+y down), as the CPU side counts.
+int foveatedSampleCount(ivec2 pixel) {
+  precise float px = ((float(pixel.x) + 0.5) - foveaHalfSizePx.x) * foveaCmPerPx.x;
+  precise float py = (foveaHalfSizePx.y - (float(pixel.y) + 0.5)) * foveaCmPerPx.y;
+  precise float pz = -foveaDistanceCm;
+  vec3 g = foveaGazeCm;
+  precise float cx = py * g.z - pz * g.y;
+  precise float cy = pz * g.x - px * g.z;
+  precise float cz = px * g.y - py * g.x;
+  precise float cross2 = (cx * cx + cy * cy) + cz * cz;
+  precise float dotAG = (px * g.x + py * g.y) + pz * g.z;
+  if (dotAG <= 0.0) return foveaMinSamples;
+  precise float dot2 = dotAG * dotAG;
+  int count = foveaMinSamples;
+  for (int i = 0; i < foveaMaxSamples - foveaMinSamples; ++i) {
+    precise float limit = foveaTan2Thresholds[i] * dot2;
+    if (cross2 <= limit) ++count;
+  }
+  return count;
+}
+
+// Top-left pixel of the fragment, from gl_FragCoord (bottom-left origin).
+ivec2 topLeftPixel(vec4 fragCoord, float heightPx) {
+  return ivec2(int(fragCoord.x), int(heightPx) - 1 - int(fragCoord.y));
+}
+
+#endif  // FOVEA_FOVEATION_GLSL
