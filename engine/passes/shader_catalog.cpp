@@ -1,5 +1,6 @@
 #include "engine/passes/shader_catalog.hpp"
 
+#include "engine/passes/composite_frame.hpp"
 #include "engine/passes/demo_frame.hpp"
 
 namespace fovea::passes {
@@ -11,6 +12,7 @@ std::vector<gpu::ShaderProgramDesc> declaredShaderPrograms() {
     programs.insert(programs.end(), more.begin(), more.end());
   };
   append(demoFrameShaderPrograms());
+  append(deferredShaderPrograms());  // gbuffer, lighting, composite
   append({{"sample_count_map", "fullscreen.vert", "foveation/sample_count_map.frag", "", {}}});
   // The render-graph gpu tests' pattern passes (tests/gpu/graph).
   append({{"test_fill", "fullscreen.vert", "test/fill_pattern.frag", "", {}},

@@ -1,3 +1,5 @@
 # CPU references: plain C++ twins of GPU passes, for tests to compare against.
 target_sources(fovea_engine PRIVATE
-  octahedral.cpp)
+  octahedral.cpp
+  lighting.cpp
+  composite.cpp)

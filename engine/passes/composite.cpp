@@ -1,0 +1,111 @@
+#include "engine/passes/composite.hpp"
+
+#include <cmath>
+#include <memory>
+
+#include "engine/gpu/framebuffer.hpp"
+#include "engine/gpu/fullscreen_triangle.hpp"
+#include "engine/gpu/texture.hpp"
+
+namespace fovea::passes {
+namespace {
+
+// The VIEW define of shaders/composite.frag; ao and ao-raw share one program.
+int viewDefine(CompositeView view) {
+  switch (view) {
+    case CompositeView::final: return 0;
+    case CompositeView::ao:
+    case CompositeView::aoRaw: return 1;
+    case CompositeView::normals: return 2;
+    case CompositeView::depth: return 3;
+    case CompositeView::albedo: return 4;
+  }
+  return 0;
+}
+
+}  // namespace
+
+const char* compositeViewName(CompositeView view) {
+  switch (view) {
+    case CompositeView::final: return "final";
+    case CompositeView::ao: return "ao";
+    case CompositeView::aoRaw: return "ao-raw";
+    case CompositeView::normals: return "normals";
+    case CompositeView::depth: return "depth";
+    case CompositeView::albedo: return "albedo";
+  }
+  return "?";
+}
+
+std::optional<CompositeView> parseCompositeView(std::string_view name) {
+  for (CompositeView view : allCompositeViews)
+    if (name == compositeViewName(view)) return view;
+  return std::nullopt;
+}
+
+gpu::ShaderProgramDesc compositeProgram(CompositeView view) {
+  return {"composite",
+          "fullscreen.vert",
+          "composite.frag",
+          "",
+          {{"VIEW", std::to_string(viewDefine(view))}}};
+}
+
+std::vector<gpu::ShaderProgramDesc> compositeShaderPrograms() {
+  std::vector<gpu::ShaderProgramDesc> programs;
+  for (CompositeView view : allCompositeViews)
+    if (view != CompositeView::aoRaw) programs.push_back(compositeProgram(view));
+  return programs;
+}
+
+core::Result<CompositeOutputs> addCompositePass(graph::RenderGraph& graph,
+                                                gpu::ShaderLibrary& shaders,
+                                                const CompositeInputs& inputs,
+                                                const CompositeSettings& settings) {
+  graph::Texture source;
+  const char* needs = "";
+  switch (settings.view) {
+    case CompositeView::final: source = inputs.lit, needs = "the lit image"; break;
+    case CompositeView::ao: source = inputs.ao, needs = "an AO texture, and AO is off"; break;
+    case CompositeView::aoRaw:
+      source = inputs.aoRaw, needs = "an unblurred AO texture, and AO is off";
+      break;
+    case CompositeView::normals: source = inputs.normals, needs = "the normals"; break;
+    case CompositeView::depth: source = inputs.depth, needs = "the depth"; break;
+    case CompositeView::albedo: source = inputs.albedo, needs = "the albedo"; break;
+  }
+  if (!source.valid())
+    return core::fail("composite: view '", compositeViewName(settings.view), "' needs ", needs);
+  if (!(settings.exposure > 0.0f) || !std::isfinite(settings.exposure))
+    return core::fail("composite: exposure must be a positive number, found ", settings.exposure);
+  if (!(settings.depthScaleM > 0.0f) || !std::isfinite(settings.depthScaleM))
+    return core::fail("composite: depth scale must be a positive number of metres, found ",
+                      settings.depthScaleM);
+  auto program = shaders.program(compositeProgram(settings.view));
+  if (!program) return std::unexpected(program.error());
+  auto triangle = std::make_shared<gpu::FullscreenTriangle>();
+
+  struct Data {
+    graph::Texture source, display;
+  };
+  const auto& data = graph.addPass<Data>(
+      "composite",
+      [&](graph::PassBuilder& b, Data& d) {
+        d.source = b.read(source);
+        d.display = b.write(
+            b.create("display", graph::TextureDesc::sameAsOutput(gpu::TextureFormat::rgba8)));
+      },
+      [program = *program, triangle, settings, near = inputs.nearM](const Data& d,
+                                                                    graph::PassResources& r) {
+        r.framebuffer({d.display}).bind();
+        glBindTextureUnit(0, r.texture(d.source).id());
+        program->use();
+        program->set("exposure", settings.exposure);
+        program->set("nearM", near);
+        program->set("depthScale", settings.depthScaleM);
+        triangle->draw();
+      });
+  return CompositeOutputs{data.display};
+}
+
+}  // namespace fovea::passes

@@ -1,0 +1,68 @@
+#pragma once
+// The composite pass: the frame's last step, into an RGBA8 image whose values
+// are already sRGB-encoded (write it to a PNG as it is).
+//
+//   final    exponential tone map  t = 1 − exp(−exposure · lit)  per channel,
+//            then the sRGB transfer function. AO is NOT applied here: the
+//            lighting pass applied it (to the ambient term, by default).
+//   ao       AO after the blur, as grey (value × 255, no transfer function)
+//   ao-raw   AO before the blur, likewise
+//   normals  view-space normal as n · 0.5 + 0.5 (no transfer function)
+//   depth    linear depth as z / (z + depthScaleM), z = near / depth: 0 at
+//            the eye, 0.5 at depthScaleM metres, 1 for sky (no transfer)
+//   albedo   the albedo target, sRGB-encoded as it would be displayed
+//
+// The pass reads only the one input its view shows, so the graph culls what
+// that view does not need ('normals' culls SSAO, blur and lighting).
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "engine/core/result.hpp"
+#include "engine/gpu/program.hpp"
+#include "engine/graph/render_graph.hpp"
+
+namespace fovea::passes {
+
+enum class CompositeView { final, ao, aoRaw, normals, depth, albedo };
+
+inline constexpr CompositeView allCompositeViews[] = {CompositeView::final, CompositeView::ao,
+                                                      CompositeView::aoRaw, CompositeView::normals,
+                                                      CompositeView::depth, CompositeView::albedo};
+
+// "final", "ao", "ao-raw", "normals", "depth", "albedo".
+const char* compositeViewName(CompositeView view);
+std::optional<CompositeView> parseCompositeView(std::string_view name);
+
+struct CompositeInputs {
+  graph::Texture lit;      // final
+  graph::Texture ao;       // ao: after the blur
+  graph::Texture aoRaw;    // ao-raw: before the blur
+  graph::Texture normals;  // RG16F octahedral
+  graph::Texture depth;    // reversed-Z DEPTH32F
+  graph::Texture albedo;   // RGBA8_SRGB
+  float nearM = 0.05f;     // for the depth view
+};
+
+struct CompositeSettings {
+  CompositeView view = CompositeView::final;
+  float exposure = 1.0f;
+  float depthScaleM = 10.0f;
+};
+
+struct CompositeOutputs {
+  graph::Texture display;  // RGBA8, sRGB-encoded values
+};
+
+gpu::ShaderProgramDesc compositeProgram(CompositeView view);
+std::vector<gpu::ShaderProgramDesc> compositeShaderPrograms();
+
+// Errors when the view's input is missing ("view 'ao' needs an AO texture,
+// and AO is off") or a setting is out of range.
+core::Result<CompositeOutputs> addCompositePass(graph::RenderGraph& graph,
+                                                gpu::ShaderLibrary& shaders,
+                                                const CompositeInputs& inputs,
+                                                const CompositeSettings& settings = {});
+
+}  // namespace fovea::passes

@@ -1,0 +1,210 @@
+#include "engine/passes/gbuffer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "engine/ecs/world.hpp"
+#include "engine/gpu/framebuffer.hpp"
+#include "engine/gpu/sampler.hpp"
+#include "engine/gpu/texture.hpp"
+#include "engine/passes/frustum.hpp"
+#include "engine/passes/gbuffer_textures.hpp"
+#include "engine/scene/gpu_mesh.hpp"
+#include "engine/scene/mesh_renderer.hpp"
+#include "engine/scene/scene_assets.hpp"
+#include "engine/scene/transform.hpp"
+
+namespace fovea::passes {
+namespace {
+
+gpu::ShaderProgramDesc gbufferProgram(bool textured) {
+  gpu::ShaderProgramDesc desc{
+      textured ? "gbuffer_textured" : "gbuffer", "gbuffer.vert", "gbuffer.frag", "", {}};
+  if (textured) desc.defines.push_back({"TEXTURED", ""});
+  return desc;
+}
+
+// What one draw needs at execute time, resolved while the graph is built.
+struct ResolvedDraw {
+  const scene::GpuMesh* mesh = nullptr;
+  const gpu::Texture2D* texture = nullptr;  // textured variant only
+  glm::mat4 modelView{1.0f};
+  glm::mat4 normalMatrix{1.0f};  // upper 3x3: inverse transpose of modelView
+  glm::vec3 diffuse{0.0f};
+  glm::vec3 specular{0.0f};
+  float shininessEncoded = 0.0f;
+};
+
+struct GBufferState {
+  std::vector<ResolvedDraw> untextured, textured;
+  const gpu::Program* untexturedProgram = nullptr;
+  const gpu::Program* texturedProgram = nullptr;
+  glm::mat4 projection{1.0f};
+  bool cullBackFaces = true;
+  std::unique_ptr<gpu::Sampler> sampler;
+};
+
+// Sets the G-buffer's fixed-function state and puts GL's defaults back
+// afterwards, so fullscreen passes after it see no depth test or culling.
+class GBufferStateScope {
+ public:
+  explicit GBufferStateScope(bool cullBackFaces) {
+    glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_GREATER);
+    glDepthMask(GL_TRUE);
+    // The sRGB targets (albedo, specular) are encoded on write only with this on.
+    glEnable(GL_FRAMEBUFFER_SRGB);
+    if (cullBackFaces) {
+      glEnable(GL_CULL_FACE);
+      glCullFace(GL_BACK);
+      glFrontFace(GL_CCW);
+    }
+  }
+  ~GBufferStateScope() {
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_FRAMEBUFFER_SRGB);
+    glDisable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
+  }
+  GBufferStateScope(const GBufferStateScope&) = delete;
+  GBufferStateScope& operator=(const GBufferStateScope&) = delete;
+};
+
+void drawAll(const gpu::Program& program, const std::vector<ResolvedDraw>& draws,
+             const GBufferState& state) {
+  program.use();
+  program.set("projection", state.projection);
+  program.set("diffuseMap", 0);
+  for (const ResolvedDraw& draw : draws) {
+    program.set("modelView", draw.modelView);
+    program.set("normalMatrix", draw.normalMatrix);
+    program.set("diffuseColor", draw.diffuse);
+    program.set("specularColor", draw.specular);
+    program.set("shininessEncoded", draw.shininessEncoded);
+    if (draw.texture) {
+      glBindTextureUnit(0, draw.texture->id());
+      state.sampler->bind(0);
+    }
+    draw.mesh->draw();
+  }
+  glBindSampler(0, 0);
+}
+
+ResolvedDraw resolve(const GBufferDraw& draw, const scene::SceneAssets& assets,
+                     const scene::GpuMesh& mesh, const glm::mat4& view) {
+  const scene::Material& material = assets.material(draw.material);
+  ResolvedDraw resolved;
+  resolved.mesh = &mesh;
+  // In double: a world matrix of scale 1e-3 or 1e4 keeps its digits through the inverse.
+  const glm::dmat4 modelView = glm::dmat4(view) * glm::dmat4(draw.world);
+  resolved.modelView = glm::mat4(modelView);
+  resolved.normalMatrix = glm::mat4(glm::transpose(glm::inverse(glm::dmat3(modelView))));
+  resolved.diffuse = material.diffuseColor;
+  resolved.specular = material.specularColor;
+  const float shininess = std::clamp(material.shininess, 1.0f, 2048.0f);
+  resolved.shininessEncoded = std::log2(shininess) / gbufferMaxShininessLog2;
+  return resolved;
+}
+
+}  // namespace
+
+GBufferDrawList collectGBufferDraws(ecs::World& world, const scene::SceneAssets& assets,
+                                    const glm::mat4& viewProjection, bool useTextures) {
+  const Frustum frustum = frustumFromViewProjection(viewProjection);
+  GBufferDrawList list;
+  world.view<scene::Transform, scene::MeshRenderer>().each(
+      [&](const scene::Transform& transform, const scene::MeshRenderer& renderer) {
+        if (!intersects(frustum, renderer.worldBounds)) {
+          ++list.culled;
+          return;
+        }
+        const scene::Material& material = assets.material(renderer.material);
+        const bool textured =
+            useTextures && material.diffuseTexture.has_value() && assets.mesh(renderer.mesh).hasUvs;
+        list.draws.push_back({renderer.mesh, renderer.material, transform.world, textured});
+      });
+  // One program switch at most, and material state grouped.
+  std::stable_sort(list.draws.begin(), list.draws.end(),
+                   [](const GBufferDraw& a, const GBufferDraw& b) {
+                     if (a.textured != b.textured) return !a.textured;
+                     return a.material.index < b.material.index;
+                   });
+  return list;
+}
+
+std::vector<gpu::ShaderProgramDesc> gbufferShaderPrograms() {
+  return {gbufferProgram(false), gbufferProgram(true)};
+}
+
+core::Result<GBufferOutputs> addGBufferPass(graph::RenderGraph& graph, gpu::ShaderLibrary& shaders,
+                                            const GBufferInputs& inputs,
+                                            const GBufferSettings& settings) {
+  const GBufferDrawList list = collectGBufferDraws(
+      inputs.world, inputs.assets, inputs.projection * inputs.view, settings.useTextures);
+  auto state = std::make_shared<GBufferState>();
+  state->projection = inputs.projection;
+  state->cullBackFaces = settings.cullBackFaces;
+  for (const GBufferDraw& draw : list.draws) {
+    ResolvedDraw resolved =
+        resolve(draw, inputs.assets, inputs.meshes.get(draw.mesh, inputs.assets), inputs.view);
+    if (draw.textured) {
+      const auto& material = inputs.assets.material(draw.material);
+      auto texture = inputs.textures.get(*material.diffuseTexture, inputs.assets);
+      if (!texture)
+        return core::prefixed(texture.error(), "g-buffer: material '" + material.name + "': ");
+      resolved.texture = *texture;
+      state->textured.push_back(resolved);
+    } else {
+      state->untextured.push_back(resolved);
+    }
+  }
+  // Only the variants this frame draws with are compiled.
+  if (!state->untextured.empty()) {
+    auto program = shaders.program(gbufferProgram(false));
+    if (!program) return std::unexpected(program.error());
+    state->untexturedProgram = *program;
+  }
+  if (!state->textured.empty()) {
+    auto program = shaders.program(gbufferProgram(true));
+    if (!program) return std::unexpected(program.error());
+    state->texturedProgram = *program;
+    state->sampler = std::make_unique<gpu::Sampler>(
+        "g-buffer base colour", gpu::SamplerDesc{GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, GL_REPEAT});
+  }
+
+  struct Data {
+    graph::Texture depth, normals, albedo, specular;
+  };
+  using gpu::TextureFormat;
+  const auto& data = graph.addPass<Data>(
+      "gbuffer",
+      [](graph::PassBuilder& b, Data& d) {
+        d.depth =
+            b.write(b.create("depth", graph::TextureDesc::sameAsOutput(TextureFormat::depth32f)));
+        d.normals =
+            b.write(b.create("normals", graph::TextureDesc::sameAsOutput(TextureFormat::rg16f)));
+        d.albedo = b.write(
+            b.create("albedo", graph::TextureDesc::sameAsOutput(TextureFormat::rgba8_srgb)));
+        d.specular = b.write(
+            b.create("specular", graph::TextureDesc::sameAsOutput(TextureFormat::rgba8_srgb)));
+      },
+      [state](const Data& d, graph::PassResources& r) {
+        const gpu::Framebuffer& target = r.framebuffer({d.normals, d.albedo, d.specular}, d.depth);
+        target.bind();
+        GBufferStateScope scope(state->cullBackFaces);
+        const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+        for (GLint i = 0; i < 3; ++i) glClearNamedFramebufferfv(target.id(), GL_COLOR, i, zero);
+        const float sky = 0.0f;  // reversed Z: infinity
+        glClearNamedFramebufferfv(target.id(), GL_DEPTH, 0, &sky);
+        if (state->untexturedProgram) drawAll(*state->untexturedProgram, state->untextured, *state);
+        if (state->texturedProgram) drawAll(*state->texturedProgram, state->textured, *state);
+        glBindVertexArray(0);
+      });
+  return GBufferOutputs{data.depth,    data.normals,      data.albedo,
+                        data.specular, list.draws.size(), list.culled};
+}
+
+}  // namespace fovea::passes

@@ -1,0 +1,30 @@
+#pragma once
+// GPU copies of the scene's base-colour textures (SRGB8_ALPHA8, mipmapped),
+// uploaded once per TextureHandle on first use, like scene::GpuMeshRegistry
+// does for meshes.
+#include <memory>
+#include <vector>
+
+#include "engine/core/result.hpp"
+#include "engine/gpu/texture.hpp"
+#include "engine/scene/scene_handles.hpp"
+
+namespace fovea::scene {
+struct SceneAssets;
+}
+
+namespace fovea::passes {
+
+class GBufferTextureRegistry {
+ public:
+  // Fails when the TextureData is malformed (size or byte count), naming the texture.
+  core::Result<const gpu::Texture2D*> get(scene::TextureHandle handle,
+                                          const scene::SceneAssets& assets);
+  std::size_t uploadCount() const { return uploads_; }
+
+ private:
+  std::vector<std::unique_ptr<gpu::Texture2D>> textures_;
+  std::size_t uploads_ = 0;
+};
+
+}  // namespace fovea::passes

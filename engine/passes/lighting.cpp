@@ -1,0 +1,165 @@
+#include "engine/passes/lighting.hpp"
+
+#include <cmath>
+#include <memory>
+#include <span>
+
+#include "engine/ecs/world.hpp"
+#include "engine/gpu/buffer.hpp"
+#include "engine/gpu/framebuffer.hpp"
+#include "engine/gpu/fullscreen_triangle.hpp"
+#include "engine/gpu/texture.hpp"
+#include "engine/scene/light.hpp"
+#include "engine/scene/transform.hpp"
+
+namespace fovea::passes {
+namespace {
+
+// std430 layout of `PointLight` in shaders/lighting.frag.
+struct GpuPointLight {
+  glm::vec4 positionRange;
+  glm::vec4 radianceCosInner;
+  glm::vec4 spotDirectionCosOuter;
+};
+static_assert(sizeof(GpuPointLight) == 48);
+
+constexpr GLuint pointLightBinding = 0;
+
+struct LightingState {
+  const gpu::Program* program = nullptr;
+  std::unique_ptr<gpu::Buffer> pointLights;
+  int pointLightCount = 0;
+  std::vector<DirectionalLight> directional;
+  glm::mat4 projection{1.0f};
+  LightingSettings settings;
+  gpu::FullscreenTriangle triangle;
+};
+
+}  // namespace
+
+SceneLights collectSceneLights(ecs::World& world, const glm::mat4& view) {
+  SceneLights lights;
+  const glm::mat3 rotation(view);
+  world.view<scene::Transform, scene::Light>().each([&](const scene::Transform& transform,
+                                                        const scene::Light& light) {
+    const glm::vec3 radiance = light.color * light.intensity;
+    const glm::vec3 direction = glm::normalize(rotation * scene::lightDirection(transform.world));
+    if (light.type == scene::LightType::directional) {
+      lights.directional.push_back({direction, radiance});
+      return;
+    }
+    PointLight point;
+    point.positionView = glm::vec3(view * transform.world[3]);
+    point.rangeM = light.rangeM;
+    point.radiance = radiance;
+    if (light.type == scene::LightType::spot) {
+      point.spotDirectionView = direction;
+      point.cosInner = std::cos(light.innerConeRad);
+      point.cosOuter = std::cos(light.outerConeRad);
+    }
+    lights.points.push_back(point);
+  });
+  return lights;
+}
+
+gpu::ShaderProgramDesc lightingProgram(const LightingVariant& variant) {
+  gpu::ShaderProgramDesc desc{"lighting", "fullscreen.vert", "lighting.frag", "", {}};
+  if (variant.ao) desc.defines.push_back({"AO", ""});
+  if (variant.ao && variant.aoOnAllTerms) desc.defines.push_back({"AO_ALL_TERMS", ""});
+  if (variant.pointLights) desc.defines.push_back({"POINT_LIGHTS", ""});
+  if (variant.specular) desc.defines.push_back({"SPECULAR", ""});
+  desc.defines.push_back({"MAX_DIRECTIONAL_LIGHTS", std::to_string(maxDirectionalLights)});
+  return desc;
+}
+
+std::vector<gpu::ShaderProgramDesc> lightingShaderPrograms() {
+  std::vector<gpu::ShaderProgramDesc> programs;
+  for (int bits = 0; bits < 16; ++bits) {
+    const LightingVariant variant{(bits & 1) != 0, (bits & 2) != 0, (bits & 4) != 0,
+                                  (bits & 8) != 0};
+    if (variant.aoOnAllTerms && !variant.ao) continue;  // the same program as without
+    programs.push_back(lightingProgram(variant));
+  }
+  return programs;
+}
+
+core::Result<LightingOutputs> addLightingPass(graph::RenderGraph& graph,
+                                              gpu::ShaderLibrary& shaders,
+                                              const LightingInputs& inputs,
+                                              const LightingSettings& settings) {
+  if (inputs.lights.directional.size() > static_cast<std::size_t>(maxDirectionalLights))
+    return core::fail("lighting: ", inputs.lights.directional.size(),
+                      " directional lights, at most ", maxDirectionalLights, " are supported");
+  const LightingVariant variant{inputs.ao.valid(), settings.aoOnAllTerms,
+                                !inputs.lights.points.empty(), settings.specular};
+  auto program = shaders.program(lightingProgram(variant));
+  if (!program) return std::unexpected(program.error());
+
+  auto state = std::make_shared<LightingState>();
+  state->program = *program;
+  state->directional = inputs.lights.directional;
+  state->projection = inputs.projection;
+  state->settings = settings;
+  if (!inputs.lights.points.empty()) {
+    std::vector<GpuPointLight> packed;
+    packed.reserve(inputs.lights.points.size());
+    for (const PointLight& light : inputs.lights.points)
+      packed.push_back({glm::vec4(light.positionView, std::max(light.rangeM, 0.0f)),
+                        glm::vec4(light.radiance, light.cosInner),
+                        glm::vec4(light.spotDirectionView, light.cosOuter)});
+    state->pointLights = std::make_unique<gpu::Buffer>(
+        gpu::Buffer::fromSpan("point lights", std::span<const GpuPointLight>(packed)));
+    state->pointLightCount = static_cast<int>(packed.size());
+  }
+
+  struct Data {
+    graph::Texture depth, normals, albedo, specular, ao, lit;
+  };
+  const auto& data = graph.addPass<Data>(
+      "lighting",
+      [&](graph::PassBuilder& b, Data& d) {
+        d.depth = b.read(inputs.depth);
+        d.normals = b.read(inputs.normals);
+        d.albedo = b.read(inputs.albedo);
+        // Without the specular term the specular target is not read at all.
+        if (settings.specular) d.specular = b.read(inputs.specular);
+        if (inputs.ao.valid()) d.ao = b.read(inputs.ao);
+        d.lit =
+            b.write(b.create("lit", graph::TextureDesc::sameAsOutput(gpu::TextureFormat::rgba16f)));
+      },
+      [state](const Data& d, graph::PassResources& r) {
+        r.framebuffer({d.lit}).bind();
+        const gpu::Program& shader = *state->program;
+        shader.use();
+        glBindTextureUnit(0, r.texture(d.depth).id());
+        glBindTextureUnit(1, r.texture(d.normals).id());
+        glBindTextureUnit(2, r.texture(d.albedo).id());
+        if (d.specular.valid()) glBindTextureUnit(3, r.texture(d.specular).id());
+        if (d.ao.valid()) glBindTextureUnit(4, r.texture(d.ao).id());
+        if (state->pointLights)
+          glBindBufferBase(GL_SHADER_STORAGE_BUFFER, pointLightBinding, state->pointLights->id());
+
+        const glm::mat4& p = state->projection;
+        // View position from depth (engine convention: depth = near / −z):
+        // z = −near/depth, x = −z·(ndc.x + P[2][0]) / P[0][0], y likewise.
+        shader.set("projectionScale", glm::vec2(p[0][0], p[1][1]));
+        shader.set("projectionOffset", glm::vec2(p[2][0], p[2][1]));
+        shader.set("nearM", p[3][2]);
+        shader.set("outputSize", glm::vec2(r.size(d.lit)));
+        shader.set("ambient", state->settings.ambient);
+        shader.set("skyColor", state->settings.skyColor);
+        shader.set("minLightDistance", state->settings.minLightDistanceM);
+        shader.set("pointLightCount", state->pointLightCount);
+        shader.set("directionalCount", static_cast<int>(state->directional.size()));
+        for (std::size_t i = 0; i < state->directional.size(); ++i) {
+          shader.set(core::concat("directionalDirection[", i, "]"),
+                     state->directional[i].directionView);
+          shader.set(core::concat("directionalRadiance[", i, "]"), state->directional[i].radiance);
+        }
+        state->triangle.draw();
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, pointLightBinding, 0);
+      });
+  return LightingOutputs{data.lit};
+}
+
+}  // namespace fovea::passes

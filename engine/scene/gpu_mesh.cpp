@@ -1,0 +1,50 @@
+#include "engine/scene/gpu_mesh.hpp"
+
+#include <cassert>
+#include <cstddef>
+#include <span>
+
+#include "engine/scene/scene_assets.hpp"
+
+namespace fovea::scene {
+
+GpuMesh::GpuMesh(const MeshData& mesh)
+    : vertices_(
+          gpu::Buffer::fromSpan(mesh.name + " vertices", std::span<const Vertex>(mesh.vertices))),
+      indices_(gpu::Buffer::fromSpan(mesh.name + " indices",
+                                     std::span<const std::uint32_t>(mesh.indices))),
+      vao_(mesh.name),
+      indexCount_(mesh.indices.size()),
+      vertexCount_(mesh.vertices.size()) {
+  constexpr GLuint binding = 0;
+  vao_.setVertexBuffer(binding, vertices_, 0, sizeof(Vertex));
+  vao_.setFloatAttribute(positionAttribute, binding, 3,
+                         static_cast<GLuint>(offsetof(Vertex, position)));
+  vao_.setFloatAttribute(normalAttribute, binding, 3,
+                         static_cast<GLuint>(offsetof(Vertex, normal)));
+  vao_.setFloatAttribute(uvAttribute, binding, 2, static_cast<GLuint>(offsetof(Vertex, uv)));
+  vao_.setIndexBuffer(indices_);
+}
+
+void GpuMesh::draw() const {
+  if (indexCount_ == 0) return;
+  vao_.bind();
+  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(indexCount_), GL_UNSIGNED_INT, nullptr);
+}
+
+const GpuMesh& GpuMeshRegistry::get(MeshHandle handle, const SceneAssets& assets) {
+  assert(handle.index < assets.meshes.size() && "mesh handle from another SceneAssets");
+  if (handle.index >= meshes_.size()) meshes_.resize(handle.index + 1);
+  auto& slot = meshes_[handle.index];
+  if (!slot) {
+    slot = std::make_unique<GpuMesh>(assets.mesh(handle));
+    ++uploads_;
+  }
+  return *slot;
+}
+
+bool GpuMeshRegistry::isUploaded(MeshHandle handle) const {
+  return handle.index < meshes_.size() && meshes_[handle.index] != nullptr;
+}
+
+}  // namespace fovea::scene

@@ -1,0 +1,139 @@
+// Deferred Blinn-Phong lighting; the model is written out in
+// engine/passes/lighting.hpp and its CPU twin is engine/reference/lighting.cpp.
+// Variants: AO, AO_ALL_TERMS, POINT_LIGHTS, SPECULAR; MAX_DIRECTIONAL_LIGHTS.
+#version 450 core
+
+#include "common.glsl"
+#include "octahedral.glsl"
+
+layout(binding = 0) uniform sampler2D depthMap;
+layout(binding = 1) uniform sampler2D normalMap;
+layout(binding = 2) uniform sampler2D albedoMap;  // sRGB: texelFetch returns linear
+#ifdef SPECULAR
+layout(binding = 3) uniform sampler2D specularMap;
+#endif
+#ifdef AO
+layout(binding = 4) uniform sampler2D aoMap;
+#endif
+
+uniform vec2 projectionScale;   // P[0][0], P[1][1]
+uniform vec2 projectionOffset;  // P[2][0], P[2][1]
+uniform float nearM;
+uniform vec2 outputSize;
+uniform vec3 ambient;
+uniform vec3 skyColor;
+uniform float minLightDistance;
+
+uniform int directionalCount;
+uniform vec3 directionalDirection[MAX_DIRECTIONAL_LIGHTS];
+uniform vec3 directionalRadiance[MAX_DIRECTIONAL_LIGHTS];
+
+#ifdef POINT_LIGHTS
+struct PointLight {
+  vec4 positionRange;          // view-space position, range (0: unlimited)
+  vec4 radianceCosInner;       // colour × intensity, spot inner cone cosine
+  vec4 spotDirectionCosOuter;  // spot direction (view), outer cosine (< −1: point light)
+};
+layout(std430, binding = 0) readonly buffer PointLights { PointLight pointLights[]; };
+uniform int pointLightCount;
+#endif
+
+layout(location = 0) out vec4 outColor;
+
+const float maxHalf = 65000.0;  // below RGBA16F's largest finite value
+
+struct Surface {
+  vec3 position;
+  vec3 normal;
+  vec3 view;  // unit, surface to eye
+  vec3 albedo;
+  vec3 specular;
+  float shininess;
+};
+
+// Diffuse + specular response to unit irradiance from direction l (surface to light).
+vec3 phong(Surface s, vec3 l) {
+  float nDotL = dot(s.normal, l);
+  if (nDotL <= 0.0) return vec3(0.0);
+  vec3 result = s.albedo * nDotL;
+#ifdef SPECULAR
+  vec3 h = s.view + l;
+  float hLength2 = dot(h, h);
+  // h = 0 only when light and eye are exactly opposite: no highlight there.
+  if (hLength2 > 1e-12) {
+    float nDotH = max(dot(s.normal, h * inversesqrt(hLength2)), 0.0);
+    result += s.specular * ((s.shininess + 8.0) / (8.0 * PI)) * pow(nDotH, s.shininess) * nDotL;
+  }
+#endif
+  return result;
+}
+
+#ifdef POINT_LIGHTS
+vec3 pointLight(Surface s, PointLight light) {
+  vec3 toLight = light.positionRange.xyz - s.position;
+  float d2 = dot(toLight, toLight);
+  float range = light.positionRange.w;
+  float window = 1.0;
+  if (range > 0.0) {
+    // saturate(1 − (d/r)⁴)², with (d/r)⁴ = (d²/r²)²: no square root needed.
+    float q = d2 / (range * range);
+    window = saturate(1.0 - q * q);
+    window *= window;
+    if (window <= 0.0) return vec3(0.0);
+  }
+  float attenuation = window / max(d2, minLightDistance * minLightDistance);
+  // At the light's own position any direction is as good: take the normal.
+  vec3 l = d2 > 1e-20 ? toLight * inversesqrt(d2) : s.normal;
+  float cosOuter = light.spotDirectionCosOuter.w;
+  if (cosOuter >= -1.0) {
+    float cosAngle = dot(-l, light.spotDirectionCosOuter.xyz);
+    float cosInner = light.radianceCosInner.w;
+    attenuation *= smoothstep(cosOuter, max(cosInner, cosOuter + 1e-4), cosAngle);
+  }
+  return light.radianceCosInner.rgb * attenuation * phong(s, l);
+}
+#endif
+
+void main() {
+  ivec2 pixel = ivec2(gl_FragCoord.xy);
+  float depth = texelFetch(depthMap, pixel, 0).r;
+  if (!(depth > 0.0)) {
+    outColor = vec4(skyColor, 1.0);
+    return;
+  }
+  Surface s;
+  vec2 ndc = gl_FragCoord.xy / outputSize * 2.0 - 1.0;
+  float z = -nearM / depth;
+  s.position = vec3(-z * (ndc + projectionOffset) / projectionScale, z);
+  s.normal = octahedralDecode(texelFetch(normalMap, pixel, 0).rg);
+  s.view = normalize(-s.position);
+  s.albedo = texelFetch(albedoMap, pixel, 0).rgb;
+#ifdef SPECULAR
+  vec4 spec = texelFetch(specularMap, pixel, 0);
+  s.specular = spec.rgb;
+  s.shininess = exp2(spec.a * 11.0);
+#else
+  s.specular = vec3(0.0);
+  s.shininess = 1.0;
+#endif
+
+  float ao = 1.0;
+#ifdef AO
+  ao = saturate(texelFetch(aoMap, pixel, 0).r);
+#endif
+
+  vec3 direct = vec3(0.0);
+  for (int i = 0; i < directionalCount; ++i)
+    direct += directionalRadiance[i] * phong(s, -directionalDirection[i]);
+#ifdef POINT_LIGHTS
+  for (int i = 0; i < pointLightCount; ++i) direct += pointLight(s, pointLights[i]);
+#endif
+
+  vec3 color = ambient * s.albedo * ao;
+#ifdef AO_ALL_TERMS
+  color += direct * ao;
+#else
+  color += direct;
+#endif
+  outColor = vec4(min(color, vec3(maxHalf)), 1.0);
+}
