@@ -1,0 +1,50 @@
+#pragma once
+// Hand-made scenes for the deferred-pipeline gpu tests: meshes built here
+// (a quad, a UV sphere), entities with known transforms, and the GPU-side
+// registries a frame needs.
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include "engine/ecs/world.hpp"
+#include "engine/passes/gbuffer.hpp"
+#include "engine/passes/gbuffer_textures.hpp"
+#include "engine/scene/gpu_mesh.hpp"
+#include "engine/scene/scene_assets.hpp"
+
+namespace fovea::test {
+
+// A square of side `size` in the mesh's XY plane, facing +Z, UVs 0…1.
+scene::MeshData makeQuad(float size);
+// A UV sphere of `radius` about the origin with outward normals.
+scene::MeshData makeSphere(float radius, int rings, int segments);
+
+struct TestScene {
+  ecs::World world;
+  scene::SceneAssets assets;
+  scene::GpuMeshRegistry meshes;
+  passes::GBufferTextureRegistry textures;
+  glm::mat4 view{1.0f};  // camera at the origin looking down −Z unless a test moves it
+  glm::mat4 projection{1.0f};
+
+  scene::MaterialHandle addMaterial(glm::vec3 diffuse, glm::vec3 specular = glm::vec3(0.04f),
+                                    float shininess = 32.0f);
+  ecs::Entity add(scene::MeshHandle mesh, scene::MaterialHandle material, glm::vec3 translation,
+                  glm::quat rotation = glm::quat(1, 0, 0, 0), glm::vec3 scale = glm::vec3(1.0f));
+  // Runs the transform and bounds systems; call after the last add.
+  void update();
+  passes::GBufferInputs gbufferInputs() {
+    return {world, assets, meshes, textures, view, projection};
+  }
+};
+
+// Angle between two directions in degrees, by atan2 (exact near 0).
+double angleDeg(const glm::dvec3& a, const glm::dvec3& b);
+
+// Row-major (bottom row first, as GL stores) pixel centre → view-space ray
+// direction for a symmetric perspective (z = −1).
+glm::dvec3 viewRay(int x, int y, int width, int height, double verticalFovRad);
+
+}  // namespace fovea::test
