@@ -1,5 +1,7 @@
 target_sources(fovea_engine PRIVATE
+  bilateral_blur.cpp
   demo_frame.cpp
+  ssao.cpp
   foveation_uniforms.cpp
   shader_catalog.cpp
   # deferred pipeline

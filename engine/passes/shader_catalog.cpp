@@ -2,6 +2,7 @@
 
 #include "engine/passes/composite_frame.hpp"
 #include "engine/passes/demo_frame.hpp"
+#include "engine/passes/ssao.hpp"
 
 namespace fovea::passes {
 
@@ -12,6 +13,7 @@ std::vector<gpu::ShaderProgramDesc> declaredShaderPrograms() {
     programs.insert(programs.end(), more.begin(), more.end());
   };
   append(demoFrameShaderPrograms());
+  append(ssaoShaderPrograms());  // ssao and its bilateral blur
   append(deferredShaderPrograms());  // gbuffer, lighting, composite
   append({{"sample_count_map", "fullscreen.vert", "foveation/sample_count_map.frag", "", {}}});
   // The render-graph gpu tests' pattern passes (tests/gpu/graph).

@@ -1,0 +1,106 @@
+#include "engine/reference/ssao_reference.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/reference/view_position.hpp"
+
+namespace fovea::reference {
+namespace {
+
+// Duff et al. 2017: an orthonormal frame around a unit normal, stable for all n.
+void orthonormalFrame(const glm::dvec3& n, glm::dvec3& t, glm::dvec3& b) {
+  const double s = n.z >= 0.0 ? 1.0 : -1.0;
+  const double a = -1.0 / (s + n.z);
+  const double c = n.x * n.y * a;
+  t = {1.0 + s * n.x * n.x * a, s * c, -s * n.x};
+  b = {c, s + n.y * n.y * a, -n.y};
+}
+
+double smoothstep(double edge0, double edge1, double x) {
+  const double t = std::clamp((x - edge0) / (edge1 - edge0), 0.0, 1.0);
+  return t * t * (3.0 - 2.0 * t);
+}
+
+core::Result<void> checkSettings(const GBufferView& g, std::span<const glm::vec3> kernel,
+                                 const SsaoReferenceSettings& s) {
+  if (kernel.empty() || kernel.size() > static_cast<std::size_t>(maxSsaoKernelSize))
+    return core::fail("SSAO kernel has ", kernel.size(), " samples, expected 1 to ",
+                      maxSsaoKernelSize);
+  if (!(s.radiusM > 0.0) || !std::isfinite(s.radiusM))
+    return core::fail("SSAO radius ", s.radiusM, " m is not a positive finite number");
+  if (!(s.biasM >= 0.0) || !(s.biasDepthFactor >= 0.0) || !std::isfinite(s.biasM) ||
+      !std::isfinite(s.biasDepthFactor))
+    return core::fail("SSAO bias ", s.biasM, " m + ", s.biasDepthFactor,
+                      " x depth must be finite and non-negative");
+  if (s.perPixelSampleCount.empty()) {
+    if (s.sampleCount < 1 || static_cast<std::size_t>(s.sampleCount) > kernel.size())
+      return core::fail("SSAO sample count ", s.sampleCount, " is outside [1, ", kernel.size(),
+                        "]");
+  } else if (s.perPixelSampleCount.size() != g.depth.size()) {
+    return core::fail("per-pixel sample counts hold ", s.perPixelSampleCount.size(),
+                      " values, expected ", g.depth.size());
+  }
+  return {};
+}
+
+}  // namespace
+
+core::Result<std::vector<double>> ssaoReference(const GBufferView& g,
+                                                const glm::mat4& projectionMatrix,
+                                                std::span<const glm::vec3> kernel,
+                                                const SsaoNoise& noise,
+                                                const SsaoReferenceSettings& s) {
+  if (auto ok = checkGBufferView(g); !ok) return std::unexpected(ok.error());
+  if (auto ok = checkSettings(g, kernel, s); !ok) return std::unexpected(ok.error());
+  auto projection = reversedZProjection(projectionMatrix);
+  if (!projection) return std::unexpected(projection.error());
+  const glm::dmat4 clipFromView(projectionMatrix);
+  const glm::dvec2 size(g.size);
+  const auto kernelSize = static_cast<int>(kernel.size());
+
+  std::vector<double> ao(g.depth.size(), 1.0);
+  for (int y = 0; y < g.size.y; ++y)
+    for (int x = 0; x < g.size.x; ++x) {
+      const auto index = static_cast<std::size_t>(y) * static_cast<std::size_t>(g.size.x) +
+                         static_cast<std::size_t>(x);
+      const double depth = g.depth[index];
+      if (isSkyDepth(depth)) continue;
+      const glm::dvec3 position = viewPositionFromDepth({x, y}, g.size, depth, *projection);
+      glm::dvec3 normal(g.normals[index]);
+      if (glm::dot(normal, position) > 0.0) normal = -normal;  // face the eye
+      glm::dvec3 tangent, bitangent;
+      orthonormalFrame(normal, tangent, bitangent);
+      const glm::dvec2 rotation(noise[static_cast<std::size_t>((y & 3) * 4 + (x & 3))]);
+      const glm::dvec3 t = rotation.x * tangent + rotation.y * bitangent;
+      const glm::dvec3 b = -rotation.y * tangent + rotation.x * bitangent;
+
+      const double bias = s.biasM + s.biasDepthFactor * -position.z;
+      const int wanted =
+          s.perPixelSampleCount.empty() ? s.sampleCount : s.perPixelSampleCount[index];
+      const int count = std::clamp(wanted, 1, kernelSize);
+      double occlusion = 0.0;
+      int used = 0;
+      for (int i = 0; i < count; ++i) {
+        const glm::dvec3 k(kernel[static_cast<std::size_t>(i)]);
+        const glm::dvec3 sample = position + s.radiusM * (k.x * t + k.y * b + k.z * normal);
+        const glm::dvec4 clip = clipFromView * glm::dvec4(sample, 1.0);
+        if (!(clip.w > 0.0)) continue;
+        const glm::dvec2 screen = (glm::dvec2(clip) / clip.w * 0.5 + 0.5) * size;
+        if (!(screen.x >= 0.0 && screen.y >= 0.0 && screen.x < size.x && screen.y < size.y))
+          continue;
+        ++used;
+        const auto sx = static_cast<std::size_t>(screen.x), sy = static_cast<std::size_t>(screen.y);
+        const double sceneDepth = g.depth[sy * static_cast<std::size_t>(g.size.x) + sx];
+        if (isSkyDepth(sceneDepth)) continue;
+        const double sceneZ = viewZFromDepth(sceneDepth, *projection);
+        const double range =
+            1.0 - smoothstep(s.radiusM, 2.0 * s.radiusM, std::abs(position.z - sceneZ));
+        if (sceneZ >= sample.z + bias) occlusion += range;
+      }
+      ao[index] = used > 0 ? 1.0 - occlusion / used : 1.0;
+    }
+  return ao;
+}
+
+}  // namespace fovea::reference
