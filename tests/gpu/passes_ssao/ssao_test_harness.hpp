@@ -1,0 +1,46 @@
+#pragma once
+// Runs the SSAO and blur passes on a synthetic G-buffer through a real render
+// graph and reads both AO textures back; and the statistics the tests print.
+#include <optional>
+#include <vector>
+
+#include "engine/gpu/program.hpp"
+#include "engine/graph/executor.hpp"
+#include "engine/passes/bilateral_blur.hpp"
+#include "engine/passes/ssao.hpp"
+#include "engine/reference/gbuffer_view.hpp"
+#include "engine/reference/ssao_reference.hpp"
+#include "tests/gpu/passes_ssao/synthetic_gbuffer.hpp"
+
+namespace fovea::test {
+
+struct AoImages {
+  std::vector<float> raw, blurred;
+};
+
+class SsaoHarness {
+ public:
+  // Raw AO from the SSAO pass; blurred from the blur pass run on it. When
+  // `rawOverride` is given the blur reads that instead of running SSAO.
+  AoImages run(const SyntheticGBuffer& g, const passes::SsaoSettings& settings,
+               const passes::BilateralBlurSettings& blur = {},
+               const std::vector<float>* rawOverride = nullptr);
+  gpu::ShaderLibrary& shaders() { return shaders_; }
+
+ private:
+  gpu::ShaderLibrary shaders_;
+  graph::Executor executor_{glContextInfo()};
+  static const gpu::ContextInfo& glContextInfo();
+};
+
+reference::GBufferView view(const SyntheticGBuffer& g);
+reference::SsaoReferenceSettings referenceSettings(const passes::SsaoSettings& s);
+std::vector<double> cpuSsao(const SyntheticGBuffer& g, const passes::SsaoSettings& s);
+
+struct Difference {
+  double maxAbs = 0, mean = 0, shareOver1Of255 = 0;
+};
+Difference compare(const std::vector<float>& gpu, const std::vector<double>& cpu);
+std::vector<double> toDouble(const std::vector<float>& v);
+
+}  // namespace fovea::test
