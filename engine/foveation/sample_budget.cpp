@@ -21,6 +21,7 @@ SampleBudget makeSampleBudget(const DisplayGeometry& display, glm::dvec2 gazePx,
   budget.minSamples = settings.minSamples;
   budget.maxSamples = settings.maxSamples;
   budget.displayLimitCpd = displayLimitCpd(display, settings.limitGrid);
+  budget.scale = settings.scale;
   budget.tan2Thresholds.fill(-1.0f);
   for (int k = settings.minSamples + 1; k <= settings.maxSamples; ++k) {
     const double thresholdDeg = eccentricityThresholdDeg(k, budget.displayLimitCpd, settings);

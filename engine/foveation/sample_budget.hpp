@@ -36,6 +36,7 @@ struct SampleBudget {
   // is never reached.
   std::array<float, kMaxThresholds> tan2Thresholds{};
   double displayLimitCpd = 0.0;
+  double scale = 1.0;  // s, for the region-of-interest view n(E)
 };
 
 // gazePx: render pixels, origin top-left, may lie off the screen.

@@ -11,17 +11,21 @@ FoveaAdjustment FoveaWidening::update(const Gaze& gaze, double frameTimeSec) {
   }
   const double spell = frameTimeSec - since_;
   if (fixating) {
-    if (current_.fullQuality && spell < settings_.returnAfterSec) return current_;
+    if (current_.inFallback() && spell < settings_.returnAfterSec) return current_;
     current_ = {};
     return current_;
   }
   if (spell >= settings_.fullQualityAfterSec) {
-    current_ = {1.0, true};
+    current_ = settings_.fallback == GazeFallback::fullQuality
+                   ? FoveaAdjustment{1.0, true, false}
+                   : FoveaAdjustment{settings_.centreScale, false, true};
     return current_;
   }
+  // Widen; a fallback already in force stays until a fixation has lasted.
+  if (current_.inFallback()) return current_;
   current_ = {
       gaze.state == GazeState::lost || !gaze.valid ? settings_.lostScale : settings_.saccadeScale,
-      current_.fullQuality};
+      false, false};
   return current_;
 }
 

@@ -3,6 +3,7 @@ target_sources(fovea_engine PRIVATE
   demo_frame.cpp
   ssao.cpp
   foveation_uniforms.cpp
+  foveation_views.cpp
   shader_catalog.cpp
   # deferred pipeline
   composite.cpp

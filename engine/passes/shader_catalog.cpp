@@ -2,6 +2,7 @@
 
 #include "engine/passes/composite_frame.hpp"
 #include "engine/passes/demo_frame.hpp"
+#include "engine/passes/foveation_views.hpp"
 #include "engine/passes/ssao.hpp"
 
 namespace fovea::passes {
@@ -13,9 +14,9 @@ std::vector<gpu::ShaderProgramDesc> declaredShaderPrograms() {
     programs.insert(programs.end(), more.begin(), more.end());
   };
   append(demoFrameShaderPrograms());
-  append(ssaoShaderPrograms());  // ssao and its bilateral blur
+  append(ssaoShaderPrograms());      // ssao and its bilateral blur
   append(deferredShaderPrograms());  // gbuffer, lighting, composite
-  append({{"sample_count_map", "fullscreen.vert", "foveation/sample_count_map.frag", "", {}}});
+  append(foveationViewShaderPrograms());
   // The render-graph gpu tests' pattern passes (tests/gpu/graph).
   append({{"test_fill", "fullscreen.vert", "test/fill_pattern.frag", "", {}},
           {"test_combine", "fullscreen.vert", "test/combine_pattern.frag", "", {{"SCALE", "3u"}}}});

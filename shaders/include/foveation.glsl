@@ -39,6 +39,20 @@ int foveatedSampleCount(ivec2 pixel) {
   return count;
 }
 
+// n(E) = clamp(s·fc(E)/f_d, 0, 1) at a pixel: the region-of-interest mask of
+// the paper's Fig. 4 (white where the display, not the eye, limits). For
+// viewing only; the sample count above does not go through it.
+uniform float foveaScale;
+uniform float foveaDisplayLimitCpd;
+
+float foveaNormalizedResolution(ivec2 pixel) {
+  vec3 a = vec3(((float(pixel.x) + 0.5) - foveaHalfSizePx.x) * foveaCmPerPx.x,
+                (foveaHalfSizePx.y - (float(pixel.y) + 0.5)) * foveaCmPerPx.y, -foveaDistanceCm);
+  float eccentricityDeg = degrees(atan(length(cross(a, foveaGazeCm)), dot(a, foveaGazeCm)));
+  float cutoffCpd = 43.1 * 3.118 / (3.118 + eccentricityDeg);
+  return clamp(foveaScale * cutoffCpd / foveaDisplayLimitCpd, 0.0, 1.0);
+}
+
 // Top-left pixel of the fragment, from gl_FragCoord (bottom-left origin).
 ivec2 topLeftPixel(vec4 fragCoord, float heightPx) {
   return ivec2(int(fragCoord.x), int(heightPx) - 1 - int(fragCoord.y));

@@ -287,5 +287,24 @@ TEST(FoveaWidening, WidensThenFallsBackWithHysteresis) {
   EXPECT_EQ(widening.update(fixation, 0.81), (FoveaAdjustment{1.0, false}));
 }
 
+TEST(FoveaWidening, CentreFallbackAndAFlakyTrackerDoNotFlip) {
+  FoveaWideningSettings settings{2.0, 3.0, 0.5, 0.1};
+  settings.fallback = GazeFallback::centreFoveation;
+  settings.centreScale = 4.0;
+  FoveaWidening widening(settings);
+  Gaze fixation{{0, 0}, true, GazeState::fixation, 0, 0};
+  Gaze lost{{0, 0}, false, GazeState::lost, 0, 1};
+  EXPECT_EQ(widening.update(lost, 0.0), (FoveaAdjustment{3.0, false, false}));
+  EXPECT_EQ(widening.update(lost, 0.5), (FoveaAdjustment{4.0, false, true}));
+  // The tracker flickers: fixations of 50 ms between losses never bring the
+  // gaze back, and the fallback never drops to the narrower "lost" widening.
+  for (double t = 0.55; t < 2.0; t += 0.1) {
+    EXPECT_EQ(widening.update(fixation, t), (FoveaAdjustment{4.0, false, true})) << t;
+    EXPECT_EQ(widening.update(lost, t + 0.05), (FoveaAdjustment{4.0, false, true})) << t;
+  }
+  EXPECT_EQ(widening.update(fixation, 2.1), (FoveaAdjustment{4.0, false, true}));
+  EXPECT_EQ(widening.update(fixation, 2.21), (FoveaAdjustment{1.0, false, false}));
+}
+
 }  // namespace
 }  // namespace fovea::gaze

@@ -1,0 +1,153 @@
+#include "engine/passes/foveation_views.hpp"
+
+#include <cmath>
+#include <memory>
+
+#include "engine/gpu/framebuffer.hpp"
+#include "engine/gpu/fullscreen_triangle.hpp"
+#include "engine/gpu/texture.hpp"
+#include "engine/passes/foveation_uniforms.hpp"
+
+namespace fovea::passes {
+namespace {
+
+using gpu::TextureFormat;
+using graph::TextureDesc;
+
+const gpu::ShaderProgramDesc countMapProgram{
+    "sample_count_map", "fullscreen.vert", "foveation/sample_count_map.frag", "", {}};
+const gpu::ShaderProgramDesc heatMapProgram{
+    "sample_heatmap", "fullscreen.vert", "foveation/sample_heatmap.frag", "", {}};
+const gpu::ShaderProgramDesc roiProgram{
+    "roi_mask", "fullscreen.vert", "foveation/roi_mask.frag", "", {}};
+const gpu::ShaderProgramDesc overlayProgram{
+    "gaze_overlay", "fullscreen.vert", "foveation/gaze_overlay.frag", "", {}};
+
+core::Result<void> checkBudgetSize(const graph::RenderGraph& graph,
+                                   const foveation::SampleBudget& budget, const char* pass) {
+  const glm::ivec2 budgetSize(std::lround(budget.halfSizePx.x * 2.0f),
+                              std::lround(budget.halfSizePx.y * 2.0f));
+  if (budgetSize != graph.outputSize())
+    return core::fail(pass, ": the sample budget is for ", budgetSize.x, "x", budgetSize.y,
+                      " pixels but the graph renders ", graph.outputSize().x, "x",
+                      graph.outputSize().y, "; make it with the display at the render size");
+  return {};
+}
+
+struct Single {
+  graph::Texture output;
+};
+struct Filter {
+  graph::Texture input, output;
+};
+
+}  // namespace
+
+std::vector<gpu::ShaderProgramDesc> foveationViewShaderPrograms() {
+  return {countMapProgram, heatMapProgram, roiProgram, overlayProgram};
+}
+
+core::Result<graph::Texture> addSampleCountMapPass(graph::RenderGraph& graph,
+                                                   gpu::ShaderLibrary& shaders,
+                                                   const foveation::SampleBudget& budget) {
+  if (auto ok = checkBudgetSize(graph, budget, "sample count map"); !ok)
+    return std::unexpected(ok.error());
+  auto program = shaders.program(countMapProgram);
+  if (!program) return std::unexpected(program.error());
+  auto triangle = std::make_shared<gpu::FullscreenTriangle>();
+  return graph
+      .addPass<Single>(
+          "sample count map",
+          [](graph::PassBuilder& b, Single& d) {
+            d.output =
+                b.write(b.create("sample counts", TextureDesc::sameAsOutput(TextureFormat::r32ui)));
+          },
+          [program = *program, triangle, budget](const Single& d, graph::PassResources& r) {
+            r.framebuffer({d.output}).bind();
+            setFoveationUniforms(*program, budget);
+            program->set("tileOriginPx", glm::ivec2(0));
+            program->set("tileHeightPx", static_cast<float>(r.size(d.output).y));
+            program->use();
+            triangle->draw();
+          })
+      .output;
+}
+
+core::Result<graph::Texture> addSampleHeatMapPass(graph::RenderGraph& graph,
+                                                  gpu::ShaderLibrary& shaders,
+                                                  graph::Texture sampleCounts, int minSamples,
+                                                  int maxSamples) {
+  auto program = shaders.program(heatMapProgram);
+  if (!program) return std::unexpected(program.error());
+  auto triangle = std::make_shared<gpu::FullscreenTriangle>();
+  return graph
+      .addPass<Filter>(
+          "sample heat map",
+          [&](graph::PassBuilder& b, Filter& d) {
+            d.input = b.read(sampleCounts);
+            d.output = b.write(
+                b.create("sample heat map", TextureDesc::sameAsOutput(TextureFormat::rgba8)));
+          },
+          [program = *program, triangle, minSamples, maxSamples](const Filter& d,
+                                                                 graph::PassResources& r) {
+            r.framebuffer({d.output}).bind();
+            glBindTextureUnit(0, r.texture(d.input).id());
+            program->set("minSamples", minSamples);
+            program->set("maxSamples", maxSamples);
+            program->use();
+            triangle->draw();
+          })
+      .output;
+}
+
+core::Result<graph::Texture> addRoiMaskPass(graph::RenderGraph& graph, gpu::ShaderLibrary& shaders,
+                                            const foveation::SampleBudget& budget) {
+  if (auto ok = checkBudgetSize(graph, budget, "roi mask"); !ok) return std::unexpected(ok.error());
+  auto program = shaders.program(roiProgram);
+  if (!program) return std::unexpected(program.error());
+  auto triangle = std::make_shared<gpu::FullscreenTriangle>();
+  return graph
+      .addPass<Single>(
+          "roi mask",
+          [](graph::PassBuilder& b, Single& d) {
+            d.output =
+                b.write(b.create("roi mask", TextureDesc::sameAsOutput(TextureFormat::rgba8)));
+          },
+          [program = *program, triangle, budget](const Single& d, graph::PassResources& r) {
+            r.framebuffer({d.output}).bind();
+            setFoveationUniforms(*program, budget);
+            program->set("heightPx", static_cast<float>(r.size(d.output).y));
+            program->use();
+            triangle->draw();
+          })
+      .output;
+}
+
+core::Result<graph::Texture> addGazeOverlayPass(graph::RenderGraph& graph,
+                                                gpu::ShaderLibrary& shaders, graph::Texture image,
+                                                glm::dvec2 gazePx) {
+  auto program = shaders.program(overlayProgram);
+  if (!program) return std::unexpected(program.error());
+  auto triangle = std::make_shared<gpu::FullscreenTriangle>();
+  return graph
+      .addPass<Filter>(
+          "gaze overlay",
+          [&](graph::PassBuilder& b, Filter& d) {
+            d.input = b.read(image);
+            d.output =
+                b.write(b.create("with gaze", TextureDesc::sameAsOutput(TextureFormat::rgba8)));
+          },
+          [program = *program, triangle, gazePx](const Filter& d, graph::PassResources& r) {
+            r.framebuffer({d.output}).bind();
+            glBindTextureUnit(0, r.texture(d.input).id());
+            const glm::ivec2 size = r.size(d.output);
+            program->set("gazePx", glm::vec2(gazePx));
+            program->set("heightPx", static_cast<float>(size.y));
+            program->set("ringRadiusPx", std::max(6.0f, 0.015f * static_cast<float>(size.y)));
+            program->use();
+            triangle->draw();
+          })
+      .output;
+}
+
+}  // namespace fovea::passes

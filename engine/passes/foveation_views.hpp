@@ -1,0 +1,32 @@
+#pragma once
+// Render-graph passes that show the foveation model (issue 5, debug views):
+// the per-pixel sample-count map N(E) (R32UI, also what GD-SSAO's "samples"
+// output is), its heat map, the region-of-interest mask n(E) of the paper's
+// Fig. 4, and the gaze point drawn over an image. Each is culled when no
+// output uses it.
+#include <vector>
+
+#include "engine/foveation/sample_budget.hpp"
+#include "engine/gpu/program.hpp"
+#include "engine/graph/render_graph.hpp"
+
+namespace fovea::passes {
+
+std::vector<gpu::ShaderProgramDesc> foveationViewShaderPrograms();
+
+// The budget must be made for the graph's output size (its display's renderPx).
+core::Result<graph::Texture> addSampleCountMapPass(graph::RenderGraph& graph,
+                                                   gpu::ShaderLibrary& shaders,
+                                                   const foveation::SampleBudget& budget);
+core::Result<graph::Texture> addSampleHeatMapPass(graph::RenderGraph& graph,
+                                                  gpu::ShaderLibrary& shaders,
+                                                  graph::Texture sampleCounts, int minSamples,
+                                                  int maxSamples);
+core::Result<graph::Texture> addRoiMaskPass(graph::RenderGraph& graph, gpu::ShaderLibrary& shaders,
+                                            const foveation::SampleBudget& budget);
+// image: RGBA8 display values; gazePx top-left origin.
+core::Result<graph::Texture> addGazeOverlayPass(graph::RenderGraph& graph,
+                                                gpu::ShaderLibrary& shaders, graph::Texture image,
+                                                glm::dvec2 gazePx);
+
+}  // namespace fovea::passes
