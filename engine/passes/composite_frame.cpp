@@ -2,10 +2,10 @@
 
 namespace fovea::passes {
 
-const char* aoModeName(AoMode mode) {
+const char* frameAoName(FrameAo mode) {
   switch (mode) {
-    case AoMode::off: return "off";
-    case AoMode::full: return "full";
+    case FrameAo::off: return "off";
+    case FrameAo::full: return "full";
   }
   return "?";
 }
@@ -27,8 +27,18 @@ core::Result<DeferredFrameOutputs> addDeferredFrame(graph::RenderGraph& graph,
   if (!gbuffer) return std::unexpected(gbuffer.error());
   out.gbuffer = *gbuffer;
 
-  if (settings.ao == AoMode::full)
-    return core::fail("AO mode 'full' needs the SSAO and blur passes, not built yet");
+  if (settings.ao == FrameAo::full) {
+    auto raw = addSsaoPass(graph, shaders,
+                           {out.gbuffer.depth, out.gbuffer.normals, inputs.projection},
+                           settings.ssao);
+    if (!raw) return std::unexpected(raw.error());
+    out.aoRaw = raw->ao;
+    auto blurred = addBilateralBlurPass(
+        graph, shaders, {out.aoRaw, out.gbuffer.depth, out.gbuffer.normals, inputs.projection},
+        settings.blur);
+    if (!blurred) return std::unexpected(blurred.error());
+    out.ao = blurred->ao;
+  }
 
   LightingInputs lighting{out.gbuffer.depth,
                           out.gbuffer.normals,

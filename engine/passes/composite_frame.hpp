@@ -12,18 +12,23 @@
 #include "engine/core/result.hpp"
 #include "engine/gpu/program.hpp"
 #include "engine/graph/render_graph.hpp"
+#include "engine/passes/bilateral_blur.hpp"
 #include "engine/passes/composite.hpp"
 #include "engine/passes/gbuffer.hpp"
 #include "engine/passes/lighting.hpp"
+#include "engine/passes/ssao.hpp"
 
 namespace fovea::passes {
 
-enum class AoMode { off, full };
-const char* aoModeName(AoMode mode);
+// The frame's own AO choice (GD-SSAO's AoMode in gd_ssao.hpp adds 'gaze').
+enum class FrameAo { off, full };
+const char* frameAoName(FrameAo mode);
 
 struct DeferredFrameSettings {
-  AoMode ao = AoMode::off;
+  FrameAo ao = FrameAo::off;
   GBufferSettings gbuffer;
+  SsaoSettings ssao;
+  BilateralBlurSettings blur;
   LightingSettings lighting;
   CompositeSettings composite;
 };
