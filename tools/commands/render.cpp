@@ -1,0 +1,322 @@
+// `fovea render --scene S --out F.png [--res WxH] [--camera N] [--ao off|full]
+//  [--view final|ao|ao-raw|normals|depth|albedo] [--samples N] [--ao-all-terms]
+//  [--exposure E] [--eye X,Y,Z --look-at X,Y,Z] [--fov DEG] [--frames N]
+//  [--build-dir DIR] [--graph F.dot]`:
+// renders one frame of a scene headless through the render graph (G-buffer,
+// SSAO + blur, lighting, composite), writes it, and prints the graph and the
+// per-pass times with their timing mode. --scene takes a scene description
+// (.json) or a bare .gltf/.glb (then a default light and, without --eye, a
+// camera framing the scene's bounds).
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <numbers>
+#include <sstream>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "engine/core/file.hpp"
+#include "engine/ecs/world.hpp"
+#include "engine/gpu/debug.hpp"
+#include "engine/gpu/headless_context.hpp"
+#include "engine/gpu/shader_source.hpp"
+#include "engine/gpu/texture.hpp"
+#include "engine/graph/executor.hpp"
+#include "engine/image/image_file.hpp"
+#include "engine/passes/composite_frame.hpp"
+#include "engine/passes/gbuffer_textures.hpp"
+#include "engine/scene/camera.hpp"
+#include "engine/scene/gltf_import.hpp"
+#include "engine/scene/gpu_mesh.hpp"
+#include "engine/scene/mesh_renderer.hpp"
+#include "engine/scene/scene_assets.hpp"
+#include "engine/scene/scene_description.hpp"
+#include "engine/scene/scene_instantiate.hpp"
+#include "engine/scene/transform.hpp"
+#include "tools/cli.hpp"
+
+namespace {
+
+using namespace fovea;
+namespace fs = std::filesystem;
+
+core::Result<glm::vec3> parseVec3(const std::string& text, const std::string& option) {
+  std::istringstream in(text);
+  glm::vec3 v;
+  char comma1 = 0, comma2 = 0;
+  if (!(in >> v.x >> comma1 >> v.y >> comma2 >> v.z) || comma1 != ',' || comma2 != ',' ||
+      !in.eof() || !std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
+    return core::fail(option, ": expected X,Y,Z (three numbers), found \"", text, "\"");
+  return v;
+}
+
+core::Result<double> parsePositive(const std::string& text, const std::string& option,
+                                   double maximum) {
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (end == text.c_str() || *end != '\0' || !(value > 0.0) || !(value <= maximum))
+    return core::fail(option, ": expected a number in (0, ", maximum, "], found \"", text, "\"");
+  return value;
+}
+
+// The build tree holding generated assets: --build-dir, else the folder
+// above the one this executable lives in (<build>/tools/fovea).
+fs::path defaultBuildDir() {
+  std::error_code error;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", error);
+  return error ? fs::current_path() : exe.parent_path().parent_path();
+}
+
+struct LoadedScene {
+  ecs::World world;
+  scene::SceneAssets assets;
+  std::vector<ecs::Entity> cameras;
+  bool textured = true;
+  bool specular = true;
+  bool bareGltf = false;
+  std::string name;
+};
+
+core::Result<void> loadScene(const fs::path& file, const fs::path& buildDir, LoadedScene& out) {
+  if (!fs::exists(file)) return core::fail("--scene: ", file.string(), " does not exist");
+  const std::string extension = file.extension().string();
+  if (extension == ".json") {
+    const scene::ScenePlaceholders placeholders{buildDir, gpu::shaderRoot().parent_path()};
+    auto description = scene::loadSceneDescription(file, placeholders);
+    if (!description) return std::unexpected(description.error());
+    auto instantiated = scene::instantiateScene(*description, file, out.world, out.assets);
+    if (!instantiated) return std::unexpected(instantiated.error());
+    out.cameras = instantiated->cameras;
+    out.textured = description->features.textured;
+    out.specular = description->features.specular;
+    out.name = description->name;
+  } else if (extension == ".gltf" || extension == ".glb") {
+    auto imported = scene::importGltf(file, out.world, out.assets);
+    if (!imported) return std::unexpected(imported.error());
+    out.world.view<scene::Camera>().each(
+        [&](ecs::Entity e, const scene::Camera&) { out.cameras.push_back(e); });
+    out.bareGltf = true;
+    out.name = file.stem().string();
+  } else {
+    return core::fail("--scene: ", file.string(),
+                      ": expected a scene description (.json) or a glTF file (.gltf, .glb)");
+  }
+  scene::updateWorldTransforms(out.world);
+  scene::updateWorldBounds(out.world);
+  return {};
+}
+
+scene::Aabb sceneBounds(ecs::World& world) {
+  scene::Aabb bounds;
+  world.view<scene::MeshRenderer>().each(
+      [&](const scene::MeshRenderer& renderer) { bounds.extend(renderer.worldBounds); });
+  return bounds;
+}
+
+struct ChosenCamera {
+  glm::mat4 world{1.0f};
+  float verticalFovRad = std::numbers::pi_v<float> / 3.0f;
+  float nearM = 0.05f;
+  std::string what;
+};
+
+core::Result<ChosenCamera> chooseCamera(const cli::Args& args, LoadedScene& loaded) {
+  ChosenCamera camera;
+  if (auto fov = args.value("fov")) {
+    auto degrees = parsePositive(*fov, "--fov", 179.0);
+    if (!degrees) return std::unexpected(degrees.error());
+    camera.verticalFovRad = static_cast<float>(*degrees * std::numbers::pi / 180.0);
+  }
+  const auto eye = args.value("eye");
+  const auto lookAt = args.value("look-at");
+  const auto index = args.value("camera");
+  if (eye.has_value() != lookAt.has_value())
+    return core::fail("--eye and --look-at go together; give both or neither");
+  if (eye) {
+    if (index) return core::fail("--camera and --eye/--look-at exclude each other");
+    auto from = parseVec3(*eye, "--eye");
+    if (!from) return std::unexpected(from.error());
+    auto to = parseVec3(*lookAt, "--look-at");
+    if (!to) return std::unexpected(to.error());
+    if (glm::length(*to - *from) < 1e-6f) return core::fail("--look-at: the same point as --eye");
+    const glm::vec3 forward = glm::normalize(*to - *from);
+    const glm::vec3 up = std::abs(forward.y) > 0.999f ? glm::vec3(0, 0, -1) : glm::vec3(0, 1, 0);
+    camera.world = glm::inverse(glm::lookAt(*from, *to, up));
+    camera.what = "--eye " + *eye + " --look-at " + *lookAt;
+    return camera;
+  }
+  ecs::Entity entity = ecs::nullEntity;
+  if (index) {
+    char* end = nullptr;
+    const long n = std::strtol(index->c_str(), &end, 10);
+    if (end == index->c_str() || *end != '\0' || n < 0 ||
+        n >= static_cast<long>(loaded.cameras.size()))
+      return core::fail("--camera: expected a camera index from 0 to ",
+                        static_cast<long>(loaded.cameras.size()) - 1, " (the scene has ",
+                        loaded.cameras.size(), " cameras), found \"", *index, "\"");
+    entity = loaded.cameras[static_cast<std::size_t>(n)];
+    camera.what = "camera " + *index;
+  } else if (auto* active = loaded.world.tryResource<scene::ActiveCamera>()) {
+    entity = active->entity;
+    camera.what = "the active camera";
+  } else if (!loaded.cameras.empty()) {
+    entity = loaded.cameras.front();
+    camera.what = "camera 0";
+  }
+  if (!entity.isNull()) {
+    const auto& component = loaded.world.get<scene::Camera>(entity);
+    if (!args.value("fov")) camera.verticalFovRad = component.verticalFovRad;
+    camera.nearM = component.nearM;
+    camera.world = loaded.world.get<scene::Transform>(entity).world;
+    return camera;
+  }
+  // No camera anywhere: look at the bounds' centre from the front, slightly
+  // above, far enough that the bounding sphere fits the vertical field.
+  const scene::Aabb bounds = sceneBounds(loaded.world);
+  if (bounds.isEmpty()) return core::fail("--scene: nothing to draw and no camera");
+  const float radius = std::max(0.5f * glm::length(bounds.size()), 1e-3f);
+  const float distance = radius / std::sin(0.5f * camera.verticalFovRad);
+  const glm::vec3 center = bounds.center();
+  const glm::vec3 from = center + distance * glm::normalize(glm::vec3(0.0f, 0.35f, 1.0f));
+  camera.world = glm::inverse(glm::lookAt(from, center, glm::vec3(0, 1, 0)));
+  camera.nearM = std::max(distance - radius, radius * 1e-3f) * 0.5f;
+  camera.what = "a camera framing the bounds";
+  return camera;
+}
+
+core::Result<void> render(const cli::Args& args) {
+  const auto sceneArg = args.value("scene");
+  const auto outArg = args.value("out");
+  if (!sceneArg) return core::fail("--scene FILE is required (.json, .gltf or .glb)");
+  if (!outArg) return core::fail("--out FILE.png is required");
+  auto res = cli::parseSize(args.valueOr("res", "1280x720"), "--res");
+  if (!res) return std::unexpected(res.error());
+
+  passes::DeferredFrameSettings settings;
+  const std::string aoText = args.valueOr("ao", "full");
+  if (aoText == "off") {
+    settings.ao = passes::FrameAo::off;
+  } else if (aoText == "full") {
+    settings.ao = passes::FrameAo::full;
+  } else {
+    return core::fail("--ao: expected off or full, found \"", aoText, "\"");
+  }
+  const std::string viewText = args.valueOr("view", "final");
+  const auto view = passes::parseCompositeView(viewText);
+  if (!view)
+    return core::fail("--view: expected final, ao, ao-raw, normals, depth or albedo, found \"",
+                      viewText, "\"");
+  settings.composite.view = *view;
+  if (auto samples = args.value("samples")) {
+    auto n = parsePositive(*samples, "--samples", 64);
+    if (!n || *n != std::floor(*n))
+      return core::fail("--samples: expected a whole number from 1 to 64, found \"", *samples,
+                        "\"");
+    settings.ssao.kernelSize = std::max(settings.ssao.kernelSize, static_cast<int>(*n));
+    settings.ssao.sampleCount = static_cast<int>(*n);
+  }
+  if (auto exposure = args.value("exposure")) {
+    auto e = parsePositive(*exposure, "--exposure", 1e6);
+    if (!e) return std::unexpected(e.error());
+    settings.composite.exposure = static_cast<float>(*e);
+  }
+  settings.lighting.aoOnAllTerms = args.flag("ao-all-terms");
+  int frames = 1;
+  if (auto text = args.value("frames")) {
+    auto n = parsePositive(*text, "--frames", 1000);
+    if (!n) return std::unexpected(n.error());
+    frames = static_cast<int>(*n);
+  }
+  const fs::path buildDir = fs::absolute(args.valueOr("build-dir", defaultBuildDir().string()));
+  const auto graphFile = args.value("graph");
+
+  LoadedScene loaded;
+  if (auto ok = loadScene(*sceneArg, buildDir, loaded); !ok) return ok;
+  auto camera = chooseCamera(args, loaded);
+  if (!camera) return std::unexpected(camera.error());
+  if (auto used = args.checkAllUsed(); !used) return used;
+  settings.gbuffer.useTextures = loaded.textured;
+  settings.lighting.specular = loaded.specular;
+
+  auto context = gpu::createHeadlessContext({.debugContext = true});
+  if (!context) return std::unexpected(context.error());
+  gpu::enableDebugOutput();
+  std::printf("context: %s\n", gpu::describe((*context)->info()).c_str());
+
+  const float aspect = static_cast<float>(res->first) / static_cast<float>(res->second);
+  const glm::mat4 viewMatrix = glm::inverse(camera->world);
+  const glm::mat4 projection =
+      scene::reversedZInfinitePerspective(camera->verticalFovRad, aspect, camera->nearM);
+  passes::SceneLights lights = passes::collectSceneLights(loaded.world, viewMatrix);
+  if (loaded.bareGltf && lights.directional.empty() && lights.points.empty()) {
+    // A bare model brings no light: one from above the viewer's shoulder.
+    lights.directional.push_back(
+        {glm::normalize(glm::mat3(viewMatrix) * glm::vec3(-0.3f, -1.0f, -0.5f)), glm::vec3(2.0f)});
+  }
+
+  scene::GpuMeshRegistry meshes;
+  passes::GBufferTextureRegistry textures;
+  gpu::ShaderLibrary shaders;
+  graph::Executor executor((*context)->info());
+  std::unique_ptr<graph::RenderGraph> frame;
+  passes::DeferredFrameOutputs outputs;
+  for (int i = 0; i < frames; ++i) {
+    frame = std::make_unique<graph::RenderGraph>(glm::ivec2(res->first, res->second));
+    passes::GBufferInputs inputs{loaded.world, loaded.assets, meshes,
+                                 textures,     viewMatrix,    projection};
+    auto added = passes::addDeferredFrame(*frame, shaders, inputs, lights, settings);
+    if (!added) return std::unexpected(added.error());
+    outputs = *added;
+    frame->markOutput(outputs.display);
+    if (auto compiled = frame->compile(executor.limits()); !compiled) return compiled;
+    if (auto executed = frame->execute(executor); !executed) return executed;
+  }
+
+  const gpu::Texture2D& display = frame->outputTexture(outputs.display);
+  image::Image8 picture{display.width(), display.height(), 4, {}};
+  const auto bytes = display.readBytes();
+  picture.pixels.assign(reinterpret_cast<const std::uint8_t*>(bytes.data()),
+                        reinterpret_cast<const std::uint8_t*>(bytes.data()) + bytes.size());
+  image::flipRows(picture.pixels, picture.width, picture.height, 4);
+  if (auto written = image::writeImage(*outArg, picture); !written) return written;
+
+  std::printf("scene: %s (%s); %zu draws, %zu culled; %zu point and %zu directional lights\n",
+              loaded.name.c_str(), camera->what.c_str(), outputs.gbuffer.drawCount,
+              outputs.gbuffer.culledCount, lights.points.size(), lights.directional.size());
+  std::printf("ao: %s, view: %s\n", passes::frameAoName(settings.ao),
+              passes::compositeViewName(settings.composite.view));
+  std::printf("%s", frame->dump().c_str());
+  for (const auto& variant : shaders.compiledVariants())
+    std::printf("compiled: %s\n", variant.c_str());
+  const gpu::FrameTimings& timings = executor.timings();
+  if (timings.passes.empty()) {
+    std::printf("timing mode: %s (no frame finished yet: try --frames 4)\n",
+                gpu::timingModeName(timings.mode));
+  } else {
+    for (const auto& pass : timings.passes)
+      std::printf("pass %-14s %9.2f ms\n", pass.name.c_str(), pass.milliseconds);
+    std::printf("total %-13s %9.2f ms (frame %llu, timing mode: %s)\n", "", timings.totalMs(),
+                static_cast<unsigned long long>(timings.frame), gpu::timingModeName(timings.mode));
+  }
+  if (graphFile) {
+    if (auto written = core::writeFileAtomic(*graphFile, frame->dumpGraphviz()); !written)
+      return written;
+    std::printf("graph: %s\n", graphFile->c_str());
+  }
+  std::printf("wrote %s (%dx%d)\n", outArg->c_str(), picture.width, picture.height);
+  return {};
+}
+
+int runRender(const cli::Args& args) {
+  if (auto done = render(args); !done) return cli::reportError("render", done.error());
+  return 0;
+}
+
+const cli::Registration registration{
+    "render",
+    "render a scene headless: --scene S.json|S.glb --out F.png [--res WxH] [--camera N] "
+    "[--ao off|full] [--view final|ao|ao-raw|normals|depth|albedo] [--samples N]",
+    runRender,
+    {"ao-all-terms"}};
+
+}  // namespace
