@@ -28,9 +28,8 @@ core::Result<DeferredFrameOutputs> addDeferredFrame(graph::RenderGraph& graph,
   out.gbuffer = *gbuffer;
 
   if (settings.ao == FrameAo::full) {
-    auto raw = addSsaoPass(graph, shaders,
-                           {out.gbuffer.depth, out.gbuffer.normals, inputs.projection},
-                           settings.ssao);
+    auto raw = addSsaoPass(
+        graph, shaders, {out.gbuffer.depth, out.gbuffer.normals, inputs.projection}, settings.ssao);
     if (!raw) return std::unexpected(raw.error());
     out.aoRaw = raw->ao;
     auto blurred = addBilateralBlurPass(
