@@ -2,7 +2,6 @@
 
 #include "engine/passes/composite_frame.hpp"
 #include "engine/passes/demo_frame.hpp"
-#include "engine/passes/ssao.hpp"
 #include "engine/passes/foveation_views.hpp"
 #include "engine/passes/ssao.hpp"
 
@@ -15,7 +14,6 @@ std::vector<gpu::ShaderProgramDesc> declaredShaderPrograms() {
     programs.insert(programs.end(), more.begin(), more.end());
   };
   append(demoFrameShaderPrograms());
-  append(ssaoShaderPrograms());  // ssao and its bilateral blur
   append(ssaoShaderPrograms());      // ssao and its bilateral blur
   append(deferredShaderPrograms());  // gbuffer, lighting, composite
   append(foveationViewShaderPrograms());
