@@ -4,6 +4,7 @@ target_sources(fovea_engine PRIVATE
   ssao.cpp
   foveation_uniforms.cpp
   foveation_views.cpp
+  gd_ssao.cpp
   shader_catalog.cpp
   # deferred pipeline
   composite.cpp

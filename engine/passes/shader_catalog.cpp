@@ -3,6 +3,7 @@
 #include "engine/passes/composite_frame.hpp"
 #include "engine/passes/demo_frame.hpp"
 #include "engine/passes/foveation_views.hpp"
+#include "engine/passes/gd_ssao.hpp"
 #include "engine/passes/ssao.hpp"
 
 namespace fovea::passes {
@@ -17,6 +18,7 @@ std::vector<gpu::ShaderProgramDesc> declaredShaderPrograms() {
   append(ssaoShaderPrograms());      // ssao and its bilateral blur
   append(deferredShaderPrograms());  // gbuffer, lighting, composite
   append(foveationViewShaderPrograms());
+  append(gdSsaoShaderPrograms());
   // The render-graph gpu tests' pattern passes (tests/gpu/graph).
   append({{"test_fill", "fullscreen.vert", "test/fill_pattern.frag", "", {}},
           {"test_combine", "fullscreen.vert", "test/combine_pattern.frag", "", {{"SCALE", "3u"}}}});

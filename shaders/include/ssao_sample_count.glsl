@@ -9,11 +9,16 @@
 uniform int ssaoUniformSampleCount;
 
 #ifdef GAZE_DEPENDENT
-// ---- GD-SSAO (issue 5) goes here: N(E) from the pixel's eccentricity. ----
-// Enabled through SsaoSettings::extraDefines = {{"GAZE_DEPENDENT", ""}}; its
-// uniforms are set through SsaoSettings::setExtraUniforms and any textures
-// through SsaoSettings::extraTextures.
-int ssaoSampleCount(ivec2 pixel);  // defined by the gaze-dependent include
+// GD-SSAO: N(E) from the pixel's eccentricity (shaders/include/foveation.glsl,
+// uniforms from passes::setFoveationUniforms). Enabled by the define
+// GAZE_DEPENDENT (passes::addGdSsaoPass).
+#include "foveation.glsl"
+
+int ssaoSampleCount(ivec2 pixel) {
+  // gl_FragCoord rows count from the bottom; the budget's from the top.
+  int heightPx = int(foveaHalfSizePx.y * 2.0 + 0.5);
+  return foveatedSampleCount(ivec2(pixel.x, heightPx - 1 - pixel.y));
+}
 #else
 int ssaoSampleCount(ivec2 pixel) { return ssaoUniformSampleCount; }
 #endif

@@ -1,0 +1,80 @@
+#include "engine/passes/gd_ssao.hpp"
+
+#include <cmath>
+
+#include "engine/passes/foveation_uniforms.hpp"
+#include "engine/passes/foveation_views.hpp"
+
+namespace fovea::passes {
+namespace {
+
+const std::vector<gpu::ShaderDefine> gazeDefines = {{"GAZE_DEPENDENT", ""}};
+
+}  // namespace
+
+const char* aoModeName(AoMode mode) {
+  switch (mode) {
+    case AoMode::off: return "off";
+    case AoMode::full: return "full";
+    case AoMode::gaze: return "gaze";
+  }
+  return "?";
+}
+
+std::optional<AoMode> parseAoMode(std::string_view name) {
+  for (AoMode mode : {AoMode::off, AoMode::full, AoMode::gaze})
+    if (name == aoModeName(mode)) return mode;
+  return std::nullopt;
+}
+
+std::vector<gpu::ShaderProgramDesc> gdSsaoShaderPrograms() { return {ssaoProgram(gazeDefines)}; }
+
+core::Result<GdSsaoOutputs> addGdSsaoPass(graph::RenderGraph& graph, gpu::ShaderLibrary& shaders,
+                                          const GdSsaoInputs& inputs,
+                                          const GdSsaoSettings& settings) {
+  GdSsaoOutputs outputs;
+  outputs.effectiveMode =
+      inputs.forceFullQuality && settings.mode == AoMode::gaze ? AoMode::full : settings.mode;
+  if (outputs.effectiveMode == AoMode::off) return outputs;
+  if (auto valid = settings.foveation.validate("GD-SSAO settings"); !valid)
+    return std::unexpected(valid.error());
+  if (!(inputs.scaleMultiplier >= 1.0) || !std::isfinite(inputs.scaleMultiplier))
+    return core::fail("GD-SSAO: scale multiplier ", inputs.scaleMultiplier,
+                      "; expected a finite number >= 1");
+
+  SsaoSettings ssao = settings.ssao;
+  ssao.kernelSize = settings.foveation.maxSamples;  // same kernel in both modes
+  ssao.sampleCount = settings.foveation.maxSamples;
+  if (outputs.effectiveMode == AoMode::gaze) {
+    const foveation::DisplayGeometry display = inputs.display.withRenderSize(graph.outputSize());
+    foveation::FoveationSettings foveation = settings.foveation;
+    foveation.scale *= inputs.scaleMultiplier;
+    const glm::dvec2 gaze = inputs.foveateAtScreenCentre ? display.centrePx() : inputs.gazePx;
+    outputs.budget = foveation::makeSampleBudget(display, gaze, foveation);
+    ssao.extraDefines.insert(ssao.extraDefines.end(), gazeDefines.begin(), gazeDefines.end());
+    const auto budget = outputs.budget;
+    auto chained = ssao.setExtraUniforms;
+    ssao.setExtraUniforms = [budget, chained](const gpu::Program& program) {
+      setFoveationUniforms(program, budget);
+      if (chained) chained(program);
+    };
+    auto samples = addSampleCountMapPass(graph, shaders, outputs.budget);
+    if (!samples) return std::unexpected(samples.error());
+    outputs.samples = *samples;
+  }
+
+  auto raw = addSsaoPass(graph, shaders, {inputs.depth, inputs.normals, inputs.projection}, ssao);
+  if (!raw) return std::unexpected(raw.error());
+  outputs.aoRaw = raw->ao;
+  outputs.ao = raw->ao;
+  if (settings.blur) {
+    auto blurred = addBilateralBlurPass(graph, shaders,
+                                        {raw->ao, inputs.depth, inputs.normals, inputs.projection},
+                                        settings.blurSettings);
+    if (!blurred) return std::unexpected(blurred.error());
+    outputs.ao = blurred->ao;
+  }
+  return outputs;
+}
+
+}  // namespace fovea::passes

@@ -1,0 +1,66 @@
+#pragma once
+// GD-SSAO as one render-graph node (paper Sect. 3): normal-oriented SSAO in
+// which each pixel uses the first N(E) samples of the kernel, N(E) from the
+// gaze-dependent CSF (engine/foveation), followed by the bilateral blur.
+//
+//   auto ao = passes::addGdSsaoPass(graph, shaders,
+//                 {depth, normals, projection, gazePx, display}, settings);
+//
+// Inside the region where N(E) = Nmax the raw AO equals full-frame SSAO
+// with Nmax samples bit for bit: same program (plus the per-pixel count), same
+// kernel (kernelSize = Nmax), same noise. An engine that has its own depth
+// and normals imports them into the graph and calls this.
+#include <optional>
+#include <string_view>
+
+#include "engine/foveation/display_geometry.hpp"
+#include "engine/foveation/gd_csf.hpp"
+#include "engine/foveation/sample_budget.hpp"
+#include "engine/passes/bilateral_blur.hpp"
+#include "engine/passes/ssao.hpp"
+
+namespace fovea::passes {
+
+// off: no AO (the caller's lighting reads none, so the graph culls it);
+// full: every pixel Nmax samples (the paper's reference); gaze: GD-SSAO.
+enum class AoMode { off, full, gaze };
+const char* aoModeName(AoMode mode);
+std::optional<AoMode> parseAoMode(std::string_view name);  // "off", "full", "gaze"
+
+struct GdSsaoInputs {
+  graph::Texture depth;
+  graph::Texture normals;
+  glm::mat4 projection{1.0f};
+  glm::dvec2 gazePx{0.0};              // render pixels, origin top-left; may be off-screen
+  foveation::DisplayGeometry display;  // its render size is taken from the graph
+  // From the gaze filter's state (gaze::FoveaWidening): a wider fovea in
+  // saccades and while lost, or a fallback.
+  double scaleMultiplier = 1.0;
+  bool foveateAtScreenCentre = false;
+  bool forceFullQuality = false;
+};
+
+struct GdSsaoSettings {
+  AoMode mode = AoMode::gaze;
+  foveation::FoveationSettings foveation;  // Nmin, Nmax (= kernel size), s
+  // Radius and bias; kernelSize and sampleCount are set from Nmax here.
+  SsaoSettings ssao;
+  bool blur = true;
+  BilateralBlurSettings blurSettings;
+};
+
+struct GdSsaoOutputs {
+  graph::Texture ao;       // blurred (or raw when blur is off); invalid when mode is off
+  graph::Texture aoRaw;    // before the blur
+  graph::Texture samples;  // R32UI N(E) per pixel; gaze mode only (culled unless used)
+  AoMode effectiveMode = AoMode::off;  // after forceFullQuality
+  foveation::SampleBudget budget;      // gaze mode: what the frame used
+};
+
+core::Result<GdSsaoOutputs> addGdSsaoPass(graph::RenderGraph& graph, gpu::ShaderLibrary& shaders,
+                                          const GdSsaoInputs& inputs,
+                                          const GdSsaoSettings& settings);
+
+std::vector<gpu::ShaderProgramDesc> gdSsaoShaderPrograms();
+
+}  // namespace fovea::passes

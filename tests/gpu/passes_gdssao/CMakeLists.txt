@@ -1,0 +1,6 @@
+# GD-SSAO on synthetic G-buffers; the scenes and the CPU comparison come from
+# the SSAO tests (one copy of each).
+fovea_add_gtest(gdssao_gpu_tests LABEL gpu SOURCES
+  gd_ssao_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/../passes_ssao/synthetic_gbuffer.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/../passes_ssao/ssao_test_harness.cpp)

@@ -1,0 +1,173 @@
+// GD-SSAO: where N(E) = Nmax it is full-frame SSAO bit for bit; everywhere it
+// is the CPU reference with the per-pixel counts of the C++ sample budget.
+#include "engine/passes/gd_ssao.hpp"
+
+#include <cstring>
+
+#include <gtest/gtest.h>
+
+#include "engine/gpu/texture.hpp"
+#include "engine/graph/executor.hpp"
+#include "engine/reference/ssao_kernel.hpp"
+#include "engine/reference/ssao_reference.hpp"
+#include "tests/gpu/passes_ssao/ssao_scenes.hpp"
+#include "tests/gpu/passes_ssao/ssao_test_harness.hpp"
+#include "tests/gpu/support/gl_test.hpp"
+
+namespace fovea::passes {
+namespace {
+
+constexpr glm::ivec2 kSize{240, 135};
+
+// Pixels spanning 1/60° (24 x 13.5 cm at 344 cm): f_d = 30 cpd, so the white
+// spot (N = 32) is a disc of ~1.4° inside a ±2° picture and N falls to ~24.
+foveation::DisplayGeometry testDisplay() {
+  return *foveation::DisplayGeometry::make(24.0, 13.5, 344.0, kSize, kSize);
+}
+
+struct Frame {
+  std::vector<float> full, gaze;       // raw AO, GL row order
+  std::vector<std::uint32_t> samples;  // GL row order
+  GdSsaoOutputs gazeOutputs;
+};
+
+class GdSsao : public ::testing::Test {
+ protected:
+  Frame render(const test::SyntheticGBuffer& g, glm::dvec2 gazePx, const GdSsaoSettings& base) {
+    Frame frame;
+    auto depth =
+        gpu::Texture2D::create("depth", {g.size.x, g.size.y, gpu::TextureFormat::depth32f});
+    auto normals =
+        gpu::Texture2D::create("normals", {g.size.x, g.size.y, gpu::TextureFormat::rg16f});
+    EXPECT_TRUE(depth && normals);
+    depth->upload(std::as_bytes(std::span(g.depth)));
+    normals->upload(std::as_bytes(std::span(g.encodedNormals)));
+    graph::RenderGraph graph(g.size);
+    const graph::Texture d = graph.importTexture("depth", *depth);
+    const graph::Texture n = graph.importTexture("normals", *normals);
+    GdSsaoSettings settings = base;
+    settings.blur = false;
+    settings.mode = AoMode::full;
+    auto full =
+        addGdSsaoPass(graph, shaders, {d, n, g.projection, gazePx, testDisplay()}, settings);
+    settings.mode = AoMode::gaze;
+    auto gaze =
+        addGdSsaoPass(graph, shaders, {d, n, g.projection, gazePx, testDisplay()}, settings);
+    EXPECT_TRUE(full && gaze) << (full ? gaze.error().message : full.error().message);
+    if (!full || !gaze) return frame;
+    graph.markOutput(full->aoRaw);
+    graph.markOutput(gaze->aoRaw);
+    graph.markOutput(gaze->samples);
+    EXPECT_TRUE(graph.compile(executor.limits()));
+    EXPECT_TRUE(graph.execute(executor));
+    frame.full = graph.outputTexture(full->aoRaw).readFloats();
+    frame.gaze = graph.outputTexture(gaze->aoRaw).readFloats();
+    const auto bytes = graph.outputTexture(gaze->samples).readBytes();
+    frame.samples.resize(bytes.size() / 4);
+    std::memcpy(frame.samples.data(), bytes.data(), bytes.size());
+    frame.gazeOutputs = *gaze;
+    return frame;
+  }
+
+  gpu::ShaderLibrary shaders;
+  graph::Executor executor{test::glContext().info()};
+};
+
+// The C++ budget's count for GL pixel (x, yFromBottom).
+int cpuCount(const foveation::SampleBudget& budget, int x, int yFromBottom) {
+  return foveation::sampleCountAt(budget, x, kSize.y - 1 - yFromBottom);
+}
+
+TEST_F(GdSsao, InsideTheWhiteSpotItIsFullFrameSsaoBitForBit) {
+  const auto g = test::rayCast(test::boxOnFloorScene(), kSize);
+  const Frame frame = render(g, {150.0, 70.0}, {});
+  ASSERT_EQ(frame.full.size(), static_cast<size_t>(kSize.x * kSize.y));
+  int whiteSpot = 0, differingOutside = 0, outside = 0;
+  for (int y = 0; y < kSize.y; ++y)
+    for (int x = 0; x < kSize.x; ++x) {
+      const size_t i = static_cast<size_t>(y * kSize.x + x);
+      const int n = cpuCount(frame.gazeOutputs.budget, x, y);
+      ASSERT_EQ(static_cast<int>(frame.samples[i]), n)
+          << "sample map at (" << x << ", " << y << ")";
+      if (n == 32) {
+        ++whiteSpot;
+        ASSERT_EQ(std::memcmp(&frame.full[i], &frame.gaze[i], sizeof(float)), 0)
+            << "pixel (" << x << ", " << y << "): full " << frame.full[i] << ", gaze "
+            << frame.gaze[i];
+      } else {
+        ++outside;
+        differingOutside += frame.full[i] != frame.gaze[i];
+      }
+    }
+  std::printf("white spot %d px identical; outside it %d of %d px differ from full SSAO\n",
+              whiteSpot, differingOutside, outside);
+  EXPECT_GT(whiteSpot, 1000);
+  EXPECT_GT(outside, 1000);
+  EXPECT_GT(differingOutside, 0) << "fewer samples must change some pixels";
+}
+
+TEST_F(GdSsao, MatchesTheCpuReferenceWithPerPixelCounts) {
+  for (const auto& scene : {test::boxCornerScene(), test::sphereOnFloorScene()}) {
+    const auto g = test::rayCast(scene, kSize);
+    const Frame frame = render(g, {40.0, 100.0}, {});
+    std::vector<int> counts(frame.samples.begin(), frame.samples.end());
+    auto kernel = reference::ssaoKernel(32);
+    ASSERT_TRUE(kernel);
+    const SsaoSettings s;
+    reference::SsaoReferenceSettings ref{s.radiusM, s.biasM, s.biasDepthFactor, 32, counts};
+    auto cpu = reference::ssaoReference(test::view(g), g.projection, *kernel,
+                                        reference::ssaoRotationNoise(), ref);
+    ASSERT_TRUE(cpu) << cpu.error().message;
+    const test::Difference d = test::compare(frame.gaze, *cpu);
+    std::printf("GD-SSAO vs CPU reference: max |diff| %.5f, mean %.2e, %.3f%% over 1/255\n",
+                d.maxAbs, d.mean, 100.0 * d.shareOver1Of255);
+    // Half-float output (1/2048 steps near 1) and float vs double arithmetic.
+    EXPECT_LT(d.shareOver1Of255, 0.001);
+    EXPECT_LT(d.mean, 1e-3);
+  }
+}
+
+TEST_F(GdSsao, ModesFallbacksAndCulling) {
+  const auto g = test::rayCast(test::boxOnFloorScene(), kSize);
+  auto depth = gpu::Texture2D::create("depth", {kSize.x, kSize.y, gpu::TextureFormat::depth32f});
+  auto normals = gpu::Texture2D::create("normals", {kSize.x, kSize.y, gpu::TextureFormat::rg16f});
+  ASSERT_TRUE(depth && normals);
+  graph::RenderGraph graph(kSize);
+  const graph::Texture d = graph.importTexture("depth", *depth);
+  const graph::Texture n = graph.importTexture("normals", *normals);
+  GdSsaoSettings off;
+  off.mode = AoMode::off;
+  auto none = addGdSsaoPass(graph, shaders, {d, n, g.projection, {0, 0}, testDisplay()}, off);
+  ASSERT_TRUE(none);
+  EXPECT_FALSE(none->ao.valid());
+  EXPECT_EQ(graph.passCount(), 0u);
+
+  GdSsaoInputs lost{d, n, g.projection, {10, 10}, testDisplay()};
+  lost.forceFullQuality = true;
+  auto full = addGdSsaoPass(graph, shaders, lost, {});
+  ASSERT_TRUE(full);
+  EXPECT_EQ(full->effectiveMode, AoMode::full);
+  EXPECT_FALSE(full->samples.valid());
+
+  GdSsaoInputs centred{d, n, g.projection, {10, 10}, testDisplay()};
+  centred.foveateAtScreenCentre = true;
+  centred.scaleMultiplier = 3.0;
+  auto wide = addGdSsaoPass(graph, shaders, centred, {});
+  ASSERT_TRUE(wide);
+  EXPECT_EQ(foveation::sampleCountAt(wide->budget, 120, 67), 32);
+  EXPECT_NEAR(wide->budget.scale, 3.0, 1e-12);
+  graph.markOutput(wide->ao);  // blurred; nobody reads the sample map or `full`
+  ASSERT_TRUE(graph.compile(executor.limits()));
+  std::vector<std::string> culled;
+  for (const auto& c : graph.compiled().culled) culled.push_back(c.name);
+  // The forced-full node's ssao and blur, and the wide node's sample map.
+  EXPECT_EQ(culled.size(), 3u) << graph.dump();
+  EXPECT_EQ(graph.compiled().order.size(), 2u);  // wide's ssao + blur
+
+  GdSsaoInputs bad{d, n, g.projection, {10, 10}, testDisplay()};
+  bad.scaleMultiplier = 0.5;
+  EXPECT_FALSE(addGdSsaoPass(graph, shaders, bad, {}));
+}
+
+}  // namespace
+}  // namespace fovea::passes
