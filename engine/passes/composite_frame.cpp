@@ -2,14 +2,6 @@
 
 namespace fovea::passes {
 
-const char* frameAoName(FrameAo mode) {
-  switch (mode) {
-    case FrameAo::off: return "off";
-    case FrameAo::full: return "full";
-  }
-  return "?";
-}
-
 std::vector<gpu::ShaderProgramDesc> deferredShaderPrograms() {
   std::vector<gpu::ShaderProgramDesc> programs = gbufferShaderPrograms();
   for (auto& more : {lightingShaderPrograms(), compositeShaderPrograms()})
@@ -27,17 +19,18 @@ core::Result<DeferredFrameOutputs> addDeferredFrame(graph::RenderGraph& graph,
   if (!gbuffer) return std::unexpected(gbuffer.error());
   out.gbuffer = *gbuffer;
 
-  if (settings.ao == FrameAo::full) {
-    auto raw = addSsaoPass(
-        graph, shaders, {out.gbuffer.depth, out.gbuffer.normals, inputs.projection}, settings.ssao);
-    if (!raw) return std::unexpected(raw.error());
-    out.aoRaw = raw->ao;
-    auto blurred = addBilateralBlurPass(
-        graph, shaders, {out.aoRaw, out.gbuffer.depth, out.gbuffer.normals, inputs.projection},
-        settings.blur);
-    if (!blurred) return std::unexpected(blurred.error());
-    out.ao = blurred->ao;
-  }
+  const FrameGaze& gaze = settings.gaze;
+  auto ao = addGdSsaoPass(
+      graph, shaders,
+      {out.gbuffer.depth, out.gbuffer.normals, inputs.projection, gaze.gazePx, gaze.display,
+       gaze.scaleMultiplier, gaze.foveateAtScreenCentre, gaze.forceFullQuality},
+      settings.ao);
+  if (!ao) return std::unexpected(ao.error());
+  out.aoRaw = ao->aoRaw;
+  out.ao = ao->ao;
+  out.samples = ao->samples;
+  out.effectiveAo = ao->effectiveMode;
+  out.budget = ao->budget;
 
   LightingInputs lighting{out.gbuffer.depth,
                           out.gbuffer.normals,

@@ -2,9 +2,10 @@
 // The whole deferred frame as render-graph passes, for `fovea render`, the
 // game and the tests:
 //
-//   gbuffer ─► [ssao ─► bilateral blur] ─► lighting ─► composite ─► display
+//   gbuffer ─► [GD-SSAO or full SSAO ─► bilateral blur] ─► lighting ─► composite ─► display
 //
-// With AO off no AO pass is added and lighting uses its variant without AO.
+// AO comes from addGdSsaoPass (gd_ssao.hpp) in any of its modes. With AO off
+// no AO pass is added and lighting uses its variant without AO.
 // The composite's debug view decides what the graph keeps: 'normals' needs
 // only the G-buffer, so compile() culls AO and lighting.
 #include <vector>
@@ -12,31 +13,43 @@
 #include "engine/core/result.hpp"
 #include "engine/gpu/program.hpp"
 #include "engine/graph/render_graph.hpp"
-#include "engine/passes/bilateral_blur.hpp"
 #include "engine/passes/composite.hpp"
 #include "engine/passes/gbuffer.hpp"
+#include "engine/passes/gd_ssao.hpp"
 #include "engine/passes/lighting.hpp"
-#include "engine/passes/ssao.hpp"
 
 namespace fovea::passes {
 
-// The frame's own AO choice (GD-SSAO's AoMode in gd_ssao.hpp adds 'gaze').
-enum class FrameAo { off, full };
-const char* frameAoName(FrameAo mode);
+// Where the viewer looks, for AoMode::gaze (see GdSsaoInputs).
+struct FrameGaze {
+  glm::dvec2 gazePx{0.0};  // render pixels, origin top-left
+  foveation::DisplayGeometry display;
+  double scaleMultiplier = 1.0;
+  bool foveateAtScreenCentre = false;
+  bool forceFullQuality = false;
+};
+
+inline GdSsaoSettings offAo() {
+  GdSsaoSettings settings;
+  settings.mode = AoMode::off;
+  return settings;
+}
 
 struct DeferredFrameSettings {
-  FrameAo ao = FrameAo::off;
+  GdSsaoSettings ao = offAo();  // mode, Nmin/Nmax/s, SSAO radius and bias, blur
+  FrameGaze gaze;
   GBufferSettings gbuffer;
-  SsaoSettings ssao;
-  BilateralBlurSettings blur;
   LightingSettings lighting;
   CompositeSettings composite;
 };
 
 struct DeferredFrameOutputs {
   GBufferOutputs gbuffer;
-  graph::Texture aoRaw;  // before the blur (invalid with AO off)
-  graph::Texture ao;     // after the blur (invalid with AO off)
+  graph::Texture aoRaw;    // before the blur (invalid with AO off)
+  graph::Texture ao;       // after the blur (invalid with AO off)
+  graph::Texture samples;  // N(E) per pixel, R32UI (gaze mode only)
+  AoMode effectiveAo = AoMode::off;
+  foveation::SampleBudget budget;  // gaze mode
   graph::Texture lit;
   graph::Texture display;  // RGBA8, sRGB-encoded: mark it as output and read it back
 };

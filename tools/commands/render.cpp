@@ -1,5 +1,7 @@
-// `fovea render --scene S --out F.png [--res WxH] [--camera N] [--ao off|full]
-//  [--view final|ao|ao-raw|normals|depth|albedo] [--samples N] [--ao-all-terms]
+// `fovea render --scene S --out F.png [--res WxH] [--camera N] [--ao off|full|gaze]
+//  [--gaze X,Y] [--display paper|W_CM,H_CM,D_CM] [--scale S] [--nmin N] [--nmax N]
+//  [--view final|ao|ao-raw|normals|depth|albedo|roi|samples] [--show-gaze]
+//  [--samples N] [--ao-all-terms]
 //  [--exposure E] [--eye X,Y,Z --look-at X,Y,Z] [--fov DEG] [--frames N]
 //  [--build-dir DIR] [--graph F.dot]`:
 // renders one frame of a scene headless through the render graph (G-buffer,
@@ -11,12 +13,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "engine/core/file.hpp"
 #include "engine/ecs/world.hpp"
+#include "engine/foveation/display_geometry.hpp"
 #include "engine/gpu/debug.hpp"
 #include "engine/gpu/headless_context.hpp"
 #include "engine/gpu/shader_source.hpp"
@@ -24,6 +28,7 @@
 #include "engine/graph/executor.hpp"
 #include "engine/image/image_file.hpp"
 #include "engine/passes/composite_frame.hpp"
+#include "engine/passes/foveation_views.hpp"
 #include "engine/passes/gbuffer_textures.hpp"
 #include "engine/scene/camera.hpp"
 #include "engine/scene/gltf_import.hpp"
@@ -75,6 +80,8 @@ struct LoadedScene {
   bool specular = true;
   bool bareGltf = false;
   std::string name;
+  scene::SceneDisplay display;             // the paper's unless the scene says otherwise
+  std::optional<glm::vec2> defaultGazePx;  // in the display's resolution
 };
 
 core::Result<void> loadScene(const fs::path& file, const fs::path& buildDir, LoadedScene& out) {
@@ -90,6 +97,8 @@ core::Result<void> loadScene(const fs::path& file, const fs::path& buildDir, Loa
     out.textured = description->features.textured;
     out.specular = description->features.specular;
     out.name = description->name;
+    out.display = description->display;
+    out.defaultGazePx = description->defaultGazePx;
   } else if (extension == ".gltf" || extension == ".glb") {
     auto imported = scene::importGltf(file, out.world, out.assets);
     if (!imported) return std::unexpected(imported.error());
@@ -194,27 +203,53 @@ core::Result<void> render(const cli::Args& args) {
 
   passes::DeferredFrameSettings settings;
   const std::string aoText = args.valueOr("ao", "full");
-  if (aoText == "off") {
-    settings.ao = passes::FrameAo::off;
-  } else if (aoText == "full") {
-    settings.ao = passes::FrameAo::full;
-  } else {
-    return core::fail("--ao: expected off or full, found \"", aoText, "\"");
-  }
+  const auto aoMode = passes::parseAoMode(aoText);
+  if (!aoMode) return core::fail("--ao: expected off, full or gaze, found \"", aoText, "\"");
+  settings.ao.mode = *aoMode;
+  // roi and samples show the foveation model; the rest are composite views.
   const std::string viewText = args.valueOr("view", "final");
-  const auto view = passes::parseCompositeView(viewText);
-  if (!view)
-    return core::fail("--view: expected final, ao, ao-raw, normals, depth or albedo, found \"",
-                      viewText, "\"");
-  settings.composite.view = *view;
-  if (auto samples = args.value("samples")) {
-    auto n = parsePositive(*samples, "--samples", 64);
-    if (!n || *n != std::floor(*n))
-      return core::fail("--samples: expected a whole number from 1 to 64, found \"", *samples,
-                        "\"");
-    settings.ssao.kernelSize = std::max(settings.ssao.kernelSize, static_cast<int>(*n));
-    settings.ssao.sampleCount = static_cast<int>(*n);
+  const bool foveationView = viewText == "roi" || viewText == "samples";
+  if (!foveationView) {
+    const auto view = passes::parseCompositeView(viewText);
+    if (!view)
+      return core::fail(
+          "--view: expected final, ao, ao-raw, normals, depth, albedo, roi or "
+          "samples, found \"",
+          viewText, "\"");
+    settings.composite.view = *view;
+  } else if (settings.ao.mode != passes::AoMode::gaze) {
+    return core::fail("--view ", viewText, " shows the gaze-dependent budget: it needs --ao gaze");
   }
+  auto wholeNumber = [](const std::string& text, const std::string& option) -> core::Result<int> {
+    auto n = parsePositive(text, option, 64);
+    if (!n || *n != std::floor(*n))
+      return core::fail(option, ": expected a whole number from 1 to 64, found \"", text, "\"");
+    return static_cast<int>(*n);
+  };
+  foveation::FoveationSettings& foveation = settings.ao.foveation;
+  if (auto samples = args.value("samples")) {  // full-frame SSAO with N samples
+    auto n = wholeNumber(*samples, "--samples");
+    if (!n) return std::unexpected(n.error());
+    foveation.maxSamples = *n;
+    foveation.minSamples = std::min(foveation.minSamples, *n);
+  }
+  if (auto text = args.value("nmax")) {
+    auto n = wholeNumber(*text, "--nmax");
+    if (!n) return std::unexpected(n.error());
+    foveation.maxSamples = *n;
+  }
+  if (auto text = args.value("nmin")) {
+    auto n = wholeNumber(*text, "--nmin");
+    if (!n) return std::unexpected(n.error());
+    foveation.minSamples = *n;
+  }
+  if (auto text = args.value("scale")) {
+    auto scale = parsePositive(*text, "--scale", 1e6);
+    if (!scale) return std::unexpected(scale.error());
+    foveation.scale = *scale;
+  }
+  if (auto valid = foveation.validate("--nmin/--nmax/--scale"); !valid) return valid;
+  const bool showGaze = args.flag("show-gaze");
   if (auto exposure = args.value("exposure")) {
     auto e = parsePositive(*exposure, "--exposure", 1e6);
     if (!e) return std::unexpected(e.error());
@@ -232,6 +267,30 @@ core::Result<void> render(const cli::Args& args) {
 
   LoadedScene loaded;
   if (auto ok = loadScene(*sceneArg, buildDir, loaded); !ok) return ok;
+  const glm::ivec2 renderSize(res->first, res->second);
+  // Display geometry and gaze: the options, else the scene's defaults.
+  const auto& sceneDisplay = loaded.display;
+  auto displayGeometry = foveation::DisplayGeometry::make(
+      sceneDisplay.widthCm, sceneDisplay.heightCm, sceneDisplay.distanceCm,
+      sceneDisplay.resolutionPx, renderSize, "the scene's display");
+  if (auto text = args.value("display"))
+    displayGeometry = foveation::DisplayGeometry::parse(*text, renderSize);
+  if (!displayGeometry) return std::unexpected(displayGeometry.error());
+  settings.gaze.display = displayGeometry->withRenderSize(renderSize);
+  settings.gaze.gazePx = loaded.defaultGazePx
+                             ? glm::dvec2(*loaded.defaultGazePx) * glm::dvec2(renderSize) /
+                                   glm::dvec2(sceneDisplay.resolutionPx)
+                             : settings.gaze.display.centrePx();
+  if (auto text = args.value("gaze")) {
+    std::istringstream in(*text);
+    glm::dvec2 gaze;
+    char comma = 0;
+    if (!(in >> gaze.x >> comma >> gaze.y) || comma != ',' || !in.eof() || !std::isfinite(gaze.x) ||
+        !std::isfinite(gaze.y))
+      return core::fail("--gaze: expected X,Y in render pixels (origin top-left), found \"", *text,
+                        "\"");
+    settings.gaze.gazePx = gaze;
+  }
   auto camera = chooseCamera(args, loaded);
   if (!camera) return std::unexpected(camera.error());
   if (auto used = args.checkAllUsed(); !used) return used;
@@ -267,6 +326,23 @@ core::Result<void> render(const cli::Args& args) {
     auto added = passes::addDeferredFrame(*frame, shaders, inputs, lights, settings);
     if (!added) return std::unexpected(added.error());
     outputs = *added;
+    graph::Texture shown = outputs.display;
+    if (viewText == "roi") {
+      auto mask = passes::addRoiMaskPass(*frame, shaders, outputs.budget);
+      if (!mask) return std::unexpected(mask.error());
+      shown = *mask;
+    } else if (viewText == "samples") {
+      auto heat = passes::addSampleHeatMapPass(*frame, shaders, outputs.samples,
+                                               foveation.minSamples, foveation.maxSamples);
+      if (!heat) return std::unexpected(heat.error());
+      shown = *heat;
+    }
+    if (showGaze) {
+      auto overlaid = passes::addGazeOverlayPass(*frame, shaders, shown, settings.gaze.gazePx);
+      if (!overlaid) return std::unexpected(overlaid.error());
+      shown = *overlaid;
+    }
+    outputs.display = shown;
     frame->markOutput(outputs.display);
     if (auto compiled = frame->compile(executor.limits()); !compiled) return compiled;
     if (auto executed = frame->execute(executor); !executed) return executed;
@@ -283,8 +359,20 @@ core::Result<void> render(const cli::Args& args) {
   std::printf("scene: %s (%s); %zu draws, %zu culled; %zu point and %zu directional lights\n",
               loaded.name.c_str(), camera->what.c_str(), outputs.gbuffer.drawCount,
               outputs.gbuffer.culledCount, lights.points.size(), lights.directional.size());
-  std::printf("ao: %s, view: %s\n", passes::frameAoName(settings.ao),
-              passes::compositeViewName(settings.composite.view));
+  std::printf("ao: %s, view: %s\n", passes::aoModeName(outputs.effectiveAo), viewText.c_str());
+  if (outputs.effectiveAo == passes::AoMode::gaze) {
+    const auto counts = foveation::sampleCountMap(outputs.budget, renderSize.x, renderSize.y);
+    double sum = 0.0;
+    for (auto n : counts) sum += n;
+    const double mean = sum / static_cast<double>(counts.size());
+    std::printf(
+        "gaze (%.1f, %.1f) px on %s; f_d %.2f cpd, s %.2f, N %d..%d; mean %.2f samples "
+        "per pixel (%.1f%% of full %d)\n",
+        settings.gaze.gazePx.x, settings.gaze.gazePx.y,
+        foveation::describe(settings.gaze.display).c_str(), outputs.budget.displayLimitCpd,
+        outputs.budget.scale, foveation.minSamples, foveation.maxSamples, mean,
+        100.0 * mean / foveation.maxSamples, foveation.maxSamples);
+  }
   std::printf("%s", frame->dump().c_str());
   for (const auto& variant : shaders.compiledVariants())
     std::printf("compiled: %s\n", variant.c_str());
@@ -315,8 +403,9 @@ int runRender(const cli::Args& args) {
 const cli::Registration registration{
     "render",
     "render a scene headless: --scene S.json|S.glb --out F.png [--res WxH] [--camera N] "
-    "[--ao off|full] [--view final|ao|ao-raw|normals|depth|albedo] [--samples N]",
+    "[--ao off|full|gaze] [--gaze X,Y] [--display paper|W,H,D] [--scale S] [--nmin N] [--nmax N] "
+    "[--view final|ao|ao-raw|normals|depth|albedo|roi|samples] [--show-gaze] [--samples N]",
     runRender,
-    {"ao-all-terms"}};
+    {"ao-all-terms", "show-gaze"}};
 
 }  // namespace

@@ -46,11 +46,11 @@ class Composite : public ::testing::Test {
     DeferredFrameOutputs out;
   };
 
-  Frame build(CompositeView view, FrameAo ao) {
+  Frame build(CompositeView view, AoMode ao) {
     Frame frame{std::make_unique<graph::RenderGraph>(glm::ivec2(width, height)), {}};
     DeferredFrameSettings settings;
-    settings.ao = ao;
-    settings.ssao.radiusM = 0.5f;
+    settings.ao.mode = ao;
+    settings.ao.ssao.radiusM = 0.5f;
     settings.composite.view = view;
     settings.composite.exposure = 0.7f;
     auto out = addDeferredFrame(*frame.graph, shaders, scene.gbufferInputs(), lights, settings);
@@ -83,7 +83,7 @@ std::vector<std::uint8_t> bytesOf(const gpu::Texture2D& texture) {
 // differently; exp, pow and the sRGB curve differ in the last float bits).
 TEST_F(Composite, EveryViewMatchesTheCpuReferenceWithinOneStep) {
   for (CompositeView view : allCompositeViews) {
-    Frame frame = build(view, FrameAo::full);
+    Frame frame = build(view, AoMode::full);
     auto& g = *frame.graph;
     const DeferredFrameOutputs& o = frame.out;
     g.markOutput(o.display);
@@ -135,7 +135,7 @@ TEST_F(Composite, EveryViewMatchesTheCpuReferenceWithinOneStep) {
 }
 
 TEST_F(Composite, NormalsViewCullsAoAndLighting) {
-  Frame frame = build(CompositeView::normals, FrameAo::full);
+  Frame frame = build(CompositeView::normals, AoMode::full);
   frame.graph->markOutput(frame.out.display);
   ASSERT_TRUE(frame.graph->compile(executor.limits()));
   std::vector<std::string> culled;
@@ -151,7 +151,7 @@ TEST_F(Composite, NormalsViewCullsAoAndLighting) {
 }
 
 TEST_F(Composite, AoOffRunsNoAoPassAndAllocatesNoAoTexture) {
-  Frame frame = build(CompositeView::final, FrameAo::off);
+  Frame frame = build(CompositeView::final, AoMode::off);
   frame.graph->markOutput(frame.out.display);
   ASSERT_TRUE(frame.graph->compile(executor.limits()));
   EXPECT_TRUE(frame.graph->compiled().culled.empty()) << "nothing to cull: no AO pass was added";
@@ -176,7 +176,7 @@ TEST_F(Composite, AoViewsWithAoOffAreAClearError) {
 }
 
 TEST_F(Composite, FinalImageHasNoNanAndSkyIsBlack) {
-  Frame frame = build(CompositeView::final, FrameAo::full);
+  Frame frame = build(CompositeView::final, AoMode::full);
   frame.graph->markOutput(frame.out.display);
   frame.graph->markOutput(frame.out.lit);
   frame.graph->markOutput(frame.out.ao);
