@@ -20,6 +20,9 @@ set(FOVEA_SHADER_DIR "${CMAKE_CURRENT_SOURCE_DIR}/shaders")
 
 add_subdirectory(engine)
 add_subdirectory(tools)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/game/CMakeLists.txt)
+  add_subdirectory(game)  # fovea-walk
+endif()
 if(FOVEA_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
