@@ -57,6 +57,13 @@ int sampleCountAt(const SampleBudget& b, int x, int y) {
   return count;
 }
 
+float eccentricityDegAt(const SampleBudget& b, int x, int y) {
+  const glm::vec3 a(((static_cast<float>(x) + 0.5f) - b.halfSizePx.x) * b.cmPerPx.x,
+                    (b.halfSizePx.y - (static_cast<float>(y) + 0.5f)) * b.cmPerPx.y, -b.distanceCm);
+  const float radians = std::atan2(glm::length(glm::cross(a, b.gazeCm)), glm::dot(a, b.gazeCm));
+  return radians * (180.0f / std::numbers::pi_v<float>);
+}
+
 std::vector<std::uint8_t> sampleCountMap(const SampleBudget& budget, int width, int height) {
   std::vector<std::uint8_t> map(static_cast<size_t>(width) * static_cast<size_t>(height));
   for (int y = 0; y < height; ++y)

@@ -45,6 +45,10 @@ SampleBudget makeSampleBudget(const DisplayGeometry& display, glm::dvec2 gazePx,
 
 // The count for pixel (x, y), origin top-left: equal to the GPU's.
 int sampleCountAt(const SampleBudget& budget, int x, int y);
+// The pixel's eccentricity in single precision, as the GPU's ROI view
+// computes it (atan2 of the same cross and dot products).
+float eccentricityDegAt(const SampleBudget& budget, int x, int y);
+
 std::vector<std::uint8_t> sampleCountMap(const SampleBudget& budget, int width, int height);
 
 }  // namespace fovea::foveation

@@ -33,8 +33,11 @@ core::Result<GdSsaoOutputs> addGdSsaoPass(graph::RenderGraph& graph, gpu::Shader
                                           const GdSsaoInputs& inputs,
                                           const GdSsaoSettings& settings) {
   GdSsaoOutputs outputs;
-  outputs.effectiveMode =
-      inputs.forceFullQuality && settings.mode == AoMode::gaze ? AoMode::full : settings.mode;
+  // A gaze that is not a finite position is an invalid gaze: full quality,
+  // never a NaN in the budget.
+  const bool gazeUsable = std::isfinite(inputs.gazePx.x) && std::isfinite(inputs.gazePx.y);
+  const bool fallBack = inputs.forceFullQuality || (!gazeUsable && !inputs.foveateAtScreenCentre);
+  outputs.effectiveMode = fallBack && settings.mode == AoMode::gaze ? AoMode::full : settings.mode;
   if (outputs.effectiveMode == AoMode::off) return outputs;
   if (auto valid = settings.foveation.validate("GD-SSAO settings"); !valid)
     return std::unexpected(valid.error());

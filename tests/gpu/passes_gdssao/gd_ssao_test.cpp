@@ -2,6 +2,7 @@
 // is the CPU reference with the per-pixel counts of the C++ sample budget.
 #include "engine/passes/gd_ssao.hpp"
 
+#include <cmath>
 #include <cstring>
 
 #include <gtest/gtest.h>
@@ -163,6 +164,11 @@ TEST_F(GdSsao, ModesFallbacksAndCulling) {
   // The forced-full node's ssao and blur, and the wide node's sample map.
   EXPECT_EQ(culled.size(), 3u) << graph.dump();
   EXPECT_EQ(graph.compiled().order.size(), 2u);  // wide's ssao + blur
+
+  GdSsaoInputs notANumber{d, n, g.projection, {std::nan(""), 10.0}, testDisplay()};
+  auto invalidGaze = addGdSsaoPass(graph, shaders, notANumber, {});
+  ASSERT_TRUE(invalidGaze);
+  EXPECT_EQ(invalidGaze->effectiveMode, AoMode::full) << "a NaN gaze is an invalid gaze";
 
   GdSsaoInputs bad{d, n, g.projection, {10, 10}, testDisplay()};
   bad.scaleMultiplier = 0.5;

@@ -1,0 +1,1 @@
+fovea_add_gtest(foveation_numerics_tests LABEL numerics SOURCES foveation_stiff_test.cpp)

@@ -1,0 +1,125 @@
+// `fovea foveation [--display paper|W_CM,H_CM,D_CM] [--gaze X,Y] [--scale S]
+//  [--nmin N] [--nmax N] [--native]`: the paper's numbers from the model —
+// the white-spot radius, the eccentricity of the screen corners and the mean
+// samples per pixel for the gaze at the centre and at each corner, at
+// 1280x720, 1920x1080 and 3840x2160 on the same physical display.
+// --gaze X,Y (in 1920x1080 display pixels, like the paper's Fig. 4) adds a row.
+#include <cmath>
+#include <cstdio>
+#include <optional>
+#include <sstream>
+
+#include "engine/foveation/display_geometry.hpp"
+#include "engine/foveation/gd_csf.hpp"
+#include "engine/foveation/sample_budget.hpp"
+#include "tools/cli.hpp"
+
+namespace {
+
+using namespace fovea;
+using foveation::DisplayGeometry;
+
+double meanSamples(const DisplayGeometry& display, glm::dvec2 gazePx,
+                   const foveation::FoveationSettings& settings) {
+  const auto budget = foveation::makeSampleBudget(display, gazePx, settings);
+  const auto map = foveation::sampleCountMap(budget, display.renderPx.x, display.renderPx.y);
+  double sum = 0.0;
+  for (auto n : map) sum += n;
+  return sum / static_cast<double>(map.size());
+}
+
+// Pixels from the screen centre to where E reaches `radiusDeg`, horizontally.
+double radiusPx(const DisplayGeometry& display, double radiusDeg) {
+  const glm::dvec2 centre = display.centrePx();
+  double lo = 0.0, hi = 1e6;
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (display.eccentricityDeg(centre + glm::dvec2(mid, 0.0), centre) < radiusDeg ? lo : hi) = mid;
+  }
+  return lo;
+}
+
+core::Result<void> run(const cli::Args& args) {
+  foveation::FoveationSettings settings;
+  auto number = [&](const char* option, double& target) -> core::Result<void> {
+    if (auto text = args.value(option)) {
+      char* end = nullptr;
+      target = std::strtod(text->c_str(), &end);
+      if (end == text->c_str() || *end != '\0' || !std::isfinite(target))
+        return core::fail("--", option, ": expected a number, found \"", *text, "\"");
+    }
+    return {};
+  };
+  double nmin = settings.minSamples, nmax = settings.maxSamples;
+  for (auto [option, target] :
+       {std::pair{"scale", &settings.scale}, {"nmin", &nmin}, {"nmax", &nmax}})
+    if (auto ok = number(option, *target); !ok) return ok;
+  if (nmin != std::floor(nmin) || nmax != std::floor(nmax))
+    return core::fail("--nmin/--nmax: expected whole numbers");
+  settings.minSamples = static_cast<int>(nmin);
+  settings.maxSamples = static_cast<int>(nmax);
+  if (auto valid = settings.validate("--nmin/--nmax/--scale"); !valid) return valid;
+  settings.limitGrid =
+      args.flag("native") ? foveation::PixelGrid::native : foveation::PixelGrid::render;
+  auto base = DisplayGeometry::parse(args.valueOr("display", "paper"), {1920, 1080});
+  if (!base) return std::unexpected(base.error());
+  std::optional<glm::dvec2> extraGaze;
+  if (auto text = args.value("gaze")) {
+    std::istringstream in(*text);
+    glm::dvec2 g;
+    char comma = 0;
+    if (!(in >> g.x >> comma >> g.y) || comma != ',' || !in.eof())
+      return core::fail("--gaze: expected X,Y in 1920x1080 display pixels, found \"", *text, "\"");
+    extraGaze = g;
+  }
+  if (auto used = args.checkAllUsed(); !used) return used;
+
+  std::printf(
+      "display %.1f x %.2f cm at %.0f cm, native %dx%d; N %d..%d, s %.2f; f_d on the %s "
+      "grid at the screen centre\n",
+      base->widthCm, base->heightCm, base->viewingDistanceCm, base->nativePx.x, base->nativePx.y,
+      settings.minSamples, settings.maxSamples, settings.scale,
+      args.flag("native") ? "native" : "render");
+  std::printf("%-10s %8s %10s %10s %8s %8s %8s %8s %8s %8s\n", "render", "f_d cpd", "white deg",
+              "white px", "corner E", "centre", "TL", "TR", "BL", "BR");
+  for (const glm::ivec2 size :
+       {glm::ivec2(1280, 720), glm::ivec2(1920, 1080), glm::ivec2(3840, 2160)}) {
+    DisplayGeometry display = base->withRenderSize(size);
+    if (!args.value("display")) display.nativePx = {1920, 1080};
+    const double fd = foveation::displayLimitCpd(display, settings.limitGrid);
+    const double whiteDeg =
+        std::max(0.0, foveation::kFovealCutoffCpd * foveation::kHalfCutoffEccentricityDeg *
+                              settings.scale / fd -
+                          foveation::kHalfCutoffEccentricityDeg);
+    const glm::dvec2 s(size);
+    const double cornerDeg = display.eccentricityDeg({0.0, 0.0}, display.centrePx());
+    std::printf("%4dx%-5d %8.2f %10.2f %10.1f %8.2f", size.x, size.y, fd, whiteDeg,
+                radiusPx(display, whiteDeg), cornerDeg);
+    for (const glm::dvec2 gaze :
+         {s * 0.5, glm::dvec2(0, 0), glm::dvec2(s.x, 0), glm::dvec2(0, s.y), s})
+      std::printf(" %8.2f", meanSamples(display, gaze, settings));
+    std::printf("   ideal %.2fx at the centre\n",
+                settings.maxSamples / meanSamples(display, s * 0.5, settings));
+    if (extraGaze) {
+      const glm::dvec2 gaze = *extraGaze * s / glm::dvec2(1920.0, 1080.0);
+      std::printf("%10s gaze (%.0f, %.0f): mean %.2f samples per pixel\n", "", gaze.x, gaze.y,
+                  meanSamples(display, gaze, settings));
+    }
+  }
+  std::printf("columns: mean samples per pixel with the gaze at the centre and at each corner\n");
+  return {};
+}
+
+int runFoveation(const cli::Args& args) {
+  if (auto done = run(args); !done) return cli::reportError("foveation", done.error());
+  return 0;
+}
+
+const cli::Registration registration{
+    "foveation",
+    "the model's numbers: white spot, corner eccentricity, mean samples per pixel at 720p, "
+    "1080p, 4K [--display paper|W,H,D] [--gaze X,Y] [--scale S] [--nmin N] [--nmax N] [--native]",
+    runFoveation,
+    {"native"}};
+
+}  // namespace
