@@ -21,3 +21,5 @@ find_package(cppzmq REQUIRED)
 find_package(msgpack CONFIG REQUIRED)
 # Asset pipeline (tools/assets): zlib inflates .ply.gz scans such as the Stanford dragon.
 find_package(ZLIB REQUIRED)
+# Ground-truth AO (engine/reference/ao_raytrace): Embree 3 from libembree-dev.
+find_package(embree 3 REQUIRED)

@@ -1,7 +1,8 @@
 # The `fovea` command-line tool. Each subcommand is one file in commands/
 # that registers itself (see cli.hpp), so adding one touches no shared file.
 file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
-add_executable(fovea main.cpp cli.cpp ${command_sources})
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)  # shared by render, aoref, bench
+add_executable(fovea main.cpp cli.cpp ${command_sources} ${bench_sources})
 target_link_libraries(fovea PRIVATE fovea::engine fovea_warnings)
 target_include_directories(fovea PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 include(${CMAKE_CURRENT_SOURCE_DIR}/assets/CMakeLists.txt)

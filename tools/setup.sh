@@ -20,6 +20,8 @@ packages=(
   cppzmq-dev libzmq3-dev libmsgpack-cxx-dev
   # asset pipeline: zlib inflates .ply.gz scans (npm, for the dragon, is optional)
   zlib1g-dev
+  # ground-truth AO (Embree) and the bench's plots (Debian's matplotlib, /usr/bin/python3)
+  libembree-dev python3-matplotlib
 )
 
 missing=()

@@ -7,4 +7,8 @@ target_sources(fovea_engine PRIVATE
   ssao_reference.cpp
   view_position.cpp
   lighting.cpp
-  composite.cpp)
+  composite.cpp
+  foveated_metrics.cpp
+  ao_raytrace.cpp)
+# Embree (ray-traced ground-truth AO) only in engine/reference.
+target_link_libraries(fovea_engine PRIVATE embree)

@@ -1,0 +1,76 @@
+#pragma once
+// Ray-traced ambient occlusion, the ground truth SSAO approximates
+// (docs/metrics.md): for each surface point, R cosine-weighted rays in the
+// hemisphere about its normal, each tested for any hit within the SSAO
+// radius against the scene's triangles (Embree 3). AO = the unoccluded
+// fraction, 1 = open, as SSAO reports it.
+//
+// Deterministic for a seed: pixel i uses a Hammersley set of R points
+// rotated (Cranley–Patterson) by a hash of (seed, i), independent of the
+// thread that runs it. Embree stays inside engine/reference.
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "engine/core/result.hpp"
+#include "engine/reference/gbuffer_view.hpp"
+
+namespace fovea::reference {
+
+// An Embree device and scene of one triangle mesh; move-only.
+class RayScene {
+ public:
+  // positions: any space (the caller's points must be in the same one);
+  // indices: triangle list. Fails on an empty or malformed mesh or when
+  // Embree cannot start.
+  static core::Result<RayScene> build(std::span<const glm::vec3> positions,
+                                      std::span<const std::uint32_t> indices);
+  RayScene(RayScene&&) noexcept;
+  RayScene& operator=(RayScene&&) noexcept;
+  ~RayScene();
+
+  std::size_t triangleCount() const;
+  // True when the segment from `origin` along unit `direction` up to
+  // `maxDistance` hits any triangle.
+  bool occluded(const glm::vec3& origin, const glm::vec3& direction, float maxDistance) const;
+
+ private:
+  struct State;
+  explicit RayScene(std::unique_ptr<State> state);
+  std::unique_ptr<State> state_;
+};
+
+struct AoRaytraceSettings {
+  double radiusM = 0.5;
+  int raysPerPixel = 256;
+  std::uint64_t seed = 1;
+  int threads = 0;  // 0: one per hardware thread
+  // Rays start this far along the normal, relative to the point's distance
+  // from the origin (plus 1e-5 m), so that the surface a depth-reconstructed
+  // point lies on does not occlude its own rays.
+  double relativeOffset = 1e-4;
+};
+
+// Called from the calling thread about 5 times a second with finished and
+// total points; returning false stops the work (the result is then an error).
+using AoProgress = std::function<bool(std::size_t done, std::size_t total)>;
+
+// AO at each point (normals unit length; a zero normal gives AO 1).
+core::Result<std::vector<double>> raytraceAoAtPoints(const RayScene& scene,
+                                                     std::span<const glm::dvec3> points,
+                                                     std::span<const glm::dvec3> normals,
+                                                     const AoRaytraceSettings& settings,
+                                                     const AoProgress& progress = {});
+
+// AO for each pixel of a read-back G-buffer (GL row order, as ssaoReference);
+// the scene must be in view space. Sky pixels get 1.
+core::Result<std::vector<double>> raytraceAo(const RayScene& scene, const GBufferView& gbuffer,
+                                             const glm::mat4& projection,
+                                             const AoRaytraceSettings& settings,
+                                             const AoProgress& progress = {});
+
+}  // namespace fovea::reference

@@ -1,0 +1,1 @@
+fovea_add_gtest(metrics_tests LABEL unit SOURCES metrics_test.cpp foveated_metrics_test.cpp ao_raytrace_test.cpp)

@@ -1,0 +1,58 @@
+#pragma once
+// Loading a scene and choosing its camera for the headless commands (render,
+// aoref, bench): one place for the options they share (--scene, --camera,
+// --eye/--look-at, --fov, --build-dir).
+#include <filesystem>
+#include <numbers>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "engine/core/result.hpp"
+#include "engine/ecs/world.hpp"
+#include "engine/scene/scene_assets.hpp"
+#include "engine/scene/scene_description.hpp"
+#include "tools/cli.hpp"
+
+namespace fovea::tools {
+
+core::Result<glm::vec3> parseVec3(const std::string& text, const std::string& option);
+core::Result<double> parsePositive(const std::string& text, const std::string& option,
+                                   double maximum);
+
+// The build tree holding generated assets: --build-dir, else the folder
+// above the one this executable lives in (<build>/tools/fovea).
+std::filesystem::path defaultBuildDir();
+
+struct LoadedScene {
+  ecs::World world;
+  scene::SceneAssets assets;
+  std::vector<ecs::Entity> cameras;
+  bool textured = true;
+  bool specular = true;
+  bool bareGltf = false;
+  std::string name;
+  scene::SceneDisplay display;             // the paper's unless the scene says otherwise
+  std::optional<glm::vec2> defaultGazePx;  // in the display's resolution
+};
+
+// A scene description (.json) or a bare .gltf/.glb, transforms and bounds updated.
+core::Result<void> loadScene(const std::filesystem::path& file,
+                             const std::filesystem::path& buildDir, LoadedScene& out);
+
+struct ChosenCamera {
+  glm::mat4 world{1.0f};
+  float verticalFovRad = std::numbers::pi_v<float> / 3.0f;
+  float nearM = 0.05f;
+  std::string what;
+};
+
+// --camera N, --eye/--look-at, --fov; else the active camera, camera 0, or
+// one framing the scene's bounds.
+core::Result<ChosenCamera> chooseCamera(const cli::Args& args, LoadedScene& loaded);
+// Scene camera `index` (the scene must have it).
+ChosenCamera sceneCamera(LoadedScene& loaded, std::size_t index);
+
+}  // namespace fovea::tools
