@@ -18,12 +18,16 @@ include(cmake/FoveaDependencies.cmake)
 # Where the engine finds its GLSL sources at run time (overridable with FOVEA_SHADER_DIR).
 set(FOVEA_SHADER_DIR "${CMAKE_CURRENT_SOURCE_DIR}/shaders")
 
+if(FOVEA_BUILD_TESTS)
+  enable_testing()  # before any directory that adds tests (tools, examples, game)
+endif()
+
 add_subdirectory(engine)
 add_subdirectory(tools)
+add_subdirectory(examples)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/game/CMakeLists.txt)
   add_subdirectory(game)  # fovea-walk
 endif()
 if(FOVEA_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()

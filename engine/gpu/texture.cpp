@@ -44,6 +44,12 @@ core::Result<Texture2D> Texture2D::create(const std::string& label, const Textur
   return Texture2D(name, label, desc);
 }
 
+Texture2D Texture2D::borrow(GLuint name, const std::string& label, const TextureDesc2D& desc) {
+  Texture2D texture(0, label, desc);
+  texture.borrowed_ = name;
+  return texture;
+}
+
 Texture2D::Texture2D(GLuint name, const std::string& label, const TextureDesc2D& desc)
     : handle_(name), desc_(desc), label_(label) {}
 

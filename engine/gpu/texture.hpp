@@ -30,12 +30,16 @@ class Texture2D {
  public:
   // Fails (no GL call) on a size of 0, negative, or above GL_MAX_TEXTURE_SIZE.
   static core::Result<Texture2D> create(const std::string& label, const TextureDesc2D& desc);
+  // A texture another engine owns (a name it made with plain GL), to import
+  // into a render graph: never deleted here. The caller states its size and
+  // format.
+  static Texture2D borrow(GLuint name, const std::string& label, const TextureDesc2D& desc);
 
   Texture2D(Texture2D&&) noexcept;
   Texture2D& operator=(Texture2D&&) noexcept;
   ~Texture2D();
 
-  GLuint id() const { return handle_.get(); }
+  GLuint id() const { return handle_ ? handle_.get() : borrowed_; }
   int width() const { return desc_.width; }
   int height() const { return desc_.height; }
   TextureFormat format() const { return desc_.format; }
@@ -55,6 +59,7 @@ class Texture2D {
   GlHandle<destroy> handle_;
   TextureDesc2D desc_;
   std::string label_;
+  GLuint borrowed_ = 0;  // a name owned elsewhere (borrow())
 };
 
 GLint maxTextureSize();

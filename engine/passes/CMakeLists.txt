@@ -5,6 +5,7 @@ target_sources(fovea_engine PRIVATE
   foveation_uniforms.cpp
   foveation_views.cpp
   gd_ssao.cpp
+  host_gbuffer.cpp
   shader_catalog.cpp
   # deferred pipeline
   composite.cpp

@@ -4,6 +4,7 @@
 #include "engine/passes/demo_frame.hpp"
 #include "engine/passes/foveation_views.hpp"
 #include "engine/passes/gd_ssao.hpp"
+#include "engine/passes/host_gbuffer.hpp"
 #include "engine/passes/ssao.hpp"
 
 namespace fovea::passes {
@@ -19,6 +20,7 @@ std::vector<gpu::ShaderProgramDesc> declaredShaderPrograms() {
   append(deferredShaderPrograms());  // gbuffer, lighting, composite
   append(foveationViewShaderPrograms());
   append(gdSsaoShaderPrograms());
+  append(hostGBufferShaderPrograms());
   // The render-graph gpu tests' pattern passes (tests/gpu/graph).
   append({{"test_fill", "fullscreen.vert", "test/fill_pattern.frag", "", {}},
           {"test_combine", "fullscreen.vert", "test/combine_pattern.frag", "", {{"SCALE", "3u"}}}});

@@ -1,0 +1,174 @@
+// embed_gdssao.cpp — GD-SSAO inside someone else's renderer, in one file.
+//
+// A host engine has its own G-buffer: standard GL depth (NDC z in [-1, 1],
+// near 0.1, far 100) and world-space normals packed as n*0.5+0.5 in RGBA8,
+// made here with plain GL calls. It imports both into a fovea render graph,
+// converts them to fovea's conventions (importHostGBuffer), adds only the
+// GD-SSAO node and reads the ambient occlusion back. Then it checks the
+// result against the CPU reference and prints what it found.
+//
+// Run: build/default/examples/embed_gdssao   (headless: EGL, no window)
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "engine/foveation/sample_budget.hpp"
+#include "engine/gpu/debug.hpp"
+#include "engine/gpu/headless_context.hpp"
+#include "engine/gpu/texture.hpp"
+#include "engine/graph/executor.hpp"
+#include "engine/passes/gd_ssao.hpp"
+#include "engine/passes/host_gbuffer.hpp"
+#include "engine/reference/octahedral.hpp"
+#include "engine/reference/ssao_kernel.hpp"
+#include "engine/reference/ssao_reference.hpp"
+
+using namespace fovea;
+
+constexpr int W = 200, H = 120;
+constexpr float kNear = 0.1f, kFar = 100.0f;
+
+// The host's scene: a floor (y = 0) meeting a wall (z = -3), seen by a
+// perspective camera. Per pixel (GL rows, bottom first): standard depth and a
+// biased world normal, as a host G-buffer would hold them.
+struct HostFrame {
+  glm::mat4 view, projection;
+  std::vector<float> depth;               // [0, 1], 1 = nothing drawn
+  std::vector<std::uint8_t> normalsRgba;  // n*0.5+0.5
+};
+
+HostFrame makeHostFrame() {
+  HostFrame f;
+  const glm::vec3 eye(0.4f, 1.0f, 1.5f);
+  f.view = glm::lookAt(eye, glm::vec3(0.0f, 0.4f, -3.0f), glm::vec3(0, 1, 0));
+  f.projection = glm::perspective(glm::radians(60.0f), float(W) / H, kNear, kFar);
+  const glm::mat4 inverseViewProjection = glm::inverse(f.projection * f.view);
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const glm::vec2 ndc((x + 0.5f) / W * 2 - 1, (y + 0.5f) / H * 2 - 1);
+      glm::vec4 far = inverseViewProjection * glm::vec4(ndc, 1, 1);
+      const glm::vec3 dir = glm::normalize(glm::vec3(far) / far.w - eye);
+      float t = 1e30f;
+      glm::vec3 normal(0);
+      if (dir.y < 0 && -eye.y / dir.y < t) t = -eye.y / dir.y, normal = {0, 1, 0};
+      if (dir.z < 0 && (-3 - eye.z) / dir.z < t) t = (-3 - eye.z) / dir.z, normal = {0, 0, 1};
+      float depth = 1.0f;
+      if (t < 1e29f) {
+        const glm::vec4 clip = f.projection * f.view * glm::vec4(eye + t * dir, 1);
+        depth = clip.z / clip.w * 0.5f + 0.5f;
+      }
+      f.depth.push_back(depth);
+      for (float c : {normal.x, normal.y, normal.z, 1.0f})
+        f.normalsRgba.push_back(static_cast<std::uint8_t>(std::lround((c * 0.5f + 0.5f) * 255)));
+    }
+  return f;
+}
+
+// Plain GL, as the host engine would do it.
+GLuint hostTexture(GLenum format, int w, int h, GLenum pixelFormat, GLenum type, const void* data) {
+  GLuint name = 0;
+  glCreateTextures(GL_TEXTURE_2D, 1, &name);
+  glTextureStorage2D(name, 1, format, w, h);
+  glTextureSubImage2D(name, 0, 0, 0, w, h, pixelFormat, type, data);
+  return name;
+}
+
+int main() {
+  auto context = gpu::createHeadlessContext();
+  if (!context) return std::fprintf(stderr, "%s\n", context.error().message.c_str()), 1;
+  gpu::enableDebugOutput();
+
+  const HostFrame host = makeHostFrame();
+  const GLuint hostDepth =
+      hostTexture(GL_DEPTH_COMPONENT32F, W, H, GL_DEPTH_COMPONENT, GL_FLOAT, host.depth.data());
+  const GLuint hostNormals =
+      hostTexture(GL_RGBA8, W, H, GL_RGBA, GL_UNSIGNED_BYTE, host.normalsRgba.data());
+  const auto depthTexture =
+      gpu::Texture2D::borrow(hostDepth, "host depth", {W, H, gpu::TextureFormat::depth32f});
+  const auto normalTexture =
+      gpu::Texture2D::borrow(hostNormals, "host normals", {W, H, gpu::TextureFormat::rgba8});
+
+  // The graph: import, convert, GD-SSAO. The gaze sits on the wall-floor edge.
+  gpu::ShaderLibrary shaders;
+  graph::Executor executor((*context)->info());
+  graph::RenderGraph graph({W, H});
+  passes::HostGBuffer gbuffer;
+  gbuffer.depth = graph.importTexture("host depth", depthTexture);
+  gbuffer.normals = graph.importTexture("host normals", normalTexture);
+  gbuffer.depthConvention = passes::HostDepth::standardGl;
+  gbuffer.normalEncoding = passes::HostNormals::biasedUnorm;
+  gbuffer.hostProjection = host.projection;
+  gbuffer.nearM = kNear;
+  gbuffer.farM = kFar;
+  gbuffer.worldToView = glm::mat3(host.view);
+  auto imported = passes::importHostGBuffer(graph, shaders, gbuffer);
+  if (!imported) return std::fprintf(stderr, "%s\n", imported.error().message.c_str()), 1;
+
+  // A display whose pixels span 1/60 degree, so the white spot is a part of the picture.
+  const auto display = *foveation::DisplayGeometry::make(20.0, 12.0, 344.0, {W, H}, {W, H});
+  passes::GdSsaoSettings settings;  // gaze mode, N 2..32, s 1
+  settings.blur = false;            // compare the raw AO with the reference
+  auto ao = passes::addGdSsaoPass(
+      graph, shaders,
+      {imported->depth, imported->normals, imported->projection, {120.0, 70.0}, display}, settings);
+  if (!ao) return std::fprintf(stderr, "%s\n", ao.error().message.c_str()), 1;
+  graph.markOutput(ao->aoRaw);
+  graph.markOutput(imported->depth);
+  graph.markOutput(imported->normals);
+  if (auto ok = graph.compile(executor.limits()); !ok)
+    return std::fprintf(stderr, "%s\n", ok.error().message.c_str()), 1;
+  if (auto ok = graph.execute(executor); !ok)
+    return std::fprintf(stderr, "%s\n", ok.error().message.c_str()), 1;
+
+  // Read back: AO, and the converted G-buffer the SSAO saw.
+  const std::vector<float> gpuAo = graph.outputTexture(ao->aoRaw).readFloats();
+  const std::vector<float> depth = graph.outputTexture(imported->depth).readFloats();
+  const std::vector<float> encoded = graph.outputTexture(imported->normals).readFloats();
+  std::vector<glm::vec3> normals;
+  for (size_t i = 0; i < encoded.size(); i += 2)
+    normals.push_back(reference::octahedralDecode({encoded[i], encoded[i + 1]}));
+
+  // 1. The conversion: reversed depth = near / distance along -z.
+  double worstDepth = 0.0;
+  for (int i = 0; i < W * H; ++i) {
+    if (host.depth[size_t(i)] >= 1.0f) continue;
+    const double ndcZ = 2.0 * host.depth[size_t(i)] - 1.0;
+    const double distance = 2.0 * kNear * kFar / ((kFar + kNear) - ndcZ * (kFar - kNear));
+    worstDepth =
+        std::max(worstDepth, std::abs(depth[size_t(i)] - kNear / distance) / (kNear / distance));
+  }
+
+  // 2. The AO against the CPU reference with the same per-pixel counts.
+  const auto counts = foveation::sampleCountMap(ao->budget, W, H);  // rows top-down
+  std::vector<int> glRowCounts(counts.size());
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x)
+      glRowCounts[size_t(y * W + x)] = counts[size_t((H - 1 - y) * W + x)];
+  const auto kernel = *reference::ssaoKernel(32);
+  const passes::SsaoSettings s;
+  auto cpu = reference::ssaoReference({{W, H}, depth, normals}, imported->projection, kernel,
+                                      reference::ssaoRotationNoise(),
+                                      {s.radiusM, s.biasM, s.biasDepthFactor, 32, glRowCounts});
+  if (!cpu) return std::fprintf(stderr, "%s\n", cpu.error().message.c_str()), 1;
+  double worstAo = 0.0, sumSamples = 0.0, sumAo = 0.0;
+  int over = 0;
+  for (size_t i = 0; i < gpuAo.size(); ++i) {
+    const double diff = std::abs(gpuAo[i] - (*cpu)[i]);
+    worstAo = std::max(worstAo, diff);
+    over += diff > 1.0 / 255.0;
+    sumSamples += glRowCounts[i];
+    sumAo += gpuAo[i];
+  }
+  std::printf(
+      "embed_gdssao: %dx%d host G-buffer imported; depth conversion worst relative error "
+      "%.2e; mean AO %.3f; mean %.1f samples per pixel; GPU vs CPU reference: max |diff| "
+      "%.5f, %d pixels over 1/255\n",
+      W, H, worstDepth, sumAo / gpuAo.size(), sumSamples / gpuAo.size(), worstAo, over);
+  glDeleteTextures(1, &hostDepth);
+  glDeleteTextures(1, &hostNormals);
+  const bool ok = worstDepth < 1e-4 && over <= W * H / 1000 && sumAo / gpuAo.size() < 0.999;
+  std::printf("%s\n", ok ? "ok" : "FAILED");
+  return ok ? 0 : 1;
+}
