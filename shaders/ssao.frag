@@ -66,9 +66,21 @@ void main() {
     // Off-screen samples are not counted (no dark border).
     if (!(all(greaterThanEqual(screen, vec2(0.0))) && all(lessThan(screen, size)))) continue;
     ++used;
-    float sceneDepth = texelFetch(gDepth, ivec2(screen), 0).r;
+    ivec2 texel = ivec2(screen);
+    float sceneDepth = texelFetch(gDepth, texel, 0).r;
     if (isSkyDepth(sceneDepth)) continue;  // counted, unoccluded
-    float sceneZ = viewZFromDepth(sceneDepth, projection);
+    // The stored surface under the sample is the texel's tangent plane met by
+    // the eye ray through the sample, not the texel centre's depth: at
+    // grazing angles a texel spans metres of depth, and its centre would
+    // self-occlude a flat floor.
+    vec3 texelPosition = viewPositionFromDepth(texel, size, sceneDepth, projection);
+    vec3 texelNormal = octahedralDecode(texelFetch(gNormals, texel, 0).rg);
+    float sceneZ = texelPosition.z;
+    float facing = dot(samplePosition, texelNormal);
+    if (abs(facing) > 1e-6 * length(samplePosition)) {
+      float along = dot(texelPosition, texelNormal) / facing;  // eye ray: along × samplePosition
+      if (along > 0.0) sceneZ = along * samplePosition.z;
+    }
     // Range check: full weight within the radius, none beyond twice it, so a
     // distant wall in front does not shadow.
     float range = 1.0 - smoothstep(radiusM, 2.0 * radiusM, abs(position.z - sceneZ));

@@ -91,9 +91,20 @@ core::Result<std::vector<double>> ssaoReference(const GBufferView& g,
           continue;
         ++used;
         const auto sx = static_cast<std::size_t>(screen.x), sy = static_cast<std::size_t>(screen.y);
-        const double sceneDepth = g.depth[sy * static_cast<std::size_t>(g.size.x) + sx];
+        const std::size_t texel = sy * static_cast<std::size_t>(g.size.x) + sx;
+        const double sceneDepth = g.depth[texel];
         if (isSkyDepth(sceneDepth)) continue;
-        const double sceneZ = viewZFromDepth(sceneDepth, *projection);
+        // The texel's tangent plane met by the eye ray through the sample (see
+        // shaders/ssao.frag: the texel centre's depth self-occludes at grazing angles).
+        const glm::dvec3 texelPosition = viewPositionFromDepth(
+            {static_cast<int>(sx), static_cast<int>(sy)}, g.size, sceneDepth, *projection);
+        const glm::dvec3 texelNormal(g.normals[texel]);
+        double sceneZ = texelPosition.z;
+        const double facing = glm::dot(sample, texelNormal);
+        if (std::abs(facing) > 1e-6 * glm::length(sample)) {
+          const double along = glm::dot(texelPosition, texelNormal) / facing;
+          if (along > 0.0) sceneZ = along * sample.z;
+        }
         const double range =
             1.0 - smoothstep(s.radiusM, 2.0 * s.radiusM, std::abs(position.z - sceneZ));
         if (sceneZ >= sample.z + bias) occlusion += range;

@@ -80,7 +80,9 @@ int cpuCount(const foveation::SampleBudget& budget, int x, int yFromBottom) {
 }
 
 TEST_F(GdSsao, InsideTheWhiteSpotItIsFullFrameSsaoBitForBit) {
-  const auto g = test::rayCast(test::boxOnFloorScene(), kSize);
+  // A concave box corner: occlusion along the edges both inside and outside
+  // the white spot, so fewer samples must show somewhere.
+  const auto g = test::rayCast(test::boxCornerScene(), kSize);
   const Frame frame = render(g, {150.0, 70.0}, {});
   ASSERT_EQ(frame.full.size(), static_cast<size_t>(kSize.x * kSize.y));
   int whiteSpot = 0, differingOutside = 0, outside = 0;

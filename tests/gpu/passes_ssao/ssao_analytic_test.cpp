@@ -167,14 +167,11 @@ TEST(SsaoStiff, GrazingFloorToTenThousandMetresAndSkyStayOpen) {
     }
   std::printf("grazing floor to %.0f m: min raw AO %.4f, min blurred AO %.4f\n", farthest,
               minOf(ao.raw), minOf(ao.blurred));
-  // Measured: raw 0.9375 (2 of 32 samples), blurred 0.979. Known gap (issue
-  // 4 asks ≥ 0.98): near grazing, the depth at a texel centre differs from the
-  // floor's depth under the sample by more than the bias, so a few samples
-  // self-occlude. Planned fix: compare against the texel's tangent plane
-  // (depth + normal) instead of its centre depth. Until then this asserts
-  // the current level so it cannot get worse.
-  EXPECT_GE(minOf(ao.raw), 0.93);
-  EXPECT_GE(minOf(ao.blurred), 0.97);
+  // Issue 4: AO >= 0.98 everywhere. Comparing against the texel centre's depth
+  // gave 0.9375 raw (2 of 32 samples self-occluded near grazing); against the
+  // texel's tangent plane it is 1.0.
+  EXPECT_GE(minOf(ao.raw), 0.98);
+  EXPECT_GE(minOf(ao.blurred), 0.98);
 }
 
 TEST(SsaoStiff, WallAtGrazingNormalsAndCorruptTexels) {
