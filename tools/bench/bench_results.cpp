@@ -1,0 +1,180 @@
+#include "tools/bench/bench_results.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/core/file.hpp"
+
+namespace fovea::tools {
+namespace {
+
+std::string number(double v, int precision = 6) {
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  if (std::isnan(v)) return "nan";
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*g", precision, v);
+  return text;
+}
+
+// JSON has no infinity: PSNR of identical images is written as null.
+nlohmann::json jsonNumber(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+
+const char* bandName(std::size_t band) {
+  static const char* names[] = {"0-2", "2-5", "5-10", "10-20", "20+"};
+  return names[band];
+}
+
+std::string csv(const std::vector<BenchRow>& rows) {
+  std::ostringstream out;
+  out << "scene,camera,width,height,gaze,gaze_x,gaze_y,method,label,samples,scale,mean_samples,"
+         "ssao_ms,blur_ms,ao_ms,frame_ms,ao_ratio,frame_ratio,frames,timing";
+  for (const char* ref : kReferenceNames) {
+    out << ',' << ref << "_rmse," << ref << "_mae," << ref << "_psnr," << ref << "_ssim," << ref
+        << "_whitespot_rmse," << ref << "_visible_rmse";
+    for (std::size_t b = 0; b < reference::kBandEdgesDeg.size(); ++b)
+      out << ',' << ref << "_band_" << bandName(b) << "_rmse";
+  }
+  out << '\n';
+  for (const auto& r : rows) {
+    out << r.scene << ',' << r.camera << ',' << r.width << ',' << r.height << ',' << r.gaze << ','
+        << number(r.gazeX) << ',' << number(r.gazeY) << ',' << r.method << ',' << r.label() << ','
+        << r.samples << ',' << number(r.scale) << ',' << number(r.meanSamples) << ','
+        << number(r.ssaoMs) << ',' << number(r.blurMs) << ',' << number(r.aoMs) << ','
+        << number(r.frameMs) << ',' << number(r.aoRatio) << ',' << number(r.frameRatio) << ','
+        << r.frames << ',' << r.timingMode;
+    for (const auto& e : r.errors) {
+      out << ',' << number(e.global.rmse) << ',' << number(e.global.mae) << ','
+          << number(e.global.psnrDb) << ',' << number(e.global.ssim) << ','
+          << number(e.foveated.whiteSpotRmse) << ',' << number(e.foveated.visibleRmse);
+      for (const auto& band : e.foveated.bands) out << ',' << number(band.rmse);
+    }
+    out << '\n';
+  }
+  return out.str();
+}
+
+nlohmann::json json(const std::vector<BenchRow>& rows, const BenchMeta& meta) {
+  nlohmann::json j;
+  j["context"] = meta.context;
+  j["timing_mode"] = meta.timingMode;
+  j["frames"] = meta.frames;
+  j["warmup"] = meta.warmup;
+  j["rays_per_pixel"] = meta.rays;
+  j["command"] = meta.command;
+  j["complete"] = meta.complete;
+  auto& list = j["rows"] = nlohmann::json::array();
+  for (const auto& r : rows) {
+    nlohmann::json row{{"scene", r.scene},
+                       {"camera", r.camera},
+                       {"width", r.width},
+                       {"height", r.height},
+                       {"gaze", r.gaze},
+                       {"gaze_px", {r.gazeX, r.gazeY}},
+                       {"method", r.method},
+                       {"label", r.label()},
+                       {"samples", r.samples},
+                       {"scale", r.scale},
+                       {"mean_samples", r.meanSamples},
+                       {"ssao_ms", r.ssaoMs},
+                       {"blur_ms", r.blurMs},
+                       {"ao_ms", r.aoMs},
+                       {"frame_ms", r.frameMs},
+                       {"ao_ratio", r.aoRatio},
+                       {"frame_ratio", r.frameRatio},
+                       {"frames", r.frames},
+                       {"timing", r.timingMode}};
+    for (std::size_t k = 0; k < kReferenceNames.size(); ++k) {
+      const ErrorSet& e = r.errors[k];
+      nlohmann::json bands = nlohmann::json::object();
+      for (std::size_t b = 0; b < e.foveated.bands.size(); ++b)
+        bands[bandName(b)] = {{"rmse", e.foveated.bands[b].rmse},
+                              {"mae", e.foveated.bands[b].mae},
+                              {"pixels", e.foveated.bands[b].pixels}};
+      row["errors"][kReferenceNames[k]] = {{"rmse", e.global.rmse},
+                                           {"mae", e.global.mae},
+                                           {"max_abs", e.global.maxAbs},
+                                           {"psnr_db", jsonNumber(e.global.psnrDb)},
+                                           {"ssim", e.global.ssim},
+                                           {"whitespot_rmse", e.foveated.whiteSpotRmse},
+                                           {"whitespot_max_abs", e.foveated.whiteSpotMaxAbs},
+                                           {"whitespot_pixels", e.foveated.whiteSpotPixels},
+                                           {"visible_rmse", e.foveated.visibleRmse},
+                                           {"bands", bands}};
+    }
+    list.push_back(row);
+  }
+  return j;
+}
+
+std::string report(const std::vector<BenchRow>& rows, const BenchMeta& meta) {
+  std::ostringstream out;
+  out << "# fovea bench report\n\n"
+      << "- context: " << meta.context << "\n- timing: " << meta.timingMode << " (median of "
+      << meta.frames << " frames after " << meta.warmup
+      << " warm-up frames, all methods interleaved in one process)\n"
+      << "- ground truth: ray-traced AO, " << meta.rays << " rays per pixel (Embree)\n"
+      << "- command: `" << meta.command << "`\n";
+  if (!meta.complete) out << "- **interrupted**: only the finished configurations are here\n";
+  out << "\nRatios are full-frame 32-sample SSAO's time divided by the method's (> 1: faster). "
+         "The paper reports frame-rate ratios of 1.59× (Sibenik) and 1.56× (dragon) for "
+         "GD-SSAO against full 32-sample SSAO on a GPU. Errors are RMSE of the blurred AO "
+         "(docs/metrics.md); *white spot* is the RMSE where N(E) = Nmax, *visible* the RMSE "
+         "after low-pass filtering at fc(E).\n";
+  std::map<std::string, std::vector<const BenchRow*>> groups;
+  std::vector<std::string> order;
+  for (const auto& r : rows) {
+    std::ostringstream key;
+    key << r.scene << ", camera " << r.camera << ", " << r.width << "x" << r.height << ", gaze "
+        << r.gaze << " (" << number(r.gazeX, 5) << ", " << number(r.gazeY, 5) << ")";
+    if (!groups.count(key.str())) order.push_back(key.str());
+    groups[key.str()].push_back(&r);
+  }
+  for (const auto& key : order) {
+    out << "\n## " << key << "\n\n"
+        << "| method | mean N | AO ms | frame ms | AO ratio | frame ratio | paper | "
+           "err vs full32 | white spot vs full32 | visible vs full32 | err vs ssao512 | "
+           "err vs ray-traced | visible vs ray-traced | SSIM vs ray-traced |\n"
+        << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const BenchRow* r : groups[key]) {
+      const bool paperRow = r->method == "gaze" && r->scale == 1.0;
+      const std::string paper =
+          paperRow ? (r->scene.find("dragon") != std::string::npos ? "1.56" : "1.59") : "";
+      out << "| " << r->label() << " | " << number(r->meanSamples, 4) << " | " << number(r->aoMs, 4)
+          << " | " << number(r->frameMs, 4) << " | " << number(r->aoRatio, 3) << " | "
+          << number(r->frameRatio, 3) << " | " << paper << " | "
+          << number(r->errors[0].global.rmse, 3) << " | "
+          << number(r->errors[0].foveated.whiteSpotRmse, 3) << " | "
+          << number(r->errors[0].foveated.visibleRmse, 3) << " | "
+          << number(r->errors[1].global.rmse, 3) << " | " << number(r->errors[2].global.rmse, 3)
+          << " | " << number(r->errors[2].foveated.visibleRmse, 3) << " | "
+          << number(r->errors[2].global.ssim, 4) << " |\n";
+    }
+  }
+  out << "\nPlots (tools/plot_bench.py): `plots/error_vs_time_*.png` (error against AO-pass "
+         "time, one curve per method, for each error measure), `images/*roi.png` (the region "
+         "of interest), `plots/crops_*.png` (AO at the fovea and in the periphery).\n";
+  return out.str();
+}
+
+}  // namespace
+
+std::string BenchRow::label() const {
+  if (method == "full") return "full-" + std::to_string(samples);
+  return "gaze-s" + number(scale, 3);
+}
+
+core::Result<void> writeBenchResults(const std::filesystem::path& dir,
+                                     const std::vector<BenchRow>& rows, const BenchMeta& meta) {
+  if (auto ok = core::writeFileAtomic(dir / "results.csv", csv(rows)); !ok) return ok;
+  if (auto ok = core::writeFileAtomic(dir / "results.json", json(rows, meta).dump(1)); !ok)
+    return ok;
+  return core::writeFileAtomic(dir / "report.md", report(rows, meta));
+}
+
+}  // namespace fovea::tools

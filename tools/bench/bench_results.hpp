@@ -1,0 +1,55 @@
+#pragma once
+// One row per (scene, camera, resolution, gaze, method) of `fovea bench`,
+// and the files made from them: results.csv, results.json, report.md. Each
+// file is rewritten whole and atomically after every configuration, so an
+// interrupted run keeps the finished rows.
+#include <array>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "engine/core/result.hpp"
+#include "engine/image/metrics.hpp"
+#include "engine/reference/foveated_metrics.hpp"
+
+namespace fovea::tools {
+
+// Errors of one AO image against one reference.
+struct ErrorSet {
+  image::ErrorMeasures global;
+  reference::FoveatedErrors foveated;
+};
+
+inline constexpr std::array<const char*, 3> kReferenceNames{"full32", "ssao512", "raytraced"};
+
+struct BenchRow {
+  std::string scene;
+  int camera = 0;
+  int width = 0, height = 0;
+  std::string gaze;  // "center", "corner-tl", ...
+  double gazeX = 0.0, gazeY = 0.0;
+  std::string method;  // "full" or "gaze"
+  int samples = 0;     // full: n; gaze: Nmax
+  double scale = 0.0;  // gaze: s
+  double meanSamples = 0.0;
+  double ssaoMs = 0.0, blurMs = 0.0, aoMs = 0.0, frameMs = 0.0;  // medians
+  double aoRatio = 0.0, frameRatio = 0.0;                        // full-32's time / this one's
+  int frames = 0;
+  std::string timingMode;
+  std::array<ErrorSet, kReferenceNames.size()> errors{};
+
+  std::string label() const;  // "full-32", "gaze-s1.5"
+};
+
+struct BenchMeta {
+  std::string context;     // GL renderer and version
+  std::string timingMode;  // fenced or GPU queries
+  int frames = 0, warmup = 0, rays = 0;
+  std::string command;
+  bool complete = true;  // false when interrupted
+};
+
+core::Result<void> writeBenchResults(const std::filesystem::path& dir,
+                                     const std::vector<BenchRow>& rows, const BenchMeta& meta);
+
+}  // namespace fovea::tools
