@@ -54,6 +54,14 @@ core::Result<void> render(const cli::Args& args) {
   if (!outArg) return core::fail("--out FILE.png is required");
   auto res = cli::parseSize(args.valueOr("res", "1280x720"), "--res");
   if (!res) return std::unexpected(res.error());
+  // --width W --height H, as issue 4 spells it, override --res.
+  const auto width = args.value("width"), height = args.value("height");
+  if (width.has_value() != height.has_value())
+    return core::fail("--width and --height go together");
+  if (width) {
+    res = cli::parseSize(*width + "x" + *height, "--width/--height");
+    if (!res) return std::unexpected(res.error());
+  }
 
   passes::DeferredFrameSettings settings;
   const std::string aoText = args.valueOr("ao", "full");
