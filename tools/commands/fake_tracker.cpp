@@ -40,8 +40,7 @@ core::Result<int> listenLoopback(int port, Fd& listener) {
   address.sin_port = htons(static_cast<uint16_t>(port));
   if (::bind(listener.fd, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0 ||
       ::listen(listener.fd, 4) != 0)
-    return core::fail("cannot listen on 127.0.0.1:", port, ": ",
-                      std::strerror(errno));
+    return core::fail("cannot listen on 127.0.0.1:", port, ": ", std::strerror(errno));
   socklen_t length = sizeof address;
   ::getsockname(listener.fd, reinterpret_cast<sockaddr*>(&address), &length);
   return int(ntohs(address.sin_port));

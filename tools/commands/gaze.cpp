@@ -30,8 +30,7 @@ core::Result<double> positiveNumber(const std::string& text, const char* option)
 core::Result<int> positiveInt(const std::string& text, const char* option) {
   auto value = positiveNumber(text, option);
   if (!value || *value != double(int(*value)))
-    return core::fail("--", option, ": expected a positive whole number, found \"",
-                      text, "\"");
+    return core::fail("--", option, ": expected a positive whole number, found \"", text, "\"");
   return int(*value);
 }
 

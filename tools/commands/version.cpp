@@ -6,7 +6,8 @@
 namespace {
 
 int runVersion(const fovea::cli::Args& args) {
-  if (auto used = args.checkAllUsed(); !used) return fovea::cli::reportError("version", used.error());
+  if (auto used = args.checkAllUsed(); !used)
+    return fovea::cli::reportError("version", used.error());
   std::printf("fovea 0.1.0\n");
   return 0;
 }
