@@ -1,0 +1,24 @@
+# fovea-walk: the walkthrough game (window) and its headless tour. The game's
+# logic lives in fovea_game so the unit tests link it without a main().
+add_library(fovea_game STATIC
+  camera_director.cpp
+  cathedral_props.cpp
+  collision_mesh.cpp
+  dwell_objective.cpp
+  frame_renderer.cpp
+  gaze_input.cpp
+  headless_tour.cpp
+  input_script.cpp
+  screenshot.cpp
+  tour_report.cpp
+  walk_options.cpp
+  walk_scene.cpp
+  walker.cpp
+  windowed_game.cpp
+  # The fovea CLI's argument parser, shared rather than written twice.
+  ${PROJECT_SOURCE_DIR}/tools/cli.cpp)
+target_include_directories(fovea_game PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(fovea_game PUBLIC fovea::engine glfw PRIVATE fovea_warnings)
+
+add_executable(fovea-walk main.cpp)
+target_link_libraries(fovea-walk PRIVATE fovea_game fovea_warnings)

@@ -1,0 +1,84 @@
+#include "game/frame_renderer.hpp"
+
+#include "engine/foveation/sample_budget.hpp"
+#include "engine/passes/foveation_views.hpp"
+#include "engine/scene/camera.hpp"
+
+namespace fovea::game {
+
+const char* walkViewName(WalkView view) {
+  switch (view) {
+    case WalkView::final: return "final";
+    case WalkView::ao: return "ao";
+    case WalkView::roi: return "roi";
+    case WalkView::samples: return "samples";
+  }
+  return "?";
+}
+
+core::Result<RenderedFrame> FrameRenderer::render(WalkScene& scene, const FrameView& view,
+                                                  passes::DeferredFrameSettings settings,
+                                                  graph::Executor& executor) {
+  if (view.size.x <= 0 || view.size.y <= 0)
+    return core::fail("frame size ", view.size.x, "x", view.size.y, ": nothing to render");
+  const glm::mat4 viewMatrix = glm::inverse(view.pose.world());
+  const float aspect = static_cast<float>(view.size.x) / static_cast<float>(view.size.y);
+  const glm::mat4 projection =
+      scene::reversedZInfinitePerspective(view.verticalFovRad, aspect, view.nearM);
+  const passes::SceneLights lights = passes::collectSceneLights(scene.world, viewMatrix);
+  settings.gbuffer.useTextures = scene.description.features.textured;
+  settings.lighting.specular = scene.description.features.specular;
+  // The foveation views show the gaze budget; outside gaze mode they show the AO.
+  const bool gaze = settings.ao.mode == passes::AoMode::gaze;
+  if (view.view == WalkView::ao || (!gaze && view.view != WalkView::final))
+    settings.composite.view = passes::CompositeView::ao;
+  if (settings.ao.mode == passes::AoMode::off)
+    settings.composite.view = passes::CompositeView::final;
+
+  graph_ = std::make_unique<graph::RenderGraph>(view.size);
+  passes::GBufferInputs inputs{scene.world, scene.assets, meshes_,
+                               textures_,   viewMatrix,   projection};
+  auto added = passes::addDeferredFrame(*graph_, shaders_, inputs, lights, settings);
+  if (!added) return std::unexpected(added.error());
+  RenderedFrame frame{nullptr, *added};
+  graph::Texture shown = added->display;
+  if (gaze && view.view == WalkView::roi) {
+    auto mask = passes::addRoiMaskPass(*graph_, shaders_, added->budget);
+    if (!mask) return std::unexpected(mask.error());
+    shown = *mask;
+  } else if (gaze && view.view == WalkView::samples) {
+    const auto& f = settings.ao.foveation;
+    auto heat =
+        passes::addSampleHeatMapPass(*graph_, shaders_, added->samples, f.minSamples, f.maxSamples);
+    if (!heat) return std::unexpected(heat.error());
+    shown = *heat;
+  }
+  if (view.showGaze) {
+    auto overlaid = passes::addGazeOverlayPass(*graph_, shaders_, shown, settings.gaze.gazePx);
+    if (!overlaid) return std::unexpected(overlaid.error());
+    shown = *overlaid;
+  }
+  frame.outputs.display = shown;
+  graph_->markOutput(shown);
+  if (auto compiled = graph_->compile(executor.limits()); !compiled)
+    return std::unexpected(compiled.error());
+  if (auto executed = graph_->execute(executor); !executed)
+    return std::unexpected(executed.error());
+  frame.display = &graph_->outputTexture(shown);
+  return frame;
+}
+
+double meanSamplesPerPixel(const RenderedFrame& frame, const passes::GdSsaoSettings& ao,
+                           glm::ivec2 size) {
+  switch (frame.outputs.effectiveAo) {
+    case passes::AoMode::off: return 0.0;
+    case passes::AoMode::full: return ao.foveation.maxSamples;
+    case passes::AoMode::gaze: break;
+  }
+  const auto counts = foveation::sampleCountMap(frame.outputs.budget, size.x, size.y);
+  double sum = 0.0;
+  for (auto n : counts) sum += n;
+  return counts.empty() ? 0.0 : sum / static_cast<double>(counts.size());
+}
+
+}  // namespace fovea::game

@@ -1,0 +1,58 @@
+#pragma once
+// One frame of the walkthrough through the render graph: the deferred frame
+// with GD-SSAO from a camera pose, plus the foveation debug views and the
+// gaze cursor. Shared by the window and the headless tour so both draw the
+// same picture. The GPU meshes, textures and shader programs live here and
+// outlive each frame's graph.
+#include <memory>
+
+#include "engine/anim/camera_pose.hpp"
+#include "engine/core/result.hpp"
+#include "engine/gpu/program.hpp"
+#include "engine/gpu/texture.hpp"
+#include "engine/graph/executor.hpp"
+#include "engine/graph/render_graph.hpp"
+#include "engine/passes/composite_frame.hpp"
+#include "engine/passes/gbuffer_textures.hpp"
+#include "engine/scene/gpu_mesh.hpp"
+#include "game/walk_scene.hpp"
+
+namespace fovea::game {
+
+// What the frame shows: the composite's views plus the foveation model's.
+enum class WalkView { final, ao, roi, samples };
+const char* walkViewName(WalkView view);
+
+struct FrameView {
+  anim::CameraPose pose;
+  float verticalFovRad = 1.0471976f;
+  float nearM = 0.05f;
+  glm::ivec2 size{1280, 720};
+  WalkView view = WalkView::final;
+  bool showGaze = false;
+};
+
+struct RenderedFrame {
+  const gpu::Texture2D* display = nullptr;  // RGBA8, bottom row first (GL)
+  passes::DeferredFrameOutputs outputs;
+};
+
+class FrameRenderer {
+ public:
+  // Builds, compiles and executes the frame's graph on `executor`.
+  core::Result<RenderedFrame> render(WalkScene& scene, const FrameView& view,
+                                     passes::DeferredFrameSettings settings,
+                                     graph::Executor& executor);
+
+ private:
+  scene::GpuMeshRegistry meshes_;
+  passes::GBufferTextureRegistry textures_;
+  gpu::ShaderLibrary shaders_;
+  std::unique_ptr<graph::RenderGraph> graph_;  // kept until the next frame: owns the display
+};
+
+// Mean AO samples per pixel of a gaze-mode frame (Nmax everywhere in full mode, 0 off).
+double meanSamplesPerPixel(const RenderedFrame& frame, const passes::GdSsaoSettings& ao,
+                           glm::ivec2 size);
+
+}  // namespace fovea::game

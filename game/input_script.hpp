@@ -1,0 +1,50 @@
+#pragma once
+// Scripted input for the window (tests, demos): one command per line,
+//   <frame> hold KEY | release KEY | press KEY | screenshot PATH | minimise N | quit
+// `minimise N` makes the next N frames see a 0 × 0 framebuffer (what an
+// iconified window reports; Xvfb has no window manager to iconify with).
+// `press` holds the key for that one frame. Frames count from 0 and must
+// not decrease; '#' starts a comment. KEY is a name from keyNames()
+// (W, SHIFT, 1, M, F11, ...). While a script runs the frame time is a fixed
+// 1/30 s, so the same script walks the same path on every machine.
+#include <filesystem>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "engine/core/result.hpp"
+
+namespace fovea::game {
+
+struct ScriptCommand {
+  enum class Kind { hold, release, press, screenshot, minimise, quit };
+  int frame = 0;
+  Kind kind = Kind::hold;
+  int key = 0;           // GLFW key code (hold, release, press)
+  std::string argument;  // screenshot path
+  int frames = 0;        // minimise
+};
+
+// Key names the scripts and the help overlay use, and their GLFW codes.
+int keyFromName(const std::string& name);  // −1 when unknown
+std::string keyNames();
+
+core::Result<std::vector<ScriptCommand>> parseInputScript(const std::string& text,
+                                                          const std::string& source);
+core::Result<std::vector<ScriptCommand>> loadInputScript(const std::filesystem::path& file);
+
+// Plays the commands frame by frame: the keys held now, and what else is due.
+class InputScript {
+ public:
+  explicit InputScript(std::vector<ScriptCommand> commands) : commands_(std::move(commands)) {}
+  // Advances to `frame`; returns the screenshot and quit commands due then.
+  std::vector<ScriptCommand> advance(int frame);
+  bool keyDown(int key) const { return held_.count(key) || pressed_.count(key); }
+
+ private:
+  std::vector<ScriptCommand> commands_;
+  std::size_t next_ = 0;
+  std::set<int> held_, pressed_;
+};
+
+}  // namespace fovea::game

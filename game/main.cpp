@@ -1,0 +1,25 @@
+// fovea-walk: the walkthrough. A window to walk the cathedral with gaze-
+// dependent AO, or (--headless) a camera path rendered through EGL with a
+// per-frame CSV and a gaze / full summary. See docs/game.md.
+#include <cstdio>
+
+#include "engine/core/log.hpp"
+#include "game/headless_tour.hpp"
+#include "game/walk_options.hpp"
+#include "game/windowed_game.hpp"
+
+int main(int argc, char** argv) {
+  using namespace fovea;
+  auto options = game::parseWalkOptions(argc, argv);
+  if (!options) {
+    std::fprintf(stderr, "fovea-walk: %s\n", options.error().message.c_str());
+    return 2;
+  }
+  const auto done =
+      options->headless ? game::runHeadlessTour(*options) : game::runWindowedGame(*options);
+  if (!done) {
+    std::fprintf(stderr, "fovea-walk: %s\n", done.error().message.c_str());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,98 @@
+#include "game/tour_report.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <sstream>
+
+namespace fovea::game {
+namespace {
+
+double median(std::vector<double> values) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  const std::size_t mid = values.size() / 2;
+  return values.size() % 2 ? values[mid] : 0.5 * (values[mid - 1] + values[mid]);
+}
+
+std::string number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4f", value);
+  return text;
+}
+
+}  // namespace
+
+std::optional<double> aoPassMs(const gpu::FrameTimings& timings) { return timings.passMs("ssao"); }
+
+std::string tourCsv(const std::vector<TourRow>& rows) {
+  std::ostringstream out;
+  out << "frame,time_s,mode,gaze_x,gaze_y,gaze_valid,mean_samples,ao_ms,frame_ms,passes\n";
+  for (const TourRow& row : rows) {
+    out << row.frame << ',' << number(row.timeSec) << ',' << passes::aoModeName(row.mode) << ','
+        << number(row.gazePx.x) << ',' << number(row.gazePx.y) << ',' << (row.gazeValid ? 1 : 0)
+        << ',' << number(row.meanSamples) << ',';
+    if (row.timings) {
+      const auto ao = aoPassMs(*row.timings);
+      out << (ao ? number(*ao) : "") << ',' << number(row.timings->totalMs()) << ',';
+      for (std::size_t i = 0; i < row.timings->passes.size(); ++i)
+        out << (i ? ";" : "") << row.timings->passes[i].name << '='
+            << number(row.timings->passes[i].milliseconds);
+    } else {
+      out << ",,";
+    }
+    out << '\n';
+  }
+  return out.str();
+}
+
+TourSummary summariseTour(const std::vector<TourRow>& rows) {
+  std::map<int, const TourRow*> full, gaze;
+  double samplesSum = 0.0;
+  int gazeRows = 0;
+  TourSummary summary;
+  for (const TourRow& row : rows) {
+    if (row.mode == passes::AoMode::gaze) {
+      samplesSum += row.meanSamples;
+      ++gazeRows;
+    }
+    if (row.mode == passes::AoMode::full) summary.samplesFull = row.meanSamples;
+    if (!row.timings) continue;
+    summary.timingMode = gpu::timingModeName(row.timings->mode);
+    (row.mode == passes::AoMode::gaze ? gaze : full)[row.frame] = &row;
+  }
+  summary.meanSamplesGaze = gazeRows ? samplesSum / gazeRows : 0.0;
+  std::vector<double> aoFull, aoGaze, frameFull, frameGaze;
+  for (const auto& [frame, g] : gaze) {
+    const auto f = full.find(frame);
+    if (f == full.end()) continue;
+    const auto aoG = aoPassMs(*g->timings), aoF = aoPassMs(*f->second->timings);
+    if (!aoG || !aoF) continue;
+    aoGaze.push_back(*aoG);
+    aoFull.push_back(*aoF);
+    frameGaze.push_back(g->timings->totalMs());
+    frameFull.push_back(f->second->timings->totalMs());
+  }
+  summary.timedPairs = static_cast<int>(aoGaze.size());
+  summary.aoMsFull = median(aoFull);
+  summary.aoMsGaze = median(aoGaze);
+  summary.frameMsFull = median(frameFull);
+  summary.frameMsGaze = median(frameGaze);
+  return summary;
+}
+
+std::string describeSummary(const TourSummary& s, const std::string& header) {
+  char text[1024];
+  std::snprintf(text, sizeof text,
+                "%s\n"
+                "timed frame pairs: %d (timing mode: %s; medians)\n"
+                "AO pass:  full %.3f ms, gaze %.3f ms, ratio gaze/full %.3f\n"
+                "frame:    full %.3f ms, gaze %.3f ms, ratio gaze/full %.3f\n"
+                "samples per pixel: full %.2f, gaze %.2f (mean)\n",
+                header.c_str(), s.timedPairs, s.timingMode.empty() ? "-" : s.timingMode.c_str(),
+                s.aoMsFull, s.aoMsGaze, s.aoRatio(), s.frameMsFull, s.frameMsGaze, s.frameRatio(),
+                s.samplesFull, s.meanSamplesGaze);
+  return text;
+}
+
+}  // namespace fovea::game

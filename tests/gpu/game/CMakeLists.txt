@@ -1,0 +1,27 @@
+# fovea-walk in a real window under Xvfb with scripted input: walking,
+# switching cameras, a minimised (0 x 0) stretch, AO modes, screenshots.
+# The test binary runs fovea-walk itself, then checks the screenshots.
+add_executable(game_window_tests game_window_test.cpp)
+target_link_libraries(game_window_tests PRIVATE fovea::engine fovea_warnings GTest::gtest
+                                                GTest::gtest_main)
+target_include_directories(game_window_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(game_window_tests PRIVATE
+  FOVEA_WALK_EXE="$<TARGET_FILE:fovea-walk>"
+  FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  FOVEA_BUILD_DIR="${CMAKE_BINARY_DIR}")
+add_dependencies(game_window_tests fovea-walk)
+find_program(XVFB_RUN xvfb-run REQUIRED)
+add_test(NAME fovea_walk_under_xvfb
+         COMMAND ${XVFB_RUN} --auto-servernum --server-args=-screen\ 0\ 640x480x24
+                 $<TARGET_FILE:game_window_tests>)
+set_tests_properties(fovea_walk_under_xvfb PROPERTIES LABELS "gpu;window" TIMEOUT 180)
+
+# The headless tour through EGL: 4 frames of the "tour" path at 96x54, the
+# CSV and the summary with its gaze / full ratios.
+add_test(NAME fovea_walk_headless_tour
+         COMMAND fovea-walk --headless --camera tour --gaze synthetic --frames 4 --width 96
+                 --height 54 --every 2 --out ${CMAKE_CURRENT_BINARY_DIR}/headless_tour
+                 --scene ${PROJECT_SOURCE_DIR}/assets/scenes/cathedral.json
+                 --build-dir ${CMAKE_BINARY_DIR})
+set_tests_properties(fovea_walk_headless_tour PROPERTIES LABELS gpu TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "AO pass: +full [0-9.]+ ms, gaze [0-9.]+ ms, ratio gaze/full [0-9.]+.*wrote 6 PNG frames")

@@ -1,0 +1,8 @@
+fovea_add_gtest(game_tests LABEL unit SOURCES
+  camera_director_test.cpp
+  collision_mesh_test.cpp
+  dwell_objective_test.cpp
+  input_script_test.cpp
+  tour_report_test.cpp
+  walker_test.cpp
+  LIBS fovea_game)
