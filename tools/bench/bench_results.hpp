@@ -36,6 +36,9 @@ struct BenchRow {
   double aoRatio = 0.0, frameRatio = 0.0;                        // full-32's time / this one's
   int frames = 0;
   std::string timingMode;
+  // RMSE against full-32 inside the white spot before the blur (exactly 0:
+  // the same samples); after the blur, neighbours from outside leak in.
+  double whiteSpotRawRmse = 0.0;
   std::array<ErrorSet, kReferenceNames.size()> errors{};
 
   std::string label() const;  // "full-32", "gaze-s1.5"

@@ -83,7 +83,8 @@ struct Variant {
   std::unique_ptr<graph::Executor> executor;
   std::vector<double> ssaoMs, blurMs, frameMs;
   std::uint64_t lastFrame = 0;
-  std::vector<float> ao;  // top row first
+  std::vector<float> ao;     // blurred, top row first
+  std::vector<float> aoRaw;  // before the blur: bit-identical to full-32 in the white spot
   foveation::SampleBudget budget;
 };
 
@@ -140,6 +141,7 @@ core::Result<Options> parseOptions(const cli::Args& args) {
   }
   o.cameras = args.valueOr("cameras", "all");
   o.gaze = args.valueOr("gaze", "center");
+  if (auto gazes = parseGazes(o.gaze, {1, 1}); !gazes) return std::unexpected(gazes.error());
   auto frames = wholeNumber(args, "frames", o.frames);
   auto warmup = args.value("warmup") == std::optional<std::string>("0")
                     ? core::Result<int>(0)
@@ -161,14 +163,21 @@ std::vector<Variant> makeVariants(const passes::DeferredFrameSettings& base,
                                   const gpu::ContextInfo& info) {
   std::vector<Variant> variants;
   for (int n : kFullSamples) {
-    Variant v{"full", n, 0.0, base, {}, {}, {}, {}, 0, {}, {}};
+    Variant v;
+    v.method = "full";
+    v.samples = n;
+    v.settings = base;
     v.settings.ao.mode = passes::AoMode::full;
     v.settings.ao.foveation.maxSamples = n;
     v.settings.ao.foveation.minSamples = std::min(v.settings.ao.foveation.minSamples, n);
     variants.push_back(std::move(v));
   }
   for (double s : kGazeScales) {
-    Variant v{"gaze", kReferenceSamples, s, base, {}, {}, {}, {}, 0, {}, {}};
+    Variant v;
+    v.method = "gaze";
+    v.samples = kReferenceSamples;
+    v.scale = s;
+    v.settings = base;
     v.settings.ao.mode = passes::AoMode::gaze;
     v.settings.ao.foveation.maxSamples = kReferenceSamples;
     v.settings.ao.foveation.scale = s;
@@ -334,7 +343,10 @@ class Bench {
     auto outputs = passes::addDeferredFrame(frame, shaders_, inputs, lights, v.settings);
     if (!outputs) return std::unexpected(outputs.error());
     frame.markOutput(outputs->display);
-    if (readBack) frame.markOutput(outputs->ao);
+    if (readBack) {
+      frame.markOutput(outputs->ao);
+      frame.markOutput(outputs->aoRaw);
+    }
     if (auto ok = frame.compile(v.executor->limits()); !ok) return ok;
     if (auto ok = frame.execute(*v.executor); !ok) return ok;
     const gpu::FrameTimings& t = v.executor->timings();
@@ -346,6 +358,8 @@ class Bench {
     }
     if (readBack) {
       v.ao = flipRows(frame.outputTexture(outputs->ao).readFloats(), setup.size.x, setup.size.y);
+      v.aoRaw =
+          flipRows(frame.outputTexture(outputs->aoRaw).readFloats(), setup.size.x, setup.size.y);
       v.budget = outputs->budget;
     }
     return {};
@@ -407,6 +421,8 @@ class Bench {
       row.frameRatio = row.frameMs > 0.0 ? fullFrame / row.frameMs : 0.0;
       row.frames = static_cast<int>(v.frameMs.size());
       row.timingMode = meta_.timingMode;
+      row.whiteSpotRawRmse =
+          image::rmse({size.x, size.y, v.aoRaw}, {size.x, size.y, full32->aoRaw}, mask);
       const image::GrayView mine{size.x, size.y, v.ao};
       for (std::size_t r = 0; r < refs.size(); ++r) {
         const image::GrayView ref{size.x, size.y, *refs[r]};
@@ -422,10 +438,11 @@ class Bench {
     const BenchRow& p = rows_[rows_.size() - kGazeScales.size()];
     std::printf(
         "  %s: full-32 AO %.2f ms, frame %.2f ms; GD-SSAO s=1: mean N %.2f, AO ratio %.2f, frame "
-        "ratio %.2f; RMSE vs full-32 %.4f (white spot %.2g), vs ray-traced %.4f (full-32: "
-        "%.4f)\n",
+        "ratio %.2f; RMSE vs full-32 %.4f (white spot %.2g, raw %.2g), vs ray-traced %.4f "
+        "(full-32: %.4f)\n",
         gaze.name.c_str(), fullAo, fullFrame, p.meanSamples, p.aoRatio, p.frameRatio,
-        p.errors[0].global.rmse, p.errors[0].foveated.whiteSpotRmse, p.errors[2].global.rmse,
+        p.errors[0].global.rmse, p.errors[0].foveated.whiteSpotRmse, p.whiteSpotRawRmse,
+        p.errors[2].global.rmse,
         rows_[rows_.size() - kGazeScales.size() - 3].errors[2].global.rmse);
     if (auto ok = writeBenchResults(o_.out, rows_, meta_); !ok)
       std::fprintf(stderr, "fovea bench: %s\n", ok.error().message.c_str());
@@ -441,6 +458,7 @@ class Bench {
 };
 
 core::Result<int> bench(const cli::Args& args, const std::string& command) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress lines reach a log as they happen
   auto options = parseOptions(args);
   if (!options) return std::unexpected(options.error());
   options->command = command;

@@ -1,0 +1,23 @@
+#!/bin/sh
+# Runs `fovea bench` (arguments after the output folder) and checks that it
+# wrote every file it promises. Times are never checked: they vary.
+set -eu
+out="$1"
+shift
+rm -rf "$out"
+"$@" --out "$out"
+for f in results.csv results.json report.md; do
+  test -s "$out/$f" || { echo "missing $out/$f"; exit 1; }
+done
+# 11 methods (full n = 2..64, GD-SSAO s = 1, 1.5, 2) + the header.
+rows=$(wc -l < "$out/results.csv")
+test "$rows" -eq 12 || { echo "results.csv has $rows lines, expected 12"; exit 1; }
+grep -q '| gaze-s1 |' "$out/report.md" || { echo "report.md has no GD-SSAO row"; exit 1; }
+for f in raytraced ssao512 center_roi center_full-32 center_gaze-s1; do
+  ls "$out"/images/*_"$f".png > /dev/null || { echo "missing image *_$f.png"; exit 1; }
+done
+# Plots only where Debian's matplotlib is installed (tools/setup.sh installs it).
+if /usr/bin/python3 -c 'import matplotlib' 2> /dev/null; then
+  ls "$out"/plots/error_vs_time_*.png "$out"/plots/crops_*.png > /dev/null
+fi
+echo "bench output complete"

@@ -1,0 +1,142 @@
+#!/usr/bin/python3
+"""Plots for `fovea bench` (docs/bench.md): reads DIR/results.json and the AO
+images in DIR/images, writes DIR/plots/:
+
+  error_vs_time_<config>.png  error against AO-pass time, one curve per method
+                              (full-frame SSAO n = 2..64, GD-SSAO s = 1, 1.5, 2),
+                              one panel per error measure
+  crops_<config>.png          AO at the fovea and in the periphery, per method
+                              and reference, beside the region of interest
+
+Run with Debian's matplotlib: /usr/bin/python3 tools/plot_bench.py DIR
+"""
+import json
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")  # headless: no display here
+import matplotlib.image as mpimg  # noqa: E402
+import matplotlib.pyplot as plt  # noqa: E402
+
+MEASURES = [
+    ("full32", "rmse", "RMSE vs full-32 SSAO"),
+    ("ssao512", "rmse", "RMSE vs 512-sample SSAO"),
+    ("raytraced", "rmse", "RMSE vs ray-traced AO"),
+    ("raytraced", "visible_rmse", "visible RMSE vs ray-traced"),
+    ("full32", "visible_rmse", "visible RMSE vs full-32"),
+    ("raytraced", "ssim", "SSIM vs ray-traced (higher is better)"),
+]
+
+
+def save(fig, path):
+    """Written whole or not at all: a temporary beside the target, renamed."""
+    tmp = path + ".tmp"
+    fig.savefig(tmp, dpi=90, format="png")
+    os.replace(tmp, path)
+    plt.close(fig)
+
+
+def config_key(row):
+    return (row["scene"], row["camera"], row["width"], row["height"], row["gaze"])
+
+
+def config_tag(key):
+    scene, camera, width, height, gaze = key
+    return f"{scene}_cam{camera}_{width}x{height}_{gaze}"
+
+
+def plot_errors(key, rows, out_dir):
+    fig, axes = plt.subplots(2, 3, figsize=(15, 8))
+    for ax, (ref, measure, title) in zip(axes.flat, MEASURES):
+        for method, style in (("full", "o-"), ("gaze", "s-")):
+            chosen = [r for r in rows if r["method"] == method]
+            chosen.sort(key=lambda r: r["ao_ms"])
+            xs = [r["ao_ms"] for r in chosen]
+            ys = [r["errors"][ref][measure] for r in chosen]
+            name = "full-frame SSAO (n)" if method == "full" else "GD-SSAO (s)"
+            ax.plot(xs, ys, style, label=name)
+            for r, x, y in zip(chosen, xs, ys):
+                text = str(r["samples"]) if method == "full" else f"s={r['scale']:g}"
+                ax.annotate(text, (x, y), textcoords="offset points", xytext=(4, 4), fontsize=7)
+        ax.set_title(title, fontsize=10)
+        ax.set_xlabel("AO pass + blur, median ms")
+        ax.grid(True, alpha=0.3)
+    axes.flat[0].legend(fontsize=8)
+    timing = rows[0]["timing"]
+    fig.suptitle(f"{config_tag(key)}: error against AO time ({timing})", fontsize=11)
+    fig.tight_layout()
+    path = os.path.join(out_dir, f"error_vs_time_{config_tag(key)}.png")
+    save(fig, path)
+    return path
+
+
+def plot_crops(key, rows, image_dir, out_dir):
+    scene, camera, width, height, gaze = key
+    tag = config_tag(key)
+    view_tag = f"{scene}_cam{camera}_{width}x{height}"
+    gx, gy = rows[0]["gaze_px"]
+    # The periphery crop: the corner farthest from the gaze.
+    px = width * (0.1 if gx > width / 2 else 0.9)
+    py = height * (0.1 if gy > height / 2 else 0.9)
+    half = max(8, height // 10)
+    sources = [
+        ("full-32", f"{tag}_full-32.png"),
+        ("GD-SSAO s=1", f"{tag}_gaze-s1.png"),
+        ("full-8", f"{tag}_full-8.png"),
+        ("SSAO 512", f"{view_tag}_ssao512.png"),
+        ("ray-traced", f"{view_tag}_raytraced.png"),
+    ]
+    sources = [(n, os.path.join(image_dir, f)) for n, f in sources
+               if os.path.exists(os.path.join(image_dir, f))]
+    roi = os.path.join(image_dir, f"{tag}_roi.png")
+    fig, axes = plt.subplots(2, len(sources) + 1, figsize=(3 * (len(sources) + 1), 6.4))
+
+    def crop(img, cx, cy):
+        x0 = int(min(max(cx - half, 0), width - 2 * half))
+        y0 = int(min(max(cy - half, 0), height - 2 * half))
+        return img[y0:y0 + 2 * half, x0:x0 + 2 * half]
+
+    for col, (name, path) in enumerate(sources):
+        img = mpimg.imread(path)
+        for row, (cx, cy, where) in enumerate(((gx, gy, "fovea"), (px, py, "periphery"))):
+            ax = axes[row][col]
+            ax.imshow(crop(img, cx, cy), cmap="gray", vmin=0, vmax=1, interpolation="nearest")
+            ax.set_title(f"{name}, {where}", fontsize=8)
+            ax.axis("off")
+    if os.path.exists(roi):
+        axes[0][-1].imshow(mpimg.imread(roi), cmap="gray", vmin=0, vmax=1)
+        axes[0][-1].plot([gx], [gy], "r+")
+        axes[0][-1].set_title("N(E)/Nmax (s=1), gaze +", fontsize=8)
+    axes[0][-1].axis("off")
+    axes[1][-1].axis("off")
+    fig.suptitle(f"{tag}: AO crops ({2 * half}x{2 * half} px)", fontsize=10)
+    fig.tight_layout()
+    path = os.path.join(out_dir, f"crops_{tag}.png")
+    save(fig, path)
+    return path
+
+
+def main():
+    if len(sys.argv) != 2:
+        print("usage: plot_bench.py DIR (a fovea bench output folder)", file=sys.stderr)
+        return 2
+    root = sys.argv[1]
+    with open(os.path.join(root, "results.json"), encoding="utf-8") as f:
+        results = json.load(f)
+    groups = {}
+    for row in results["rows"]:
+        groups.setdefault(config_key(row), []).append(row)
+    out_dir = os.path.join(root, "plots")
+    os.makedirs(out_dir, exist_ok=True)
+    written = []
+    for key, rows in groups.items():
+        written.append(plot_errors(key, rows, out_dir))
+        written.append(plot_crops(key, rows, os.path.join(root, "images"), out_dir))
+    print(f"plot_bench: wrote {len(written)} plots to {out_dir}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
