@@ -8,6 +8,9 @@ images in DIR/images, writes DIR/plots/:
   crops_<config>.png          AO at the fovea and in the periphery, per method
                               and reference, beside the region of interest
 
+and DIR/summary.md, the README's table: full-32 and GD-SSAO (s = 1) per
+configuration, and the full-frame error at GD-SSAO's AO time.
+
 Run with Debian's matplotlib: /usr/bin/python3 tools/plot_bench.py DIR
 """
 import json
@@ -118,6 +121,51 @@ def plot_crops(key, rows, image_dir, out_dir):
     return path
 
 
+def interpolate_at_time(rows, time_ms, ref):
+    """Full-frame SSAO's RMSE against `ref` at `time_ms`, linear between the
+    two sample counts whose AO times bracket it (None outside the range)."""
+    full = sorted((r for r in rows if r["method"] == "full"), key=lambda r: r["ao_ms"])
+    for a, b in zip(full, full[1:]):
+        if a["ao_ms"] <= time_ms <= b["ao_ms"] and b["ao_ms"] > a["ao_ms"]:
+            t = (time_ms - a["ao_ms"]) / (b["ao_ms"] - a["ao_ms"])
+            ea, eb = a["errors"][ref]["rmse"], b["errors"][ref]["rmse"]
+            return ea + t * (eb - ea)
+    return None
+
+
+def fmt(value, digits=3):
+    return "–" if value is None else f"{value:.{digits}g}"
+
+
+def summary(groups, results):
+    lines = [
+        f"Timing: {results['timing_mode']}, median of {results['frames']} frames after "
+        f"{results['warmup']} warm-up, methods interleaved; {results['context']}.",
+        "",
+        "| scene | res | gaze | method | mean N | AO ratio | frame ratio | foveal err vs "
+        "full-32 (raw / blurred) | visible err vs full-32 | err vs ray-traced | "
+        "err vs SSAO-512 | full-frame err vs SSAO-512 at equal AO time |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for key, rows in groups.items():
+        scene, camera, width, height, gaze = key
+        for r in rows:
+            if not (r["label"] == "full-32" or r["label"] == "gaze-s1"):
+                continue
+            e = r["errors"]
+            same_time = interpolate_at_time(rows, r["ao_ms"], "ssao512") \
+                if r["method"] == "gaze" else None
+            method = "full 32" if r["method"] == "full" else "GD-SSAO s=1"
+            lines.append(
+                f"| {scene} (cam {camera}) | {width}x{height} | {gaze} | {method} | "
+                f"{r['mean_samples']:.2f} | {r['ao_ratio']:.2f} | {r['frame_ratio']:.2f} | "
+                f"{fmt(r.get('whitespot_raw_rmse_vs_full32'))} / "
+                f"{fmt(e['full32']['whitespot_rmse'])} | {fmt(e['full32']['visible_rmse'])} | "
+                f"{fmt(e['raytraced']['rmse'])} | {fmt(e['ssao512']['rmse'])} | "
+                f"{fmt(same_time)} |")
+    return "\n".join(lines) + "\n"
+
+
 def main():
     if len(sys.argv) != 2:
         print("usage: plot_bench.py DIR (a fovea bench output folder)", file=sys.stderr)
@@ -134,7 +182,11 @@ def main():
     for key, rows in groups.items():
         written.append(plot_errors(key, rows, out_dir))
         written.append(plot_crops(key, rows, os.path.join(root, "images"), out_dir))
-    print(f"plot_bench: wrote {len(written)} plots to {out_dir}")
+    path = os.path.join(root, "summary.md")
+    with open(path + ".tmp", "w", encoding="utf-8") as f:
+        f.write(summary(groups, results))
+    os.replace(path + ".tmp", path)
+    print(f"plot_bench: wrote {len(written)} plots to {out_dir} and {path}")
     return 0
 
 
