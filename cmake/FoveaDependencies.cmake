@@ -23,3 +23,6 @@ find_package(msgpack CONFIG REQUIRED)
 find_package(ZLIB REQUIRED)
 # Ground-truth AO (engine/reference/ao_raytrace): Embree 3 from libembree-dev.
 find_package(embree 3 REQUIRED)
+# The game's HUD (game/hud.cpp): Dear ImGui from libimgui-dev, whose static
+# library already holds the GLFW and OpenGL 3 backends (headers in backends/).
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)

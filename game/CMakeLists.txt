@@ -7,6 +7,7 @@ add_library(fovea_game STATIC
   dwell_objective.cpp
   frame_renderer.cpp
   gaze_input.cpp
+  hud.cpp
   headless_tour.cpp
   input_script.cpp
   screenshot.cpp
@@ -18,7 +19,7 @@ add_library(fovea_game STATIC
   # The fovea CLI's argument parser, shared rather than written twice.
   ${PROJECT_SOURCE_DIR}/tools/cli.cpp)
 target_include_directories(fovea_game PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(fovea_game PUBLIC fovea::engine glfw PRIVATE fovea_warnings)
+target_link_libraries(fovea_game PUBLIC fovea::engine glfw PRIVATE PkgConfig::IMGUI fovea_warnings)
 
 add_executable(fovea-walk main.cpp)
 target_link_libraries(fovea-walk PRIVATE fovea_game fovea_warnings)

@@ -36,6 +36,7 @@ const std::map<std::string, int>& keyTable() {
                                                    {"G", GLFW_KEY_G},
                                                    {"H", GLFW_KEY_H},
                                                    {"P", GLFW_KEY_P},
+                                                   {"TAB", GLFW_KEY_TAB},
                                                    {"F9", GLFW_KEY_F9},
                                                    {"F11", GLFW_KEY_F11},
                                                    {"ESCAPE", GLFW_KEY_ESCAPE},
@@ -89,9 +90,10 @@ core::Result<std::vector<ScriptCommand>> parseInputScript(const std::string& tex
       command.key = keyFromName(argument);
       if (command.key < 0)
         return core::fail(where, "unknown key \"", argument, "\" (keys: ", keyNames(), ")");
-    } else if (verb == "screenshot") {
-      if (argument.empty()) return core::fail(where, "screenshot needs a file name");
-      command.kind = ScriptCommand::Kind::screenshot;
+    } else if (verb == "screenshot" || verb == "windowshot") {
+      if (argument.empty()) return core::fail(where, verb, " needs a file name");
+      command.kind =
+          verb == "screenshot" ? ScriptCommand::Kind::screenshot : ScriptCommand::Kind::windowshot;
       command.argument = argument;
     } else if (verb == "minimise") {
       char* last = nullptr;
@@ -107,7 +109,7 @@ core::Result<std::vector<ScriptCommand>> parseInputScript(const std::string& tex
       command.kind = ScriptCommand::Kind::quit;
     } else {
       return core::fail(where, "unknown command \"", verb,
-                        "\" (hold, release, press, screenshot, minimise, quit)");
+                        "\" (hold, release, press, screenshot, windowshot, minimise, quit)");
     }
     commands.push_back(command);
   }

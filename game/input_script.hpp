@@ -1,6 +1,9 @@
 #pragma once
 // Scripted input for the window (tests, demos): one command per line,
-//   <frame> hold KEY | release KEY | press KEY | screenshot PATH | minimise N | quit
+//   <frame> hold KEY | release KEY | press KEY | screenshot PATH | windowshot PATH
+//           | minimise N | quit
+// `screenshot` saves the rendered frame (as the P key does, no HUD);
+// `windowshot` saves the whole window with the HUD on it.
 // `minimise N` makes the next N frames see a 0 × 0 framebuffer (what an
 // iconified window reports; Xvfb has no window manager to iconify with).
 // `press` holds the key for that one frame. Frames count from 0 and must
@@ -17,7 +20,7 @@
 namespace fovea::game {
 
 struct ScriptCommand {
-  enum class Kind { hold, release, press, screenshot, minimise, quit };
+  enum class Kind { hold, release, press, screenshot, windowshot, minimise, quit };
   int frame = 0;
   Kind kind = Kind::hold;
   int key = 0;           // GLFW key code (hold, release, press)

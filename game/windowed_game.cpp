@@ -20,6 +20,7 @@
 #include "game/dwell_objective.hpp"
 #include "game/frame_renderer.hpp"
 #include "game/gaze_input.hpp"
+#include "game/hud.hpp"
 #include "game/input_script.hpp"
 #include "game/screenshot.hpp"
 #include "game/walk_scene.hpp"
@@ -32,17 +33,6 @@ constexpr double kScriptedDtSec = 1.0 / 30.0;
 constexpr float kMouseLookRadPerPx = 0.003f;
 constexpr float kKeyLookRadPerSec = 1.5f;
 constexpr float kCandleReachM = 6.0f;
-
-constexpr const char* kHelp =
-    "fovea-walk keys:\n"
-    "  W A S D / arrows  walk        Shift  run      right mouse held  look around\n"
-    "  J L / I K         turn / look up and down (keyboard)\n"
-    "  0                 walk        1..9   camera paths (the switch blends)\n"
-    "  M                 AO mode off -> full -> gaze   B  A/B flip full <-> gaze\n"
-    "  [ ]               Nmax down / up                V  view final/ao/roi/samples\n"
-    "  G                 gaze cursor  P  screenshot    F11 fullscreen  F9 vsync\n"
-    "  H                 this help    Esc quit\n"
-    "Look at a candle for 0.6 s to light it.\n";
 
 passes::AoMode nextAoMode(passes::AoMode mode) {
   switch (mode) {
@@ -119,6 +109,8 @@ core::Result<void> runWindowedGame(const WalkOptions& options) {
   gpu::enableDebugOutput();
   std::printf("context: %s\n", gpu::describe(win.info()).c_str());
   if (options.fullscreen) win.toggleFullscreen();
+  auto hud = Hud::create(win.handle());
+  if (!hud) return std::unexpected(hud.error());
   bool vsync = options.vsync;
 
   const auto& d = scene.description.display;
@@ -154,9 +146,10 @@ core::Result<void> runWindowedGame(const WalkOptions& options) {
   std::optional<glm::dvec2> lastCursor;
   int frame = 0, rendered = 0, skipped = 0, screenshots = 0, minimisedUntil = 0;
   double lastTitleSec = 0.0, titleFrames = 0.0, completedAt = -1.0;
-  double previousSec = 0.0;
+  double previousSec = 0.0, previousWallSec = 0.0, meanSamples = 0.0;
+  bool screenshotNext = false;
   anim::CameraPose shown = walker.pose();
-  std::printf("%s", kHelp);
+  std::printf("%s", kWalkHelp);
 
   while (!win.shouldClose()) {
     win.pollEvents();
@@ -165,17 +158,23 @@ core::Result<void> runWindowedGame(const WalkOptions& options) {
     previousSec = nowSec;
     std::vector<ScriptCommand> due = script ? script->advance(frame) : std::vector<ScriptCommand>{};
     bool quit = false, screenshot = false;
-    std::vector<std::string> screenshotPaths;
+    std::vector<std::string> screenshotPaths, windowshotPaths;
     for (const ScriptCommand& command : due) {
       if (command.kind == ScriptCommand::Kind::quit) quit = true;
       if (command.kind == ScriptCommand::Kind::minimise) minimisedUntil = frame + command.frames;
+      if (command.kind == ScriptCommand::Kind::windowshot)
+        windowshotPaths.push_back(command.argument);
       if (command.kind == ScriptCommand::Kind::screenshot)
         screenshotPaths.push_back(command.argument);
     }
 
     // Toggles, on the key's press.
     if (pressed(GLFW_KEY_ESCAPE)) quit = true;
-    if (pressed(GLFW_KEY_H)) std::printf("%s", kHelp);
+    if (pressed(GLFW_KEY_H)) {
+      (*hud)->toggleHelp();
+      std::printf("%s", kWalkHelp);
+    }
+    if (pressed(GLFW_KEY_TAB)) (*hud)->toggleVisible();
     if (pressed(GLFW_KEY_M)) settings.ao.mode = nextAoMode(settings.ao.mode);
     if (pressed(GLFW_KEY_B))
       settings.ao.mode =
@@ -184,7 +183,8 @@ core::Result<void> runWindowedGame(const WalkOptions& options) {
     if (pressed(GLFW_KEY_G)) showGaze = !showGaze;
     if (pressed(GLFW_KEY_F11)) win.toggleFullscreen();
     if (pressed(GLFW_KEY_F9)) win.setVsync(vsync = !vsync);
-    if (pressed(GLFW_KEY_P)) screenshot = true;
+    if (pressed(GLFW_KEY_P) || screenshotNext) screenshot = true;
+    screenshotNext = false;
     auto& foveation = settings.ao.foveation;
     if (pressed(GLFW_KEY_LEFT_BRACKET) && foveation.maxSamples > foveation.minSamples)
       --foveation.maxSamples;
@@ -279,6 +279,39 @@ core::Result<void> runWindowedGame(const WalkOptions& options) {
       ++screenshots;
       std::printf("screenshot: %s (ao %s, view %s)\n", std::filesystem::absolute(path).c_str(),
                   passes::aoModeName(rendering->outputs.effectiveAo), walkViewName(view));
+    }
+    // The HUD goes on top in the window only: after the timed graph and the screenshots.
+    if (frame % 30 == 0) meanSamples = meanSamplesPerPixel(*rendering, settings.ao, size);
+    HudModel model;
+    const double wallNow = steadyNow();
+    model.frameMs = 1000.0 * (wallNow - previousWallSec);
+    previousWallSec = wallNow;
+    model.timings = &executor.timings();
+    model.settings = &settings;
+    model.effectiveAo = rendering->outputs.effectiveAo;
+    model.meanSamples = meanSamples;
+    model.view = &view;
+    model.showGaze = &showGaze;
+    model.display = frameDisplay;
+    model.gazeSource = gazeInput->describe();
+    model.gaze = gazeInput->gaze();
+    model.adjustment = gazeInput->adjustment();
+    model.camera = director.describe();
+    model.candlesLit = objective.litCount();
+    model.candles = objective.size();
+    model.completedAtSec = completedAt;
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, size.x, size.y);
+    (*hud)->draw(model);
+    if (model.screenshotRequested) screenshotNext = true;
+    for (const std::string& path : windowshotPaths) {
+      image::Image8 shot{size.x, size.y, 4,
+                         std::vector<std::uint8_t>(static_cast<std::size_t>(size.x) * size.y * 4)};
+      glNamedFramebufferReadBuffer(0, GL_BACK);
+      glReadPixels(0, 0, size.x, size.y, GL_RGBA, GL_UNSIGNED_BYTE, shot.pixels.data());
+      image::flipRows(shot.pixels, size.x, size.y, 4);
+      if (auto saved = image::writeImage(path, shot); !saved) return saved;
+      std::printf("windowshot: %s (with the HUD)\n", std::filesystem::absolute(path).c_str());
     }
     win.swapBuffers();
     ++rendered;

@@ -14,8 +14,8 @@ packages=(
   libopenmesh-dev libopenimageio-dev openimageio-tools
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev glslang-tools
-  # windowed tests of the game run under a virtual X server
-  xvfb xauth
+  # windowed tests of the game run under a virtual X server; the game's HUD (Dear ImGui)
+  xvfb xauth libimgui-dev
   # eye trackers: Pupil Labs network API (ZeroMQ + msgpack)
   cppzmq-dev libzmq3-dev libmsgpack-cxx-dev
   # asset pipeline: zlib inflates .ply.gz scans (npm, for the dragon, is optional)

@@ -1,7 +1,8 @@
 // fovea-walk in a real X window (Xvfb): ~120 scripted frames at 320x180 —
 // walk forward, ride the tour and come back, a minimised stretch, then one
 // screenshot per AO mode — and checks that the screenshots exist, are not
-// blank, change with the AO mode, and that GL reported no errors.
+// blank, change with the AO mode, leave the HUD out, and that GL reported
+// no errors.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -59,6 +60,7 @@ TEST(FoveaWalk, ScriptedWindowWalksSwitchesAndTakesScreenshots) {
                            "90 release J\n"
                            "100 screenshot "
                         << (dir / "gaze.png").string() << "\n"
+                        << "100 windowshot " << (dir / "window.png").string() << "\n"
                         << "101 press M\n"
                            "103 screenshot "
                         << (dir / "off.png").string() << "\n"
@@ -93,6 +95,10 @@ TEST(FoveaWalk, ScriptedWindowWalksSwitchesAndTakesScreenshots) {
     EXPECT_GT(lumaSpread(*image), 40.0) << names[i] << " looks blank";
     shots[i] = std::move(*image);
   }
+  // The window has the HUD on it; the screenshot of the same frame does not.
+  auto window = fovea::image::readImage8(dir / "window.png");
+  ASSERT_TRUE(window) << window.error().message;
+  EXPECT_GT(meanAbsoluteDifference(*window, shots[0]), 5.0);
   // AO darkens creases: off and full differ visibly; the AO view differs from the picture.
   EXPECT_GT(meanAbsoluteDifference(shots[1], shots[2]), 0.5);
   EXPECT_GT(meanAbsoluteDifference(shots[2], shots[3]), 5.0);

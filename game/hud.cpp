@@ -1,0 +1,131 @@
+#include "game/hud.hpp"
+
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstdio>
+
+namespace fovea::game {
+
+const char* const kWalkHelp =
+    "fovea-walk keys:\n"
+    "  W A S D / arrows  walk        Shift  run      right mouse held  look around\n"
+    "  J L / I K         turn / look up and down (keyboard)\n"
+    "  0                 walk        1..9   camera paths (the switch blends)\n"
+    "  M                 AO mode off -> full -> gaze   B  A/B flip full <-> gaze\n"
+    "  [ ]               Nmax down / up                V  view final/ao/roi/samples\n"
+    "  G                 gaze cursor  P  screenshot    F11 fullscreen  F9 vsync\n"
+    "  Tab               HUD on/off   H  this help     Esc quit\n"
+    "Look at a candle for 0.6 s to light it.\n";
+
+core::Result<std::unique_ptr<Hud>> Hud::create(GLFWwindow* window) {
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini beside the player's files
+  ImGui::StyleColorsDark();
+  // install_callbacks: the backend chains to any callbacks already set.
+  if (!ImGui_ImplGlfw_InitForOpenGL(window, true)) {
+    ImGui::DestroyContext();
+    return core::fail("HUD: ImGui's GLFW backend did not initialise");
+  }
+  if (!ImGui_ImplOpenGL3_Init("#version 450 core")) {
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+    return core::fail("HUD: ImGui's OpenGL 3 backend did not initialise");
+  }
+  return std::unique_ptr<Hud>(new Hud());
+}
+
+Hud::~Hud() {
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+}
+
+bool Hud::wantsKeyboard() const { return ImGui::GetIO().WantCaptureKeyboard; }
+
+void Hud::draw(HudModel& m) {
+  frameMs_[next_] = static_cast<float>(m.frameMs);
+  next_ = (next_ + 1) % frameMs_.size();
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  ImGui::NewFrame();
+  if (visible_) {
+    ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowBgAlpha(0.75f);
+    ImGui::Begin("fovea-walk", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+    ImGui::Text("%.0f fps, %.2f ms", m.frameMs > 0.0 ? 1000.0 / m.frameMs : 0.0, m.frameMs);
+    ImGui::PlotLines("##frame", frameMs_.data(), static_cast<int>(frameMs_.size()),
+                     static_cast<int>(next_), "frame ms", 0.0f,
+                     std::max(33.0f, *std::max_element(frameMs_.begin(), frameMs_.end())),
+                     ImVec2(260, 50));
+    if (m.timings && ImGui::CollapsingHeader("GPU passes", ImGuiTreeNodeFlags_DefaultOpen)) {
+      for (const auto& pass : m.timings->passes)
+        ImGui::Text("%-12s %7.2f ms", pass.name.c_str(), pass.milliseconds);
+      ImGui::Text("total        %7.2f ms (%s)", m.timings->totalMs(),
+                  gpu::timingModeName(m.timings->mode));
+    }
+    auto& ao = m.settings->ao;
+    if (ImGui::CollapsingHeader("Ambient occlusion", ImGuiTreeNodeFlags_DefaultOpen)) {
+      int mode = static_cast<int>(ao.mode);
+      ImGui::RadioButton("off", &mode, static_cast<int>(passes::AoMode::off));
+      ImGui::SameLine();
+      ImGui::RadioButton("full", &mode, static_cast<int>(passes::AoMode::full));
+      ImGui::SameLine();
+      ImGui::RadioButton("gaze-dependent", &mode, static_cast<int>(passes::AoMode::gaze));
+      ao.mode = static_cast<passes::AoMode>(mode);
+      if (ImGui::Button("A/B flip (B)"))
+        ao.mode = ao.mode == passes::AoMode::gaze ? passes::AoMode::full : passes::AoMode::gaze;
+      ImGui::SameLine();
+      ImGui::Text("now: %s, %.1f samples/px", passes::aoModeName(m.effectiveAo), m.meanSamples);
+      auto& f = ao.foveation;
+      ImGui::SliderInt("Nmax", &f.maxSamples, 1, 64);
+      ImGui::SliderInt("Nmin", &f.minSamples, 1, f.maxSamples);
+      f.minSamples = std::min(f.minSamples, f.maxSamples);
+      float scale = static_cast<float>(f.scale);
+      ImGui::SliderFloat("s", &scale, 1.0f, 8.0f, "%.2f");
+      f.scale = scale;
+      ImGui::SliderFloat("radius m", &ao.ssao.radiusM, 0.05f, 2.0f, "%.2f");
+      ImGui::Checkbox("blur", &ao.blur);
+    }
+    if (ImGui::CollapsingHeader("Gaze and display", ImGuiTreeNodeFlags_DefaultOpen)) {
+      ImGui::Text("source: %s", m.gazeSource.c_str());
+      ImGui::Text("%s, (%.0f, %.0f) px, %.0f deg/s, sample age %.0f ms",
+                  m.gaze.valid ? gaze::gazeStateName(m.gaze.state) : "lost", m.gaze.positionPx.x,
+                  m.gaze.positionPx.y, m.gaze.velocityDegPerSec, 1000.0 * m.gaze.ageSec);
+      ImGui::Text("fovea x%.1f%s%s", m.adjustment.scaleMultiplier,
+                  m.adjustment.fullQuality ? ", full quality (fallback)" : "",
+                  m.adjustment.atScreenCentre ? ", centre foveation" : "");
+      ImGui::TextWrapped("display: %s", foveation::describe(m.display).c_str());
+    }
+    if (ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) {
+      int view = static_cast<int>(*m.view);
+      ImGui::Combo("debug view", &view, "final\0AO\0ROI mask\0sample heat map\0");
+      *m.view = static_cast<WalkView>(view);
+      ImGui::Checkbox("gaze cursor", m.showGaze);
+      ImGui::Text("camera: %s", m.camera.c_str());
+      if (ImGui::Button("screenshot (P)")) m.screenshotRequested = true;
+    }
+    ImGui::Separator();
+    if (m.completedAtSec >= 0.0)
+      ImGui::Text("All %zu candles lit in %.1f s!", m.candles, m.completedAtSec);
+    else
+      ImGui::Text("Candles lit: %zu / %zu (look at one for 0.6 s)", m.candlesLit, m.candles);
+    ImGui::Text("H: help   Tab: hide HUD");
+    ImGui::End();
+  }
+  if (help_) {
+    const ImVec2 size = ImGui::GetIO().DisplaySize;
+    ImGui::SetNextWindowPos(ImVec2(size.x * 0.5f, size.y * 0.5f), ImGuiCond_Always,
+                            ImVec2(0.5f, 0.5f));
+    ImGui::Begin("help", &help_, ImGuiWindowFlags_AlwaysAutoResize);
+    ImGui::TextUnformatted(kWalkHelp);
+    ImGui::End();
+  }
+  ImGui::Render();
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
+}  // namespace fovea::game

@@ -1,0 +1,67 @@
+#pragma once
+// The heads-up display (Dear ImGui, Debian's libimgui with its GLFW and
+// OpenGL 3 backends): fps and a frame-time graph, per-pass GPU times from
+// the render graph, AO mode and parameters, display geometry, gaze source
+// and state, debug views, the A/B flip, the screenshot button and the help
+// overlay. It draws straight into the window after the frame's graph has
+// run, so it is in none of the timed passes and in no screenshot.
+#include <array>
+#include <memory>
+#include <string>
+
+#include "engine/core/result.hpp"
+#include "engine/foveation/display_geometry.hpp"
+#include "engine/gaze/fovea_widening.hpp"
+#include "engine/gaze/gaze.hpp"
+#include "engine/gpu/timer.hpp"
+#include "engine/passes/composite_frame.hpp"
+#include "game/frame_renderer.hpp"
+
+struct GLFWwindow;
+
+namespace fovea::game {
+
+// What the HUD shows, and the settings it may change (pointers into the game).
+struct HudModel {
+  double frameMs = 0.0;
+  const gpu::FrameTimings* timings = nullptr;
+  passes::DeferredFrameSettings* settings = nullptr;
+  passes::AoMode effectiveAo = passes::AoMode::off;
+  double meanSamples = 0.0;
+  WalkView* view = nullptr;
+  bool* showGaze = nullptr;
+  foveation::DisplayGeometry display;
+  std::string gazeSource;
+  gaze::Gaze gaze;
+  gaze::FoveaAdjustment adjustment;
+  std::string camera;
+  std::size_t candlesLit = 0, candles = 0;
+  double completedAtSec = -1.0;
+  bool screenshotRequested = false;  // out: the button was pressed
+};
+
+class Hud {
+ public:
+  static core::Result<std::unique_ptr<Hud>> create(GLFWwindow* window);
+  ~Hud();
+  Hud(const Hud&) = delete;
+  Hud& operator=(const Hud&) = delete;
+
+  void draw(HudModel& model);
+  void toggleVisible() { visible_ = !visible_; }
+  void toggleHelp() { help_ = !help_; }
+  // True while a HUD widget has the keyboard (the game then ignores keys).
+  bool wantsKeyboard() const;
+
+ private:
+  Hud() = default;
+  bool visible_ = true;
+  bool help_ = false;
+  std::array<float, 180> frameMs_{};
+  std::size_t next_ = 0;
+};
+
+// The help overlay's text (also printed on H).
+extern const char* const kWalkHelp;
+
+}  // namespace fovea::game
