@@ -7,6 +7,9 @@
 #include "engine/foveation/display_geometry.hpp"
 #include "engine/gpu/debug.hpp"
 #include "engine/gpu/headless_context.hpp"
+#include "engine/scene/mesh_renderer.hpp"
+#include "engine/scene/transform.hpp"
+#include "game/cathedral_props.hpp"
 #include "game/frame_renderer.hpp"
 #include "game/gaze_input.hpp"
 #include "game/screenshot.hpp"
@@ -48,6 +51,10 @@ core::Result<void> runHeadlessTour(const WalkOptions& options) {
   graph::Executor gazeExecutor((*context)->info());
   FrameRenderer renderer;
 
+  // The tour shows the cathedral lit, with the lamp swinging (AO on moving geometry).
+  CathedralProps props = CathedralProps::find(scene.world);
+  for (std::size_t i = 0; i < props.candles().size(); ++i) props.light(scene.world, i);
+
   const NamedCamera* lens = scene.cameras.empty() ? nullptr : &scene.cameras.front();
   std::vector<TourRow> rows;
   std::vector<std::size_t> rowOfExecutedFrame[2];  // [mode] executor frame − 1 → row
@@ -63,6 +70,9 @@ core::Result<void> runHeadlessTour(const WalkOptions& options) {
   for (int i = 0; i < options.frames; ++i) {
     const double x = options.frames > 1 ? static_cast<double>(i) / (options.frames - 1) : 0.0;
     nowSec = path.startSec() + x * path.durationSec();
+    props.animate(scene.world, nowSec);
+    scene::updateWorldTransforms(scene.world);
+    scene::updateWorldBounds(scene.world);
     passes::DeferredFrameSettings settings;
     settings.gaze = gazeInput->update(nowSec, *display);
     FrameView view;

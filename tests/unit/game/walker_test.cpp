@@ -93,24 +93,32 @@ TEST(Walker, StartingAgainstAWallIsPushedOut) {
   EXPECT_NEAR(std::abs(walker.feet().z + 3.0f), 0.3f, 1e-2f);
 }
 
-TEST(Walker, StartingInsideAColumnIsAClearError) {
-  // A 0.2 m wide pillar whose walls are closer together than the capsule:
-  // no way out in a few pushes of the capsule.
+TEST(Walker, StartingInsideAThinPillarIsPushedOut) {
+  // A closed 0.2 m square pillar, 3 m tall, around the start.
   std::vector<Triangle> t;
-  for (int i = 0; i < 8; ++i) {
-    const float x = -0.1f + 0.2f * static_cast<float>(i % 2);
-    quad(t, {x, 0, -0.1f}, {x, 0, 0.1f}, {x, 3, 0.1f}, {x, 3, -0.1f});
-  }
+  for (float x : {-0.1f, 0.1f}) quad(t, {x, 0, -0.1f}, {x, 0, 0.1f}, {x, 3, 0.1f}, {x, 3, -0.1f});
   for (float z : {-0.1f, 0.1f}) quad(t, {-0.1f, 0, z}, {0.1f, 0, z}, {0.1f, 3, z}, {-0.1f, 3, z});
   quad(t, {-10, 0, -10}, {-10, 0, 10}, {10, 0, 10}, {10, 0, -10});
   const CollisionMesh mesh(t);
   Walker walker({0, 0, 0}, 0.0f);
+  ASSERT_TRUE(walker.settle(mesh));
+  EXPECT_FALSE(walker.penetrates(mesh));
+  EXPECT_LE(glm::length(walker.feet()), 0.6f + 1e-4f);
+}
+
+TEST(Walker, StartingWhereTheCapsuleCannotFitIsAClearError) {
+  // A corridor 0.5 m wide for a capsule 0.6 m wide: every push off one
+  // wall runs into the other.
+  std::vector<Triangle> t;
+  for (float x : {-0.25f, 0.25f}) quad(t, {x, 0, -10}, {x, 0, 10}, {x, 3, 10}, {x, 3, -10});
+  quad(t, {-10, 0, -10}, {-10, 0, 10}, {10, 0, 10}, {10, 0, -10});
+  const CollisionMesh mesh(t);
+  Walker walker({0, 0, 0}, 0.0f);
   const auto settled = walker.settle(mesh);
-  if (settled) {
-    EXPECT_FALSE(walker.penetrates(mesh));  // pushed out is the other acceptable outcome
-  } else {
-    EXPECT_NE(settled.error().message.find("inside the scene's geometry"), std::string::npos);
-  }
+  ASSERT_FALSE(settled);
+  EXPECT_NE(settled.error().message.find("(0, 0, 0) is inside the scene's geometry"),
+            std::string::npos)
+      << settled.error().message;
 }
 
 TEST(Walker, PoseLooksWhereTheYawSays) {
