@@ -9,6 +9,15 @@ bool CameraDirector::select(int mode, double nowSec, const anim::CameraPose& sho
   mode_ = mode;
   selectedAt_ = nowSec;
   from_ = shown;
+  blend_ = true;
+  return true;
+}
+
+bool CameraDirector::cut(int mode, double nowSec) {
+  if (mode < 0 || mode >= modeCount()) return false;
+  mode_ = mode;
+  selectedAt_ = nowSec;
+  blend_ = false;
   return true;
 }
 
@@ -18,7 +27,7 @@ anim::CameraPose CameraDirector::pose(double nowSec, const anim::CameraPose& wal
       mode_ == 0 ? walker
                  : (*paths_)[static_cast<std::size_t>(mode_ - 1)].at(
                        (*paths_)[static_cast<std::size_t>(mode_ - 1)].startSec() + since);
-  if (!(blendSec_ > 0.0) || !(since < blendSec_)) return target;
+  if (!blending(nowSec) || !(blendSec_ > 0.0)) return target;
   return anim::blendPoses(from_, target, static_cast<float>(std::max(0.0, since) / blendSec_));
 }
 

@@ -21,8 +21,10 @@ class CameraDirector {
   // `shown` is the pose on screen now: the blend starts from it. An unknown
   // mode is ignored (returns false).
   bool select(int mode, double nowSec, const anim::CameraPose& shown);
+  // Switches without a blend (the first camera of a session).
+  bool cut(int mode, double nowSec);
   anim::CameraPose pose(double nowSec, const anim::CameraPose& walker) const;
-  bool blending(double nowSec) const { return nowSec - selectedAt_ < blendSec_; }
+  bool blending(double nowSec) const { return blend_ && nowSec - selectedAt_ < blendSec_; }
   std::string describe() const;
 
  private:
@@ -31,6 +33,7 @@ class CameraDirector {
   int mode_ = 0;
   double selectedAt_ = -1e9;
   anim::CameraPose from_;
+  bool blend_ = false;
 };
 
 }  // namespace fovea::game

@@ -82,8 +82,10 @@ core::Result<void> runWindowedGame(const WalkOptions& options) {
   if (options.camera) {
     bool found = false;
     for (std::size_t i = 0; i < scene.paths.size() && !found; ++i)
-      if (scene.paths[i].name() == *options.camera)
-        found = director.select(static_cast<int>(i) + 1, -1e9, walker.pose()) || true;
+      if (scene.paths[i].name() == *options.camera) {
+        director.cut(static_cast<int>(i) + 1, 0.0);  // from its beginning, nothing to blend from
+        found = true;
+      }
     for (const NamedCamera& camera : scene.cameras)
       if (!found && camera.name == *options.camera) {
         walker = Walker::fromPose(camera.pose);

@@ -45,3 +45,14 @@ TEST(CameraDirector, UnknownOrSameModeIsIgnored) {
   director.select(1, 0.0, {});
   EXPECT_EQ(director.describe(), "path \"line\"");
 }
+
+TEST(CameraDirector, StartingOnAPathShowsItsFirstPose) {
+  // What `fovea-walk --camera NAME` does: a cut at t = 0, no blend.
+  const auto paths = onePath();
+  CameraDirector director(paths);
+  ASSERT_TRUE(director.cut(1, 0.0));
+  EXPECT_FALSE(director.blending(0.0));
+  EXPECT_FALSE(director.cut(7, 0.0));
+  EXPECT_EQ(director.pose(0.0, {}).position, glm::vec3(10, 0, 0));
+  EXPECT_NEAR(director.pose(0.5, {}).position.z, -0.5f, 1e-4f);
+}
