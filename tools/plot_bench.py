@@ -121,31 +121,71 @@ def plot_crops(key, rows, image_dir, out_dir):
     return path
 
 
-def interpolate_at_time(rows, time_ms, ref):
-    """Full-frame SSAO's RMSE against `ref` at `time_ms`, linear between the
-    two sample counts whose AO times bracket it (None outside the range)."""
-    full = sorted((r for r in rows if r["method"] == "full"), key=lambda r: r["ao_ms"])
+def equal_time_error(rows, time_ms, ref):
+    """Full-frame SSAO's RMSE against `ref` at the same AO time as `time_ms`.
+    Single medians are noisy on a shared machine, so the time is fitted as
+    linear in n over all full-frame rows (llvmpipe's cost is close to linear
+    in shader work), the fit gives the equal-time n, and the error is
+    interpolated between the measured counts around it (None outside them)."""
+    full = sorted((r for r in rows if r["method"] == "full"), key=lambda r: r["samples"])
+    if len(full) < 2:
+        return None, None
+    ns = [r["samples"] for r in full]
+    ts = [r["ao_ms"] for r in full]
+    mean_n, mean_t = sum(ns) / len(ns), sum(ts) / len(ts)
+    slope = sum((n - mean_n) * (t - mean_t) for n, t in zip(ns, ts)) / \
+        sum((n - mean_n) ** 2 for n in ns)
+    if slope <= 0:
+        return None, None
+    n_equal = mean_n + (time_ms - mean_t) / slope
     for a, b in zip(full, full[1:]):
-        if a["ao_ms"] <= time_ms <= b["ao_ms"] and b["ao_ms"] > a["ao_ms"]:
-            t = (time_ms - a["ao_ms"]) / (b["ao_ms"] - a["ao_ms"])
+        if a["samples"] <= n_equal <= b["samples"]:
+            t = (n_equal - a["samples"]) / (b["samples"] - a["samples"])
             ea, eb = a["errors"][ref]["rmse"], b["errors"][ref]["rmse"]
-            return ea + t * (eb - ea)
+            return n_equal, ea + t * (eb - ea)
+    return n_equal, None
+
+
+def error_at_samples(rows, n, ref):
+    """Full-frame SSAO's RMSE against `ref` at n samples, interpolated between
+    the measured counts: the equal-work comparison (no timing noise)."""
+    full = sorted((r for r in rows if r["method"] == "full"), key=lambda r: r["samples"])
+    for a, b in zip(full, full[1:]):
+        if a["samples"] <= n <= b["samples"]:
+            t = (n - a["samples"]) / (b["samples"] - a["samples"])
+            return a["errors"][ref]["rmse"] + t * (b["errors"][ref]["rmse"] - a["errors"][ref]["rmse"])
     return None
+
+
+def raw_white_spot(root):
+    """The raw white-spot error by (scene, camera, w, h, gaze, label), from
+    results.csv (older results.json files lack it)."""
+    import csv
+    table = {}
+    path = os.path.join(root, "results.csv")
+    if os.path.exists(path):
+        with open(path, encoding="utf-8") as f:
+            for r in csv.DictReader(f):
+                key = (r["scene"], int(r["camera"]), int(r["width"]), int(r["height"]),
+                       r["gaze"], r["label"])
+                table[key] = float(r["whitespot_raw_rmse_vs_full32"])
+    return table
 
 
 def fmt(value, digits=3):
     return "–" if value is None else f"{value:.{digits}g}"
 
 
-def summary(groups, results):
+def summary(groups, results, raw):
     lines = [
         f"Timing: {results['timing_mode']}, median of {results['frames']} frames after "
         f"{results['warmup']} warm-up, methods interleaved; {results['context']}.",
         "",
         "| scene | res | gaze | method | mean N | AO ratio | frame ratio | foveal err vs "
         "full-32 (raw / blurred) | visible err vs full-32 | err vs ray-traced | "
-        "err vs SSAO-512 | full-frame err vs SSAO-512 at equal AO time |",
-        "|---|---|---|---|---|---|---|---|---|---|---|---|",
+        "err vs SSAO-512 | full-frame at n = mean N: err vs SSAO-512 | "
+        "full-frame at equal AO time: n, err vs SSAO-512 |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for key, rows in groups.items():
         scene, camera, width, height, gaze = key
@@ -153,16 +193,19 @@ def summary(groups, results):
             if not (r["label"] == "full-32" or r["label"] == "gaze-s1"):
                 continue
             e = r["errors"]
-            same_time = interpolate_at_time(rows, r["ao_ms"], "ssao512") \
+            n_equal, same_time = equal_time_error(rows, r["ao_ms"], "ssao512") \
+                if r["method"] == "gaze" else (None, None)
+            raw_error = raw.get(key + (r["label"],))
+            same_work = error_at_samples(rows, r["mean_samples"], "ssao512") \
                 if r["method"] == "gaze" else None
             method = "full 32" if r["method"] == "full" else "GD-SSAO s=1"
             lines.append(
                 f"| {scene} (cam {camera}) | {width}x{height} | {gaze} | {method} | "
                 f"{r['mean_samples']:.2f} | {r['ao_ratio']:.2f} | {r['frame_ratio']:.2f} | "
-                f"{fmt(r.get('whitespot_raw_rmse_vs_full32'))} / "
+                f"{fmt(raw_error)} / "
                 f"{fmt(e['full32']['whitespot_rmse'])} | {fmt(e['full32']['visible_rmse'])} | "
                 f"{fmt(e['raytraced']['rmse'])} | {fmt(e['ssao512']['rmse'])} | "
-                f"{fmt(same_time)} |")
+                f"{fmt(same_work)} | {fmt(n_equal)}, {fmt(same_time)} |")
     return "\n".join(lines) + "\n"
 
 
@@ -184,7 +227,7 @@ def main():
         written.append(plot_crops(key, rows, os.path.join(root, "images"), out_dir))
     path = os.path.join(root, "summary.md")
     with open(path + ".tmp", "w", encoding="utf-8") as f:
-        f.write(summary(groups, results))
+        f.write(summary(groups, results, raw_white_spot(root)))
     os.replace(path + ".tmp", path)
     print(f"plot_bench: wrote {len(written)} plots to {out_dir} and {path}")
     return 0

@@ -33,7 +33,8 @@ const char* bandName(std::size_t band) {
 std::string csv(const std::vector<BenchRow>& rows) {
   std::ostringstream out;
   out << "scene,camera,width,height,gaze,gaze_x,gaze_y,method,label,samples,scale,mean_samples,"
-         "ssao_ms,blur_ms,ao_ms,frame_ms,ao_ratio,frame_ratio,frames,timing,whitespot_raw_rmse_vs_"
+         "ssao_ms,blur_ms,ao_ms,frame_ms,ao_ratio,frame_ratio,frames,timing,frame_cpu_ms,frame_cpu_"
+         "ratio,whitespot_raw_rmse_vs_"
          "full32";
   for (const char* ref : kReferenceNames) {
     out << ',' << ref << "_rmse," << ref << "_mae," << ref << "_psnr," << ref << "_ssim," << ref
@@ -48,7 +49,8 @@ std::string csv(const std::vector<BenchRow>& rows) {
         << r.samples << ',' << number(r.scale) << ',' << number(r.meanSamples) << ','
         << number(r.ssaoMs) << ',' << number(r.blurMs) << ',' << number(r.aoMs) << ','
         << number(r.frameMs) << ',' << number(r.aoRatio) << ',' << number(r.frameRatio) << ','
-        << r.frames << ',' << r.timingMode << ',' << number(r.whiteSpotRawRmse);
+        << r.frames << ',' << r.timingMode << ',' << number(r.frameCpuMs) << ','
+        << number(r.frameCpuRatio) << ',' << number(r.whiteSpotRawRmse);
     for (const auto& e : r.errors) {
       out << ',' << number(e.global.rmse) << ',' << number(e.global.mae) << ','
           << number(e.global.psnrDb) << ',' << number(e.global.ssim) << ','
@@ -90,6 +92,9 @@ nlohmann::json json(const std::vector<BenchRow>& rows, const BenchMeta& meta) {
                        {"frame_ratio", r.frameRatio},
                        {"frames", r.frames},
                        {"timing", r.timingMode}};
+    row["whitespot_raw_rmse_vs_full32"] = r.whiteSpotRawRmse;
+    row["frame_cpu_ms"] = r.frameCpuMs;
+    row["frame_cpu_ratio"] = r.frameCpuRatio;
     for (std::size_t k = 0; k < kReferenceNames.size(); ++k) {
       const ErrorSet& e = r.errors[k];
       nlohmann::json bands = nlohmann::json::object();
@@ -138,20 +143,21 @@ std::string report(const std::vector<BenchRow>& rows, const BenchMeta& meta) {
   }
   for (const auto& key : order) {
     out << "\n## " << key << "\n\n"
-        << "| method | mean N | AO ms | frame ms | AO ratio | frame ratio | paper | "
+        << "| method | mean N | AO ms | frame ms | AO ratio | frame ratio | frame CPU ratio | "
+           "paper | "
            "err vs full32 | white spot vs full32 (raw / blurred) | visible vs full32 | err vs "
            "ssao512 | "
            "err vs ray-traced | visible vs ray-traced | SSIM vs ray-traced |\n"
-        << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const BenchRow* r : groups[key]) {
       const bool paperRow = r->method == "gaze" && r->scale == 1.0;
       const std::string paper =
           paperRow ? (r->scene.find("dragon") != std::string::npos ? "1.56" : "1.59") : "";
       out << "| " << r->label() << " | " << number(r->meanSamples, 4) << " | " << number(r->aoMs, 4)
           << " | " << number(r->frameMs, 4) << " | " << number(r->aoRatio, 3) << " | "
-          << number(r->frameRatio, 3) << " | " << paper << " | "
-          << number(r->errors[0].global.rmse, 3) << " | " << number(r->whiteSpotRawRmse, 3) << " / "
-          << number(r->errors[0].foveated.whiteSpotRmse, 3) << " | "
+          << number(r->frameRatio, 3) << " | " << number(r->frameCpuRatio, 3) << " | " << paper
+          << " | " << number(r->errors[0].global.rmse, 3) << " | " << number(r->whiteSpotRawRmse, 3)
+          << " / " << number(r->errors[0].foveated.whiteSpotRmse, 3) << " | "
           << number(r->errors[0].foveated.visibleRmse, 3) << " | "
           << number(r->errors[1].global.rmse, 3) << " | " << number(r->errors[2].global.rmse, 3)
           << " | " << number(r->errors[2].foveated.visibleRmse, 3) << " | "

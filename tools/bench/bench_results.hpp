@@ -34,6 +34,9 @@ struct BenchRow {
   double meanSamples = 0.0;
   double ssaoMs = 0.0, blurMs = 0.0, aoMs = 0.0, frameMs = 0.0;  // medians
   double aoRatio = 0.0, frameRatio = 0.0;                        // full-32's time / this one's
+  // Process CPU time per frame (median) and full-32's / this one's: on a
+  // software rasteriser, the work, which the machine's load does not distort.
+  double frameCpuMs = 0.0, frameCpuRatio = 0.0;
   int frames = 0;
   std::string timingMode;
   // RMSE against full-32 inside the white spot before the blur (exactly 0:

@@ -9,6 +9,8 @@
 // paper's reference), converged 512-sample SSAO and ray-traced AO. Writes
 // results.csv/json and report.md after every configuration (atomically), AO
 // images, and plots through tools/plot_bench.py. Ctrl-C keeps finished rows.
+#include <time.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -82,11 +84,18 @@ struct Variant {
   // and a shared executor would mix variants.
   std::unique_ptr<graph::Executor> executor;
   std::vector<double> ssaoMs, blurMs, frameMs;
+  std::vector<double> frameCpuMs;  // process CPU time of the frame (llvmpipe's threads included)
   std::uint64_t lastFrame = 0;
   std::vector<float> ao;     // blurred, top row first
   std::vector<float> aoRaw;  // before the blur: bit-identical to full-32 in the white spot
   foveation::SampleBudget budget;
 };
+
+double processCpuMs() {
+  timespec now{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) * 1e3 + static_cast<double>(now.tv_nsec) * 1e-6;
+}
 
 double median(std::vector<double> v) {
   if (v.empty()) return 0.0;
@@ -348,7 +357,12 @@ class Bench {
       frame.markOutput(outputs->aoRaw);
     }
     if (auto ok = frame.compile(v.executor->limits()); !ok) return ok;
+    // On llvmpipe the process's CPU time measures the frame's work however
+    // busy the shared machine is, where wall time does not.
+    const double cpuBefore = processCpuMs();
     if (auto ok = frame.execute(*v.executor); !ok) return ok;
+    const double cpuMs = processCpuMs() - cpuBefore;
+    if (record) v.frameCpuMs.push_back(cpuMs);
     const gpu::FrameTimings& t = v.executor->timings();
     if (record && !t.passes.empty() && t.frame != v.lastFrame) {
       v.lastFrame = t.frame;
@@ -390,6 +404,7 @@ class Bench {
     (void)writeGray(o_.out / "images" / (tag + "_roi.png"), paperLevels, size);
     const double fullAo = median(full32->ssaoMs) + median(full32->blurMs);
     const double fullFrame = median(full32->frameMs);
+    const double fullCpu = median(full32->frameCpuMs);
     const std::array<const std::vector<float>*, 3> refs{&full32->ao, &converged, &traced};
     for (const auto& v : variants) {
       BenchRow row;
@@ -419,6 +434,8 @@ class Bench {
       row.frameMs = median(v.frameMs);
       row.aoRatio = row.aoMs > 0.0 ? fullAo / row.aoMs : 0.0;
       row.frameRatio = row.frameMs > 0.0 ? fullFrame / row.frameMs : 0.0;
+      row.frameCpuMs = median(v.frameCpuMs);
+      row.frameCpuRatio = row.frameCpuMs > 0.0 ? fullCpu / row.frameCpuMs : 0.0;
       row.frames = static_cast<int>(v.frameMs.size());
       row.timingMode = meta_.timingMode;
       row.whiteSpotRawRmse =
@@ -438,11 +455,12 @@ class Bench {
     const BenchRow& p = rows_[rows_.size() - kGazeScales.size()];
     std::printf(
         "  %s: full-32 AO %.2f ms, frame %.2f ms; GD-SSAO s=1: mean N %.2f, AO ratio %.2f, frame "
-        "ratio %.2f; RMSE vs full-32 %.4f (white spot %.2g, raw %.2g), vs ray-traced %.4f "
+        "ratio %.2f, frame CPU ratio %.2f; RMSE vs full-32 %.4f (white spot %.2g, raw %.2g), vs "
+        "ray-traced %.4f "
         "(full-32: %.4f)\n",
         gaze.name.c_str(), fullAo, fullFrame, p.meanSamples, p.aoRatio, p.frameRatio,
-        p.errors[0].global.rmse, p.errors[0].foveated.whiteSpotRmse, p.whiteSpotRawRmse,
-        p.errors[2].global.rmse,
+        p.frameCpuRatio, p.errors[0].global.rmse, p.errors[0].foveated.whiteSpotRmse,
+        p.whiteSpotRawRmse, p.errors[2].global.rmse,
         rows_[rows_.size() - kGazeScales.size() - 3].errors[2].global.rmse);
     if (auto ok = writeBenchResults(o_.out, rows_, meta_); !ok)
       std::fprintf(stderr, "fovea bench: %s\n", ok.error().message.c_str());
