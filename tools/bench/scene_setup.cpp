@@ -44,6 +44,16 @@ core::Result<double> parsePositive(const std::string& text, const std::string& o
   return value;
 }
 
+core::Result<int> wholeNumberOption(const cli::Args& args, const std::string& name, int fallback) {
+  const auto text = args.value(name);
+  if (!text) return fallback;
+  auto n = parsePositive(*text, "--" + name, 1 << 20);
+  if (!n || *n != static_cast<int>(*n))
+    return core::fail("--", name, ": expected a whole number from 1 to 1048576, found \"", *text,
+                      "\"");
+  return static_cast<int>(*n);
+}
+
 fs::path defaultBuildDir() {
   std::error_code error;
   const fs::path exe = fs::read_symlink("/proc/self/exe", error);

@@ -22,6 +22,9 @@ core::Result<glm::vec3> parseVec3(const std::string& text, const std::string& op
 core::Result<double> parsePositive(const std::string& text, const std::string& option,
                                    double maximum);
 
+// --NAME as a whole number from 1 to 2^20, `fallback` when absent.
+core::Result<int> wholeNumberOption(const cli::Args& args, const std::string& name, int fallback);
+
 // The build tree holding generated assets: --build-dir, else the folder
 // above the one this executable lives in (<build>/tools/fovea).
 std::filesystem::path defaultBuildDir();

@@ -19,17 +19,6 @@ namespace {
 using namespace fovea;
 using namespace fovea::tools;
 
-core::Result<int> wholeNumber(const cli::Args& args, const std::string& name, int fallback,
-                              int maximum) {
-  const auto text = args.value(name);
-  if (!text) return fallback;
-  auto n = parsePositive(*text, "--" + name, maximum);
-  if (!n || *n != static_cast<int>(*n))
-    return core::fail("--", name, ": expected a whole number from 1 to ", maximum, ", found \"",
-                      *text, "\"");
-  return static_cast<int>(*n);
-}
-
 core::Result<void> aoref(const cli::Args& args) {
   const auto sceneArg = args.value("scene");
   const auto outArg = args.value("out");
@@ -44,9 +33,9 @@ core::Result<void> aoref(const cli::Args& args) {
     if (!r) return std::unexpected(r.error());
     settings.radiusM = *r;
   }
-  auto rays = wholeNumber(args, "rays", 256, 1 << 20);
-  auto seed = wholeNumber(args, "seed", 1, 1 << 30);
-  auto threads = wholeNumber(args, "threads", 0 + 1, 1024);
+  auto rays = wholeNumberOption(args, "rays", 256);
+  auto seed = wholeNumberOption(args, "seed", 1);
+  auto threads = wholeNumberOption(args, "threads", 1);
   if (!rays) return std::unexpected(rays.error());
   if (!seed) return std::unexpected(seed.error());
   if (!threads) return std::unexpected(threads.error());

@@ -125,15 +125,6 @@ struct Options {
   std::string command;
 };
 
-core::Result<int> wholeNumber(const cli::Args& args, const std::string& name, int fallback) {
-  const auto text = args.value(name);
-  if (!text) return fallback;
-  auto n = parsePositive(*text, "--" + name, 1 << 20);
-  if (!n || *n != static_cast<int>(*n))
-    return core::fail("--", name, ": expected a positive whole number, found \"", *text, "\"");
-  return static_cast<int>(*n);
-}
-
 core::Result<Options> parseOptions(const cli::Args& args) {
   Options o;
   const std::string scene = args.valueOr("scene", "all");
@@ -151,11 +142,11 @@ core::Result<Options> parseOptions(const cli::Args& args) {
   o.cameras = args.valueOr("cameras", "all");
   o.gaze = args.valueOr("gaze", "center");
   if (auto gazes = parseGazes(o.gaze, {1, 1}); !gazes) return std::unexpected(gazes.error());
-  auto frames = wholeNumber(args, "frames", o.frames);
+  auto frames = wholeNumberOption(args, "frames", o.frames);
   auto warmup = args.value("warmup") == std::optional<std::string>("0")
                     ? core::Result<int>(0)
-                    : wholeNumber(args, "warmup", o.warmup);
-  auto rays = wholeNumber(args, "rays", o.rays);
+                    : wholeNumberOption(args, "warmup", o.warmup);
+  auto rays = wholeNumberOption(args, "rays", o.rays);
   if (!frames) return std::unexpected(frames.error());
   if (!warmup) return std::unexpected(warmup.error());
   if (!rays) return std::unexpected(rays.error());
