@@ -181,11 +181,12 @@ def summary(groups, results, raw):
         f"Timing: {results['timing_mode']}, median of {results['frames']} frames after "
         f"{results['warmup']} warm-up, methods interleaved; {results['context']}.",
         "",
-        "| scene | res | gaze | method | mean N | AO ratio | frame ratio | foveal err vs "
+        "| scene | res | gaze | method | mean N | AO ratio | frame ratio | frame CPU ratio | "
+        "foveal err vs "
         "full-32 (raw / blurred) | visible err vs full-32 | err vs ray-traced | "
         "err vs SSAO-512 | full-frame at n = mean N: err vs SSAO-512 | "
         "full-frame at equal AO time: n, err vs SSAO-512 |",
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for key, rows in groups.items():
         scene, camera, width, height, gaze = key
@@ -202,6 +203,7 @@ def summary(groups, results, raw):
             lines.append(
                 f"| {scene} (cam {camera}) | {width}x{height} | {gaze} | {method} | "
                 f"{r['mean_samples']:.2f} | {r['ao_ratio']:.2f} | {r['frame_ratio']:.2f} | "
+                f"{fmt(r.get('frame_cpu_ratio'))} | "
                 f"{fmt(raw_error)} / "
                 f"{fmt(e['full32']['whitespot_rmse'])} | {fmt(e['full32']['visible_rmse'])} | "
                 f"{fmt(e['raytraced']['rmse'])} | {fmt(e['ssao512']['rmse'])} | "
