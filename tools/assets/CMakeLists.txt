@@ -30,6 +30,16 @@ add_custom_command(
   VERBATIM)
 set(asset_outputs ${FOVEA_ASSET_DIR}/cathedral.glb)
 
+# The dragon's five-walled box (assets/scenes/dragon_box.json).
+add_custom_command(
+  OUTPUT ${FOVEA_ASSET_DIR}/box.glb
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${FOVEA_ASSET_DIR}
+  COMMAND fovea box --out ${FOVEA_ASSET_DIR}/box.glb
+  DEPENDS fovea
+  COMMENT "Generating assets/box.glb"
+  VERBATIM)
+list(APPEND asset_outputs ${FOVEA_ASSET_DIR}/box.glb)
+
 # The Stanford dragon (tools/assets/fetch_dragon.sh puts it in the cache),
 # decimated to 100,000 triangles as in the paper. Without it, nothing here
 # needs it and the dragon scene reports it missing.
