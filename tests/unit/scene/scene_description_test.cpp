@@ -158,13 +158,15 @@ TEST(SceneDescription, MissingGltfFileIsReportedWithItsHint) {
 
 // The committed scene files parse (the .glb they name is built elsewhere).
 TEST(SceneDescription, CommittedScenesParse) {
-  for (const char* name : {"cathedral.json", "dragon_box.json"}) {
+  // The cathedral is one generated file; the dragon box is the box plus the
+  // baked dragon, scaled and set on the floor.
+  for (const auto& [name, files] : {std::pair{"cathedral.json", 1u}, {"dragon_box.json", 2u}}) {
     auto r = loadSceneDescription(std::filesystem::path(FOVEA_SOURCE_DIR) / "assets/scenes" / name,
                                   placeholders);
     ASSERT_TRUE(r.has_value()) << r.error().message;
-    EXPECT_EQ(r->gltf.size(), 1u) << name;
+    EXPECT_EQ(r->gltf.size(), files) << name;
     EXPECT_FALSE(r->cameras.empty()) << name;
-    EXPECT_FALSE(r->gltf[0].missingHint.empty()) << name;
+    for (const auto& gltf : r->gltf) EXPECT_FALSE(gltf.missingHint.empty()) << name;
   }
 }
 
