@@ -10,7 +10,9 @@
 // No atan2, acos or sqrt per pixel, and `precise` in GLSL (no fused
 // multiply-add), so shaders/include/foveation.glsl and sampleCountAt() give
 // equal integers at every pixel. The C++ side is compiled with
-// -ffp-contract=off for the same reason.
+// -ffp-contract=off for the same reason. The GPU finds the count by binary
+// search, the CPU by counting: the same integer, since the thresholds fall
+// with k and multiplying by d² > 0 keeps their order in float.
 #include <array>
 #include <cstdint>
 #include <vector>

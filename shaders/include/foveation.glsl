@@ -31,12 +31,22 @@ int foveatedSampleCount(ivec2 pixel) {
   precise float dotAG = (px * g.x + py * g.y) + pz * g.z;
   if (dotAG <= 0.0) return foveaMinSamples;
   precise float dot2 = dotAG * dotAG;
-  int count = foveaMinSamples;
-  for (int i = 0; i < foveaMaxSamples - foveaMinSamples; ++i) {
-    precise float limit = foveaTan2Thresholds[i] * dot2;
-    if (cross2 <= limit) ++count;
+  // The thresholds fall with k, and multiplying by dot2 > 0 keeps their
+  // order in float, so "cross2 <= threshold(i)·dot2" holds for a prefix of i:
+  // a binary search for its length gives the same integer as counting (the
+  // CPU counts) in log2(Nmax − Nmin) steps instead of Nmax − Nmin.
+  int lo = 0;                                  // thresholds known to hold: [0, lo)
+  int hi = foveaMaxSamples - foveaMinSamples;  // thresholds known to fail: [hi, ...)
+  while (lo < hi) {
+    int mid = (lo + hi) / 2;
+    precise float limit = foveaTan2Thresholds[mid] * dot2;
+    if (cross2 <= limit) {
+      lo = mid + 1;
+    } else {
+      hi = mid;
+    }
   }
-  return count;
+  return foveaMinSamples + lo;
 }
 
 // n(E) = clamp(s·fc(E)/f_d, 0, 1) at a pixel: the region-of-interest mask of
