@@ -75,10 +75,7 @@ double meanSamplesPerPixel(const RenderedFrame& frame, const passes::GdSsaoSetti
     case passes::AoMode::full: return ao.foveation.maxSamples;
     case passes::AoMode::gaze: break;
   }
-  const auto counts = foveation::sampleCountMap(frame.outputs.budget, size.x, size.y);
-  double sum = 0.0;
-  for (auto n : counts) sum += n;
-  return counts.empty() ? 0.0 : sum / static_cast<double>(counts.size());
+  return foveation::meanSampleCount(frame.outputs.budget, size.x, size.y);
 }
 
 }  // namespace fovea::game

@@ -1,7 +1,9 @@
 #include "tools/cli.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <sstream>
 
 namespace fovea::cli {
 namespace {
@@ -67,6 +69,17 @@ core::Result<void> Args::checkAllUsed() const {
   if (!unknown.empty())
     return core::fail("unknown option ", unknown, " (see `fovea help` for the accepted options)");
   return {};
+}
+
+core::Result<glm::dvec2> parsePoint(const std::string& text, const std::string& what,
+                                    const std::string& meaning) {
+  std::istringstream in(text);
+  glm::dvec2 point;
+  char comma = 0;
+  if (!(in >> point.x >> comma >> point.y) || comma != ',' || !in.eof() ||
+      !std::isfinite(point.x) || !std::isfinite(point.y))
+    return core::fail(what, ": expected X,Y ", meaning, ", found \"", text, "\"");
+  return point;
 }
 
 core::Result<std::pair<int, int>> parseSize(const std::string& text, const std::string& what) {

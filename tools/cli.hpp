@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec2.hpp>
+
 #include "engine/core/result.hpp"
 
 namespace fovea::cli {
@@ -33,6 +35,10 @@ class Args {
   std::vector<std::string> positional_;
   mutable std::map<std::string, bool> used_;
 };
+
+// Parses "X,Y" (two finite numbers); `meaning` says what they are, for the error.
+core::Result<glm::dvec2> parsePoint(const std::string& text, const std::string& what,
+                                    const std::string& meaning);
 
 // Parses "WxH" such as "1280x720".
 core::Result<std::pair<int, int>> parseSize(const std::string& text, const std::string& what);

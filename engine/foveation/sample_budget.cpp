@@ -74,4 +74,11 @@ std::vector<std::uint8_t> sampleCountMap(const SampleBudget& budget, int width, 
   return map;
 }
 
+double meanSampleCount(const SampleBudget& budget, int width, int height) {
+  const auto counts = sampleCountMap(budget, width, height);
+  double sum = 0.0;
+  for (auto n : counts) sum += n;
+  return counts.empty() ? 0.0 : sum / static_cast<double>(counts.size());
+}
+
 }  // namespace fovea::foveation

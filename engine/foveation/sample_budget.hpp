@@ -52,5 +52,7 @@ int sampleCountAt(const SampleBudget& budget, int x, int y);
 float eccentricityDegAt(const SampleBudget& budget, int x, int y);
 
 std::vector<std::uint8_t> sampleCountMap(const SampleBudget& budget, int width, int height);
+// Mean N over a width x height frame (0 for an empty one).
+double meanSampleCount(const SampleBudget& budget, int width, int height);
 
 }  // namespace fovea::foveation

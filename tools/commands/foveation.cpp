@@ -7,7 +7,6 @@
 #include <cmath>
 #include <cstdio>
 #include <optional>
-#include <sstream>
 
 #include "engine/foveation/display_geometry.hpp"
 #include "engine/foveation/gd_csf.hpp"
@@ -21,11 +20,8 @@ using foveation::DisplayGeometry;
 
 double meanSamples(const DisplayGeometry& display, glm::dvec2 gazePx,
                    const foveation::FoveationSettings& settings) {
-  const auto budget = foveation::makeSampleBudget(display, gazePx, settings);
-  const auto map = foveation::sampleCountMap(budget, display.renderPx.x, display.renderPx.y);
-  double sum = 0.0;
-  for (auto n : map) sum += n;
-  return sum / static_cast<double>(map.size());
+  return foveation::meanSampleCount(foveation::makeSampleBudget(display, gazePx, settings),
+                                    display.renderPx.x, display.renderPx.y);
 }
 
 // Pixels from the screen centre to where E reaches `radiusDeg`, horizontally.
@@ -65,12 +61,9 @@ core::Result<void> run(const cli::Args& args) {
   if (!base) return std::unexpected(base.error());
   std::optional<glm::dvec2> extraGaze;
   if (auto text = args.value("gaze")) {
-    std::istringstream in(*text);
-    glm::dvec2 g;
-    char comma = 0;
-    if (!(in >> g.x >> comma >> g.y) || comma != ',' || !in.eof())
-      return core::fail("--gaze: expected X,Y in 1920x1080 display pixels, found \"", *text, "\"");
-    extraGaze = g;
+    auto gaze = cli::parsePoint(*text, "--gaze", "in 1920x1080 display pixels");
+    if (!gaze) return std::unexpected(gaze.error());
+    extraGaze = *gaze;
   }
   if (auto used = args.checkAllUsed(); !used) return used;
 

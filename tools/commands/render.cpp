@@ -144,14 +144,9 @@ core::Result<void> render(const cli::Args& args) {
                                    glm::dvec2(sceneDisplay.resolutionPx)
                              : settings.gaze.display.centrePx();
   if (auto text = args.value("gaze")) {
-    std::istringstream in(*text);
-    glm::dvec2 gaze;
-    char comma = 0;
-    if (!(in >> gaze.x >> comma >> gaze.y) || comma != ',' || !in.eof() || !std::isfinite(gaze.x) ||
-        !std::isfinite(gaze.y))
-      return core::fail("--gaze: expected X,Y in render pixels (origin top-left), found \"", *text,
-                        "\"");
-    settings.gaze.gazePx = gaze;
+    auto gaze = cli::parsePoint(*text, "--gaze", "in render pixels (origin top-left)");
+    if (!gaze) return std::unexpected(gaze.error());
+    settings.gaze.gazePx = *gaze;
   }
   auto camera = chooseCamera(args, loaded);
   if (!camera) return std::unexpected(camera.error());
@@ -223,10 +218,7 @@ core::Result<void> render(const cli::Args& args) {
               outputs.gbuffer.culledCount, lights.points.size(), lights.directional.size());
   std::printf("ao: %s, view: %s\n", passes::aoModeName(outputs.effectiveAo), viewText.c_str());
   if (outputs.effectiveAo == passes::AoMode::gaze) {
-    const auto counts = foveation::sampleCountMap(outputs.budget, renderSize.x, renderSize.y);
-    double sum = 0.0;
-    for (auto n : counts) sum += n;
-    const double mean = sum / static_cast<double>(counts.size());
+    const double mean = foveation::meanSampleCount(outputs.budget, renderSize.x, renderSize.y);
     std::printf(
         "gaze (%.1f, %.1f) px on %s; f_d %.2f cpd, s %.2f, N %d..%d; mean %.2f samples "
         "per pixel (%.1f%% of full %d)\n",
