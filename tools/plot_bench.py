@@ -85,9 +85,9 @@ def plot_crops(key, rows, image_dir, out_dir):
     py = height * (0.1 if gy > height / 2 else 0.9)
     half = max(8, height // 10)
     sources = [
-        ("full-32", f"{tag}_full-32.png"),
+        ("full-32", f"{view_tag}_full-32.png"),  # full-frame AO: one per view
         ("GD-SSAO s=1", f"{tag}_gaze-s1.png"),
-        ("full-8", f"{tag}_full-8.png"),
+        ("full-8", f"{view_tag}_full-8.png"),
         ("SSAO 512", f"{view_tag}_ssao512.png"),
         ("ray-traced", f"{view_tag}_raytraced.png"),
     ]

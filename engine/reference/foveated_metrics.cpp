@@ -14,16 +14,19 @@ constexpr double kSigmaStepPx = 0.25;
 
 glm::dvec2 pixelCentre(int x, int y) { return {x + 0.5, y + 0.5}; }
 
+std::vector<double> difference(const image::GrayView& a, const image::GrayView& b) {
+  std::vector<double> diff(a.values.size());
+  for (std::size_t i = 0; i < diff.size(); ++i)
+    diff[i] = static_cast<double>(a.values[i]) - b.values[i];
+  return diff;
+}
+
 }  // namespace
 
 std::vector<double> eccentricityMapDeg(const foveation::DisplayGeometry& display,
                                        glm::dvec2 gazePx) {
-  const int w = display.renderPx.x, h = display.renderPx.y;
-  std::vector<double> map(static_cast<std::size_t>(w) * h);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x)
-      map[static_cast<std::size_t>(y) * w + x] = display.eccentricityDeg(pixelCentre(x, y), gazePx);
-  return map;
+  const FoveationField field(display, gazePx);
+  return {field.eccentricityDeg().begin(), field.eccentricityDeg().end()};
 }
 
 double visibilitySigmaPx(double eccentricityDeg, double pixelsPerDegree) {
@@ -33,49 +36,58 @@ double visibilitySigmaPx(double eccentricityDeg, double pixelsPerDegree) {
   return std::sqrt(std::numbers::ln2 / 2.0) / (std::numbers::pi * cyclesPerPx);
 }
 
-std::vector<double> visibleDifference(const image::GrayView& a, const image::GrayView& b,
-                                      const foveation::DisplayGeometry& display,
-                                      glm::dvec2 gazePx) {
-  const int w = a.width, h = a.height;
-  const std::size_t n = static_cast<std::size_t>(w) * h;
-  std::vector<double> diff(n), sigma(n);
-  double maxSigma = 0.0;
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      const std::size_t i = static_cast<std::size_t>(y) * w + x;
-      diff[i] = static_cast<double>(a.values[i]) - b.values[i];
+FoveationField::FoveationField(const foveation::DisplayGeometry& display, glm::dvec2 gazePx)
+    : size_(display.renderPx) {
+  const std::size_t n = static_cast<std::size_t>(size_.x) * static_cast<std::size_t>(size_.y);
+  eccentricityDeg_.resize(n);
+  sigmaPx_.resize(n);
+  for (int y = 0; y < size_.y; ++y)
+    for (int x = 0; x < size_.x; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * size_.x + x;
       const glm::dvec2 p = pixelCentre(x, y);
-      sigma[i] = visibilitySigmaPx(display.eccentricityDeg(p, gazePx), display.pixelsPerDegree(p));
-      maxSigma = std::max(maxSigma, sigma[i]);
+      eccentricityDeg_[i] = display.eccentricityDeg(p, gazePx);
+      sigmaPx_[i] = visibilitySigmaPx(eccentricityDeg_[i], display.pixelsPerDegree(p));
+      maxSigmaPx_ = std::max(maxSigmaPx_, sigmaPx_[i]);
     }
+}
+
+std::vector<double> FoveationField::lowPass(std::span<const double> values) const {
+  const std::size_t n = values.size();
   // Blur stack: level k has σ = k·step; a pixel mixes the two levels around
   // its σ. Cheaper than a per-pixel kernel and exact at the levels.
-  const int levels = static_cast<int>(std::ceil(maxSigma / kSigmaStepPx)) + 1;
+  const int levels = static_cast<int>(std::ceil(maxSigmaPx_ / kSigmaStepPx)) + 1;
   std::vector<double> out(n, 0.0);
-  std::vector<double> lower = diff;  // level 0: σ = 0
+  std::vector<double> lower(values.begin(), values.end());  // level 0: σ = 0
   for (int k = 1; k <= levels; ++k) {
-    const std::vector<double> upper = image::gaussianBlur(diff, w, h, k * kSigmaStepPx);
+    std::vector<double> upper = image::gaussianBlur(values, size_.x, size_.y, k * kSigmaStepPx);
     for (std::size_t i = 0; i < n; ++i) {
-      const double t = sigma[i] / kSigmaStepPx - (k - 1);
+      const double t = sigmaPx_[i] / kSigmaStepPx - (k - 1);
       if (t < 0.0 || t > 1.0) continue;
       out[i] = (1.0 - t) * lower[i] + t * upper[i];
     }
-    lower = upper;
+    lower = std::move(upper);
   }
   return out;
 }
 
-core::Result<FoveatedErrors> foveatedErrors(const image::GrayView& a, const image::GrayView& b,
-                                            const foveation::DisplayGeometry& display,
-                                            glm::dvec2 gazePx, std::span<const float> whiteSpot) {
-  if (auto same = image::checkSameSize(a, b); !same) return std::unexpected(same.error());
-  if (display.renderPx != glm::ivec2(a.width, a.height))
-    return core::fail("foveated metrics: the display renders ", display.renderPx.x, "x",
-                      display.renderPx.y, " but the images are ", a.width, "x", a.height);
+std::vector<double> FoveationField::lowPass(const image::GrayView& image) const {
+  const std::vector<double> values(image.values.begin(), image.values.end());
+  return lowPass(values);
+}
+
+std::vector<double> visibleDifference(const image::GrayView& a, const image::GrayView& b,
+                                      const foveation::DisplayGeometry& display,
+                                      glm::dvec2 gazePx) {
+  return FoveationField(display, gazePx).lowPass(difference(a, b));
+}
+
+namespace {
+
+// Everything but the visible RMSE, which the callers get their own way.
+FoveatedErrors bandAndWhiteSpotErrors(const image::GrayView& a, const image::GrayView& b,
+                                      std::span<const double> eccentricity,
+                                      std::span<const float> whiteSpot) {
   const std::size_t n = a.values.size();
-  if (!whiteSpot.empty() && whiteSpot.size() != n)
-    return core::fail("foveated metrics: the white-spot mask holds ", whiteSpot.size(),
-                      " values, expected ", n);
   FoveatedErrors e;
   if (!whiteSpot.empty()) {
     e.whiteSpotRmse = image::rmse(a, b, whiteSpot);
@@ -83,7 +95,6 @@ core::Result<FoveatedErrors> foveatedErrors(const image::GrayView& a, const imag
     e.whiteSpotPixels = static_cast<std::size_t>(
         std::count_if(whiteSpot.begin(), whiteSpot.end(), [](float v) { return v > 0.0f; }));
   }
-  const auto eccentricity = eccentricityMapDeg(display, gazePx);
   std::array<double, kBandEdgesDeg.size()> squared{}, absolute{};
   for (std::size_t band = 0; band < kBandEdgesDeg.size(); ++band) {
     e.bands[band].fromDeg = kBandEdgesDeg[band];
@@ -105,10 +116,53 @@ core::Result<FoveatedErrors> foveatedErrors(const image::GrayView& a, const imag
     e.bands[band].rmse = std::sqrt(squared[band] / count);
     e.bands[band].mae = absolute[band] / count;
   }
-  const auto visible = visibleDifference(a, b, display, gazePx);
+  return e;
+}
+
+core::Result<void> checkInputs(const image::GrayView& a, const image::GrayView& b,
+                               glm::ivec2 renderPx, std::span<const float> whiteSpot) {
+  if (auto same = image::checkSameSize(a, b); !same) return std::unexpected(same.error());
+  if (renderPx != glm::ivec2(a.width, a.height))
+    return core::fail("foveated metrics: the display renders ", renderPx.x, "x", renderPx.y,
+                      " but the images are ", a.width, "x", a.height);
+  if (!whiteSpot.empty() && whiteSpot.size() != a.values.size())
+    return core::fail("foveated metrics: the white-spot mask holds ", whiteSpot.size(),
+                      " values, expected ", a.values.size());
+  return {};
+}
+
+}  // namespace
+
+core::Result<FoveatedErrors> foveatedErrors(const image::GrayView& a, const image::GrayView& b,
+                                            const foveation::DisplayGeometry& display,
+                                            glm::dvec2 gazePx, std::span<const float> whiteSpot) {
+  if (auto ok = checkInputs(a, b, display.renderPx, whiteSpot); !ok)
+    return std::unexpected(ok.error());
+  const FoveationField field(display, gazePx);
+  FoveatedErrors e = bandAndWhiteSpotErrors(a, b, field.eccentricityDeg(), whiteSpot);
+  const auto visible = field.lowPass(difference(a, b));
   double sum = 0.0;
   for (double v : visible) sum += v * v;
-  e.visibleRmse = std::sqrt(sum / static_cast<double>(n));
+  e.visibleRmse = std::sqrt(sum / static_cast<double>(visible.size()));
+  return e;
+}
+
+core::Result<FoveatedErrors> foveatedErrors(const image::GrayView& a, const image::GrayView& b,
+                                            std::span<const double> lowPassA,
+                                            std::span<const double> lowPassB,
+                                            const FoveationField& field,
+                                            std::span<const float> whiteSpot) {
+  if (auto ok = checkInputs(a, b, field.size(), whiteSpot); !ok) return std::unexpected(ok.error());
+  if (lowPassA.size() != a.values.size() || lowPassB.size() != a.values.size())
+    return core::fail("foveated metrics: low-passed images hold ", lowPassA.size(), " and ",
+                      lowPassB.size(), " values, expected ", a.values.size());
+  FoveatedErrors e = bandAndWhiteSpotErrors(a, b, field.eccentricityDeg(), whiteSpot);
+  double sum = 0.0;
+  for (std::size_t i = 0; i < lowPassA.size(); ++i) {
+    const double d = lowPassA[i] - lowPassB[i];
+    sum += d * d;
+  }
+  e.visibleRmse = std::sqrt(sum / static_cast<double>(lowPassA.size()));
   return e;
 }
 

@@ -49,8 +49,29 @@ std::vector<double> eccentricityMapDeg(const foveation::DisplayGeometry& display
 // limit (nothing finer than a pixel exists to remove).
 double visibilitySigmaPx(double eccentricityDeg, double pixelsPerDegree);
 
-// (a − b) low-pass filtered per pixel at fc(E): a stack of Gaussian blurs at
-// σ steps of 0.25 px, interpolated linearly in σ per pixel.
+// Everything about one display and gaze that the measures need, computed
+// once and used for every image pair seen with that gaze (bench compares
+// tens of images per gaze).
+class FoveationField {
+ public:
+  FoveationField(const foveation::DisplayGeometry& display, glm::dvec2 gazePx);
+
+  glm::ivec2 size() const { return size_; }
+  std::span<const double> eccentricityDeg() const { return eccentricityDeg_; }
+
+  // `values` low-pass filtered per pixel at fc(E): a stack of Gaussian blurs
+  // at σ steps of 0.25 px, interpolated linearly in σ per pixel. Linear in
+  // `values`, so lowPass(a) − lowPass(b) = lowPass(a − b) up to rounding.
+  std::vector<double> lowPass(std::span<const double> values) const;
+  std::vector<double> lowPass(const image::GrayView& image) const;
+
+ private:
+  glm::ivec2 size_;
+  std::vector<double> eccentricityDeg_, sigmaPx_;
+  double maxSigmaPx_ = 0.0;
+};
+
+// (a − b) low-pass filtered per pixel at fc(E).
 std::vector<double> visibleDifference(const image::GrayView& a, const image::GrayView& b,
                                       const foveation::DisplayGeometry& display, glm::dvec2 gazePx);
 
@@ -60,5 +81,13 @@ std::vector<double> visibleDifference(const image::GrayView& a, const image::Gra
 core::Result<FoveatedErrors> foveatedErrors(const image::GrayView& a, const image::GrayView& b,
                                             const foveation::DisplayGeometry& display,
                                             glm::dvec2 gazePx, std::span<const float> whiteSpot);
+
+// The same measures from a prepared field and the images' low-passes
+// (field.lowPass(a), field.lowPass(b)), for many pairs under one gaze.
+core::Result<FoveatedErrors> foveatedErrors(const image::GrayView& a, const image::GrayView& b,
+                                            std::span<const double> lowPassA,
+                                            std::span<const double> lowPassB,
+                                            const FoveationField& field,
+                                            std::span<const float> whiteSpot);
 
 }  // namespace fovea::reference

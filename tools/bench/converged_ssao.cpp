@@ -1,8 +1,6 @@
 #include "tools/bench/converged_ssao.hpp"
 
-#include <atomic>
-#include <thread>
-
+#include "engine/core/parallel.hpp"
 #include "engine/reference/bilateral_blur_reference.hpp"
 #include "engine/reference/ssao_kernel.hpp"
 #include "engine/reference/ssao_reference.hpp"
@@ -26,19 +24,12 @@ core::Result<std::vector<double>> convergedSsao(const reference::GBufferView& gb
   const auto noise = reference::ssaoRotationNoise();
   std::vector<core::Result<std::vector<double>>> results(
       static_cast<std::size_t>(slices), core::fail("converged SSAO: slice not run"));
-  std::atomic<int> next{0};
-  {
-    std::vector<std::jthread> workers;
-    for (int t = 0; t < std::max(1, threads); ++t)
-      workers.emplace_back([&] {
-        for (int s = next++; s < slices; s = next++) {
-          std::vector<glm::vec3> kernel(slice);
-          for (int i = 0; i < slice; ++i) kernel[i] = reference::ssaoKernelSample(s * slice + i);
-          results[static_cast<std::size_t>(s)] =
-              reference::ssaoReference(gbuffer, projection, kernel, noise, settings);
-        }
-      });
-  }
+  core::parallelFor(static_cast<std::size_t>(slices), threads, [&](std::size_t s) {
+    std::vector<glm::vec3> kernel(slice);
+    for (int i = 0; i < slice; ++i)
+      kernel[i] = reference::ssaoKernelSample(static_cast<int>(s) * slice + i);
+    results[s] = reference::ssaoReference(gbuffer, projection, kernel, noise, settings);
+  });
   std::vector<double> mean(gbuffer.depth.size(), 0.0);
   for (const auto& r : results) {
     if (!r) return std::unexpected(r.error());

@@ -15,8 +15,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
-#include <thread>
 
+#include "engine/core/clock.hpp"
+#include "engine/core/parallel.hpp"
 #include "engine/foveation/sample_budget.hpp"
 #include "engine/gpu/headless_context.hpp"
 #include "engine/gpu/shader_source.hpp"
@@ -79,6 +80,9 @@ struct Variant {
   std::string method;
   int samples = 0;
   double scale = 0.0;
+  // Index into the view's gazes; -1 for full-frame SSAO, which no gaze
+  // changes: it is rendered once per view and its rows repeat for each gaze.
+  int gaze = -1;
   passes::DeferredFrameSettings settings;
   // One executor per variant: with GPU queries, times arrive frames later,
   // and a shared executor would mix variants.
@@ -89,6 +93,17 @@ struct Variant {
   std::vector<float> ao;     // blurred, top row first
   std::vector<float> aoRaw;  // before the blur: bit-identical to full-32 in the white spot
   foveation::SampleBudget budget;
+  // Full-frame methods: the whole-image errors against each reference, which
+  // no gaze changes, computed once per view.
+  std::array<image::ErrorMeasures, kReferenceNames.size()> global{};
+
+  std::string label() const {
+    BenchRow row;
+    row.method = method;
+    row.samples = samples;
+    row.scale = scale;
+    return row.label();
+  }
 };
 
 double processCpuMs() {
@@ -160,6 +175,7 @@ core::Result<Options> parseOptions(const cli::Args& args) {
 }
 
 std::vector<Variant> makeVariants(const passes::DeferredFrameSettings& base,
+                                  const std::vector<GazePoint>& gazes,
                                   const gpu::ContextInfo& info) {
   std::vector<Variant> variants;
   for (int n : kFullSamples) {
@@ -172,24 +188,23 @@ std::vector<Variant> makeVariants(const passes::DeferredFrameSettings& base,
     v.settings.ao.foveation.minSamples = std::min(v.settings.ao.foveation.minSamples, n);
     variants.push_back(std::move(v));
   }
-  for (double s : kGazeScales) {
-    Variant v;
-    v.method = "gaze";
-    v.samples = kReferenceSamples;
-    v.scale = s;
-    v.settings = base;
-    v.settings.ao.mode = passes::AoMode::gaze;
-    v.settings.ao.foveation.maxSamples = kReferenceSamples;
-    v.settings.ao.foveation.scale = s;
-    variants.push_back(std::move(v));
-  }
+  for (std::size_t g = 0; g < gazes.size(); ++g)
+    for (double s : kGazeScales) {
+      Variant v;
+      v.method = "gaze";
+      v.samples = kReferenceSamples;
+      v.scale = s;
+      v.gaze = static_cast<int>(g);
+      v.settings = base;
+      v.settings.gaze.gazePx = gazes[g].px;
+      v.settings.ao.mode = passes::AoMode::gaze;
+      v.settings.ao.foveation.maxSamples = kReferenceSamples;
+      v.settings.ao.foveation.scale = s;
+      variants.push_back(std::move(v));
+    }
   for (auto& v : variants) v.executor = std::make_unique<graph::Executor>(info);
   return variants;
 }
-
-struct Totals {
-  double done = 0.0, total = 1.0;
-};
 
 class Bench {
  public:
@@ -250,15 +265,19 @@ class Bench {
     return true;
   }
 
-  // References depend on the view only: computed once for all gazes.
+  // References and full-frame SSAO depend on the view only: made once for all
+  // gazes; GD-SSAO for every gaze is rendered interleaved with them.
   core::Result<bool> runView(LoadedScene& loaded, std::size_t cameraIndex, glm::ivec2 size) {
     const ChosenCamera camera = sceneCamera(loaded, cameraIndex);
     const ViewSetup setup = makeViewSetup(camera, size);
     const std::string tag = loaded.name + "_cam" + std::to_string(cameraIndex) + "_" +
                             std::to_string(size.x) + "x" + std::to_string(size.y);
+    core::Stopwatch phase;
+    std::array<double, 5> seconds{};  // G-buffer, ray tracing, 512-sample SSAO, frames, metrics
     graph::Executor captureExecutor(context_.info());
     auto gbuffer = captureGBuffer(loaded, setup, shaders_, captureExecutor);
     if (!gbuffer) return std::unexpected(gbuffer.error());
+    seconds[0] = phase.elapsedSec();
 
     passes::DeferredFrameSettings base;
     base.ao.mode = passes::AoMode::full;
@@ -266,6 +285,7 @@ class Bench {
     base.lighting.specular = loaded.specular;
     std::printf("%s: references (%d rays per pixel, %d-sample SSAO)\n", tag.c_str(), o_.rays,
                 kConvergedSamples);
+    phase.restart();
     auto rayScene = viewSpaceRayScene(loaded, setup.view);
     if (!rayScene) return std::unexpected(rayScene.error());
     reference::AoRaytraceSettings raySettings;
@@ -279,10 +299,14 @@ class Bench {
                                         });
     rayBar.finish();
     if (!traced) return interrupted() ? core::Result<bool>(false) : std::unexpected(traced.error());
-    auto converged = convergedSsao(gbuffer->view(), setup.projection, base.ao.ssao,
-                                   base.ao.blurSettings, kConvergedSamples, 0 + threads());
+    seconds[1] = phase.elapsedSec();
+    phase.restart();
+    auto converged =
+        convergedSsao(gbuffer->view(), setup.projection, base.ao.ssao, base.ao.blurSettings,
+                      kConvergedSamples, core::hardwareThreads());
     if (!converged) return std::unexpected(converged.error());
     if (interrupted()) return false;
+    seconds[2] = phase.elapsedSec();
     const std::vector<float> tracedTop = flipRows(toFloats(*traced), size.x, size.y);
     const std::vector<float> convergedTop = flipRows(toFloats(*converged), size.x, size.y);
     if (auto ok = writeGray(o_.out / "images" / (tag + "_raytraced.png"), tracedTop, size); !ok)
@@ -297,26 +321,44 @@ class Bench {
     base.gaze.display = display->withRenderSize(size);
     auto gazes = parseGazes(o_.gaze, size);
     if (!gazes) return std::unexpected(gazes.error());
-    for (const auto& gaze : *gazes) {
-      auto done = runGaze(loaded, cameraIndex, setup, tag, base, gaze, tracedTop, convergedTop);
-      if (!done || !*done) return done;
-    }
+
+    phase.restart();
+    std::vector<Variant> variants = makeVariants(base, *gazes, context_.info());
+    auto rendered = renderVariants(loaded, setup, variants);
+    if (!rendered || !*rendered) return rendered;
+    seconds[3] = phase.elapsedSec();
+
+    phase.restart();
+    for (const auto& v : variants)
+      if (v.gaze < 0 && (v.samples == kReferenceSamples || v.samples == 8))
+        (void)writeGray(o_.out / "images" / (tag + "_" + v.label() + ".png"), v.ao, size);
+    const Variant& full32 = *std::find_if(variants.begin(), variants.end(), [](const Variant& v) {
+      return v.gaze < 0 && v.samples == kReferenceSamples;
+    });
+    const References refs{&full32.ao, &convergedTop, &tracedTop};
+    fullFrameErrors(variants, refs, size);
+    for (std::size_t g = 0; g < gazes->size(); ++g)
+      appendRows(loaded.name, cameraIndex, size, tag, base.gaze.display, (*gazes)[g],
+                 static_cast<int>(g), variants, refs);
+    seconds[4] = phase.elapsedSec();
+    std::printf(
+        "  %s took %.1f s: G-buffer %.1f s, ray-traced AO %.1f s, %d-sample SSAO %.1f s, %zu "
+        "frames %.1f s, metrics %.1f s\n",
+        tag.c_str(), seconds[0] + seconds[1] + seconds[2] + seconds[3] + seconds[4], seconds[0],
+        seconds[1], kConvergedSamples, seconds[2], variants.size() * (o_.warmup + o_.frames),
+        seconds[3], seconds[4]);
+    if (auto ok = writeBenchResults(o_.out, rows_, meta_); !ok)
+      std::fprintf(stderr, "fovea bench: %s\n", ok.error().message.c_str());
     return true;
   }
 
-  static int threads() {
-    return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  }
+  using References = std::array<const std::vector<float>*, kReferenceNames.size()>;
 
-  core::Result<bool> runGaze(LoadedScene& loaded, std::size_t cameraIndex, const ViewSetup& setup,
-                             const std::string& viewTag, passes::DeferredFrameSettings base,
-                             const GazePoint& gaze, const std::vector<float>& traced,
-                             const std::vector<float>& converged) {
-    base.gaze.gazePx = gaze.px;
-    auto variants = makeVariants(base, context_.info());
+  core::Result<bool> renderVariants(LoadedScene& loaded, const ViewSetup& setup,
+                                    std::vector<Variant>& variants) {
     const passes::SceneLights lights = passes::collectSceneLights(loaded.world, setup.view);
     const int total = o_.warmup + o_.frames;
-    ProgressBar bar("  " + gaze.name + " frames", static_cast<double>(total * variants.size()));
+    ProgressBar bar("  frames", static_cast<double>(total * variants.size()));
     for (int f = 0; f < total; ++f)
       for (std::size_t k = 0; k < variants.size(); ++k) {
         if (interrupted()) {
@@ -330,7 +372,6 @@ class Bench {
         bar.update(static_cast<double>(f * variants.size() + k + 1));
       }
     bar.finish();
-    appendRows(loaded, cameraIndex, setup, viewTag, base, gaze, variants, traced, converged);
     return true;
   }
 
@@ -370,36 +411,71 @@ class Bench {
     return {};
   }
 
-  void appendRows(LoadedScene& loaded, std::size_t cameraIndex, const ViewSetup& setup,
-                  const std::string& viewTag, const passes::DeferredFrameSettings& base,
-                  const GazePoint& gaze, std::vector<Variant>& variants,
-                  const std::vector<float>& traced, const std::vector<float>& converged) {
-    const glm::ivec2 size = setup.size;
+  // Whole-image errors of the full-frame methods, on all cores.
+  static void fullFrameErrors(std::vector<Variant>& variants, const References& refs,
+                              glm::ivec2 size) {
+    std::vector<std::pair<Variant*, std::size_t>> pairs;
+    for (auto& v : variants)
+      if (v.gaze < 0)
+        for (std::size_t r = 0; r < refs.size(); ++r) pairs.emplace_back(&v, r);
+    core::parallelFor(pairs.size(), core::hardwareThreads(), [&](std::size_t i) {
+      auto [v, r] = pairs[i];
+      if (auto e = image::compare({size.x, size.y, v->ao}, {size.x, size.y, *refs[r]}))
+        v->global[r] = *e;
+    });
+  }
+
+  // The white spot (1 where N(E) = Nmax) and N(E)/Nmax of a GD-SSAO variant.
+  static std::pair<std::vector<float>, std::vector<float>> whiteSpot(const Variant& v,
+                                                                     glm::ivec2 size) {
+    const auto counts = foveation::sampleCountMap(v.budget, size.x, size.y);
+    std::vector<float> mask(counts.size()), level(counts.size());
+    for (std::size_t i = 0; i < counts.size(); ++i) {
+      mask[i] = counts[i] >= v.budget.maxSamples ? 1.0f : 0.0f;
+      level[i] = static_cast<float>(counts[i]) / static_cast<float>(v.budget.maxSamples);
+    }
+    return {mask, level};
+  }
+
+  // One row per method for one gaze: the full-frame methods (their foveated
+  // errors measured around this gaze, inside GD-SSAO s=1's white spot) and
+  // this gaze's GD-SSAO variants.
+  void appendRows(const std::string& sceneName, std::size_t cameraIndex, glm::ivec2 size,
+                  const std::string& viewTag, const foveation::DisplayGeometry& display,
+                  const GazePoint& gaze, int gazeIndex, const std::vector<Variant>& variants,
+                  const References& refs) {
     const std::string tag = viewTag + "_" + gaze.name;
+    std::vector<const Variant*> methods;
     const Variant* full32 = nullptr;
     const Variant* paper = nullptr;
     for (const auto& v : variants) {
-      if (v.method == "full" && v.samples == kReferenceSamples) full32 = &v;
-      if (v.method == "gaze" && v.scale == 1.0) paper = &v;
+      if (v.gaze >= 0 && v.gaze != gazeIndex) continue;
+      methods.push_back(&v);
+      if (v.gaze < 0 && v.samples == kReferenceSamples) full32 = &v;
+      if (v.gaze >= 0 && v.scale == 1.0) paper = &v;
+      if (v.gaze >= 0)
+        (void)writeGray(o_.out / "images" / (tag + "_" + v.label() + ".png"), v.ao, size);
     }
-    auto whiteSpot = [&](const Variant& v) {
-      const auto counts = foveation::sampleCountMap(v.budget, size.x, size.y);
-      std::vector<float> mask(counts.size()), level(counts.size());
-      for (std::size_t i = 0; i < counts.size(); ++i) {
-        mask[i] = counts[i] >= v.budget.maxSamples ? 1.0f : 0.0f;
-        level[i] = static_cast<float>(counts[i]) / static_cast<float>(v.budget.maxSamples);
-      }
-      return std::pair{mask, level};
-    };
-    const auto [paperMask, paperLevels] = whiteSpot(*paper);
+    const auto [paperMask, paperLevels] = whiteSpot(*paper, size);
     (void)writeGray(o_.out / "images" / (tag + "_roi.png"), paperLevels, size);
+
+    // Each image low-passed once (the filter is linear): references first.
+    const reference::FoveationField field(display, gaze.px);
+    std::vector<const std::vector<float>*> images(refs.begin(), refs.end());
+    for (const Variant* v : methods) images.push_back(&v->ao);
+    std::vector<std::vector<double>> lowPassed(images.size());
+    core::parallelFor(images.size(), core::hardwareThreads(), [&](std::size_t i) {
+      lowPassed[i] = field.lowPass(image::GrayView{size.x, size.y, *images[i]});
+    });
+
     const double fullAo = median(full32->ssaoMs) + median(full32->blurMs);
     const double fullFrame = median(full32->frameMs);
     const double fullCpu = median(full32->frameCpuMs);
-    const std::array<const std::vector<float>*, 3> refs{&full32->ao, &converged, &traced};
-    for (const auto& v : variants) {
-      BenchRow row;
-      row.scene = loaded.name;
+    std::vector<BenchRow> rows(methods.size());
+    core::parallelFor(methods.size(), core::hardwareThreads(), [&](std::size_t m) {
+      const Variant& v = *methods[m];
+      BenchRow& row = rows[m];
+      row.scene = sceneName;
       row.camera = static_cast<int>(cameraIndex);
       row.width = size.x;
       row.height = size.y;
@@ -410,8 +486,8 @@ class Bench {
       row.samples = v.samples;
       row.scale = v.scale;
       std::vector<float> mask = paperMask;
-      if (v.method == "gaze") {
-        const auto [ownMask, levels] = whiteSpot(v);
+      if (v.gaze >= 0) {
+        const auto [ownMask, levels] = whiteSpot(v, size);
         mask = ownMask;
         double sum = 0.0;
         for (float l : levels) sum += l * v.budget.maxSamples;
@@ -434,27 +510,30 @@ class Bench {
       const image::GrayView mine{size.x, size.y, v.ao};
       for (std::size_t r = 0; r < refs.size(); ++r) {
         const image::GrayView ref{size.x, size.y, *refs[r]};
-        auto global = image::compare(mine, ref);
-        auto fov = reference::foveatedErrors(mine, ref, base.gaze.display, gaze.px, mask);
-        if (global) row.errors[r].global = *global;
-        if (fov) row.errors[r].foveated = *fov;
+        if (v.gaze < 0) {
+          row.errors[r].global = v.global[r];
+        } else if (auto global = image::compare(mine, ref)) {
+          row.errors[r].global = *global;
+        }
+        if (auto fov = reference::foveatedErrors(mine, ref, lowPassed[refs.size() + m],
+                                                 lowPassed[r], field, mask))
+          row.errors[r].foveated = *fov;
       }
-      if (v.samples == kReferenceSamples || v.method == "gaze" || v.samples == 8)
-        (void)writeGray(o_.out / "images" / (tag + "_" + row.label() + ".png"), v.ao, size);
-      rows_.push_back(std::move(row));
-    }
-    const BenchRow& p = rows_[rows_.size() - kGazeScales.size()];
+    });
+    const auto find = [&](const std::string& label) {
+      return *std::find_if(rows.begin(), rows.end(),
+                           [&](const BenchRow& r) { return r.label() == label; });
+    };
+    const BenchRow p = find("gaze-s1");
+    const BenchRow f = find("full-32");
     std::printf(
         "  %s: full-32 AO %.2f ms, frame %.2f ms; GD-SSAO s=1: mean N %.2f, AO ratio %.2f, frame "
         "ratio %.2f, frame CPU ratio %.2f; RMSE vs full-32 %.4f (white spot %.2g, raw %.2g), vs "
-        "ray-traced %.4f "
-        "(full-32: %.4f)\n",
+        "ray-traced %.4f (full-32: %.4f)\n",
         gaze.name.c_str(), fullAo, fullFrame, p.meanSamples, p.aoRatio, p.frameRatio,
         p.frameCpuRatio, p.errors[0].global.rmse, p.errors[0].foveated.whiteSpotRmse,
-        p.whiteSpotRawRmse, p.errors[2].global.rmse,
-        rows_[rows_.size() - kGazeScales.size() - 3].errors[2].global.rmse);
-    if (auto ok = writeBenchResults(o_.out, rows_, meta_); !ok)
-      std::fprintf(stderr, "fovea bench: %s\n", ok.error().message.c_str());
+        p.whiteSpotRawRmse, p.errors[2].global.rmse, f.errors[2].global.rmse);
+    for (auto& row : rows) rows_.push_back(std::move(row));
   }
 
   Options o_;

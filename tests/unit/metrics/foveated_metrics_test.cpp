@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <vector>
 
@@ -76,6 +77,37 @@ TEST(FoveatedMetrics, BandsAndWhiteSpotSeparateTheError) {
   ASSERT_GT(e->bands[4].pixels, 0u);
   EXPECT_NEAR(e->bands[4].rmse, 0.2, 1e-6);
   EXPECT_NEAR(e->bands[4].mae, 0.2, 1e-6);
+}
+
+TEST(FoveatedMetrics, PreparedFieldGivesTheSameErrorsAsOnePair) {
+  // bench low-passes each image once and subtracts; the filter is linear, so
+  // that must equal low-passing the difference.
+  std::vector<float> a(kW * kH), b(kW * kH), spot(kW * kH, 0.f);
+  std::uint32_t state = 12345;
+  auto next = [&] {
+    return static_cast<float>((state = state * 1664525u + 1013904223u) >> 8) / 16777216.0f;
+  };
+  for (int i = 0; i < kW * kH; ++i) {
+    a[i] = next();
+    b[i] = 0.5f * a[i] + 0.5f * next();
+    spot[i] = i % 7 == 0 ? 1.f : 0.f;
+  }
+  const glm::dvec2 gaze{40.0, 150.0};
+  auto whole = foveatedErrors(view(a), view(b), display(), gaze, spot);
+  const FoveationField field(display(), gaze);
+  auto prepared =
+      foveatedErrors(view(a), view(b), field.lowPass(view(a)), field.lowPass(view(b)), field, spot);
+  ASSERT_TRUE(whole);
+  ASSERT_TRUE(prepared);
+  EXPECT_GT(whole->visibleRmse, 0.01);
+  EXPECT_NEAR(prepared->visibleRmse, whole->visibleRmse, 1e-12);
+  EXPECT_EQ(prepared->whiteSpotRmse, whole->whiteSpotRmse);
+  for (std::size_t band = 0; band < whole->bands.size(); ++band) {
+    EXPECT_EQ(prepared->bands[band].pixels, whole->bands[band].pixels);
+    EXPECT_EQ(prepared->bands[band].rmse, whole->bands[band].rmse);
+  }
+  const std::vector<double> shortLowPass(10, 0.0);
+  EXPECT_FALSE(foveatedErrors(view(a), view(b), shortLowPass, shortLowPass, field, spot));
 }
 
 TEST(FoveatedMetrics, WrongSizesFail) {
