@@ -82,6 +82,14 @@ core::Result<glm::dvec2> parsePoint(const std::string& text, const std::string& 
   return point;
 }
 
+std::vector<std::string> splitList(const std::string& text) {
+  std::vector<std::string> items;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');)
+    if (!item.empty()) items.push_back(item);
+  return items;
+}
+
 core::Result<std::pair<int, int>> parseSize(const std::string& text, const std::string& what) {
   int width = 0, height = 0;
   char separator = 0;

@@ -40,6 +40,9 @@ class Args {
 core::Result<glm::dvec2> parsePoint(const std::string& text, const std::string& what,
                                     const std::string& meaning);
 
+// "a,b,,c" as {"a", "b", "c"}: option values that list several items.
+std::vector<std::string> splitList(const std::string& text);
+
 // Parses "WxH" such as "1280x720".
 core::Result<std::pair<int, int>> parseSize(const std::string& text, const std::string& what);
 

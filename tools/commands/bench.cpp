@@ -1,5 +1,5 @@
 // `fovea bench [--scene S|all] [--cameras all|0,1,..] [--res 1280x720,1920x1080]
-//  [--gaze center,corners] [--frames N] [--warmup N] [--rays R] [--out DIR]
+//  [--gaze center,corners,trace:F] [--frames N] [--warmup N] [--rays R] [--out DIR]
 //  [--no-plots] [--build-dir DIR]`:
 // error against run time (docs/bench.md). For each scene, camera, resolution
 // and gaze it renders the deferred frame with full-frame SSAO at n = 2 … 64
@@ -25,6 +25,7 @@
 #include "engine/passes/composite_frame.hpp"
 #include "engine/passes/gbuffer_textures.hpp"
 #include "engine/scene/gpu_mesh.hpp"
+#include "tools/bench/bench_gazes.hpp"
 #include "tools/bench/bench_results.hpp"
 #include "tools/bench/converged_ssao.hpp"
 #include "tools/bench/gbuffer_capture.hpp"
@@ -42,40 +43,6 @@ constexpr int kConvergedSamples = 512;
 const std::vector<int> kFullSamples{2, 4, 8, 16, 24, 32, 48, 64};
 const std::vector<double> kGazeScales{1.0, 1.5, 2.0};
 
-std::vector<std::string> splitList(const std::string& text) {
-  std::vector<std::string> items;
-  std::stringstream in(text);
-  for (std::string item; std::getline(in, item, ',');)
-    if (!item.empty()) items.push_back(item);
-  return items;
-}
-
-struct GazePoint {
-  std::string name;
-  glm::dvec2 px;
-};
-
-// center: the screen centre; corners: the four corners, 10% in from the edges.
-core::Result<std::vector<GazePoint>> parseGazes(const std::string& text, glm::ivec2 size) {
-  std::vector<GazePoint> gazes;
-  const glm::dvec2 s(size);
-  for (const auto& item : splitList(text)) {
-    if (item == "center") {
-      gazes.push_back({"center", s * 0.5});
-    } else if (item == "corners") {
-      gazes.push_back({"corner-tl", {0.1 * s.x, 0.1 * s.y}});
-      gazes.push_back({"corner-tr", {0.9 * s.x, 0.1 * s.y}});
-      gazes.push_back({"corner-bl", {0.1 * s.x, 0.9 * s.y}});
-      gazes.push_back({"corner-br", {0.9 * s.x, 0.9 * s.y}});
-    } else {
-      return core::fail("--gaze: expected center or corners (comma-separated), found \"", item,
-                        "\" (trace:F is not implemented yet)");
-    }
-  }
-  if (gazes.empty()) return core::fail("--gaze: no gaze given");
-  return gazes;
-}
-
 struct Variant {
   std::string method;
   int samples = 0;
@@ -83,6 +50,8 @@ struct Variant {
   // Index into the view's gazes; -1 for full-frame SSAO, which no gaze
   // changes: it is rendered once per view and its rows repeat for each gaze.
   int gaze = -1;
+  // A trace's gaze per frame (BenchGaze::path), or null for a fixed gaze.
+  const std::vector<passes::FrameGaze>* path = nullptr;
   passes::DeferredFrameSettings settings;
   // One executor per variant: with GPU queries, times arrive frames later,
   // and a shared executor would mix variants.
@@ -147,16 +116,18 @@ core::Result<Options> parseOptions(const cli::Args& args) {
     const fs::path dir = gpu::shaderRoot().parent_path() / "assets" / "scenes";
     o.scenes = {dir / "cathedral.json", dir / "dragon_box.json"};
   } else {
-    for (const auto& s : splitList(scene)) o.scenes.emplace_back(s);
+    for (const auto& s : cli::splitList(scene)) o.scenes.emplace_back(s);
   }
-  for (const auto& r : splitList(args.valueOr("res", "1280x720"))) {
+  for (const auto& r : cli::splitList(args.valueOr("res", "1280x720"))) {
     auto size = cli::parseSize(r, "--res");
     if (!size) return std::unexpected(size.error());
     o.resolutions.emplace_back(size->first, size->second);
   }
   o.cameras = args.valueOr("cameras", "all");
   o.gaze = args.valueOr("gaze", "center");
-  if (auto gazes = parseGazes(o.gaze, {1, 1}); !gazes) return std::unexpected(gazes.error());
+  // Checked now, trace files read, so a typo fails before minutes of work.
+  if (auto gazes = parseBenchGazes(o.gaze, foveation::DisplayGeometry::paper(), 2); !gazes)
+    return std::unexpected(gazes.error());
   auto frames = wholeNumberOption(args, "frames", o.frames);
   auto warmup = args.value("warmup") == std::optional<std::string>("0")
                     ? core::Result<int>(0)
@@ -175,7 +146,7 @@ core::Result<Options> parseOptions(const cli::Args& args) {
 }
 
 std::vector<Variant> makeVariants(const passes::DeferredFrameSettings& base,
-                                  const std::vector<GazePoint>& gazes,
+                                  const std::vector<BenchGaze>& gazes,
                                   const gpu::ContextInfo& info) {
   std::vector<Variant> variants;
   for (int n : kFullSamples) {
@@ -197,6 +168,7 @@ std::vector<Variant> makeVariants(const passes::DeferredFrameSettings& base,
       v.gaze = static_cast<int>(g);
       v.settings = base;
       v.settings.gaze.gazePx = gazes[g].px;
+      if (!gazes[g].path.empty()) v.path = &gazes[g].path;
       v.settings.ao.mode = passes::AoMode::gaze;
       v.settings.ao.foveation.maxSamples = kReferenceSamples;
       v.settings.ao.foveation.scale = s;
@@ -242,7 +214,7 @@ class Bench {
     if (o_.cameras == "all") {
       for (std::size_t i = 0; i < loaded.cameras.size(); ++i) indices.push_back(i);
     } else {
-      for (const auto& c : splitList(o_.cameras)) {
+      for (const auto& c : cli::splitList(o_.cameras)) {
         const long n = std::strtol(c.c_str(), nullptr, 10);
         if (n < 0 || n >= static_cast<long>(loaded.cameras.size()))
           return core::fail("--cameras: ", loaded.name, " has ", loaded.cameras.size(),
@@ -319,7 +291,7 @@ class Bench {
         loaded.display.resolutionPx, size, "the scene's display");
     if (!display) return std::unexpected(display.error());
     base.gaze.display = display->withRenderSize(size);
-    auto gazes = parseGazes(o_.gaze, size);
+    auto gazes = parseBenchGazes(o_.gaze, base.gaze.display, o_.warmup + o_.frames);
     if (!gazes) return std::unexpected(gazes.error());
 
     phase.restart();
@@ -367,6 +339,7 @@ class Bench {
         }
         // Rotate the order each frame so no variant always runs first.
         Variant& v = variants[(k + static_cast<std::size_t>(f)) % variants.size()];
+        if (v.path) v.settings.gaze = (*v.path)[static_cast<std::size_t>(f)];
         auto ran = renderFrame(loaded, setup, lights, v, f == total - 1, f >= o_.warmup);
         if (!ran) return std::unexpected(ran.error());
         bar.update(static_cast<double>(f * variants.size() + k + 1));
@@ -442,7 +415,7 @@ class Bench {
   // this gaze's GD-SSAO variants.
   void appendRows(const std::string& sceneName, std::size_t cameraIndex, glm::ivec2 size,
                   const std::string& viewTag, const foveation::DisplayGeometry& display,
-                  const GazePoint& gaze, int gazeIndex, const std::vector<Variant>& variants,
+                  const BenchGaze& gaze, int gazeIndex, const std::vector<Variant>& variants,
                   const References& refs) {
     const std::string tag = viewTag + "_" + gaze.name;
     std::vector<const Variant*> methods;
@@ -581,7 +554,7 @@ int runBench(const cli::Args& args) {
 
 const cli::Registration registration{
     "bench",
-    "error against run time: --scene S|all --res 1280x720,... --gaze center,corners "
+    "error against run time: --scene S|all --res 1280x720,... --gaze center,corners,trace:F "
     "[--cameras all|0,1] [--frames N] [--warmup N] [--rays R] --out DIR [--no-plots]",
     runBench,
     {"no-plots"}};

@@ -9,4 +9,14 @@ set_tests_properties(bench_writes_every_file PROPERTIES LABELS gpu TIMEOUT 120
 add_test(NAME bench_rejects_unknown_gaze
          COMMAND $<TARGET_FILE:fovea> bench --gaze nowhere --out ${CMAKE_CURRENT_BINARY_DIR}/never)
 set_tests_properties(bench_rejects_unknown_gaze PROPERTIES LABELS gpu TIMEOUT 60
-                     PASS_REGULAR_EXPRESSION "--gaze: expected center or corners")
+                     PASS_REGULAR_EXPRESSION "--gaze: expected center, corners or trace:FILE")
+add_test(NAME bench_replays_a_gaze_trace
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_trace.sh $<TARGET_FILE:fovea>
+                 ${CMAKE_CURRENT_BINARY_DIR}/trace ${PROJECT_SOURCE_DIR}/assets/scenes/cathedral.json)
+set_tests_properties(bench_replays_a_gaze_trace PROPERTIES LABELS gpu TIMEOUT 120
+                     PASS_REGULAR_EXPRESSION "trace replayed at")
+add_test(NAME bench_rejects_a_missing_trace
+         COMMAND $<TARGET_FILE:fovea> bench --gaze center,trace:/nonexistent/walk.csv
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/never)
+set_tests_properties(bench_rejects_a_missing_trace PROPERTIES LABELS gpu TIMEOUT 60
+                     PASS_REGULAR_EXPRESSION "--gaze: .*/nonexistent/walk.csv")

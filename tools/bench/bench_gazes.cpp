@@ -1,0 +1,88 @@
+#include "tools/bench/bench_gazes.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <memory>
+
+#include "engine/gaze/fovea_widening.hpp"
+#include "engine/gaze/gaze_tracker.hpp"
+#include "engine/gaze/trace_device.hpp"
+#include "tools/cli.hpp"
+
+namespace fovea::tools {
+namespace {
+
+// A file stem as part of file names: anything but letters, digits, - and _ becomes _.
+std::string safeName(const std::string& text) {
+  std::string name = text;
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_') c = '_';
+  return name;
+}
+
+}  // namespace
+
+core::Result<std::vector<passes::FrameGaze>> replayGazeTrace(
+    const std::filesystem::path& file, const foveation::DisplayGeometry& display, int frames) {
+  auto trace = gaze::readTraceFile(file);
+  if (!trace) return core::prefixed(trace.error(), "--gaze: ");
+  const std::string where = "--gaze trace:" + file.string() + ": ";
+  if (std::none_of(trace->samples.begin(), trace->samples.end(),
+                   [](const gaze::TraceSample& s) { return s.valid; }))
+    return core::fail(where, "the trace holds no valid sample (", trace->samples.size(),
+                      " samples), expected at least one");
+  const glm::dvec2 scale = glm::dvec2(display.renderPx) / glm::dvec2(trace->display.renderPx);
+  for (auto& sample : trace->samples) sample.positionPx *= scale;
+  const double first = trace->samples.front().timeSec, last = trace->samples.back().timeSec;
+
+  // A virtual clock: the replay hands out the samples up to each frame's time.
+  double now = first;
+  gaze::GazeTracker tracker(std::make_unique<gaze::TraceReplayDevice>(
+                                std::move(*trace), file.string(), [&now] { return now; }, 0.0),
+                            display);
+  gaze::FoveaWidening widening;
+  std::vector<passes::FrameGaze> path;
+  for (int f = 0; f < frames; ++f) {
+    now = frames > 1 ? first + (last - first) * f / (frames - 1) : last;
+    const gaze::Gaze g = tracker.update(now);
+    const gaze::FoveaAdjustment adjustment = widening.update(g, now);
+    passes::FrameGaze frame;
+    frame.display = display;
+    frame.gazePx = g.valid || g.positionPx != glm::dvec2(0.0) ? g.positionPx : display.centrePx();
+    frame.scaleMultiplier = adjustment.scaleMultiplier;
+    frame.forceFullQuality = adjustment.fullQuality;
+    frame.foveateAtScreenCentre = adjustment.atScreenCentre;
+    path.push_back(frame);
+  }
+  return path;
+}
+
+core::Result<std::vector<BenchGaze>> parseBenchGazes(const std::string& text,
+                                                     const foveation::DisplayGeometry& display,
+                                                     int frames) {
+  std::vector<BenchGaze> gazes;
+  const glm::dvec2 s(display.renderPx);
+  for (const auto& item : cli::splitList(text)) {
+    if (item == "center") {
+      gazes.push_back({"center", s * 0.5, {}});
+    } else if (item == "corners") {
+      gazes.push_back({"corner-tl", {0.1 * s.x, 0.1 * s.y}, {}});
+      gazes.push_back({"corner-tr", {0.9 * s.x, 0.1 * s.y}, {}});
+      gazes.push_back({"corner-bl", {0.1 * s.x, 0.9 * s.y}, {}});
+      gazes.push_back({"corner-br", {0.9 * s.x, 0.9 * s.y}, {}});
+    } else if (item.starts_with("trace:") && item.size() > 6) {
+      const std::filesystem::path file = item.substr(6);
+      auto path = replayGazeTrace(file, display, frames);
+      if (!path) return std::unexpected(path.error());
+      const glm::dvec2 last = path->back().gazePx;
+      gazes.push_back({"trace-" + safeName(file.stem().string()), last, std::move(*path)});
+    } else {
+      return core::fail(
+          "--gaze: expected center, corners or trace:FILE (comma-separated), found \"", item, "\"");
+    }
+  }
+  if (gazes.empty()) return core::fail("--gaze: no gaze given");
+  return gazes;
+}
+
+}  // namespace fovea::tools
