@@ -176,38 +176,85 @@ def fmt(value, digits=3):
     return "–" if value is None else f"{value:.{digits}g}"
 
 
+def summary_columns(key, rows, r, raw):
+    """The README table's measures of one row (full-32 or GD-SSAO s=1) of
+    one configuration, as numbers (None where not defined)."""
+    e = r["errors"]
+    gaze = r["method"] == "gaze"
+    n_equal, same_time = equal_time_error(rows, r["ao_ms"], "ssao512") if gaze else (None, None)
+    return {
+        "mean_n": r["mean_samples"], "ao_ratio": r["ao_ratio"], "frame_ratio": r["frame_ratio"],
+        "cpu_ratio": r.get("frame_cpu_ratio"), "raw_foveal": raw.get(key + (r["label"],)),
+        "foveal": e["full32"]["whitespot_rmse"], "visible": e["full32"]["visible_rmse"],
+        "raytraced": e["raytraced"]["rmse"], "ssao512": e["ssao512"]["rmse"],
+        "same_work": error_at_samples(rows, r["mean_samples"], "ssao512") if gaze else None,
+        "n_equal": n_equal, "same_time": same_time,
+    }
+
+
+SUMMARY_HEADER = (
+    "| {what} | method | mean N | AO ratio | frame ratio | frame CPU ratio | "
+    "foveal err vs full-32 (raw / blurred) | visible err vs full-32 | err vs ray-traced | "
+    "err vs SSAO-512 | full-frame at n = mean N: err vs SSAO-512 | "
+    "full-frame at equal AO time: n, err vs SSAO-512 |")
+
+
+def summary_line(first, method, c):
+    return (f"| {first} | {method} | {c['mean_n']:.2f} | {c['ao_ratio']:.2f} | "
+            f"{c['frame_ratio']:.2f} | {fmt(c['cpu_ratio'])} | {fmt(c['raw_foveal'])} / "
+            f"{fmt(c['foveal'])} | {fmt(c['visible'])} | {fmt(c['raytraced'])} | "
+            f"{fmt(c['ssao512'])} | {fmt(c['same_work'])} | {fmt(c['n_equal'])}, "
+            f"{fmt(c['same_time'])} |")
+
+
+def mean_columns(columns):
+    """Means over configurations; the foveal errors take the largest (a
+    single non-zero one must show); None where any configuration lacks it."""
+    out = {}
+    for name in columns[0]:
+        values = [c[name] for c in columns]
+        if any(v is None for v in values):
+            out[name] = None
+        elif name in ("raw_foveal", "foveal"):
+            out[name] = max(values)
+        else:
+            out[name] = sum(values) / len(values)
+    return out
+
+
 def summary(groups, results, raw):
     lines = [
         f"Timing: {results['timing_mode']}, median of {results['frames']} frames after "
         f"{results['warmup']} warm-up, methods interleaved; {results['context']}.",
         "",
-        "| scene | res | gaze | method | mean N | AO ratio | frame ratio | frame CPU ratio | "
-        "foveal err vs "
-        "full-32 (raw / blurred) | visible err vs full-32 | err vs ray-traced | "
-        "err vs SSAO-512 | full-frame at n = mean N: err vs SSAO-512 | "
-        "full-frame at equal AO time: n, err vs SSAO-512 |",
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+        "Per scene, resolution and gaze: the mean over the scene's cameras (and over the four "
+        "corners for `corners`); the foveal errors are the largest of them.",
+        "",
+        SUMMARY_HEADER.format(what="scene | res | gaze | configs"),
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
+    pooled = {}
+    for key, rows in groups.items():
+        scene, camera, width, height, gaze = key
+        gaze_group = "corners" if gaze.startswith("corner-") else gaze
+        for r in rows:
+            if r["label"] in ("full-32", "gaze-s1"):
+                pooled.setdefault((scene, width, height, gaze_group, r["method"]), []).append(
+                    summary_columns(key, rows, r, raw))
+    for (scene, width, height, gaze, method), columns in pooled.items():
+        name = "full 32" if method == "full" else "GD-SSAO s=1"
+        lines.append(summary_line(f"{scene} | {width}x{height} | {gaze} | {len(columns)}", name,
+                                  mean_columns(columns)))
+    lines += ["", "Every configuration:", "",
+              SUMMARY_HEADER.format(what="scene | res | gaze"),
+              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for key, rows in groups.items():
         scene, camera, width, height, gaze = key
         for r in rows:
-            if not (r["label"] == "full-32" or r["label"] == "gaze-s1"):
-                continue
-            e = r["errors"]
-            n_equal, same_time = equal_time_error(rows, r["ao_ms"], "ssao512") \
-                if r["method"] == "gaze" else (None, None)
-            raw_error = raw.get(key + (r["label"],))
-            same_work = error_at_samples(rows, r["mean_samples"], "ssao512") \
-                if r["method"] == "gaze" else None
-            method = "full 32" if r["method"] == "full" else "GD-SSAO s=1"
-            lines.append(
-                f"| {scene} (cam {camera}) | {width}x{height} | {gaze} | {method} | "
-                f"{r['mean_samples']:.2f} | {r['ao_ratio']:.2f} | {r['frame_ratio']:.2f} | "
-                f"{fmt(r.get('frame_cpu_ratio'))} | "
-                f"{fmt(raw_error)} / "
-                f"{fmt(e['full32']['whitespot_rmse'])} | {fmt(e['full32']['visible_rmse'])} | "
-                f"{fmt(e['raytraced']['rmse'])} | {fmt(e['ssao512']['rmse'])} | "
-                f"{fmt(same_work)} | {fmt(n_equal)}, {fmt(same_time)} |")
+            if r["label"] in ("full-32", "gaze-s1"):
+                name = "full 32" if r["method"] == "full" else "GD-SSAO s=1"
+                lines.append(summary_line(f"{scene} (cam {camera}) | {width}x{height} | {gaze}",
+                                          name, summary_columns(key, rows, r, raw)))
     return "\n".join(lines) + "\n"
 
 
