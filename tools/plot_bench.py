@@ -96,22 +96,32 @@ def plot_crops(key, rows, image_dir, out_dir):
     roi = os.path.join(image_dir, f"{tag}_roi.png")
     fig, axes = plt.subplots(2, len(sources) + 1, figsize=(3 * (len(sources) + 1), 6.4))
 
-    def crop(img, cx, cy):
-        x0 = int(min(max(cx - half, 0), width - 2 * half))
-        y0 = int(min(max(cy - half, 0), height - 2 * half))
-        return img[y0:y0 + 2 * half, x0:x0 + 2 * half]
+    def corner(cx, cy):
+        return (int(min(max(cx - half, 0), width - 2 * half)),
+                int(min(max(cy - half, 0), height - 2 * half)))
 
+    places = ((gx, gy, "fovea"), (px, py, "periphery"))
     for col, (name, path) in enumerate(sources):
         img = mpimg.imread(path)
-        for row, (cx, cy, where) in enumerate(((gx, gy, "fovea"), (px, py, "periphery"))):
+        for row, (cx, cy, where) in enumerate(places):
             ax = axes[row][col]
-            ax.imshow(crop(img, cx, cy), cmap="gray", vmin=0, vmax=1, interpolation="nearest")
+            x0, y0 = corner(cx, cy)
+            ax.imshow(img[y0:y0 + 2 * half, x0:x0 + 2 * half], cmap="gray", vmin=0, vmax=1,
+                      interpolation="nearest")
+            if row == 0:
+                ax.plot([gx - x0], [gy - y0], "r+")
             ax.set_title(f"{name}, {where}", fontsize=8)
-            ax.axis("off")
+            # A frame but no ticks: open (white) AO must still show its crop.
+            ax.set_xticks([])
+            ax.set_yticks([])
     if os.path.exists(roi):
         axes[0][-1].imshow(mpimg.imread(roi), cmap="gray", vmin=0, vmax=1)
         axes[0][-1].plot([gx], [gy], "r+")
-        axes[0][-1].set_title("N(E)/Nmax (s=1), gaze +", fontsize=8)
+        for cx, cy, _ in places:
+            x0, y0 = corner(cx, cy)
+            axes[0][-1].add_patch(plt.Rectangle((x0, y0), 2 * half, 2 * half, fill=False,
+                                                edgecolor="tab:orange", linewidth=1))
+        axes[0][-1].set_title("N(E)/Nmax (s=1), gaze +, crops", fontsize=8)
     axes[0][-1].axis("off")
     axes[1][-1].axis("off")
     fig.suptitle(f"{tag}: AO crops ({2 * half}x{2 * half} px)", fontsize=10)
