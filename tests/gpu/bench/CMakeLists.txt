@@ -20,3 +20,9 @@ add_test(NAME bench_rejects_a_missing_trace
                  --out ${CMAKE_CURRENT_BINARY_DIR}/never)
 set_tests_properties(bench_rejects_a_missing_trace PROPERTIES LABELS gpu TIMEOUT 60
                      PASS_REGULAR_EXPRESSION "--gaze: .*/nonexistent/walk.csv")
+add_test(NAME bench_scenes_do_not_share_gpu_meshes
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_scenes.sh $<TARGET_FILE:fovea>
+                 ${CMAKE_CURRENT_BINARY_DIR}/scenes ${PROJECT_SOURCE_DIR}/assets/scenes/cathedral.json
+                 ${PROJECT_SOURCE_DIR}/tests/data/scenes/open_box.json)
+set_tests_properties(bench_scenes_do_not_share_gpu_meshes PROPERTIES LABELS gpu TIMEOUT 180
+                     PASS_REGULAR_EXPRESSION "second scene unchanged")
