@@ -26,6 +26,10 @@ core::Result<Args> Args::parse(const std::string& command, const std::vector<std
                                const std::vector<std::string>& flagNames) {
   Args args;
   args.command_ = command;
+  args.commandLine_ = "fovea " + command;
+  for (const auto& arg : argv)
+    args.commandLine_ +=
+        arg.find_first_of(" \t'\"") == std::string::npos ? " " + arg : " '" + arg + "'";
   for (size_t i = 0; i < argv.size(); ++i) {
     const std::string& arg = argv[i];
     if (arg.rfind("--", 0) != 0 || arg.size() == 2) {

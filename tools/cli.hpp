@@ -28,9 +28,13 @@ class Args {
   // Call after reading every option: an error naming each option not read.
   core::Result<void> checkAllUsed() const;
   const std::string& command() const { return command_; }
+  // "fovea COMMAND ARGS…" as typed (arguments with spaces quoted), for
+  // reports that must say how to reproduce them.
+  const std::string& commandLine() const { return commandLine_; }
 
  private:
   std::string command_;
+  std::string commandLine_;
   std::map<std::string, std::string> values_;
   std::vector<std::string> positional_;
   mutable std::map<std::string, bool> used_;

@@ -522,11 +522,11 @@ class Bench {
   BenchMeta meta_;
 };
 
-core::Result<int> bench(const cli::Args& args, const std::string& command) {
+core::Result<int> bench(const cli::Args& args) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress lines reach a log as they happen
   auto options = parseOptions(args);
   if (!options) return std::unexpected(options.error());
-  options->command = command;
+  options->command = args.commandLine();
   if (auto used = args.checkAllUsed(); !used) return std::unexpected(used.error());
   auto context = gpu::createHeadlessContext({});
   if (!context) return std::unexpected(context.error());
@@ -551,7 +551,7 @@ core::Result<int> bench(const cli::Args& args, const std::string& command) {
 }
 
 int runBench(const cli::Args& args) {
-  auto code = bench(args, "fovea bench");
+  auto code = bench(args);
   if (!code) return cli::reportError("bench", code.error());
   return *code;
 }

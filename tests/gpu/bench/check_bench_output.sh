@@ -13,6 +13,9 @@ done
 rows=$(wc -l < "$out/results.csv")
 test "$rows" -eq 12 || { echo "results.csv has $rows lines, expected 12"; exit 1; }
 grep -q '| gaze-s1 |' "$out/report.md" || { echo "report.md has no GD-SSAO row"; exit 1; }
+# The report says how to reproduce it: the whole command line.
+grep -q 'command: `fovea bench .*--res 64x36 .*--out ' "$out/report.md" ||
+  { echo "report.md does not give the command line"; exit 1; }
 for f in raytraced ssao512 center_roi full-32 center_gaze-s1; do
   ls "$out"/images/*_"$f".png > /dev/null || { echo "missing image *_$f.png"; exit 1; }
 done
