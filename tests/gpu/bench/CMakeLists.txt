@@ -26,3 +26,8 @@ add_test(NAME bench_scenes_do_not_share_gpu_meshes
                  ${PROJECT_SOURCE_DIR}/tests/data/scenes/open_box.json)
 set_tests_properties(bench_scenes_do_not_share_gpu_meshes PROPERTIES LABELS gpu TIMEOUT 180
                      PASS_REGULAR_EXPRESSION "second scene unchanged")
+add_test(NAME bench_stops_cleanly_on_ctrl_c
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_interrupt.sh $<TARGET_FILE:fovea>
+                 ${CMAKE_CURRENT_BINARY_DIR}/interrupt ${PROJECT_SOURCE_DIR}/assets/scenes/cathedral.json)
+set_tests_properties(bench_stops_cleanly_on_ctrl_c PROPERTIES LABELS gpu TIMEOUT 120
+                     PASS_REGULAR_EXPRESSION "interrupted cleanly, first view kept")
