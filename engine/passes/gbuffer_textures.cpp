@@ -13,8 +13,9 @@ core::Result<const gpu::Texture2D*> GBufferTextureRegistry::get(scene::TextureHa
   if (handle.index >= assets.textures.size())
     return core::fail("texture handle ", handle.index, " out of range (scene has ",
                       assets.textures.size(), " textures)");
-  if (handle.index >= textures_.size()) textures_.resize(handle.index + 1);
-  auto& slot = textures_[handle.index];
+  auto& textures = textures_[assets.id];
+  if (handle.index >= textures.size()) textures.resize(handle.index + 1);
+  auto& slot = textures[handle.index];
   if (slot) return slot.get();
 
   const scene::TextureData& data = assets.texture(handle);

@@ -1,7 +1,9 @@
 #pragma once
 // GPU copies of the scene's base-colour textures (SRGB8_ALPHA8, mipmapped),
-// uploaded once per TextureHandle on first use, like scene::GpuMeshRegistry
-// does for meshes.
+// uploaded once per TextureHandle on first use and kept apart per
+// SceneAssets (by its id), like scene::GpuMeshRegistry does for meshes.
+#include <cstdint>
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -23,7 +25,8 @@ class GBufferTextureRegistry {
   std::size_t uploadCount() const { return uploads_; }
 
  private:
-  std::vector<std::unique_ptr<gpu::Texture2D>> textures_;
+  std::map<std::uint64_t, std::vector<std::unique_ptr<gpu::Texture2D>>>
+      textures_;  // by SceneAssets::id
   std::size_t uploads_ = 0;
 };
 

@@ -34,8 +34,9 @@ void GpuMesh::draw() const {
 
 const GpuMesh& GpuMeshRegistry::get(MeshHandle handle, const SceneAssets& assets) {
   assert(handle.index < assets.meshes.size() && "mesh handle from another SceneAssets");
-  if (handle.index >= meshes_.size()) meshes_.resize(handle.index + 1);
-  auto& slot = meshes_[handle.index];
+  auto& meshes = meshes_[assets.id];
+  if (handle.index >= meshes.size()) meshes.resize(handle.index + 1);
+  auto& slot = meshes[handle.index];
   if (!slot) {
     slot = std::make_unique<GpuMesh>(assets.mesh(handle));
     ++uploads_;
@@ -43,8 +44,10 @@ const GpuMesh& GpuMeshRegistry::get(MeshHandle handle, const SceneAssets& assets
   return *slot;
 }
 
-bool GpuMeshRegistry::isUploaded(MeshHandle handle) const {
-  return handle.index < meshes_.size() && meshes_[handle.index] != nullptr;
+bool GpuMeshRegistry::isUploaded(MeshHandle handle, const SceneAssets& assets) const {
+  const auto found = meshes_.find(assets.id);
+  return found != meshes_.end() && handle.index < found->second.size() &&
+         found->second[handle.index] != nullptr;
 }
 
 }  // namespace fovea::scene

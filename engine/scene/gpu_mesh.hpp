@@ -6,6 +6,8 @@
 // each mesh the first time it is asked for, so a scene uploads every mesh once
 // however many entities draw it.
 #include <cstddef>
+#include <cstdint>
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -44,15 +46,17 @@ class GpuMesh {
 
 class GpuMeshRegistry {
  public:
-  // The GPU mesh for `handle`, uploaded from `assets` on first use. The
-  // registry belongs to one SceneAssets: handles index its meshes.
+  // The GPU mesh for `handle`, uploaded from `assets` on first use. Handles
+  // index one SceneAssets' meshes, so the registry keeps the meshes of each
+  // SceneAssets apart (by SceneAssets::id): a second scene's handle 0 is
+  // never the first scene's mesh.
   const GpuMesh& get(MeshHandle handle, const SceneAssets& assets);
-  bool isUploaded(MeshHandle handle) const;
+  bool isUploaded(MeshHandle handle, const SceneAssets& assets) const;
   // How many meshes have been uploaded (each at most once).
   std::size_t uploadCount() const { return uploads_; }
 
  private:
-  std::vector<std::unique_ptr<GpuMesh>> meshes_;
+  std::map<std::uint64_t, std::vector<std::unique_ptr<GpuMesh>>> meshes_;  // by SceneAssets::id
   std::size_t uploads_ = 0;
 };
 

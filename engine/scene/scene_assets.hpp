@@ -1,6 +1,7 @@
 #pragma once
 // The meshes, materials and textures that entities refer to by handle.
 // Append-only, so handles stay valid for the life of the scene.
+#include <atomic>
 #include <cassert>
 #include <cstdint>
 #include <utility>
@@ -13,7 +14,15 @@
 
 namespace fovea::scene {
 
+// A number of its own for each SceneAssets made (copies share it: same
+// handles, same data), so GPU caches keyed by handle know whose handles they hold.
+inline std::uint64_t nextSceneAssetsId() {
+  static std::atomic<std::uint64_t> next{1};
+  return next++;
+}
+
 struct SceneAssets {
+  std::uint64_t id = nextSceneAssetsId();
   std::vector<MeshData> meshes;
   std::vector<Material> materials;
   std::vector<TextureData> textures;

@@ -198,8 +198,7 @@ class Bench {
         std::printf("skipping %s: %s\n", file.string().c_str(), ok.error().message.c_str());
         continue;
       }
-      // Mesh and texture handles index one scene's assets: a registry kept
-      // from the previous scene would draw its meshes instead.
+      // The previous scene's GPU meshes and textures are not needed again.
       meshes_ = scene::GpuMeshRegistry{};
       textures_ = passes::GBufferTextureRegistry{};
       auto done = runScene(loaded);

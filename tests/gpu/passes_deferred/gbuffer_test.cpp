@@ -200,6 +200,24 @@ TEST(GBuffer, TexturedVariantOnlyWhenASceneUsesTextures) {
   EXPECT_EQ(scene.meshes.uploadCount(), 1u) << "the quad was uploaded once for both frames";
 }
 
+TEST(GpuMeshRegistry, KeepsEachSceneAssetsMeshesApart) {
+  // Handles index one SceneAssets, so scene two's mesh 0 is not scene one's
+  // (the bench once drew the cathedral's meshes for the dragon box).
+  scene::SceneAssets first, second;
+  const auto quad = first.add(test::makeQuad(1.0f));
+  const auto sphere = second.add(test::makeSphere(1.0f, 8, 16));
+  ASSERT_EQ(quad.index, sphere.index);
+  ASSERT_NE(first.mesh(quad).vertices.size(), second.mesh(sphere).vertices.size());
+  scene::GpuMeshRegistry registry;
+  EXPECT_EQ(registry.get(quad, first).vertexCount(), first.mesh(quad).vertices.size());
+  EXPECT_FALSE(registry.isUploaded(sphere, second));
+  EXPECT_EQ(registry.get(sphere, second).vertexCount(), second.mesh(sphere).vertices.size());
+  EXPECT_EQ(&registry.get(quad, first), &registry.get(quad, first)) << "uploaded once";
+  EXPECT_EQ(registry.uploadCount(), 2u);
+  const scene::SceneAssets copy = first;  // same handles, same data: shares the uploads
+  EXPECT_TRUE(registry.isUploaded(quad, copy));
+}
+
 TEST(GBuffer, ZeroLengthNormalsAndBackFacesGiveFiniteFacingNormals) {
   test::TestScene scene;
   scene.projection =
