@@ -1,9 +1,31 @@
 #include "engine/gpu/context.hpp"
 
+#include <dlfcn.h>
+#include <link.h>
+
+#include <cstring>
+
 #include "engine/gpu/gl.hpp"
 
 namespace fovea::gpu {
 namespace {
+
+// Under AddressSanitizer only. Mesa's drivers keep some allocations in their
+// own globals, and libEGL / libGLX dlclose the driver at exit, after which
+// LeakSanitizer finds those allocations unreachable (112 bytes per process
+// with llvmpipe) and fails every test that made a context. Marking each
+// loaded DRI driver RTLD_NODELETE keeps it mapped, and them reachable.
+void keepGlDriversLoaded() {
+#if defined(__SANITIZE_ADDRESS__)
+  dl_iterate_phdr(
+      [](dl_phdr_info* object, std::size_t, void*) {
+        if (object->dlpi_name && std::strstr(object->dlpi_name, "_dri.so"))
+          dlopen(object->dlpi_name, RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
+        return 0;
+      },
+      nullptr);
+#endif
+}
 
 std::string glString(GLenum name) {
   const auto* text = reinterpret_cast<const char*>(glGetString(name));
@@ -21,6 +43,7 @@ bool isSoftwareRenderer(const std::string& renderer) {
 
 core::Result<ContextInfo> queryCurrentContext(const std::string& platform,
                                               const std::string& eglVendor) {
+  keepGlDriversLoaded();
   ContextInfo info;
   info.platform = platform;
   info.eglVendor = eglVendor;
