@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <filesystem>
 #include <memory>
 
 #include "engine/gaze/fovea_widening.hpp"
@@ -11,6 +12,8 @@
 
 namespace fovea::tools {
 namespace {
+
+constexpr std::string_view kTracePrefix = "trace:";
 
 // A file stem as part of file names: anything but letters, digits, - and _ becomes _.
 std::string safeName(const std::string& text) {
@@ -22,23 +25,40 @@ std::string safeName(const std::string& text) {
 
 }  // namespace
 
-core::Result<std::vector<passes::FrameGaze>> replayGazeTrace(
-    const std::filesystem::path& file, const foveation::DisplayGeometry& display, int frames) {
-  auto trace = gaze::readTraceFile(file);
-  if (!trace) return core::prefixed(trace.error(), "--gaze: ");
-  const std::string where = "--gaze trace:" + file.string() + ": ";
-  if (std::none_of(trace->samples.begin(), trace->samples.end(),
-                   [](const gaze::TraceSample& s) { return s.valid; }))
-    return core::fail(where, "the trace holds no valid sample (", trace->samples.size(),
-                      " samples), expected at least one");
-  const glm::dvec2 scale = glm::dvec2(display.renderPx) / glm::dvec2(trace->display.renderPx);
-  for (auto& sample : trace->samples) sample.positionPx *= scale;
-  const double first = trace->samples.front().timeSec, last = trace->samples.back().timeSec;
+core::Result<std::vector<GazeChoice>> readGazeChoices(const std::string& text) {
+  std::vector<GazeChoice> choices;
+  for (const auto& item : cli::splitList(text)) {
+    if (item == "center" || item == "corners") {
+      choices.push_back({item, std::nullopt});
+    } else if (item.starts_with(kTracePrefix) && item.size() > kTracePrefix.size()) {
+      const std::string file = item.substr(kTracePrefix.size());
+      auto trace = gaze::readTraceFile(file);
+      if (!trace) return core::prefixed(trace.error(), "--gaze: ");
+      if (std::none_of(trace->samples.begin(), trace->samples.end(),
+                       [](const gaze::TraceSample& s) { return s.valid; }))
+        return core::fail("--gaze ", item, ": the trace holds no valid sample (",
+                          trace->samples.size(), " samples), expected at least one");
+      choices.push_back({item, std::move(*trace)});
+    } else {
+      return core::fail(
+          "--gaze: expected center, corners or trace:FILE (comma-separated), found \"", item, "\"");
+    }
+  }
+  if (choices.empty()) return core::fail("--gaze: no gaze given");
+  return choices;
+}
+
+std::vector<passes::FrameGaze> replayGazeTrace(gaze::GazeTrace trace, const std::string& name,
+                                               const foveation::DisplayGeometry& display,
+                                               int frames) {
+  const glm::dvec2 scale = glm::dvec2(display.renderPx) / glm::dvec2(trace.display.renderPx);
+  for (auto& sample : trace.samples) sample.positionPx *= scale;
+  const double first = trace.samples.front().timeSec, last = trace.samples.back().timeSec;
 
   // A virtual clock: the replay hands out the samples up to each frame's time.
   double now = first;
   gaze::GazeTracker tracker(std::make_unique<gaze::TraceReplayDevice>(
-                                std::move(*trace), file.string(), [&now] { return now; }, 0.0),
+                                std::move(trace), name, [&now] { return now; }, 0.0),
                             display);
   gaze::FoveaWidening widening;
   std::vector<passes::FrameGaze> path;
@@ -57,31 +77,26 @@ core::Result<std::vector<passes::FrameGaze>> replayGazeTrace(
   return path;
 }
 
-core::Result<std::vector<BenchGaze>> parseBenchGazes(const std::string& text,
-                                                     const foveation::DisplayGeometry& display,
-                                                     int frames) {
+std::vector<BenchGaze> placeGazes(const std::vector<GazeChoice>& choices,
+                                  const foveation::DisplayGeometry& display, int frames) {
   std::vector<BenchGaze> gazes;
   const glm::dvec2 s(display.renderPx);
-  for (const auto& item : cli::splitList(text)) {
-    if (item == "center") {
+  for (const auto& choice : choices) {
+    if (choice.trace) {
+      const std::string file = choice.item.substr(kTracePrefix.size());
+      auto path = replayGazeTrace(*choice.trace, file, display, frames);
+      const glm::dvec2 last = path.back().gazePx;
+      gazes.push_back({"trace-" + safeName(std::filesystem::path(file).stem().string()), last,
+                       std::move(path)});
+    } else if (choice.item == "center") {
       gazes.push_back({"center", s * 0.5, {}});
-    } else if (item == "corners") {
+    } else {  // corners
       gazes.push_back({"corner-tl", {0.1 * s.x, 0.1 * s.y}, {}});
       gazes.push_back({"corner-tr", {0.9 * s.x, 0.1 * s.y}, {}});
       gazes.push_back({"corner-bl", {0.1 * s.x, 0.9 * s.y}, {}});
       gazes.push_back({"corner-br", {0.9 * s.x, 0.9 * s.y}, {}});
-    } else if (item.starts_with("trace:") && item.size() > 6) {
-      const std::filesystem::path file = item.substr(6);
-      auto path = replayGazeTrace(file, display, frames);
-      if (!path) return std::unexpected(path.error());
-      const glm::dvec2 last = path->back().gazePx;
-      gazes.push_back({"trace-" + safeName(file.stem().string()), last, std::move(*path)});
-    } else {
-      return core::fail(
-          "--gaze: expected center, corners or trace:FILE (comma-separated), found \"", item, "\"");
     }
   }
-  if (gazes.empty()) return core::fail("--gaze: no gaze given");
   return gazes;
 }
 

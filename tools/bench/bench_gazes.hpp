@@ -3,7 +3,7 @@
 // corners (10% in from each edge) — or trace:FILE, a recorded gaze trace
 // (engine/gaze/trace_file.hpp) replayed through the engine's gaze filter and
 // fovea widening, as a player's frames would see it.
-#include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,9 +11,19 @@
 
 #include "engine/core/result.hpp"
 #include "engine/foveation/display_geometry.hpp"
+#include "engine/gaze/trace_file.hpp"
 #include "engine/passes/composite_frame.hpp"
 
 namespace fovea::tools {
+
+// One item of --gaze, read once for the whole run: its trace files are read
+// and checked here, before any work starts.
+struct GazeChoice {
+  std::string item;                      // "center", "corners" or "trace:FILE"
+  std::optional<gaze::GazeTrace> trace;  // for trace:FILE, at least one valid sample
+};
+
+core::Result<std::vector<GazeChoice>> readGazeChoices(const std::string& text);
 
 struct BenchGaze {
   std::string name;  // "center", "corner-tl", …, "trace-<file stem>"
@@ -25,15 +35,15 @@ struct BenchGaze {
   std::vector<passes::FrameGaze> path;
 };
 
-// `display` renders at the bench's size. A trace is sampled at `frames`
-// evenly spaced times from its first sample to its last, its positions
-// rescaled from the size it was recorded at to the display's.
-core::Result<std::vector<BenchGaze>> parseBenchGazes(const std::string& text,
-                                                     const foveation::DisplayGeometry& display,
-                                                     int frames);
+// The gazes of one view; `display` renders at the view's size. A trace is
+// sampled at `frames` evenly spaced times from its first sample to its last,
+// its positions rescaled from the size it was recorded at to the display's.
+std::vector<BenchGaze> placeGazes(const std::vector<GazeChoice>& choices,
+                                  const foveation::DisplayGeometry& display, int frames);
 
-// The frame-by-frame gaze of a trace file, as parseBenchGazes replays it.
-core::Result<std::vector<passes::FrameGaze>> replayGazeTrace(
-    const std::filesystem::path& file, const foveation::DisplayGeometry& display, int frames);
+// The frame-by-frame gaze of a trace, as placeGazes replays it.
+std::vector<passes::FrameGaze> replayGazeTrace(gaze::GazeTrace trace, const std::string& name,
+                                               const foveation::DisplayGeometry& display,
+                                               int frames);
 
 }  // namespace fovea::tools

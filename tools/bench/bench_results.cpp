@@ -172,7 +172,7 @@ std::string report(const std::vector<BenchRow>& rows, const BenchMeta& meta) {
 
 }  // namespace
 
-std::string BenchRow::label() const {
+std::string methodLabel(const std::string& method, int samples, double scale) {
   if (method == "full") return "full-" + std::to_string(samples);
   return "gaze-s" + number(scale, 3);
 }

@@ -20,6 +20,9 @@ struct ErrorSet {
   reference::FoveatedErrors foveated;
 };
 
+// "full-32" (method "full", n samples) or "gaze-s1.5" (method "gaze", scale s).
+std::string methodLabel(const std::string& method, int samples, double scale);
+
 inline constexpr std::array<const char*, 3> kReferenceNames{"full32", "ssao512", "raytraced"};
 
 struct BenchRow {
@@ -44,7 +47,7 @@ struct BenchRow {
   double whiteSpotRawRmse = 0.0;
   std::array<ErrorSet, kReferenceNames.size()> errors{};
 
-  std::string label() const;  // "full-32", "gaze-s1.5"
+  std::string label() const { return methodLabel(method, samples, scale); }
 };
 
 struct BenchMeta {

@@ -66,13 +66,7 @@ struct Variant {
   // no gaze changes, computed once per view.
   std::array<image::ErrorMeasures, kReferenceNames.size()> global{};
 
-  std::string label() const {
-    BenchRow row;
-    row.method = method;
-    row.samples = samples;
-    row.scale = scale;
-    return row.label();
-  }
+  std::string label() const { return methodLabel(method, samples, scale); }
 };
 
 double processCpuMs() {
@@ -101,7 +95,7 @@ struct Options {
   std::vector<fs::path> scenes;
   std::string cameras = "all";
   std::vector<glm::ivec2> resolutions;
-  std::string gaze = "center";
+  std::vector<GazeChoice> gazes;
   int frames = 5, warmup = 1, rays = 256;
   fs::path out = "out/bench";
   fs::path buildDir;
@@ -124,10 +118,10 @@ core::Result<Options> parseOptions(const cli::Args& args) {
     o.resolutions.emplace_back(size->first, size->second);
   }
   o.cameras = args.valueOr("cameras", "all");
-  o.gaze = args.valueOr("gaze", "center");
-  // Checked now, trace files read, so a typo fails before minutes of work.
-  if (auto gazes = parseBenchGazes(o.gaze, foveation::DisplayGeometry::paper(), 2); !gazes)
-    return std::unexpected(gazes.error());
+  // Read now, trace files included, so a typo fails before minutes of work.
+  auto gazes = readGazeChoices(args.valueOr("gaze", "center"));
+  if (!gazes) return std::unexpected(gazes.error());
+  o.gazes = std::move(*gazes);
   auto frames = wholeNumberOption(args, "frames", o.frames);
   auto warmup = args.value("warmup") == std::optional<std::string>("0")
                     ? core::Result<int>(0)
@@ -294,11 +288,11 @@ class Bench {
         loaded.display.resolutionPx, size, "the scene's display");
     if (!display) return std::unexpected(display.error());
     base.gaze.display = display->withRenderSize(size);
-    auto gazes = parseBenchGazes(o_.gaze, base.gaze.display, o_.warmup + o_.frames);
-    if (!gazes) return std::unexpected(gazes.error());
+    const std::vector<BenchGaze> gazes =
+        placeGazes(o_.gazes, base.gaze.display, o_.warmup + o_.frames);
 
     phase.restart();
-    std::vector<Variant> variants = makeVariants(base, *gazes, context_.info());
+    std::vector<Variant> variants = makeVariants(base, gazes, context_.info());
     auto rendered = renderVariants(loaded, setup, variants);
     if (!rendered || !*rendered) return rendered;
     seconds[3] = phase.elapsedSec();
@@ -312,8 +306,8 @@ class Bench {
     });
     const References refs{&full32.ao, &convergedTop, &tracedTop};
     fullFrameErrors(variants, refs, size);
-    for (std::size_t g = 0; g < gazes->size(); ++g)
-      appendRows(loaded.name, cameraIndex, size, tag, base.gaze.display, (*gazes)[g],
+    for (std::size_t g = 0; g < gazes.size(); ++g)
+      appendRows(loaded.name, cameraIndex, size, tag, base.gaze.display, gazes[g],
                  static_cast<int>(g), variants, refs);
     seconds[4] = phase.elapsedSec();
     std::printf(
