@@ -14,6 +14,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "engine/ao/ssao_kernel.hpp"
 #include "engine/foveation/sample_budget.hpp"
 #include "engine/gpu/debug.hpp"
 #include "engine/gpu/headless_context.hpp"
@@ -22,7 +23,6 @@
 #include "engine/passes/gd_ssao.hpp"
 #include "engine/passes/host_gbuffer.hpp"
 #include "engine/reference/octahedral.hpp"
-#include "engine/reference/ssao_kernel.hpp"
 #include "engine/reference/ssao_reference.hpp"
 
 using namespace fovea;
@@ -110,9 +110,15 @@ int main() {
   const auto display = *foveation::DisplayGeometry::make(20.0, 12.0, 344.0, {W, H}, {W, H});
   passes::GdSsaoSettings settings;  // gaze mode, N 2..32, s 1
   settings.blur = false;            // compare the raw AO with the reference
-  auto ao = passes::addGdSsaoPass(
-      graph, shaders,
-      {imported->depth, imported->normals, imported->projection, {120.0, 70.0}, display}, settings);
+  // A fixed gaze; a host with an eye tracker passes gaze::GazeTracker::update(now) here.
+  const foveation::FoveaGaze gaze{.positionPx = {120.0, 70.0}, .valid = true};
+  auto ao = passes::addGdSsaoPass(graph, shaders,
+                                  {.depth = imported->depth,
+                                   .normals = imported->normals,
+                                   .projection = imported->projection,
+                                   .gaze = gaze,
+                                   .display = display},
+                                  settings);
   if (!ao) return std::fprintf(stderr, "%s\n", ao.error().message.c_str()), 1;
   graph.markOutput(ao->aoRaw);
   graph.markOutput(imported->depth);
@@ -146,10 +152,10 @@ int main() {
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x)
       glRowCounts[size_t(y * W + x)] = counts[size_t((H - 1 - y) * W + x)];
-  const auto kernel = *reference::ssaoKernel(32);
+  const auto kernel = *ao::ssaoKernel(32);
   const passes::SsaoSettings s;
   auto cpu = reference::ssaoReference({{W, H}, depth, normals}, imported->projection, kernel,
-                                      reference::ssaoRotationNoise(),
+                                      ao::ssaoRotationNoise(),
                                       {s.radiusM, s.biasM, s.biasDepthFactor, 32, glRowCounts});
   if (!cpu) return std::fprintf(stderr, "%s\n", cpu.error().message.c_str()), 1;
   double worstAo = 0.0, sumSamples = 0.0, sumAo = 0.0;

@@ -2,6 +2,7 @@
 
 #include "engine/foveation/sample_budget.hpp"
 #include "engine/passes/foveation_views.hpp"
+#include "engine/render/frame_lists.hpp"
 #include "engine/scene/camera.hpp"
 
 namespace fovea::game {
@@ -25,8 +26,9 @@ core::Result<RenderedFrame> FrameRenderer::render(WalkScene& scene, const FrameV
   const float aspect = static_cast<float>(view.size.x) / static_cast<float>(view.size.y);
   const glm::mat4 projection =
       scene::reversedZInfinitePerspective(view.verticalFovRad, aspect, view.nearM);
-  const passes::SceneLights lights = passes::collectSceneLights(scene.world, viewMatrix);
-  settings.gbuffer.useTextures = scene.description.features.textured;
+  auto lists = render::collectFrameLists(scene.world, scene.assets, gpuScene_, viewMatrix,
+                                         projection, scene.description.features.textured);
+  if (!lists) return std::unexpected(lists.error());
   settings.lighting.specular = scene.description.features.specular;
   // The foveation views show the gaze budget; outside gaze mode they show the AO.
   const bool gaze = settings.ao.mode == passes::AoMode::gaze;
@@ -36,9 +38,8 @@ core::Result<RenderedFrame> FrameRenderer::render(WalkScene& scene, const FrameV
     settings.composite.view = passes::CompositeView::final;
 
   graph_ = std::make_unique<graph::RenderGraph>(view.size);
-  passes::GBufferInputs inputs{scene.world, scene.assets, meshes_,
-                               textures_,   viewMatrix,   projection};
-  auto added = passes::addDeferredFrame(*graph_, shaders_, inputs, lights, settings);
+  auto added = passes::addDeferredFrame(*graph_, shaders_, {lists->draws, viewMatrix, projection},
+                                        lists->lights, settings);
   if (!added) return std::unexpected(added.error());
   RenderedFrame frame{nullptr, *added};
   graph::Texture shown = added->display;
@@ -54,7 +55,7 @@ core::Result<RenderedFrame> FrameRenderer::render(WalkScene& scene, const FrameV
     shown = *heat;
   }
   if (view.showGaze) {
-    auto overlaid = passes::addGazeOverlayPass(*graph_, shaders_, shown, settings.gaze.gazePx);
+    auto overlaid = passes::addGazeOverlayPass(*graph_, shaders_, shown, settings.gaze.positionPx);
     if (!overlaid) return std::unexpected(overlaid.error());
     shown = *overlaid;
   }

@@ -12,9 +12,8 @@
 #include "engine/gpu/texture.hpp"
 #include "engine/graph/executor.hpp"
 #include "engine/graph/render_graph.hpp"
-#include "engine/passes/composite_frame.hpp"
-#include "engine/passes/gbuffer_textures.hpp"
-#include "engine/scene/gpu_mesh.hpp"
+#include "engine/passes/deferred_frame.hpp"
+#include "engine/render/gpu_scene_cache.hpp"
 #include "game/walk_scene.hpp"
 
 namespace fovea::game {
@@ -45,8 +44,7 @@ class FrameRenderer {
                                      graph::Executor& executor);
 
  private:
-  scene::GpuMeshRegistry meshes_;
-  passes::GBufferTextureRegistry textures_;
+  render::GpuSceneCache gpuScene_;
   gpu::ShaderLibrary shaders_;
   std::unique_ptr<graph::RenderGraph> graph_;  // kept until the next frame: owns the display
 };

@@ -16,18 +16,4 @@ core::Result<GazeInput> GazeInput::open(const std::string& deviceText,
   return GazeInput(std::make_unique<gaze::GazeTracker>(std::move(*device), display));
 }
 
-passes::FrameGaze GazeInput::update(double nowSec, const foveation::DisplayGeometry& display) {
-  const gaze::Gaze gaze = tracker_->update(nowSec);
-  adjustment_ = widening_.update(gaze, nowSec);
-  passes::FrameGaze frame;
-  frame.display = display;
-  // Before the first valid sample the gaze rests at the screen centre.
-  frame.gazePx =
-      gaze.valid || gaze.positionPx != glm::dvec2(0.0) ? gaze.positionPx : display.centrePx();
-  frame.scaleMultiplier = adjustment_.scaleMultiplier;
-  frame.forceFullQuality = adjustment_.fullQuality;
-  frame.foveateAtScreenCentre = adjustment_.atScreenCentre;
-  return frame;
-}
-
 }  // namespace fovea::game

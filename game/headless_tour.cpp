@@ -74,7 +74,8 @@ core::Result<void> runHeadlessTour(const WalkOptions& options) {
     scene::updateWorldTransforms(scene.world);
     scene::updateWorldBounds(scene.world);
     passes::DeferredFrameSettings settings;
-    settings.gaze = gazeInput->update(nowSec, *display);
+    settings.display = *display;
+    settings.gaze = gazeInput->update(nowSec);
     FrameView view;
     view.pose = path.at(nowSec);
     view.size = options.size;
@@ -93,8 +94,8 @@ core::Result<void> runHeadlessTour(const WalkOptions& options) {
       TourRow row{i,
                   nowSec,
                   mode,
-                  settings.gaze.gazePx,
-                  gazeInput->gaze().valid,
+                  settings.gaze.positionPx,
+                  settings.gaze.valid,
                   meanSamplesPerPixel(*frame, settings.ao, options.size),
                   std::nullopt};
       rowOfExecutedFrame[slot].push_back(rows.size());

@@ -11,10 +11,10 @@
 
 #include "engine/core/result.hpp"
 #include "engine/foveation/display_geometry.hpp"
-#include "engine/gaze/fovea_widening.hpp"
+#include "engine/foveation/fovea_gaze.hpp"
 #include "engine/gaze/gaze.hpp"
 #include "engine/gpu/timer.hpp"
-#include "engine/passes/composite_frame.hpp"
+#include "engine/passes/deferred_frame.hpp"
 #include "game/frame_renderer.hpp"
 
 struct GLFWwindow;
@@ -33,7 +33,7 @@ struct HudModel {
   foveation::DisplayGeometry display;
   std::string gazeSource;
   gaze::Gaze gaze;
-  gaze::FoveaAdjustment adjustment;
+  foveation::FoveaGaze fovea;  // the widening or fallback in force
   std::string camera;
   std::size_t candlesLit = 0, candles = 0;
   double completedAtSec = -1.0;

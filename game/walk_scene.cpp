@@ -32,8 +32,8 @@ core::Result<void> loadWalkScene(const fs::path& file, const fs::path& buildDir,
     const auto& keys = path.keyframes;
     const bool closed =
         keys.size() > 2 && glm::distance(keys.front().position, keys.back().position) < 1e-3f;
-    auto made = closed ? anim::CameraPath::create(path, {0.0}, anim::PathEnd::loop)
-                       : anim::CameraPath::create(path);
+    auto made = closed ? anim::CameraPath::create(path.name, keys, {0.0}, anim::PathEnd::loop)
+                       : anim::CameraPath::create(path.name, keys);
     if (!made) return core::fail(file.string(), ": ", made.error().message);
     out.paths.push_back(std::move(*made));
   }

@@ -231,7 +231,8 @@ core::Result<void> runWindowedGame(const WalkOptions& options) {
       continue;
     }
     const foveation::DisplayGeometry frameDisplay = display->withRenderSize(size);
-    settings.gaze = gazeInput->update(nowSec, frameDisplay);
+    settings.display = frameDisplay;
+    settings.gaze = gazeInput->update(nowSec);
 
     FrameView frameView;
     frameView.pose = shown;
@@ -254,7 +255,7 @@ core::Result<void> runWindowedGame(const WalkOptions& options) {
                              ? projectToWindow(candle.positionM, viewProjection, size)
                              : std::nullopt);
     for (std::size_t lit :
-         objective.update(onScreen, settings.gaze.gazePx, gazeInput->gaze().valid, dt)) {
+         objective.update(onScreen, settings.gaze.positionPx, settings.gaze.valid, dt)) {
       props.light(scene.world, lit);
       std::printf("lit %s (%zu of %zu)\n", props.candles()[lit].name.c_str(), ++litSoFar,
                   objective.size());
@@ -297,7 +298,7 @@ core::Result<void> runWindowedGame(const WalkOptions& options) {
     model.display = frameDisplay;
     model.gazeSource = gazeInput->describe();
     model.gaze = gazeInput->gaze();
-    model.adjustment = gazeInput->adjustment();
+    model.fovea = settings.gaze;
     model.camera = director.describe();
     model.candlesLit = objective.litCount();
     model.candles = objective.size();

@@ -1,5 +1,5 @@
 // G-buffer vertex stage: view-space position and normal for the fragment
-// stage; attribute locations as scene::GpuMesh binds them.
+// stage; attribute locations as render::GpuMesh binds them.
 #version 450 core
 
 layout(location = 0) in vec3 position;

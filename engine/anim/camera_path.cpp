@@ -13,7 +13,7 @@ bool finite(const glm::quat& q) {
   return std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z) && std::isfinite(q.w);
 }
 
-std::vector<glm::vec3> positionsOf(const std::vector<scene::CameraKeyframe>& keys) {
+std::vector<glm::vec3> positionsOf(const std::vector<CameraKeyframe>& keys) {
   std::vector<glm::vec3> points;
   for (const auto& key : keys) points.push_back(key.position);
   return points;
@@ -21,21 +21,21 @@ std::vector<glm::vec3> positionsOf(const std::vector<scene::CameraKeyframe>& key
 
 }  // namespace
 
-CameraPath::CameraPath(std::string name, std::vector<scene::CameraKeyframe> keys,
-                       SpeedProfile speed, PathEnd end)
+CameraPath::CameraPath(std::string name, std::vector<CameraKeyframe> keys, SpeedProfile speed,
+                       PathEnd end)
     : name_(std::move(name)),
       keys_(std::move(keys)),
       spline_(positionsOf(keys_)),
       speed_(speed),
       end_(end) {}
 
-core::Result<CameraPath> CameraPath::create(const scene::CameraPathDescription& description,
+core::Result<CameraPath> CameraPath::create(std::string name, std::vector<CameraKeyframe> keyframes,
                                             SpeedProfile speed, PathEnd end) {
-  const std::string what = "camera path \"" + description.name + "\"";
-  if (description.keyframes.empty()) return core::fail(what, ": no keyframes");
-  std::vector<scene::CameraKeyframe> keys;
-  for (std::size_t i = 0; i < description.keyframes.size(); ++i) {
-    scene::CameraKeyframe key = description.keyframes[i];
+  const std::string what = "camera path \"" + name + "\"";
+  if (keyframes.empty()) return core::fail(what, ": no keyframes");
+  std::vector<CameraKeyframe> keys;
+  for (std::size_t i = 0; i < keyframes.size(); ++i) {
+    CameraKeyframe key = keyframes[i];
     if (!std::isfinite(key.timeSec) || !finite(key.position) || !finite(key.orientation))
       return core::fail(what, ": keyframe ", i, " has a value that is not a finite number");
     const float norm = glm::length(key.orientation);
@@ -49,13 +49,13 @@ core::Result<CameraPath> CameraPath::create(const scene::CameraPathDescription& 
     else
       keys.push_back(key);
   }
-  return CameraPath(description.name, std::move(keys), speed, end);
+  return CameraPath(std::move(name), std::move(keys), speed, end);
 }
 
 glm::quat CameraPath::orientationAt(double keyTimeSec) const {
   const auto after =
       std::upper_bound(keys_.begin(), keys_.end(), keyTimeSec,
-                       [](double t, const scene::CameraKeyframe& key) { return t < key.timeSec; });
+                       [](double t, const CameraKeyframe& key) { return t < key.timeSec; });
   if (after == keys_.begin()) return keys_.front().orientation;
   if (after == keys_.end()) return keys_.back().orientation;
   const auto& a = *(after - 1);

@@ -1,5 +1,5 @@
 #pragma once
-// A keyframed camera path from a scene description (`camera_paths`):
+// A keyframed camera path (a scene file's `camera_paths` entry, or any keys):
 // positions on a centripetal Catmull-Rom spline travelled at constant speed
 // (arc-length reparameterisation) with an ease-in/out speed profile;
 // orientations by shortest-arc slerp between the keys.
@@ -15,11 +15,11 @@
 #include <string>
 #include <vector>
 
+#include "engine/anim/camera_keyframe.hpp"
 #include "engine/anim/camera_pose.hpp"
 #include "engine/anim/centripetal_spline.hpp"
 #include "engine/anim/speed_profile.hpp"
 #include "engine/core/result.hpp"
-#include "engine/scene/scene_description.hpp"
 
 namespace fovea::anim {
 
@@ -27,8 +27,8 @@ enum class PathEnd { clamp, loop };
 
 class CameraPath {
  public:
-  // Errors: no keyframes, a non-finite value, times that decrease.
-  static core::Result<CameraPath> create(const scene::CameraPathDescription& description,
+  // Errors (naming the path): no keyframes, a non-finite value, times that decrease.
+  static core::Result<CameraPath> create(std::string name, std::vector<CameraKeyframe> keyframes,
                                          SpeedProfile speed = {}, PathEnd end = PathEnd::clamp);
 
   const std::string& name() const { return name_; }
@@ -43,12 +43,11 @@ class CameraPath {
   CameraPose at(double timeSec) const;
 
  private:
-  CameraPath(std::string name, std::vector<scene::CameraKeyframe> keys, SpeedProfile speed,
-             PathEnd end);
+  CameraPath(std::string name, std::vector<CameraKeyframe> keys, SpeedProfile speed, PathEnd end);
   glm::quat orientationAt(double keyTimeSec) const;
 
   std::string name_;
-  std::vector<scene::CameraKeyframe> keys_;
+  std::vector<CameraKeyframe> keys_;
   CentripetalSpline spline_;
   SpeedProfile speed_;
   PathEnd end_;

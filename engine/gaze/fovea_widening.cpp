@@ -16,16 +16,17 @@ FoveaAdjustment FoveaWidening::update(const Gaze& gaze, double frameTimeSec) {
     return current_;
   }
   if (spell >= settings_.fullQualityAfterSec) {
-    current_ = settings_.fallback == GazeFallback::fullQuality
-                   ? FoveaAdjustment{1.0, true, false}
-                   : FoveaAdjustment{settings_.centreScale, false, true};
+    current_ =
+        settings_.fallback == GazeFallback::fullQuality
+            ? FoveaAdjustment{.scaleMultiplier = 1.0, .fullQuality = true}
+            : FoveaAdjustment{.scaleMultiplier = settings_.centreScale, .atScreenCentre = true};
     return current_;
   }
   // Widen; a fallback already in force stays until a fixation has lasted.
   if (current_.inFallback()) return current_;
-  current_ = {
-      gaze.state == GazeState::lost || !gaze.valid ? settings_.lostScale : settings_.saccadeScale,
-      false, false};
+  current_ = {.scaleMultiplier = gaze.state == GazeState::lost || !gaze.valid
+                                     ? settings_.lostScale
+                                     : settings_.saccadeScale};
   return current_;
 }
 

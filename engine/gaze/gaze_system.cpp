@@ -2,19 +2,14 @@
 
 namespace fovea::gaze {
 
-void addGazeSystem(ecs::World& world, std::shared_ptr<GazeTracker> tracker,
-                   FoveaWideningSettings widening, Clock clock) {
+void addGazeSystem(ecs::World& world, std::shared_ptr<GazeTracker> tracker, Clock clock) {
   world.setResource(tracker->gaze());
-  world.setResource(FoveaAdjustment{});
-  auto policy = std::make_shared<FoveaWidening>(widening);
-  world.addSystem(
-      ecs::Phase::gaze, "gaze filter",
-      [tracker = std::move(tracker), policy, clock = std::move(clock)](ecs::World& w, double) {
-        const double now = clock();
-        const Gaze gaze = tracker->update(now);
-        w.resource<Gaze>() = gaze;
-        w.resource<FoveaAdjustment>() = policy->update(gaze, now);
-      });
+  world.setResource(tracker->foveaGaze());
+  world.addSystem(ecs::Phase::gaze, "gaze filter",
+                  [tracker = std::move(tracker), clock = std::move(clock)](ecs::World& w, double) {
+                    w.resource<foveation::FoveaGaze>() = tracker->update(clock());
+                    w.resource<Gaze>() = tracker->gaze();
+                  });
 }
 
 }  // namespace fovea::gaze

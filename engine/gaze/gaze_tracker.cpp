@@ -8,17 +8,31 @@
 namespace fovea::gaze {
 
 GazeTracker::GazeTracker(std::unique_ptr<GazeDevice> device,
-                         const foveation::DisplayGeometry& display, GazeFilterSettings settings)
-    : device_(std::move(device)), filter_(display, settings) {
+                         const foveation::DisplayGeometry& display, GazeFilterSettings settings,
+                         FoveaWideningSettings widening)
+    : device_(std::move(device)),
+      filter_(display, settings),
+      widening_(widening),
+      centrePx_(display.centrePx()) {
   assert(device_);
+  foveaGaze_.positionPx = centrePx_;
 }
 
-Gaze GazeTracker::update(double frameTimeSec) {
+const foveation::FoveaGaze& GazeTracker::update(double frameTimeSec) {
   samples_.clear();
   const core::Stopwatch poll;
   device_->poll(samples_);
   longestPollMs_ = std::max(longestPollMs_, poll.elapsedMs());
-  return filter_.update(samples_, frameTimeSec);
+  const Gaze gaze = filter_.update(samples_, frameTimeSec);
+  adjustment_ = widening_.update(gaze, frameTimeSec);
+  // The filter reports (0, 0) until its first valid sample: rest at the centre until then.
+  const bool seen = gaze.valid || gaze.positionPx != glm::dvec2(0.0);
+  foveaGaze_ = {.positionPx = seen ? gaze.positionPx : centrePx_,
+                .valid = gaze.valid,
+                .scaleMultiplier = adjustment_.scaleMultiplier,
+                .fullQuality = adjustment_.fullQuality,
+                .atScreenCentre = adjustment_.atScreenCentre};
+  return foveaGaze_;
 }
 
 GazeTrackerStats GazeTracker::stats() const {

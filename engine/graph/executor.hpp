@@ -1,12 +1,14 @@
 #pragma once
 // What outlives a frame's RenderGraph: the texture pool, framebuffers over
-// pooled textures, and the pass timer (GPU timer queries finish frames later).
+// pooled textures, the pass timer (GPU timer queries finish frames later) and
+// the one fullscreen triangle every fullscreen pass draws.
 #include <map>
 #include <optional>
 #include <vector>
 
 #include "engine/gpu/context.hpp"
 #include "engine/gpu/framebuffer.hpp"
+#include "engine/gpu/fullscreen_triangle.hpp"
 #include "engine/gpu/timer.hpp"
 #include "engine/graph/render_graph.hpp"
 #include "engine/graph/texture_pool.hpp"
@@ -28,11 +30,13 @@ class Executor {
   const gpu::Framebuffer& framebuffer(const std::vector<const gpu::Texture2D*>& colors,
                                       const gpu::Texture2D* depth);
   std::size_t framebufferCount() const { return framebuffers_.size(); }
+  const gpu::FullscreenTriangle& fullscreenTriangle() const { return triangle_; }
 
  private:
   TexturePool pool_;
   gpu::PassTimer timer_;
   int maxTextureSize_;
+  gpu::FullscreenTriangle triangle_;
   // Keyed by attachment names; entries over freed textures are dropped
   // because GL reuses texture names.
   std::map<std::vector<GLuint>, gpu::Framebuffer> framebuffers_;

@@ -4,7 +4,6 @@
 #include <atomic>
 #include <cassert>
 #include <limits>
-#include <set>
 
 #include "engine/gpu/debug.hpp"
 #include "engine/gpu/framebuffer.hpp"
@@ -65,10 +64,17 @@ Texture PassBuilder::create(const std::string& name, const TextureDesc& desc) {
   return Texture(graph_.id_, index, 0);
 }
 
-Texture PassBuilder::read(Texture texture) {
+Texture PassBuilder::read(Texture texture, const TextureNeeds& needs) {
   if (!graph_.checkHandle(pass_, texture, "read")) return texture;
   const auto& resource = graph_.resources_[texture.resource_];
   const auto latest = static_cast<std::uint32_t>(resource.versions.size() - 1);
+  if (resource.versions[texture.version_].writer == static_cast<int>(pass_)) {
+    graph_.setupErrors_.push_back(
+        core::concat("pass '", graph_.passes_[pass_].name, "' reads ",
+                     graph_.versionName(texture.resource_, texture.version_),
+                     ", which it writes itself: a pass cannot read its own output"));
+    return texture;
+  }
   if (texture.version_ < latest) {
     // Passes run in an order that respects their dependencies; a read of an
     // overwritten version would see the newer content.
@@ -81,6 +87,7 @@ Texture PassBuilder::read(Texture texture) {
   }
   graph_.resources_[texture.resource_].versions[texture.version_].readers.push_back(pass_);
   graph_.passes_[pass_].reads.push_back(texture);
+  if (needs.format || needs.outputSize) graph_.passes_[pass_].needs.push_back({texture, needs});
   return texture;
 }
 
@@ -107,6 +114,15 @@ Texture PassBuilder::write(Texture texture) {
 
 void PassBuilder::sideEffect() { graph_.passes_[pass_].sideEffect = true; }
 void PassBuilder::keep() { graph_.passes_[pass_].keep = true; }
+
+ResolvedTextureDesc PassBuilder::describe(Texture texture) const {
+  if (!texture.valid() || texture.graph_ != graph_.id_ ||
+      texture.resource_ >= graph_.resources_.size())
+    return {};
+  return graph_.resources_[texture.resource_].desc.resolve(graph_.outputSize_);
+}
+
+glm::ivec2 PassBuilder::outputSize() const { return graph_.outputSize_; }
 
 Texture RenderGraph::importTexture(const std::string& name, const gpu::Texture2D& texture) {
   compiledOk_ = false;
@@ -180,6 +196,7 @@ core::Result<void> RenderGraph::validate(const GraphLimits& limits) const {
         errors.push_back(
             core::concat("markOutput: ", versionName(r, version), " is never written by any pass"));
   }
+  checkNeeds(errors);
   if (errors.empty()) return {};
   std::string message =
       core::concat("render graph: ", errors.size(), " error", errors.size() == 1 ? "" : "s", ":");
@@ -187,65 +204,23 @@ core::Result<void> RenderGraph::validate(const GraphLimits& limits) const {
   return core::fail(message);
 }
 
-core::Result<std::vector<std::uint32_t>> RenderGraph::topologicalOrder() const {
-  const size_t count = passes_.size();
-  std::vector<std::set<std::uint32_t>> successors(count);
-  auto addEdge = [&](int from, std::uint32_t to) {
-    if (from >= 0) successors[static_cast<size_t>(from)].insert(to);
-  };
-  for (std::uint32_t p = 0; p < count; ++p) {
-    for (const Texture& read : passes_[p].reads)
-      addEdge(resources_[read.resource_].versions[read.version_].writer, p);
-    for (const Texture& written : passes_[p].writes) {
-      const Resource& resource = resources_[written.resource_];
-      // The previous version's writer and readers come first (write after write / after read).
-      const Version& previous = resource.versions[written.version_ - 1];
-      addEdge(previous.writer, p);
-      for (std::uint32_t reader : previous.readers)
-        if (reader != p) addEdge(static_cast<int>(reader), p);
-    }
-  }
-  std::vector<int> inDegree(count, 0);
-  for (const auto& next : successors)
-    for (std::uint32_t s : next) ++inDegree[s];
-  // Kahn's algorithm, always taking the earliest-declared ready pass, so the
-  // order is the declaration order wherever dependencies allow.
-  std::set<std::uint32_t> ready;
-  for (std::uint32_t p = 0; p < count; ++p)
-    if (inDegree[p] == 0) ready.insert(p);
-  std::vector<std::uint32_t> order;
-  while (!ready.empty()) {
-    const std::uint32_t p = *ready.begin();
-    ready.erase(ready.begin());
-    order.push_back(p);
-    for (std::uint32_t s : successors[p])
-      if (--inDegree[s] == 0) ready.insert(s);
-  }
-  if (order.size() == count) return order;
-
-  // Name one cycle: walk successors among the passes left until one repeats.
-  std::uint32_t start = 0;
-  while (inDegree[start] == 0) ++start;
-  std::vector<std::uint32_t> path{start};
-  std::vector<int> seenAt(count, -1);
-  seenAt[start] = 0;
-  for (;;) {
-    std::uint32_t next = 0;
-    for (std::uint32_t s : successors[path.back()])
-      if (inDegree[s] > 0) {
-        next = s;
-        break;
+void RenderGraph::checkNeeds(std::vector<std::string>& errors) const {
+  for (const Pass& pass : passes_)
+    for (const Need& need : pass.needs) {
+      const Resource& resource = resources_[need.texture.resource_];
+      const ResolvedTextureDesc actual = resource.desc.resolve(outputSize_);
+      ResolvedTextureDesc wanted = actual;
+      if (need.needs.format) wanted.format = *need.needs.format;
+      if (need.needs.outputSize) {
+        wanted.width = outputSize_.x;
+        wanted.height = outputSize_.y;
       }
-    if (seenAt[next] >= 0) {
-      std::string cycle;
-      for (size_t i = static_cast<size_t>(seenAt[next]); i < path.size(); ++i)
-        cycle += "'" + passes_[path[i]].name + "' -> ";
-      cycle += "'" + passes_[next].name + "'";
-      return core::fail("render graph: cycle between passes: ", cycle);
+      if (wanted == actual) continue;
+      errors.push_back(core::concat("pass '", pass.name, "' needs '", resource.name, "' as ",
+                                    wanted.describe(),
+                                    need.needs.outputSize ? " (the graph's output size)" : "",
+                                    "; it is ", actual.describe()));
     }
-    seenAt[next] = static_cast<int>(path.size());
-    path.push_back(next);
-  }
 }
 
 void RenderGraph::cull(std::vector<bool>& live) {
@@ -361,11 +336,10 @@ core::Result<void> RenderGraph::compile(const GraphLimits& limits) {
   compiledOk_ = false;
   compiled_ = {};
   if (auto valid = validate(limits); !valid) return valid;
-  auto order = topologicalOrder();
-  if (!order) return std::unexpected(order.error());
   std::vector<bool> live;
   cull(live);
-  for (std::uint32_t p : *order)
+  // Declaration order respects every dependency (see the header).
+  for (std::uint32_t p = 0; p < passes_.size(); ++p)
     if (live[p]) compiled_.order.push_back(p);
   assignTextures(live);
   compiledOk_ = true;
@@ -444,6 +418,8 @@ glm::ivec2 PassResources::size(Texture handle) const {
 }
 
 glm::ivec2 PassResources::outputSize() const { return graph_.outputSize_; }
+
+void PassResources::drawFullscreenTriangle() const { executor_.fullscreenTriangle().draw(); }
 
 const gpu::Framebuffer& PassResources::framebuffer(const std::vector<Texture>& colors,
                                                    Texture depth) {

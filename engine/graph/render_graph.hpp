@@ -10,13 +10,18 @@
 //       [=](const BlurData& d, graph::PassResources& r) { ... draw into r.framebuffer({d.output})
 //       });
 //
-// Setup runs at once and only records: no GL. compile() validates, culls what
-// no output needs, orders and assigns physical textures (transients whose
-// lifetimes do not overlap share one). execute() runs the live passes, each in
-// a debug group with a timer, on textures from the Executor's pool.
+// Setup runs at once and only records: no GL. compile() validates (each
+// pass's declared needs against the textures it reads included), culls what
+// no output needs and assigns physical textures (transients whose lifetimes
+// do not overlap share one). execute() runs the live passes in declaration
+// order, each in a debug group with a timer, on textures from the Executor's
+// pool. Declaration order is always a valid order: a pass can only read
+// versions that earlier passes wrote, and only write a texture's latest
+// version, so no pass can depend on a later one.
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -54,16 +59,28 @@ class Texture {
   std::uint32_t version_ = 0;
 };
 
+// What a pass needs of a texture it reads; compile() fails, naming the pass
+// and the texture, when the texture is otherwise.
+struct TextureNeeds {
+  std::optional<gpu::TextureFormat> format = std::nullopt;  // none: any format
+  bool outputSize = false;                                  // the graph's output size
+};
+
 class PassBuilder {
  public:
   Texture create(const std::string& name, const TextureDesc& desc);
-  Texture read(Texture texture);
+  // A pass may not read a version it writes itself (that is a feedback loop).
+  Texture read(Texture texture, const TextureNeeds& needs = {});
   // Returns the new version; later readers must use it.
   Texture write(Texture texture);
   // The pass does something outside the graph (a read-back, a file): never culled.
   void sideEffect();
   // Keep the pass even when nothing uses its outputs (debugging, benchmarks).
   void keep();
+  // The texture's format and size as declared (imported: as it is); for a
+  // pass that adapts to its input. An invalid handle describes as 0 x 0.
+  ResolvedTextureDesc describe(Texture texture) const;
+  glm::ivec2 outputSize() const;
 
  private:
   friend class RenderGraph;
@@ -81,6 +98,8 @@ class PassResources {
   // An imported framebuffer (e.g. the window's) is returned as it is.
   const gpu::Framebuffer& framebuffer(const std::vector<Texture>& colors, Texture depth = {});
   glm::ivec2 outputSize() const;
+  // Draws the Executor's covering triangle (shaders/fullscreen.vert) into the bound framebuffer.
+  void drawFullscreenTriangle() const;
 
  private:
   friend class RenderGraph;
@@ -111,7 +130,7 @@ struct TransientTexture {
 };
 
 struct CompiledGraph {
-  std::vector<std::uint32_t> order;  // live passes in execution order (declaration indices)
+  std::vector<std::uint32_t> order;  // live passes in declaration order (their indices)
   std::vector<CulledPass> culled;
   std::vector<TransientTexture> transients;  // live transients, by resource index
   std::vector<ResolvedTextureDesc> slots;    // one physical texture each
@@ -182,9 +201,14 @@ class RenderGraph {
     std::vector<Version> versions{1};
     std::vector<std::uint32_t> outputVersions;  // from markOutput
   };
+  struct Need {
+    Texture texture;
+    TextureNeeds needs;
+  };
   struct Pass {
     std::string name;
     std::vector<Texture> reads;
+    std::vector<Need> needs;
     std::vector<Texture> writes;  // the new versions
     std::vector<std::uint32_t> creates;
     bool sideEffect = false;
@@ -197,7 +221,7 @@ class RenderGraph {
   bool isOutputVersion(const Resource& resource, std::uint32_t version) const;
   std::string versionName(std::uint32_t resource, std::uint32_t version) const;
   core::Result<void> validate(const GraphLimits& limits) const;
-  core::Result<std::vector<std::uint32_t>> topologicalOrder() const;
+  void checkNeeds(std::vector<std::string>& errors) const;
   void cull(std::vector<bool>& live);
   void assignTextures(const std::vector<bool>& live);
   const gpu::Texture2D* physicalTexture(std::uint32_t resource) const;

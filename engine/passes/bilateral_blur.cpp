@@ -4,10 +4,9 @@
 #include <memory>
 #include <numbers>
 
+#include "engine/ao/view_position.hpp"
 #include "engine/gpu/framebuffer.hpp"
-#include "engine/gpu/fullscreen_triangle.hpp"
 #include "engine/gpu/texture.hpp"
-#include "engine/reference/view_position.hpp"
 
 namespace fovea::passes {
 namespace {
@@ -31,26 +30,28 @@ core::Result<BilateralBlurOutputs> addBilateralBlurPass(graph::RenderGraph& grap
   if (!(settings.normalThresholdDeg >= 1.0f && settings.normalThresholdDeg <= 180.0f))
     return core::fail("bilateral blur normal threshold ", settings.normalThresholdDeg,
                       " deg is outside [1, 180]");
-  if (auto p = reference::reversedZProjection(inputs.projection); !p)
+  if (auto p = ao::reversedZProjection(inputs.projection); !p)
     return core::prefixed(p.error(), "bilateral blur: ");
   auto program = shaders.program(blurProgram);
   if (!program) return std::unexpected(program.error());
 
   const float cosThreshold = static_cast<float>(
       std::cos(static_cast<double>(settings.normalThresholdDeg) * std::numbers::pi / 180.0));
-  auto triangle = std::make_shared<gpu::FullscreenTriangle>();
   struct BlurData {
     graph::Texture raw, depth, normals, ao;
   };
   const auto& data = graph.addPass<BlurData>(
       "ao blur",
       [&](graph::PassBuilder& b, BlurData& d) {
-        d.raw = b.read(inputs.ao);
-        d.depth = b.read(inputs.depth);
-        d.normals = b.read(inputs.normals);
+        const graph::TextureNeeds fullSize{.outputSize = true};
+        d.raw = b.read(inputs.ao, fullSize);
+        d.depth =
+            b.read(inputs.depth, {.format = gpu::TextureFormat::depth32f, .outputSize = true});
+        d.normals =
+            b.read(inputs.normals, {.format = gpu::TextureFormat::rg16f, .outputSize = true});
         d.ao = b.write(b.create("ao", graph::TextureDesc::sameAsOutput(gpu::TextureFormat::r16f)));
       },
-      [program = *program, triangle, projection = inputs.projection, settings, cosThreshold](
+      [program = *program, projection = inputs.projection, settings, cosThreshold](
           const BlurData& d, graph::PassResources& r) {
         r.framebuffer({d.ao}).bind();
         glBindTextureUnit(0, r.texture(d.raw).id());
@@ -60,7 +61,7 @@ core::Result<BilateralBlurOutputs> addBilateralBlurPass(graph::RenderGraph& grap
         program->set("relativeDepthThreshold", settings.relativeDepthThreshold);
         program->set("normalCosThreshold", cosThreshold);
         program->use();
-        triangle->draw();
+        r.drawFullscreenTriangle();
       });
   return BilateralBlurOutputs{data.ao};
 }

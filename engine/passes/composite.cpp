@@ -4,7 +4,6 @@
 #include <memory>
 
 #include "engine/gpu/framebuffer.hpp"
-#include "engine/gpu/fullscreen_triangle.hpp"
 #include "engine/gpu/texture.hpp"
 
 namespace fovea::passes {
@@ -83,7 +82,6 @@ core::Result<CompositeOutputs> addCompositePass(graph::RenderGraph& graph,
                       settings.depthScaleM);
   auto program = shaders.program(compositeProgram(settings.view));
   if (!program) return std::unexpected(program.error());
-  auto triangle = std::make_shared<gpu::FullscreenTriangle>();
 
   struct Data {
     graph::Texture source, display;
@@ -95,15 +93,14 @@ core::Result<CompositeOutputs> addCompositePass(graph::RenderGraph& graph,
         d.display = b.write(
             b.create("display", graph::TextureDesc::sameAsOutput(gpu::TextureFormat::rgba8)));
       },
-      [program = *program, triangle, settings, near = inputs.nearM](const Data& d,
-                                                                    graph::PassResources& r) {
+      [program = *program, settings, near = inputs.nearM](const Data& d, graph::PassResources& r) {
         r.framebuffer({d.display}).bind();
         glBindTextureUnit(0, r.texture(d.source).id());
         program->use();
         program->set("exposure", settings.exposure);
         program->set("nearM", near);
         program->set("depthScale", settings.depthScaleM);
-        triangle->draw();
+        r.drawFullscreenTriangle();
       });
   return CompositeOutputs{data.display};
 }

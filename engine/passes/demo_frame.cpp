@@ -3,7 +3,6 @@
 #include <memory>
 
 #include "engine/gpu/framebuffer.hpp"
-#include "engine/gpu/fullscreen_triangle.hpp"
 #include "engine/gpu/texture.hpp"
 
 namespace fovea::passes {
@@ -26,8 +25,6 @@ core::Result<DemoFrameOutputs> addDemoFramePasses(graph::RenderGraph& graph,
   if (!scene) return std::unexpected(scene.error());
   auto tonemap = shaders.program(tonemapProgram);
   if (!tonemap) return std::unexpected(tonemap.error());
-  // The passes run after this function returns; the triangle lives as long as they do.
-  auto triangle = std::make_shared<gpu::FullscreenTriangle>();
 
   struct SceneData {
     graph::Texture hdr;
@@ -38,11 +35,11 @@ core::Result<DemoFrameOutputs> addDemoFramePasses(graph::RenderGraph& graph,
         d.hdr =
             b.write(b.create("hdr", graph::TextureDesc::sameAsOutput(gpu::TextureFormat::rgba16f)));
       },
-      [program = *scene, triangle](const SceneData& d, graph::PassResources& r) {
+      [program = *scene](const SceneData& d, graph::PassResources& r) {
         r.framebuffer({d.hdr}).bind();
         program->set("resolution", glm::vec2(r.size(d.hdr)));
         program->use();
-        triangle->draw();
+        r.drawFullscreenTriangle();
       });
 
   struct TonemapData {
@@ -55,12 +52,12 @@ core::Result<DemoFrameOutputs> addDemoFramePasses(graph::RenderGraph& graph,
         d.display = b.write(
             b.create("display", graph::TextureDesc::sameAsOutput(gpu::TextureFormat::rgba8)));
       },
-      [program = *tonemap, triangle, exposure](const TonemapData& d, graph::PassResources& r) {
+      [program = *tonemap, exposure](const TonemapData& d, graph::PassResources& r) {
         r.framebuffer({d.display}).bind();
         glBindTextureUnit(0, r.texture(d.hdr).id());
         program->set("exposure", exposure);
         program->use();
-        triangle->draw();
+        r.drawFullscreenTriangle();
       });
   return DemoFrameOutputs{sceneData.hdr, tonemapData.display};
 }

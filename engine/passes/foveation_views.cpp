@@ -4,9 +4,8 @@
 #include <memory>
 
 #include "engine/gpu/framebuffer.hpp"
-#include "engine/gpu/fullscreen_triangle.hpp"
 #include "engine/gpu/texture.hpp"
-#include "engine/passes/foveation_uniforms.hpp"
+#include "engine/passes/gd_ssao.hpp"
 
 namespace fovea::passes {
 namespace {
@@ -54,7 +53,6 @@ core::Result<graph::Texture> addSampleCountMapPass(graph::RenderGraph& graph,
     return std::unexpected(ok.error());
   auto program = shaders.program(countMapProgram);
   if (!program) return std::unexpected(program.error());
-  auto triangle = std::make_shared<gpu::FullscreenTriangle>();
   return graph
       .addPass<Single>(
           "sample count map",
@@ -62,13 +60,13 @@ core::Result<graph::Texture> addSampleCountMapPass(graph::RenderGraph& graph,
             d.output =
                 b.write(b.create("sample counts", TextureDesc::sameAsOutput(TextureFormat::r32ui)));
           },
-          [program = *program, triangle, budget](const Single& d, graph::PassResources& r) {
+          [program = *program, budget](const Single& d, graph::PassResources& r) {
             r.framebuffer({d.output}).bind();
             setFoveationUniforms(*program, budget);
             program->set("tileOriginPx", glm::ivec2(0));
             program->set("tileHeightPx", static_cast<float>(r.size(d.output).y));
             program->use();
-            triangle->draw();
+            r.drawFullscreenTriangle();
           })
       .output;
 }
@@ -79,7 +77,6 @@ core::Result<graph::Texture> addSampleHeatMapPass(graph::RenderGraph& graph,
                                                   int maxSamples) {
   auto program = shaders.program(heatMapProgram);
   if (!program) return std::unexpected(program.error());
-  auto triangle = std::make_shared<gpu::FullscreenTriangle>();
   return graph
       .addPass<Filter>(
           "sample heat map",
@@ -88,14 +85,13 @@ core::Result<graph::Texture> addSampleHeatMapPass(graph::RenderGraph& graph,
             d.output = b.write(
                 b.create("sample heat map", TextureDesc::sameAsOutput(TextureFormat::rgba8)));
           },
-          [program = *program, triangle, minSamples, maxSamples](const Filter& d,
-                                                                 graph::PassResources& r) {
+          [program = *program, minSamples, maxSamples](const Filter& d, graph::PassResources& r) {
             r.framebuffer({d.output}).bind();
             glBindTextureUnit(0, r.texture(d.input).id());
             program->set("minSamples", minSamples);
             program->set("maxSamples", maxSamples);
             program->use();
-            triangle->draw();
+            r.drawFullscreenTriangle();
           })
       .output;
 }
@@ -105,7 +101,6 @@ core::Result<graph::Texture> addRoiMaskPass(graph::RenderGraph& graph, gpu::Shad
   if (auto ok = checkBudgetSize(graph, budget, "roi mask"); !ok) return std::unexpected(ok.error());
   auto program = shaders.program(roiProgram);
   if (!program) return std::unexpected(program.error());
-  auto triangle = std::make_shared<gpu::FullscreenTriangle>();
   return graph
       .addPass<Single>(
           "roi mask",
@@ -113,12 +108,12 @@ core::Result<graph::Texture> addRoiMaskPass(graph::RenderGraph& graph, gpu::Shad
             d.output =
                 b.write(b.create("roi mask", TextureDesc::sameAsOutput(TextureFormat::rgba8)));
           },
-          [program = *program, triangle, budget](const Single& d, graph::PassResources& r) {
+          [program = *program, budget](const Single& d, graph::PassResources& r) {
             r.framebuffer({d.output}).bind();
             setFoveationUniforms(*program, budget);
             program->set("heightPx", static_cast<float>(r.size(d.output).y));
             program->use();
-            triangle->draw();
+            r.drawFullscreenTriangle();
           })
       .output;
 }
@@ -128,7 +123,6 @@ core::Result<graph::Texture> addGazeOverlayPass(graph::RenderGraph& graph,
                                                 glm::dvec2 gazePx) {
   auto program = shaders.program(overlayProgram);
   if (!program) return std::unexpected(program.error());
-  auto triangle = std::make_shared<gpu::FullscreenTriangle>();
   return graph
       .addPass<Filter>(
           "gaze overlay",
@@ -137,7 +131,7 @@ core::Result<graph::Texture> addGazeOverlayPass(graph::RenderGraph& graph,
             d.output =
                 b.write(b.create("with gaze", TextureDesc::sameAsOutput(TextureFormat::rgba8)));
           },
-          [program = *program, triangle, gazePx](const Filter& d, graph::PassResources& r) {
+          [program = *program, gazePx](const Filter& d, graph::PassResources& r) {
             r.framebuffer({d.output}).bind();
             glBindTextureUnit(0, r.texture(d.input).id());
             const glm::ivec2 size = r.size(d.output);
@@ -145,7 +139,7 @@ core::Result<graph::Texture> addGazeOverlayPass(graph::RenderGraph& graph,
             program->set("heightPx", static_cast<float>(size.y));
             program->set("ringRadiusPx", std::max(6.0f, 0.015f * static_cast<float>(size.y)));
             program->use();
-            triangle->draw();
+            r.drawFullscreenTriangle();
           })
       .output;
 }

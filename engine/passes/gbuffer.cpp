@@ -4,16 +4,10 @@
 #include <cmath>
 #include <memory>
 
-#include "engine/ecs/world.hpp"
 #include "engine/gpu/framebuffer.hpp"
 #include "engine/gpu/sampler.hpp"
 #include "engine/gpu/texture.hpp"
-#include "engine/passes/frustum.hpp"
-#include "engine/passes/gbuffer_textures.hpp"
-#include "engine/scene/gpu_mesh.hpp"
-#include "engine/scene/mesh_renderer.hpp"
-#include "engine/scene/scene_assets.hpp"
-#include "engine/scene/transform.hpp"
+#include "engine/render/gpu_mesh.hpp"
 
 namespace fovea::passes {
 namespace {
@@ -25,9 +19,9 @@ gpu::ShaderProgramDesc gbufferProgram(bool textured) {
   return desc;
 }
 
-// What one draw needs at execute time, resolved while the graph is built.
+// What one draw needs at execute time, computed while the graph is built.
 struct ResolvedDraw {
-  const scene::GpuMesh* mesh = nullptr;
+  const render::GpuMesh* mesh = nullptr;
   const gpu::Texture2D* texture = nullptr;  // textured variant only
   glm::mat4 modelView{1.0f};
   glm::mat4 normalMatrix{1.0f};  // upper 3x3: inverse transpose of modelView
@@ -93,47 +87,22 @@ void drawAll(const gpu::Program& program, const std::vector<ResolvedDraw>& draws
   glBindSampler(0, 0);
 }
 
-ResolvedDraw resolve(const GBufferDraw& draw, const scene::SceneAssets& assets,
-                     const scene::GpuMesh& mesh, const glm::mat4& view) {
-  const scene::Material& material = assets.material(draw.material);
+ResolvedDraw resolve(const render::GpuDraw& draw, const glm::mat4& view) {
   ResolvedDraw resolved;
-  resolved.mesh = &mesh;
+  resolved.mesh = draw.mesh;
+  resolved.texture = draw.baseColor;
   // In double: a world matrix of scale 1e-3 or 1e4 keeps its digits through the inverse.
   const glm::dmat4 modelView = glm::dmat4(view) * glm::dmat4(draw.world);
   resolved.modelView = glm::mat4(modelView);
   resolved.normalMatrix = glm::mat4(glm::transpose(glm::inverse(glm::dmat3(modelView))));
-  resolved.diffuse = material.diffuseColor;
-  resolved.specular = material.specularColor;
-  const float shininess = std::clamp(material.shininess, 1.0f, 2048.0f);
+  resolved.diffuse = draw.diffuse;
+  resolved.specular = draw.specular;
+  const float shininess = std::clamp(draw.shininess, 1.0f, 2048.0f);
   resolved.shininessEncoded = std::log2(shininess) / gbufferMaxShininessLog2;
   return resolved;
 }
 
 }  // namespace
-
-GBufferDrawList collectGBufferDraws(ecs::World& world, const scene::SceneAssets& assets,
-                                    const glm::mat4& viewProjection, bool useTextures) {
-  const Frustum frustum = frustumFromViewProjection(viewProjection);
-  GBufferDrawList list;
-  world.view<scene::Transform, scene::MeshRenderer>().each(
-      [&](const scene::Transform& transform, const scene::MeshRenderer& renderer) {
-        if (!intersects(frustum, renderer.worldBounds)) {
-          ++list.culled;
-          return;
-        }
-        const scene::Material& material = assets.material(renderer.material);
-        const bool textured =
-            useTextures && material.diffuseTexture.has_value() && assets.mesh(renderer.mesh).hasUvs;
-        list.draws.push_back({renderer.mesh, renderer.material, transform.world, textured});
-      });
-  // One program switch at most, and material state grouped.
-  std::stable_sort(list.draws.begin(), list.draws.end(),
-                   [](const GBufferDraw& a, const GBufferDraw& b) {
-                     if (a.textured != b.textured) return !a.textured;
-                     return a.material.index < b.material.index;
-                   });
-  return list;
-}
 
 std::vector<gpu::ShaderProgramDesc> gbufferShaderPrograms() {
   return {gbufferProgram(false), gbufferProgram(true)};
@@ -142,25 +111,11 @@ std::vector<gpu::ShaderProgramDesc> gbufferShaderPrograms() {
 core::Result<GBufferOutputs> addGBufferPass(graph::RenderGraph& graph, gpu::ShaderLibrary& shaders,
                                             const GBufferInputs& inputs,
                                             const GBufferSettings& settings) {
-  const GBufferDrawList list = collectGBufferDraws(
-      inputs.world, inputs.assets, inputs.projection * inputs.view, settings.useTextures);
   auto state = std::make_shared<GBufferState>();
   state->projection = inputs.projection;
   state->cullBackFaces = settings.cullBackFaces;
-  for (const GBufferDraw& draw : list.draws) {
-    ResolvedDraw resolved =
-        resolve(draw, inputs.assets, inputs.meshes.get(draw.mesh, inputs.assets), inputs.view);
-    if (draw.textured) {
-      const auto& material = inputs.assets.material(draw.material);
-      auto texture = inputs.textures.get(*material.diffuseTexture, inputs.assets);
-      if (!texture)
-        return core::prefixed(texture.error(), "g-buffer: material '" + material.name + "': ");
-      resolved.texture = *texture;
-      state->textured.push_back(resolved);
-    } else {
-      state->untextured.push_back(resolved);
-    }
-  }
+  for (const render::GpuDraw& draw : inputs.draws.draws)
+    (draw.baseColor ? state->textured : state->untextured).push_back(resolve(draw, inputs.view));
   // Only the variants this frame draws with are compiled.
   if (!state->untextured.empty()) {
     auto program = shaders.program(gbufferProgram(false));
@@ -203,8 +158,9 @@ core::Result<GBufferOutputs> addGBufferPass(graph::RenderGraph& graph, gpu::Shad
         if (state->texturedProgram) drawAll(*state->texturedProgram, state->textured, *state);
         glBindVertexArray(0);
       });
-  return GBufferOutputs{data.depth,    data.normals,      data.albedo,
-                        data.specular, list.draws.size(), list.culled};
+  return GBufferOutputs{
+      data.depth,         data.normals, data.albedo, data.specular, inputs.draws.draws.size(),
+      inputs.draws.culled};
 }
 
 }  // namespace fovea::passes

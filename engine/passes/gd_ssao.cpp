@@ -1,8 +1,8 @@
 #include "engine/passes/gd_ssao.hpp"
 
 #include <cmath>
+#include <span>
 
-#include "engine/passes/foveation_uniforms.hpp"
 #include "engine/passes/foveation_views.hpp"
 
 namespace fovea::passes {
@@ -29,20 +29,33 @@ std::optional<AoMode> parseAoMode(std::string_view name) {
 
 std::vector<gpu::ShaderProgramDesc> gdSsaoShaderPrograms() { return {ssaoProgram(gazeDefines)}; }
 
+void setFoveationUniforms(const gpu::Program& program, const foveation::SampleBudget& budget) {
+  program.set("foveaCmPerPx", budget.cmPerPx);
+  program.set("foveaHalfSizePx", budget.halfSizePx);
+  program.set("foveaDistanceCm", budget.distanceCm);
+  program.set("foveaGazeCm", budget.gazeCm);
+  program.set("foveaMinSamples", budget.minSamples);
+  program.set("foveaMaxSamples", budget.maxSamples);
+  program.set("foveaScale", static_cast<float>(budget.scale));
+  program.set("foveaDisplayLimitCpd", static_cast<float>(budget.displayLimitCpd));
+  program.set("foveaTan2Thresholds[0]", std::span<const float>(budget.tan2Thresholds));
+}
+
 core::Result<GdSsaoOutputs> addGdSsaoPass(graph::RenderGraph& graph, gpu::ShaderLibrary& shaders,
                                           const GdSsaoInputs& inputs,
                                           const GdSsaoSettings& settings) {
   GdSsaoOutputs outputs;
   // A gaze that is not a finite position is an invalid gaze: full quality,
   // never a NaN in the budget.
-  const bool gazeUsable = std::isfinite(inputs.gazePx.x) && std::isfinite(inputs.gazePx.y);
-  const bool fallBack = inputs.forceFullQuality || (!gazeUsable && !inputs.foveateAtScreenCentre);
+  const foveation::FoveaGaze& gaze = inputs.gaze;
+  const bool gazeUsable = std::isfinite(gaze.positionPx.x) && std::isfinite(gaze.positionPx.y);
+  const bool fallBack = gaze.fullQuality || (!gazeUsable && !gaze.atScreenCentre);
   outputs.effectiveMode = fallBack && settings.mode == AoMode::gaze ? AoMode::full : settings.mode;
   if (outputs.effectiveMode == AoMode::off) return outputs;
   if (auto valid = settings.foveation.validate("GD-SSAO settings"); !valid)
     return std::unexpected(valid.error());
-  if (!(inputs.scaleMultiplier >= 1.0) || !std::isfinite(inputs.scaleMultiplier))
-    return core::fail("GD-SSAO: scale multiplier ", inputs.scaleMultiplier,
+  if (!(gaze.scaleMultiplier >= 1.0) || !std::isfinite(gaze.scaleMultiplier))
+    return core::fail("GD-SSAO: scale multiplier ", gaze.scaleMultiplier,
                       "; expected a finite number >= 1");
 
   SsaoSettings ssao = settings.ssao;
@@ -51,9 +64,9 @@ core::Result<GdSsaoOutputs> addGdSsaoPass(graph::RenderGraph& graph, gpu::Shader
   if (outputs.effectiveMode == AoMode::gaze) {
     const foveation::DisplayGeometry display = inputs.display.withRenderSize(graph.outputSize());
     foveation::FoveationSettings foveation = settings.foveation;
-    foveation.scale *= inputs.scaleMultiplier;
-    const glm::dvec2 gaze = inputs.foveateAtScreenCentre ? display.centrePx() : inputs.gazePx;
-    outputs.budget = foveation::makeSampleBudget(display, gaze, foveation);
+    foveation.scale *= gaze.scaleMultiplier;
+    const glm::dvec2 centre = gaze.atScreenCentre ? display.centrePx() : gaze.positionPx;
+    outputs.budget = foveation::makeSampleBudget(display, centre, foveation);
     ssao.extraDefines.insert(ssao.extraDefines.end(), gazeDefines.begin(), gazeDefines.end());
     const auto budget = outputs.budget;
     auto chained = ssao.setExtraUniforms;
@@ -66,13 +79,18 @@ core::Result<GdSsaoOutputs> addGdSsaoPass(graph::RenderGraph& graph, gpu::Shader
     outputs.samples = *samples;
   }
 
-  auto raw = addSsaoPass(graph, shaders, {inputs.depth, inputs.normals, inputs.projection}, ssao);
+  auto raw = addSsaoPass(
+      graph, shaders,
+      {.depth = inputs.depth, .normals = inputs.normals, .projection = inputs.projection}, ssao);
   if (!raw) return std::unexpected(raw.error());
   outputs.aoRaw = raw->ao;
   outputs.ao = raw->ao;
   if (settings.blur) {
     auto blurred = addBilateralBlurPass(graph, shaders,
-                                        {raw->ao, inputs.depth, inputs.normals, inputs.projection},
+                                        {.ao = raw->ao,
+                                         .depth = inputs.depth,
+                                         .normals = inputs.normals,
+                                         .projection = inputs.projection},
                                         settings.blurSettings);
     if (!blurred) return std::unexpected(blurred.error());
     outputs.ao = blurred->ao;

@@ -4,7 +4,7 @@
 // gaze-dependent CSF (engine/foveation), followed by the bilateral blur.
 //
 //   auto ao = passes::addGdSsaoPass(graph, shaders,
-//                 {depth, normals, projection, gazePx, display}, settings);
+//                 {depth, normals, projection, tracker.update(now), display}, settings);
 //
 // Inside the region where N(E) = Nmax the raw AO equals full-frame SSAO
 // with Nmax samples bit for bit: same program (plus the per-pixel count), same
@@ -14,6 +14,7 @@
 #include <string_view>
 
 #include "engine/foveation/display_geometry.hpp"
+#include "engine/foveation/fovea_gaze.hpp"
 #include "engine/foveation/gd_csf.hpp"
 #include "engine/foveation/sample_budget.hpp"
 #include "engine/passes/bilateral_blur.hpp"
@@ -31,13 +32,10 @@ struct GdSsaoInputs {
   graph::Texture depth;
   graph::Texture normals;
   glm::mat4 projection{1.0f};
-  glm::dvec2 gazePx{0.0};              // render pixels, origin top-left; may be off-screen
+  // Where the viewer looks and the widening or fallback in force, as
+  // gaze::GazeTracker made it (a fixed point: just positionPx).
+  foveation::FoveaGaze gaze;
   foveation::DisplayGeometry display;  // its render size is taken from the graph
-  // From the gaze filter's state (gaze::FoveaWidening): a wider fovea in
-  // saccades and while lost, or a fallback.
-  double scaleMultiplier = 1.0;
-  bool foveateAtScreenCentre = false;
-  bool forceFullQuality = false;
 };
 
 struct GdSsaoSettings {
@@ -53,7 +51,7 @@ struct GdSsaoOutputs {
   graph::Texture ao;       // blurred (or raw when blur is off); invalid when mode is off
   graph::Texture aoRaw;    // before the blur
   graph::Texture samples;  // R32UI N(E) per pixel; gaze mode only (culled unless used)
-  AoMode effectiveMode = AoMode::off;  // after forceFullQuality
+  AoMode effectiveMode = AoMode::off;  // after the gaze's full-quality fallback
   foveation::SampleBudget budget;      // gaze mode: what the frame used
 };
 
@@ -62,5 +60,9 @@ core::Result<GdSsaoOutputs> addGdSsaoPass(graph::RenderGraph& graph, gpu::Shader
                                           const GdSsaoSettings& settings);
 
 std::vector<gpu::ShaderProgramDesc> gdSsaoShaderPrograms();
+
+// Hands a frame's SampleBudget to a program that includes
+// shaders/include/foveation.glsl (the SSAO pass, and the foveation views).
+void setFoveationUniforms(const gpu::Program& program, const foveation::SampleBudget& budget);
 
 }  // namespace fovea::passes

@@ -4,7 +4,6 @@
 #include <memory>
 
 #include "engine/gpu/framebuffer.hpp"
-#include "engine/gpu/fullscreen_triangle.hpp"
 #include "engine/gpu/texture.hpp"
 
 namespace fovea::passes {
@@ -53,7 +52,6 @@ core::Result<ImportedGBuffer> importHostGBuffer(graph::RenderGraph& graph,
     return core::fail("host G-buffer: the projection has a zero x or y scale");
   ImportedGBuffer out{host.depth, host.normals,
                       reversedInfiniteFromHost(host.hostProjection, host.nearM)};
-  auto triangle = std::make_shared<gpu::FullscreenTriangle>();
 
   if (host.depthConvention != HostDepth::reversedInfinite) {
     auto program = shaders.program(depthProgram);
@@ -68,7 +66,7 @@ core::Result<ImportedGBuffer> importHostGBuffer(graph::RenderGraph& graph,
                   d.output = b.write(b.create(
                       "depth", graph::TextureDesc::sameAsOutput(gpu::TextureFormat::depth32f)));
                 },
-                [program = *program, triangle, convention, near = host.nearM, far = host.farM](
+                [program = *program, convention, near = host.nearM, far = host.farM](
                     const Convert& d, graph::PassResources& r) {
                   r.framebuffer({}, d.output).bind();
                   glEnable(GL_DEPTH_TEST);
@@ -79,7 +77,7 @@ core::Result<ImportedGBuffer> importHostGBuffer(graph::RenderGraph& graph,
                   program->set("nearM", near);
                   program->set("farM", far);
                   program->use();
-                  triangle->draw();
+                  r.drawFullscreenTriangle();
                   glDepthFunc(GL_LESS);
                   glDisable(GL_DEPTH_TEST);
                 })
@@ -98,7 +96,7 @@ core::Result<ImportedGBuffer> importHostGBuffer(graph::RenderGraph& graph,
                   d.output = b.write(b.create(
                       "normals", graph::TextureDesc::sameAsOutput(gpu::TextureFormat::rg16f)));
                 },
-                [program = *program, triangle, biased, worldToView = host.worldToView](
+                [program = *program, biased, worldToView = host.worldToView](
                     const Convert& d, graph::PassResources& r) {
                   r.framebuffer({d.output}).bind();
                   glBindTextureUnit(0, r.texture(d.input).id());
@@ -106,7 +104,7 @@ core::Result<ImportedGBuffer> importHostGBuffer(graph::RenderGraph& graph,
                   glProgramUniformMatrix3fv(program->id(), program->uniformLocation("worldToView"),
                                             1, GL_FALSE, &worldToView[0][0]);
                   program->use();
-                  triangle->draw();
+                  r.drawFullscreenTriangle();
                 })
             .output;
   }

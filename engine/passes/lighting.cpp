@@ -4,13 +4,9 @@
 #include <memory>
 #include <span>
 
-#include "engine/ecs/world.hpp"
 #include "engine/gpu/buffer.hpp"
 #include "engine/gpu/framebuffer.hpp"
-#include "engine/gpu/fullscreen_triangle.hpp"
 #include "engine/gpu/texture.hpp"
-#include "engine/scene/light.hpp"
-#include "engine/scene/transform.hpp"
 
 namespace fovea::passes {
 namespace {
@@ -29,38 +25,12 @@ struct LightingState {
   const gpu::Program* program = nullptr;
   std::unique_ptr<gpu::Buffer> pointLights;
   int pointLightCount = 0;
-  std::vector<DirectionalLight> directional;
+  std::vector<render::DirectionalLight> directional;
   glm::mat4 projection{1.0f};
   LightingSettings settings;
-  gpu::FullscreenTriangle triangle;
 };
 
 }  // namespace
-
-SceneLights collectSceneLights(ecs::World& world, const glm::mat4& view) {
-  SceneLights lights;
-  const glm::mat3 rotation(view);
-  world.view<scene::Transform, scene::Light>().each([&](const scene::Transform& transform,
-                                                        const scene::Light& light) {
-    const glm::vec3 radiance = light.color * light.intensity;
-    const glm::vec3 direction = glm::normalize(rotation * scene::lightDirection(transform.world));
-    if (light.type == scene::LightType::directional) {
-      lights.directional.push_back({direction, radiance});
-      return;
-    }
-    PointLight point;
-    point.positionView = glm::vec3(view * transform.world[3]);
-    point.rangeM = light.rangeM;
-    point.radiance = radiance;
-    if (light.type == scene::LightType::spot) {
-      point.spotDirectionView = direction;
-      point.cosInner = std::cos(light.innerConeRad);
-      point.cosOuter = std::cos(light.outerConeRad);
-    }
-    lights.points.push_back(point);
-  });
-  return lights;
-}
 
 gpu::ShaderProgramDesc lightingProgram(const LightingVariant& variant) {
   gpu::ShaderProgramDesc desc{"lighting", "fullscreen.vert", "lighting.frag", "", {}};
@@ -75,8 +45,10 @@ gpu::ShaderProgramDesc lightingProgram(const LightingVariant& variant) {
 std::vector<gpu::ShaderProgramDesc> lightingShaderPrograms() {
   std::vector<gpu::ShaderProgramDesc> programs;
   for (int bits = 0; bits < 16; ++bits) {
-    const LightingVariant variant{(bits & 1) != 0, (bits & 2) != 0, (bits & 4) != 0,
-                                  (bits & 8) != 0};
+    const LightingVariant variant{.ao = (bits & 1) != 0,
+                                  .aoOnAllTerms = (bits & 2) != 0,
+                                  .pointLights = (bits & 4) != 0,
+                                  .specular = (bits & 8) != 0};
     if (variant.aoOnAllTerms && !variant.ao) continue;  // the same program as without
     programs.push_back(lightingProgram(variant));
   }
@@ -90,8 +62,10 @@ core::Result<LightingOutputs> addLightingPass(graph::RenderGraph& graph,
   if (inputs.lights.directional.size() > static_cast<std::size_t>(maxDirectionalLights))
     return core::fail("lighting: ", inputs.lights.directional.size(),
                       " directional lights, at most ", maxDirectionalLights, " are supported");
-  const LightingVariant variant{inputs.ao.valid(), settings.aoOnAllTerms,
-                                !inputs.lights.points.empty(), settings.specular};
+  const LightingVariant variant{.ao = inputs.ao.valid(),
+                                .aoOnAllTerms = settings.aoOnAllTerms,
+                                .pointLights = !inputs.lights.points.empty(),
+                                .specular = settings.specular};
   auto program = shaders.program(lightingProgram(variant));
   if (!program) return std::unexpected(program.error());
 
@@ -103,7 +77,7 @@ core::Result<LightingOutputs> addLightingPass(graph::RenderGraph& graph,
   if (!inputs.lights.points.empty()) {
     std::vector<GpuPointLight> packed;
     packed.reserve(inputs.lights.points.size());
-    for (const PointLight& light : inputs.lights.points)
+    for (const render::PointLight& light : inputs.lights.points)
       packed.push_back({glm::vec4(light.positionView, std::max(light.rangeM, 0.0f)),
                         glm::vec4(light.radiance, light.cosInner),
                         glm::vec4(light.spotDirectionView, light.cosOuter)});
@@ -118,12 +92,14 @@ core::Result<LightingOutputs> addLightingPass(graph::RenderGraph& graph,
   const auto& data = graph.addPass<Data>(
       "lighting",
       [&](graph::PassBuilder& b, Data& d) {
-        d.depth = b.read(inputs.depth);
-        d.normals = b.read(inputs.normals);
-        d.albedo = b.read(inputs.albedo);
+        // Every input is read texel for texel at the output's size.
+        using gpu::TextureFormat;
+        d.depth = b.read(inputs.depth, {.format = TextureFormat::depth32f, .outputSize = true});
+        d.normals = b.read(inputs.normals, {.format = TextureFormat::rg16f, .outputSize = true});
+        d.albedo = b.read(inputs.albedo, {.outputSize = true});
         // Without the specular term the specular target is not read at all.
-        if (settings.specular) d.specular = b.read(inputs.specular);
-        if (inputs.ao.valid()) d.ao = b.read(inputs.ao);
+        if (settings.specular) d.specular = b.read(inputs.specular, {.outputSize = true});
+        if (inputs.ao.valid()) d.ao = b.read(inputs.ao, {.outputSize = true});
         d.lit =
             b.write(b.create("lit", graph::TextureDesc::sameAsOutput(gpu::TextureFormat::rgba16f)));
       },
@@ -156,7 +132,7 @@ core::Result<LightingOutputs> addLightingPass(graph::RenderGraph& graph,
                      state->directional[i].directionView);
           shader.set(core::concat("directionalRadiance[", i, "]"), state->directional[i].radiance);
         }
-        state->triangle.draw();
+        r.drawFullscreenTriangle();
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, pointLightBinding, 0);
       });
   return LightingOutputs{data.lit};

@@ -27,43 +27,17 @@
 #include "engine/core/result.hpp"
 #include "engine/gpu/program.hpp"
 #include "engine/graph/render_graph.hpp"
-
-namespace fovea::ecs {
-class World;
-}
+#include "engine/render/light_list.hpp"
 
 namespace fovea::passes {
 
 inline constexpr int maxDirectionalLights = 4;
 
-struct DirectionalLight {
-  glm::vec3 directionView{0.0f, 0.0f, -1.0f};  // unit; the way the light travels, view space
-  glm::vec3 radiance{1.0f};                    // colour × intensity
-};
-
-// A point light, or a spot light when cosOuter > −1.
-struct PointLight {
-  glm::vec3 positionView{0.0f};
-  float rangeM = 0.0f;  // 0: unlimited
-  glm::vec3 radiance{1.0f};
-  glm::vec3 spotDirectionView{0.0f, 0.0f, -1.0f};
-  float cosInner = -1.0f;  // spot: full strength inside the inner cone
-  float cosOuter = -2.0f;  // spot: none outside the outer cone; < −1: a point light
-};
-
-struct SceneLights {
-  std::vector<DirectionalLight> directional;  // at most maxDirectionalLights are used
-  std::vector<PointLight> points;             // any number (SSBO)
-};
-
-// The World's Light + Transform entities in view space.
-SceneLights collectSceneLights(ecs::World& world, const glm::mat4& view);
-
 struct LightingInputs {
   graph::Texture depth, normals, albedo, specular;
   graph::Texture ao;  // optional: invalid means no AO (and the AO passes get culled)
   glm::mat4 projection{1.0f};
-  SceneLights lights;
+  render::SceneLights lights;
 };
 
 struct LightingSettings {

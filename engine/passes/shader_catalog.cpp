@@ -1,6 +1,6 @@
 #include "engine/passes/shader_catalog.hpp"
 
-#include "engine/passes/composite_frame.hpp"
+#include "engine/passes/deferred_frame.hpp"
 #include "engine/passes/demo_frame.hpp"
 #include "engine/passes/foveation_views.hpp"
 #include "engine/passes/gd_ssao.hpp"

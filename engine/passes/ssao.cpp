@@ -3,13 +3,12 @@
 #include <cmath>
 #include <memory>
 
+#include "engine/ao/ssao_kernel.hpp"
+#include "engine/ao/view_position.hpp"
 #include "engine/core/log.hpp"
 #include "engine/gpu/framebuffer.hpp"
-#include "engine/gpu/fullscreen_triangle.hpp"
 #include "engine/gpu/texture.hpp"
 #include "engine/passes/bilateral_blur.hpp"
-#include "engine/reference/ssao_kernel.hpp"
-#include "engine/reference/view_position.hpp"
 
 namespace fovea::passes {
 namespace {
@@ -21,9 +20,9 @@ core::Result<void> checkSettings(const SsaoSettings& s) {
       !std::isfinite(s.biasDepthFactor))
     return core::fail("SSAO bias ", s.biasM, " m + ", s.biasDepthFactor,
                       " x depth must be finite and non-negative");
-  if (s.kernelSize < 1 || s.kernelSize > reference::maxSsaoKernelSize)
-    return core::fail("SSAO kernel size ", s.kernelSize, " is outside [1, ",
-                      reference::maxSsaoKernelSize, "]");
+  if (s.kernelSize < 1 || s.kernelSize > ao::maxSsaoKernelSize)
+    return core::fail("SSAO kernel size ", s.kernelSize, " is outside [1, ", ao::maxSsaoKernelSize,
+                      "]");
   if (s.sampleCount < 1 || s.sampleCount > s.kernelSize)
     return core::fail("SSAO sample count ", s.sampleCount, " is outside [1, kernel size ",
                       s.kernelSize, "]");
@@ -37,9 +36,8 @@ core::Result<void> checkSettings(const SsaoSettings& s) {
 // What the execute callback needs, shared so the lambda stays copyable.
 struct SsaoState {
   const gpu::Program* program = nullptr;
-  gpu::FullscreenTriangle triangle;
   std::vector<glm::vec3> kernel;
-  reference::SsaoNoise noise{};
+  ao::SsaoNoise noise{};
   glm::mat4 projection{1.0f};
   SsaoSettings settings;
 };
@@ -74,15 +72,15 @@ core::Result<SsaoOutputs> addSsaoPass(graph::RenderGraph& graph, gpu::ShaderLibr
   if (!inputs.depth.valid() || !inputs.normals.valid())
     return core::fail("SSAO needs depth and normal textures");
   if (auto ok = checkSettings(settings); !ok) return core::prefixed(ok.error(), "");
-  if (auto p = reference::reversedZProjection(inputs.projection); !p)
+  if (auto p = ao::reversedZProjection(inputs.projection); !p)
     return core::prefixed(p.error(), "SSAO: ");
   auto program = shaders.program(ssaoProgram(settings.extraDefines));
   if (!program) return std::unexpected(program.error());
 
   auto state = std::make_shared<SsaoState>();
   state->program = *program;
-  state->kernel = *reference::ssaoKernel(settings.kernelSize);  // size checked above
-  state->noise = reference::ssaoRotationNoise();
+  state->kernel = *ao::ssaoKernel(settings.kernelSize);  // size checked above
+  state->noise = ao::ssaoRotationNoise();
   state->projection = inputs.projection;
   state->settings = settings;
 
@@ -93,16 +91,17 @@ core::Result<SsaoOutputs> addSsaoPass(graph::RenderGraph& graph, gpu::ShaderLibr
   const auto& data = graph.addPass<SsaoData>(
       "ssao",
       [&](graph::PassBuilder& b, SsaoData& d) {
-        d.depth = b.read(inputs.depth);
-        d.normals = b.read(inputs.normals);
+        // The AO is sized as the output and samples depth and normals texel for texel.
+        d.depth =
+            b.read(inputs.depth, {.format = gpu::TextureFormat::depth32f, .outputSize = true});
+        d.normals =
+            b.read(inputs.normals, {.format = gpu::TextureFormat::rg16f, .outputSize = true});
         for (const SsaoExtraTexture& extra : settings.extraTextures)
           d.extras.push_back({b.read(extra.texture), extra.unit});
         d.ao =
             b.write(b.create("ao raw", graph::TextureDesc::sameAsOutput(gpu::TextureFormat::r16f)));
       },
       [state](const SsaoData& d, graph::PassResources& r) {
-        if (r.size(d.depth) != r.size(d.ao) || r.size(d.normals) != r.size(d.ao))
-          core::logError("ssao: depth, normals and AO sizes differ; AO will be wrong");
         r.framebuffer({d.ao}).bind();
         glBindTextureUnit(0, r.texture(d.depth).id());
         glBindTextureUnit(1, r.texture(d.normals).id());
@@ -111,7 +110,7 @@ core::Result<SsaoOutputs> addSsaoPass(graph::RenderGraph& graph, gpu::ShaderLibr
         uploadUniforms(*state);
         state->program->use();
         if (state->settings.setExtraUniforms) state->settings.setExtraUniforms(*state->program);
-        state->triangle.draw();
+        r.drawFullscreenTriangle();
       });
   return SsaoOutputs{data.ao};
 }

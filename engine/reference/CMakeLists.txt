@@ -3,9 +3,7 @@ target_sources(fovea_engine PRIVATE
   octahedral.cpp
   bilateral_blur_reference.cpp
   gbuffer_view.cpp
-  ssao_kernel.cpp
   ssao_reference.cpp
-  view_position.cpp
   lighting.cpp
   composite.cpp
   foveated_metrics.cpp

@@ -11,8 +11,8 @@
 #include <string>
 #include <thread>
 
-#include "engine/reference/ssao_kernel.hpp"
-#include "engine/reference/view_position.hpp"
+#include "engine/ao/ssao_kernel.hpp"
+#include "engine/ao/view_position.hpp"
 
 namespace fovea::reference {
 
@@ -124,7 +124,7 @@ double aoAtPoint(const RayScene& scene, const glm::dvec3& p, const glm::dvec3& n
     // Hammersley point, rotated; mapped to the disk and lifted to the
     // hemisphere (Malley): cosine-weighted directions.
     double u1 = (i + 0.5) / s.raysPerPixel + shift1;
-    double u2 = radicalInverse(static_cast<unsigned>(i), 2) + shift2;
+    double u2 = ao::radicalInverse(static_cast<unsigned>(i), 2) + shift2;
     u1 -= std::floor(u1);
     u2 -= std::floor(u2);
     const double r = std::sqrt(u1), phi = 2.0 * std::numbers::pi * u2;
@@ -184,15 +184,15 @@ core::Result<std::vector<double>> raytraceAo(const RayScene& scene, const GBuffe
                                              const AoRaytraceSettings& settings,
                                              const AoProgress& progress) {
   if (auto ok = checkGBufferView(gbuffer); !ok) return std::unexpected(ok.error());
-  auto p = reversedZProjection(projection);
+  auto p = ao::reversedZProjection(projection);
   if (!p) return std::unexpected(p.error());
   const std::size_t n = gbuffer.depth.size();
   std::vector<glm::dvec3> points(n), normals(n, glm::dvec3(0.0));
   for (int y = 0; y < gbuffer.size.y; ++y)
     for (int x = 0; x < gbuffer.size.x; ++x) {
       const std::size_t i = static_cast<std::size_t>(y) * gbuffer.size.x + x;
-      if (isSkyDepth(gbuffer.depth[i])) continue;  // zero normal: AO 1
-      points[i] = viewPositionFromDepth({x, y}, gbuffer.size, gbuffer.depth[i], *p);
+      if (ao::isSkyDepth(gbuffer.depth[i])) continue;  // zero normal: AO 1
+      points[i] = ao::viewPositionFromDepth({x, y}, gbuffer.size, gbuffer.depth[i], *p);
       normals[i] = glm::normalize(glm::dvec3(gbuffer.normals[i]));
     }
   return raytraceAoAtPoints(scene, points, normals, settings, progress);

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "engine/reference/view_position.hpp"
+#include "engine/ao/view_position.hpp"
 
 namespace fovea::reference {
 
@@ -19,7 +19,7 @@ core::Result<std::vector<double>> bilateralBlurReference(const GBufferView& g,
     return core::fail("blur depth threshold ", s.relativeDepthThreshold, " is not positive");
   if (!(s.normalThresholdDeg >= 1.0 && s.normalThresholdDeg <= 180.0))
     return core::fail("blur normal threshold ", s.normalThresholdDeg, " deg is outside [1, 180]");
-  auto projection = reversedZProjection(projectionMatrix);
+  auto projection = ao::reversedZProjection(projectionMatrix);
   if (!projection) return std::unexpected(projection.error());
   // The shader receives the cosine as a float; round it the same way.
   const double cosThreshold =
@@ -33,8 +33,8 @@ core::Result<std::vector<double>> bilateralBlurReference(const GBufferView& g,
   for (int y = 0; y < g.size.y; ++y)
     for (int x = 0; x < g.size.x; ++x) {
       const double depth = g.depth[at(x, y)];
-      if (isSkyDepth(depth)) continue;
-      const glm::dvec3 p = viewPositionFromDepth({x, y}, g.size, depth, *projection);
+      if (ao::isSkyDepth(depth)) continue;
+      const glm::dvec3 p = ao::viewPositionFromDepth({x, y}, g.size, depth, *projection);
       const glm::dvec3 n(g.normals[at(x, y)]);
       const double tolerance = s.relativeDepthThreshold * -p.z;
       double sum = ao[at(x, y)], weights = 1.0;  // the centre, always weight 1
@@ -43,8 +43,8 @@ core::Result<std::vector<double>> bilateralBlurReference(const GBufferView& g,
           if ((qx == x && qy == y) || qx < 0 || qy < 0 || qx >= g.size.x || qy >= g.size.y)
             continue;
           const double qDepth = g.depth[at(qx, qy)];
-          if (isSkyDepth(qDepth)) continue;
-          const glm::dvec3 q = viewPositionFromDepth({qx, qy}, g.size, qDepth, *projection);
+          if (ao::isSkyDepth(qDepth)) continue;
+          const glm::dvec3 q = ao::viewPositionFromDepth({qx, qy}, g.size, qDepth, *projection);
           const double depthWeight =
               std::clamp(1.0 - std::abs(glm::dot(q - p, n)) / tolerance, 0.0, 1.0);
           const double cosAngle = glm::dot(n, glm::dvec3(g.normals[at(qx, qy)]));

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "engine/reference/view_position.hpp"
+#include "engine/ao/view_position.hpp"
 
 namespace fovea::reference {
 namespace {
@@ -24,9 +24,9 @@ double smoothstep(double edge0, double edge1, double x) {
 
 core::Result<void> checkSettings(const GBufferView& g, std::span<const glm::vec3> kernel,
                                  const SsaoReferenceSettings& s) {
-  if (kernel.empty() || kernel.size() > static_cast<std::size_t>(maxSsaoKernelSize))
+  if (kernel.empty() || kernel.size() > static_cast<std::size_t>(ao::maxSsaoKernelSize))
     return core::fail("SSAO kernel has ", kernel.size(), " samples, expected 1 to ",
-                      maxSsaoKernelSize);
+                      ao::maxSsaoKernelSize);
   if (!(s.radiusM > 0.0) || !std::isfinite(s.radiusM))
     return core::fail("SSAO radius ", s.radiusM, " m is not a positive finite number");
   if (!(s.biasM >= 0.0) || !(s.biasDepthFactor >= 0.0) || !std::isfinite(s.biasM) ||
@@ -49,11 +49,11 @@ core::Result<void> checkSettings(const GBufferView& g, std::span<const glm::vec3
 core::Result<std::vector<double>> ssaoReference(const GBufferView& g,
                                                 const glm::mat4& projectionMatrix,
                                                 std::span<const glm::vec3> kernel,
-                                                const SsaoNoise& noise,
+                                                const ao::SsaoNoise& noise,
                                                 const SsaoReferenceSettings& s) {
   if (auto ok = checkGBufferView(g); !ok) return std::unexpected(ok.error());
   if (auto ok = checkSettings(g, kernel, s); !ok) return std::unexpected(ok.error());
-  auto projection = reversedZProjection(projectionMatrix);
+  auto projection = ao::reversedZProjection(projectionMatrix);
   if (!projection) return std::unexpected(projection.error());
   const glm::dmat4 clipFromView(projectionMatrix);
   const glm::dvec2 size(g.size);
@@ -65,8 +65,8 @@ core::Result<std::vector<double>> ssaoReference(const GBufferView& g,
       const auto index = static_cast<std::size_t>(y) * static_cast<std::size_t>(g.size.x) +
                          static_cast<std::size_t>(x);
       const double depth = g.depth[index];
-      if (isSkyDepth(depth)) continue;
-      const glm::dvec3 position = viewPositionFromDepth({x, y}, g.size, depth, *projection);
+      if (ao::isSkyDepth(depth)) continue;
+      const glm::dvec3 position = ao::viewPositionFromDepth({x, y}, g.size, depth, *projection);
       glm::dvec3 normal(g.normals[index]);
       if (glm::dot(normal, position) > 0.0) normal = -normal;  // face the eye
       glm::dvec3 tangent, bitangent;
@@ -93,10 +93,10 @@ core::Result<std::vector<double>> ssaoReference(const GBufferView& g,
         const auto sx = static_cast<std::size_t>(screen.x), sy = static_cast<std::size_t>(screen.y);
         const std::size_t texel = sy * static_cast<std::size_t>(g.size.x) + sx;
         const double sceneDepth = g.depth[texel];
-        if (isSkyDepth(sceneDepth)) continue;
+        if (ao::isSkyDepth(sceneDepth)) continue;
         // The texel's tangent plane met by the eye ray through the sample (see
         // shaders/ssao.frag: the texel centre's depth self-occludes at grazing angles).
-        const glm::dvec3 texelPosition = viewPositionFromDepth(
+        const glm::dvec3 texelPosition = ao::viewPositionFromDepth(
             {static_cast<int>(sx), static_cast<int>(sy)}, g.size, sceneDepth, *projection);
         const glm::dvec3 texelNormal(g.normals[texel]);
         double sceneZ = texelPosition.z;

@@ -7,9 +7,9 @@
 
 #include <glm/glm.hpp>
 
+#include "engine/ao/ssao_kernel.hpp"
 #include "engine/core/result.hpp"
 #include "engine/reference/gbuffer_view.hpp"
-#include "engine/reference/ssao_kernel.hpp"
 
 namespace fovea::reference {
 
@@ -27,7 +27,7 @@ struct SsaoReferenceSettings {
 core::Result<std::vector<double>> ssaoReference(const GBufferView& gbuffer,
                                                 const glm::mat4& projection,
                                                 std::span<const glm::vec3> kernel,
-                                                const SsaoNoise& noise,
+                                                const ao::SsaoNoise& noise,
                                                 const SsaoReferenceSettings& settings);
 
 }  // namespace fovea::reference

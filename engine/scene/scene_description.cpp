@@ -184,7 +184,7 @@ core::Result<CameraPathDescription> readCameraPath(const JsonObject& o) {
   for (const JsonObject& k : keyframes) {
     if (auto keys = k.checkKeys({"time_sec", "position", "orientation", "look_at"}); !keys)
       return std::unexpected(keys.error());
-    CameraKeyframe frame;
+    anim::CameraKeyframe frame;
     std::optional<double> t;
     FOVEA_TRY_ASSIGN(t, k.number("time_sec"));
     if (!t) return k.fail("", "missing key \"time_sec\"");

@@ -13,6 +13,7 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "engine/anim/camera_keyframe.hpp"
 #include "engine/core/result.hpp"
 #include "engine/scene/light.hpp"
 
@@ -48,15 +49,9 @@ struct SceneCamera {
   float nearM = 0.05f;
 };
 
-struct CameraKeyframe {
-  double timeSec = 0.0;
-  glm::vec3 position{0.0f};
-  glm::quat orientation{1.0f, 0.0f, 0.0f, 0.0f};
-};
-
 struct CameraPathDescription {
   std::string name;
-  std::vector<CameraKeyframe> keyframes;  // strictly increasing time
+  std::vector<anim::CameraKeyframe> keyframes;  // strictly increasing time
 };
 
 struct SceneDisplay {

@@ -1,7 +1,7 @@
 // How many kernel samples a pixel uses: the one interface between the SSAO
 // pass and foveation. The pass clamps the result to [1, kernel size] and
 // normalises by the samples actually used, and the kernel's every prefix is
-// well spread (engine/reference/ssao_kernel.hpp), so any count works.
+// well spread (engine/ao/ssao_kernel.hpp), so any count works.
 #ifndef FOVEA_SSAO_SAMPLE_COUNT_GLSL
 #define FOVEA_SSAO_SAMPLE_COUNT_GLSL
 

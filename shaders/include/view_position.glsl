@@ -3,7 +3,7 @@
 // The matrix is inverted in closed form, z = −near/depth, which keeps full
 // relative precision as depth → 0 (far away), where multiplying by the
 // inverse matrix would divide by a vanishing w. The C++ twin (double) is
-// engine/reference/view_position.cpp. The matrix is assumed to have been
+// engine/ao/view_position.cpp. The matrix is assumed to have been
 // checked on the CPU (reference::reversedZProjection).
 #ifndef FOVEA_VIEW_POSITION_GLSL
 #define FOVEA_VIEW_POSITION_GLSL

@@ -5,7 +5,6 @@
 #include <filesystem>
 #include <memory>
 
-#include "engine/gaze/fovea_widening.hpp"
 #include "engine/gaze/gaze_tracker.hpp"
 #include "engine/gaze/trace_device.hpp"
 #include "tools/cli.hpp"
@@ -48,9 +47,9 @@ core::Result<std::vector<GazeChoice>> readGazeChoices(const std::string& text) {
   return choices;
 }
 
-std::vector<passes::FrameGaze> replayGazeTrace(gaze::GazeTrace trace, const std::string& name,
-                                               const foveation::DisplayGeometry& display,
-                                               int frames) {
+std::vector<foveation::FoveaGaze> replayGazeTrace(gaze::GazeTrace trace, const std::string& name,
+                                                  const foveation::DisplayGeometry& display,
+                                                  int frames) {
   const glm::dvec2 scale = glm::dvec2(display.renderPx) / glm::dvec2(trace.display.renderPx);
   for (auto& sample : trace.samples) sample.positionPx *= scale;
   const double first = trace.samples.front().timeSec, last = trace.samples.back().timeSec;
@@ -60,19 +59,10 @@ std::vector<passes::FrameGaze> replayGazeTrace(gaze::GazeTrace trace, const std:
   gaze::GazeTracker tracker(std::make_unique<gaze::TraceReplayDevice>(
                                 std::move(trace), name, [&now] { return now; }, 0.0),
                             display);
-  gaze::FoveaWidening widening;
-  std::vector<passes::FrameGaze> path;
+  std::vector<foveation::FoveaGaze> path;
   for (int f = 0; f < frames; ++f) {
     now = frames > 1 ? first + (last - first) * f / (frames - 1) : last;
-    const gaze::Gaze g = tracker.update(now);
-    const gaze::FoveaAdjustment adjustment = widening.update(g, now);
-    passes::FrameGaze frame;
-    frame.display = display;
-    frame.gazePx = g.valid || g.positionPx != glm::dvec2(0.0) ? g.positionPx : display.centrePx();
-    frame.scaleMultiplier = adjustment.scaleMultiplier;
-    frame.forceFullQuality = adjustment.fullQuality;
-    frame.foveateAtScreenCentre = adjustment.atScreenCentre;
-    path.push_back(frame);
+    path.push_back(tracker.update(now));
   }
   return path;
 }
@@ -85,7 +75,7 @@ std::vector<BenchGaze> placeGazes(const std::vector<GazeChoice>& choices,
     if (choice.trace) {
       const std::string file = choice.item.substr(kTracePrefix.size());
       auto path = replayGazeTrace(*choice.trace, file, display, frames);
-      const glm::dvec2 last = path.back().gazePx;
+      const glm::dvec2 last = path.back().positionPx;
       gazes.push_back({"trace-" + safeName(std::filesystem::path(file).stem().string()), last,
                        std::move(path)});
     } else if (choice.item == "center") {

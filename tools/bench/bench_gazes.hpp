@@ -11,8 +11,8 @@
 
 #include "engine/core/result.hpp"
 #include "engine/foveation/display_geometry.hpp"
+#include "engine/foveation/fovea_gaze.hpp"
 #include "engine/gaze/trace_file.hpp"
-#include "engine/passes/composite_frame.hpp"
 
 namespace fovea::tools {
 
@@ -32,7 +32,7 @@ struct BenchGaze {
   glm::dvec2 px{0.0};
   // A trace's gaze for each frame rendered (warm-up included); empty for a
   // fixed point.
-  std::vector<passes::FrameGaze> path;
+  std::vector<foveation::FoveaGaze> path;
 };
 
 // The gazes of one view; `display` renders at the view's size. A trace is
@@ -42,8 +42,8 @@ std::vector<BenchGaze> placeGazes(const std::vector<GazeChoice>& choices,
                                   const foveation::DisplayGeometry& display, int frames);
 
 // The frame-by-frame gaze of a trace, as placeGazes replays it.
-std::vector<passes::FrameGaze> replayGazeTrace(gaze::GazeTrace trace, const std::string& name,
-                                               const foveation::DisplayGeometry& display,
-                                               int frames);
+std::vector<foveation::FoveaGaze> replayGazeTrace(gaze::GazeTrace trace, const std::string& name,
+                                                  const foveation::DisplayGeometry& display,
+                                                  int frames);
 
 }  // namespace fovea::tools

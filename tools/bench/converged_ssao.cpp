@@ -1,8 +1,8 @@
 #include "tools/bench/converged_ssao.hpp"
 
+#include "engine/ao/ssao_kernel.hpp"
 #include "engine/core/parallel.hpp"
 #include "engine/reference/bilateral_blur_reference.hpp"
-#include "engine/reference/ssao_kernel.hpp"
 #include "engine/reference/ssao_reference.hpp"
 
 namespace fovea::tools {
@@ -12,7 +12,7 @@ core::Result<std::vector<double>> convergedSsao(const reference::GBufferView& gb
                                                 const passes::SsaoSettings& ssao,
                                                 const passes::BilateralBlurSettings& blur,
                                                 int samples, int threads) {
-  constexpr int slice = reference::maxSsaoKernelSize;
+  constexpr int slice = ao::maxSsaoKernelSize;
   if (samples < slice || samples % slice != 0)
     return core::fail("converged SSAO: ", samples, " samples is not a multiple of ", slice);
   const int slices = samples / slice;
@@ -21,13 +21,13 @@ core::Result<std::vector<double>> convergedSsao(const reference::GBufferView& gb
   settings.biasM = ssao.biasM;
   settings.biasDepthFactor = ssao.biasDepthFactor;
   settings.sampleCount = slice;
-  const auto noise = reference::ssaoRotationNoise();
+  const auto noise = ao::ssaoRotationNoise();
   std::vector<core::Result<std::vector<double>>> results(
       static_cast<std::size_t>(slices), core::fail("converged SSAO: slice not run"));
   core::parallelFor(static_cast<std::size_t>(slices), threads, [&](std::size_t s) {
     std::vector<glm::vec3> kernel(slice);
     for (int i = 0; i < slice; ++i)
-      kernel[i] = reference::ssaoKernelSample(static_cast<int>(s) * slice + i);
+      kernel[i] = ao::ssaoKernelSample(static_cast<int>(s) * slice + i);
     results[s] = reference::ssaoReference(gbuffer, projection, kernel, noise, settings);
   });
   std::vector<double> mean(gbuffer.depth.size(), 0.0);

@@ -1,11 +1,10 @@
 #include "tools/bench/gbuffer_capture.hpp"
 
 #include "engine/graph/executor.hpp"
-#include "engine/passes/composite_frame.hpp"
-#include "engine/passes/gbuffer_textures.hpp"
+#include "engine/passes/deferred_frame.hpp"
 #include "engine/reference/octahedral.hpp"
+#include "engine/render/collect_draws.hpp"
 #include "engine/scene/camera.hpp"
-#include "engine/scene/gpu_mesh.hpp"
 #include "engine/scene/mesh_renderer.hpp"
 #include "engine/scene/transform.hpp"
 
@@ -24,14 +23,14 @@ ViewSetup makeViewSetup(const ChosenCamera& camera, glm::ivec2 size) {
 core::Result<CapturedGBuffer> captureGBuffer(LoadedScene& loaded, const ViewSetup& setup,
                                              gpu::ShaderLibrary& shaders,
                                              graph::Executor& executor) {
-  scene::GpuMeshRegistry meshes;
-  passes::GBufferTextureRegistry textures;
+  render::GpuSceneCache gpuScene;
+  auto draws = render::uploadDraws(
+      render::collectGBufferDraws(loaded.world, loaded.assets, setup.projection * setup.view,
+                                  loaded.textured),
+      loaded.assets, gpuScene);
+  if (!draws) return std::unexpected(draws.error());
   graph::RenderGraph frame(setup.size);
-  passes::GBufferInputs inputs{loaded.world, loaded.assets, meshes,
-                               textures,     setup.view,    setup.projection};
-  passes::GBufferSettings settings;
-  settings.useTextures = loaded.textured;
-  auto gbuffer = passes::addGBufferPass(frame, shaders, inputs, settings);
+  auto gbuffer = passes::addGBufferPass(frame, shaders, {*draws, setup.view, setup.projection});
   if (!gbuffer) return std::unexpected(gbuffer.error());
   frame.markOutput(gbuffer->depth);
   frame.markOutput(gbuffer->normals);

@@ -22,9 +22,8 @@
 #include "engine/gpu/headless_context.hpp"
 #include "engine/gpu/shader_source.hpp"
 #include "engine/image/image_file.hpp"
-#include "engine/passes/composite_frame.hpp"
-#include "engine/passes/gbuffer_textures.hpp"
-#include "engine/scene/gpu_mesh.hpp"
+#include "engine/passes/deferred_frame.hpp"
+#include "engine/render/frame_lists.hpp"
 #include "tools/bench/bench_gazes.hpp"
 #include "tools/bench/bench_results.hpp"
 #include "tools/bench/converged_ssao.hpp"
@@ -51,7 +50,7 @@ struct Variant {
   // changes: it is rendered once per view and its rows repeat for each gaze.
   int gaze = -1;
   // A trace's gaze per frame (BenchGaze::path), or null for a fixed gaze.
-  const std::vector<passes::FrameGaze>* path = nullptr;
+  const std::vector<foveation::FoveaGaze>* path = nullptr;
   passes::DeferredFrameSettings settings;
   // One executor per variant: with GPU queries, times arrive frames later,
   // and a shared executor would mix variants.
@@ -161,7 +160,7 @@ std::vector<Variant> makeVariants(const passes::DeferredFrameSettings& base,
       v.scale = s;
       v.gaze = static_cast<int>(g);
       v.settings = base;
-      v.settings.gaze.gazePx = gazes[g].px;
+      v.settings.gaze = {.positionPx = gazes[g].px, .valid = true};
       if (!gazes[g].path.empty()) v.path = &gazes[g].path;
       v.settings.ao.mode = passes::AoMode::gaze;
       v.settings.ao.foveation.maxSamples = kReferenceSamples;
@@ -193,8 +192,7 @@ class Bench {
         continue;
       }
       // The previous scene's GPU meshes and textures are not needed again.
-      meshes_ = scene::GpuMeshRegistry{};
-      textures_ = passes::GBufferTextureRegistry{};
+      gpuScene_ = render::GpuSceneCache{};
       auto done = runScene(loaded);
       if (!done) return done;
       if (!*done) return false;
@@ -250,7 +248,6 @@ class Bench {
 
     passes::DeferredFrameSettings base;
     base.ao.mode = passes::AoMode::full;
-    base.gbuffer.useTextures = loaded.textured;
     base.lighting.specular = loaded.specular;
     std::printf("%s: references (%d rays per pixel, %d-sample SSAO)\n", tag.c_str(), o_.rays,
                 kConvergedSamples);
@@ -287,9 +284,8 @@ class Bench {
         loaded.display.widthCm, loaded.display.heightCm, loaded.display.distanceCm,
         loaded.display.resolutionPx, size, "the scene's display");
     if (!display) return std::unexpected(display.error());
-    base.gaze.display = display->withRenderSize(size);
-    const std::vector<BenchGaze> gazes =
-        placeGazes(o_.gazes, base.gaze.display, o_.warmup + o_.frames);
+    base.display = display->withRenderSize(size);
+    const std::vector<BenchGaze> gazes = placeGazes(o_.gazes, base.display, o_.warmup + o_.frames);
 
     phase.restart();
     std::vector<Variant> variants = makeVariants(base, gazes, context_.info());
@@ -307,8 +303,8 @@ class Bench {
     const References refs{&full32.ao, &convergedTop, &tracedTop};
     fullFrameErrors(variants, refs, size);
     for (std::size_t g = 0; g < gazes.size(); ++g)
-      appendRows(loaded.name, cameraIndex, size, tag, base.gaze.display, gazes[g],
-                 static_cast<int>(g), variants, refs);
+      appendRows(loaded.name, cameraIndex, size, tag, base.display, gazes[g], static_cast<int>(g),
+                 variants, refs);
     seconds[4] = phase.elapsedSec();
     std::printf(
         "  %s took %.1f s: G-buffer %.1f s, ray-traced AO %.1f s, %d-sample SSAO %.1f s, %zu "
@@ -325,7 +321,10 @@ class Bench {
 
   core::Result<bool> renderVariants(LoadedScene& loaded, const ViewSetup& setup,
                                     std::vector<Variant>& variants) {
-    const passes::SceneLights lights = passes::collectSceneLights(loaded.world, setup.view);
+    // The view does not move: its draw and light lists serve every frame.
+    auto lists = render::collectFrameLists(loaded.world, loaded.assets, gpuScene_, setup.view,
+                                           setup.projection, loaded.textured);
+    if (!lists) return std::unexpected(lists.error());
     const int total = o_.warmup + o_.frames;
     ProgressBar bar("  frames", static_cast<double>(total * variants.size()));
     for (int f = 0; f < total; ++f)
@@ -337,7 +336,7 @@ class Bench {
         // Rotate the order each frame so no variant always runs first.
         Variant& v = variants[(k + static_cast<std::size_t>(f)) % variants.size()];
         if (v.path) v.settings.gaze = (*v.path)[static_cast<std::size_t>(f)];
-        auto ran = renderFrame(loaded, setup, lights, v, f == total - 1, f >= o_.warmup);
+        auto ran = renderFrame(setup, *lists, v, f == total - 1, f >= o_.warmup);
         if (!ran) return std::unexpected(ran.error());
         bar.update(static_cast<double>(f * variants.size() + k + 1));
       }
@@ -345,13 +344,11 @@ class Bench {
     return true;
   }
 
-  core::Result<void> renderFrame(LoadedScene& loaded, const ViewSetup& setup,
-                                 const passes::SceneLights& lights, Variant& v, bool readBack,
-                                 bool record) {
+  core::Result<void> renderFrame(const ViewSetup& setup, const render::FrameLists& lists,
+                                 Variant& v, bool readBack, bool record) {
     graph::RenderGraph frame(setup.size);
-    passes::GBufferInputs inputs{loaded.world, loaded.assets, meshes_,
-                                 textures_,    setup.view,    setup.projection};
-    auto outputs = passes::addDeferredFrame(frame, shaders_, inputs, lights, v.settings);
+    auto outputs = passes::addDeferredFrame(
+        frame, shaders_, {lists.draws, setup.view, setup.projection}, lists.lights, v.settings);
     if (!outputs) return std::unexpected(outputs.error());
     frame.markOutput(outputs->display);
     if (readBack) {
@@ -509,8 +506,7 @@ class Bench {
   Options o_;
   gpu::Context& context_;
   gpu::ShaderLibrary shaders_;
-  scene::GpuMeshRegistry meshes_;
-  passes::GBufferTextureRegistry textures_;
+  render::GpuSceneCache gpuScene_;
   std::vector<BenchRow> rows_;
   BenchMeta meta_;
 };

@@ -79,7 +79,8 @@ int runGaze(const cli::Args& args) {
     std::this_thread::sleep_until(std::chrono::steady_clock::time_point(
         std::chrono::duration_cast<std::chrono::steady_clock::duration>(
             std::chrono::duration<double>(frameSec))));
-    const gaze::Gaze g = tracker.update(frameSec);
+    tracker.update(frameSec);
+    const gaze::Gaze& g = tracker.gaze();
     std::printf("%.3f %.1f %.1f %s\n", frameSec - startSec, g.positionPx.x, g.positionPx.y,
                 gaze::gazeStateName(g.state));
   }

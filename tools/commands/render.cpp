@@ -27,12 +27,11 @@
 #include "engine/gpu/texture.hpp"
 #include "engine/graph/executor.hpp"
 #include "engine/image/image_file.hpp"
-#include "engine/passes/composite_frame.hpp"
+#include "engine/passes/deferred_frame.hpp"
 #include "engine/passes/foveation_views.hpp"
-#include "engine/passes/gbuffer_textures.hpp"
+#include "engine/render/frame_lists.hpp"
 #include "engine/scene/camera.hpp"
 #include "engine/scene/gltf_import.hpp"
-#include "engine/scene/gpu_mesh.hpp"
 #include "engine/scene/mesh_renderer.hpp"
 #include "engine/scene/scene_assets.hpp"
 #include "engine/scene/scene_description.hpp"
@@ -138,20 +137,20 @@ core::Result<void> render(const cli::Args& args) {
   if (auto text = args.value("display"))
     displayGeometry = foveation::DisplayGeometry::parse(*text, renderSize);
   if (!displayGeometry) return std::unexpected(displayGeometry.error());
-  settings.gaze.display = displayGeometry->withRenderSize(renderSize);
-  settings.gaze.gazePx = loaded.defaultGazePx
-                             ? glm::dvec2(*loaded.defaultGazePx) * glm::dvec2(renderSize) /
-                                   glm::dvec2(sceneDisplay.resolutionPx)
-                             : settings.gaze.display.centrePx();
+  settings.display = displayGeometry->withRenderSize(renderSize);
+  settings.gaze.valid = true;  // a fixed point: no tracker, no widening
+  settings.gaze.positionPx = loaded.defaultGazePx
+                                 ? glm::dvec2(*loaded.defaultGazePx) * glm::dvec2(renderSize) /
+                                       glm::dvec2(sceneDisplay.resolutionPx)
+                                 : settings.display.centrePx();
   if (auto text = args.value("gaze")) {
     auto gaze = cli::parsePoint(*text, "--gaze", "in render pixels (origin top-left)");
     if (!gaze) return std::unexpected(gaze.error());
-    settings.gaze.gazePx = *gaze;
+    settings.gaze.positionPx = *gaze;
   }
   auto camera = chooseCamera(args, loaded);
   if (!camera) return std::unexpected(camera.error());
   if (auto used = args.checkAllUsed(); !used) return used;
-  settings.gbuffer.useTextures = loaded.textured;
   settings.lighting.specular = loaded.specular;
 
   auto context = gpu::createHeadlessContext({.debugContext = true});
@@ -163,24 +162,25 @@ core::Result<void> render(const cli::Args& args) {
   const glm::mat4 viewMatrix = glm::inverse(camera->world);
   const glm::mat4 projection =
       scene::reversedZInfinitePerspective(camera->verticalFovRad, aspect, camera->nearM);
-  passes::SceneLights lights = passes::collectSceneLights(loaded.world, viewMatrix);
+  render::GpuSceneCache gpuScene;
+  auto lists = render::collectFrameLists(loaded.world, loaded.assets, gpuScene, viewMatrix,
+                                         projection, loaded.textured);
+  if (!lists) return std::unexpected(lists.error());
+  render::SceneLights& lights = lists->lights;
   if (loaded.bareGltf && lights.directional.empty() && lights.points.empty()) {
     // A bare model brings no light: one from above the viewer's shoulder.
     lights.directional.push_back(
         {glm::normalize(glm::mat3(viewMatrix) * glm::vec3(-0.3f, -1.0f, -0.5f)), glm::vec3(2.0f)});
   }
 
-  scene::GpuMeshRegistry meshes;
-  passes::GBufferTextureRegistry textures;
   gpu::ShaderLibrary shaders;
   graph::Executor executor((*context)->info());
   std::unique_ptr<graph::RenderGraph> frame;
   passes::DeferredFrameOutputs outputs;
   for (int i = 0; i < frames; ++i) {
     frame = std::make_unique<graph::RenderGraph>(glm::ivec2(res->first, res->second));
-    passes::GBufferInputs inputs{loaded.world, loaded.assets, meshes,
-                                 textures,     viewMatrix,    projection};
-    auto added = passes::addDeferredFrame(*frame, shaders, inputs, lights, settings);
+    auto added = passes::addDeferredFrame(*frame, shaders, {lists->draws, viewMatrix, projection},
+                                          lights, settings);
     if (!added) return std::unexpected(added.error());
     outputs = *added;
     graph::Texture shown = outputs.display;
@@ -195,7 +195,7 @@ core::Result<void> render(const cli::Args& args) {
       shown = *heat;
     }
     if (showGaze) {
-      auto overlaid = passes::addGazeOverlayPass(*frame, shaders, shown, settings.gaze.gazePx);
+      auto overlaid = passes::addGazeOverlayPass(*frame, shaders, shown, settings.gaze.positionPx);
       if (!overlaid) return std::unexpected(overlaid.error());
       shown = *overlaid;
     }
@@ -222,8 +222,8 @@ core::Result<void> render(const cli::Args& args) {
     std::printf(
         "gaze (%.1f, %.1f) px on %s; f_d %.2f cpd, s %.2f, N %d..%d; mean %.2f samples "
         "per pixel (%.1f%% of full %d)\n",
-        settings.gaze.gazePx.x, settings.gaze.gazePx.y,
-        foveation::describe(settings.gaze.display).c_str(), outputs.budget.displayLimitCpd,
+        settings.gaze.positionPx.x, settings.gaze.positionPx.y,
+        foveation::describe(settings.display).c_str(), outputs.budget.displayLimitCpd,
         outputs.budget.scale, foveation.minSamples, foveation.maxSamples, mean,
         100.0 * mean / foveation.maxSamples, foveation.maxSamples);
   }

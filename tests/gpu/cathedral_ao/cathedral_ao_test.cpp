@@ -6,16 +6,15 @@
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "engine/ao/ssao_kernel.hpp"
 #include "engine/ecs/world.hpp"
 #include "engine/graph/executor.hpp"
-#include "engine/passes/composite_frame.hpp"
-#include "engine/passes/gbuffer_textures.hpp"
+#include "engine/passes/deferred_frame.hpp"
 #include "engine/reference/octahedral.hpp"
-#include "engine/reference/ssao_kernel.hpp"
 #include "engine/reference/ssao_reference.hpp"
+#include "engine/render/frame_lists.hpp"
 #include "engine/scene/camera.hpp"
 #include "engine/scene/gltf_import.hpp"
-#include "engine/scene/gpu_mesh.hpp"
 #include "engine/scene/mesh_renderer.hpp"
 #include "engine/scene/scene_assets.hpp"
 #include "engine/scene/transform.hpp"
@@ -40,17 +39,18 @@ TEST(CathedralAo, GpuSsaoMatchesTheCpuReference) {
       glm::lookAt(glm::vec3(-2.0f, 1.7f, -6.0f), glm::vec3(1.0f, 2.5f, -20.0f), glm::vec3(0, 1, 0));
   const glm::mat4 projection = scene::reversedZInfinitePerspective(
       std::numbers::pi_v<float> / 3.0f, float(size.x) / float(size.y), 0.05f);
-  scene::GpuMeshRegistry meshes;
-  GBufferTextureRegistry textures;
+  render::GpuSceneCache gpuScene;
+  auto lists = render::collectFrameLists(world, assets, gpuScene, view, projection,
+                                         /*useTextures=*/false);
+  ASSERT_TRUE(lists) << lists.error().message;
   gpu::ShaderLibrary shaders;
   graph::Executor executor(test::glContext().info());
   graph::RenderGraph graph(size);
   DeferredFrameSettings settings;
   settings.ao.mode = AoMode::full;
   settings.ao.blur = false;
-  settings.gbuffer.useTextures = false;
-  auto frame = addDeferredFrame(graph, shaders, {world, assets, meshes, textures, view, projection},
-                                collectSceneLights(world, view), settings);
+  auto frame =
+      addDeferredFrame(graph, shaders, {lists->draws, view, projection}, lists->lights, settings);
   ASSERT_TRUE(frame) << frame.error().message;
   graph.markOutput(frame->gbuffer.depth);
   graph.markOutput(frame->gbuffer.normals);
@@ -68,12 +68,12 @@ TEST(CathedralAo, GpuSsaoMatchesTheCpuReference) {
   for (float d : depth) sky += d == 0.0f;
   ASSERT_LT(sky, size.x * size.y / 2) << "the camera must see the cathedral";
 
-  auto kernel = reference::ssaoKernel(32);
+  auto kernel = ao::ssaoKernel(32);
   ASSERT_TRUE(kernel);
   const SsaoSettings s = settings.ao.ssao;
-  auto cpu = reference::ssaoReference({size, depth, normals}, projection, *kernel,
-                                      reference::ssaoRotationNoise(),
-                                      {s.radiusM, s.biasM, s.biasDepthFactor, 32, {}});
+  auto cpu =
+      reference::ssaoReference({size, depth, normals}, projection, *kernel, ao::ssaoRotationNoise(),
+                               {s.radiusM, s.biasM, s.biasDepthFactor, 32, {}});
   ASSERT_TRUE(cpu) << cpu.error().message;
   const test::Difference d = test::compare(gpuAo, *cpu);
   double meanAo = 0;

@@ -11,7 +11,7 @@
 #include "engine/gpu/fullscreen_triangle.hpp"
 #include "engine/gpu/program.hpp"
 #include "engine/gpu/texture.hpp"
-#include "engine/passes/foveation_uniforms.hpp"
+#include "engine/passes/gd_ssao.hpp"
 #include "tests/gpu/support/gl_test.hpp"
 
 namespace fovea::foveation {

@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/graph/executor.hpp"
-#include "engine/passes/composite_frame.hpp"
+#include "engine/passes/deferred_frame.hpp"
 #include "engine/reference/composite.hpp"
 #include "engine/reference/lighting.hpp"
 #include "engine/scene/camera.hpp"
@@ -34,7 +34,7 @@ class Composite : public ::testing::Test {
     scene.update();
     // A bright light so the tone map's upper range is exercised too.
     lights.directional = {{glm::normalize(glm::vec3(0.2f, -1, -0.5f)), glm::vec3(6.0f)}};
-    PointLight lamp;
+    render::PointLight lamp;
     lamp.positionView = {1, 1, -3};
     lamp.rangeM = 4;
     lamp.radiance = glm::vec3(3);
@@ -67,7 +67,7 @@ class Composite : public ::testing::Test {
   }
 
   test::TestScene scene;
-  SceneLights lights;
+  render::SceneLights lights;
   gpu::ShaderLibrary shaders;
   graph::Executor executor{test::glContext().info(), gpu::TimingMode::fenced};
 };

@@ -3,6 +3,9 @@
 #include <cmath>
 #include <numbers>
 
+#include <gtest/gtest.h>
+
+#include "engine/render/collect_draws.hpp"
 #include "engine/scene/material.hpp"
 #include "engine/scene/mesh_renderer.hpp"
 #include "engine/scene/transform.hpp"
@@ -90,6 +93,14 @@ glm::dvec3 viewRay(int x, int y, int width, int height, double verticalFovRad) {
   const double ndcX = (x + 0.5) / width * 2.0 - 1.0;
   const double ndcY = (y + 0.5) / height * 2.0 - 1.0;
   return {ndcX * aspect * t, ndcY * t, -1.0};
+}
+
+passes::GBufferInputs TestScene::gbufferInputs(bool useTextures) {
+  auto uploaded = render::uploadDraws(
+      render::collectGBufferDraws(world, assets, projection * view, useTextures), assets, gpu);
+  EXPECT_TRUE(uploaded) << uploaded.error().message;
+  draws = uploaded ? std::move(*uploaded) : render::DrawList{};
+  return {draws, view, projection};
 }
 
 }  // namespace fovea::test

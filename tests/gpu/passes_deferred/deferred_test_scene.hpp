@@ -1,7 +1,7 @@
 #pragma once
 // Hand-made scenes for the deferred-pipeline gpu tests: meshes built here
 // (a quad, a UV sphere), entities with known transforms, and the GPU-side
-// registries a frame needs.
+// caches a frame needs.
 #include <cstdint>
 #include <vector>
 
@@ -10,8 +10,8 @@
 
 #include "engine/ecs/world.hpp"
 #include "engine/passes/gbuffer.hpp"
-#include "engine/passes/gbuffer_textures.hpp"
-#include "engine/scene/gpu_mesh.hpp"
+#include "engine/render/draw_list.hpp"
+#include "engine/render/gpu_scene_cache.hpp"
 #include "engine/scene/scene_assets.hpp"
 
 namespace fovea::test {
@@ -24,8 +24,7 @@ scene::MeshData makeSphere(float radius, int rings, int segments);
 struct TestScene {
   ecs::World world;
   scene::SceneAssets assets;
-  scene::GpuMeshRegistry meshes;
-  passes::GBufferTextureRegistry textures;
+  render::GpuSceneCache gpu;
   glm::mat4 view{1.0f};  // camera at the origin looking down −Z unless a test moves it
   glm::mat4 projection{1.0f};
 
@@ -35,9 +34,10 @@ struct TestScene {
                   glm::quat rotation = glm::quat(1, 0, 0, 0), glm::vec3 scale = glm::vec3(1.0f));
   // Runs the transform and bounds systems; call after the last add.
   void update();
-  passes::GBufferInputs gbufferInputs() {
-    return {world, assets, meshes, textures, view, projection};
-  }
+  // Collects and uploads the draws (a failure fails the test) for the pass;
+  // the inputs point into `draws`, valid until the next call.
+  passes::GBufferInputs gbufferInputs(bool useTextures = true);
+  render::DrawList draws;
 };
 
 // Angle between two directions in degrees, by atan2 (exact near 0).

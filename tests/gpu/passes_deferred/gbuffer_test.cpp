@@ -32,9 +32,10 @@ std::vector<std::uint8_t> bytesOf(const gpu::Texture2D& texture) {
 }
 
 GBufferReadBack renderGBuffer(test::TestScene& scene, gpu::ShaderLibrary& shaders,
-                              graph::Executor& executor, GBufferSettings settings = {}) {
+                              graph::Executor& executor, GBufferSettings settings = {},
+                              bool useTextures = true) {
   graph::RenderGraph graph({width, height});
-  auto out = addGBufferPass(graph, shaders, scene.gbufferInputs(), settings);
+  auto out = addGBufferPass(graph, shaders, scene.gbufferInputs(useTextures), settings);
   EXPECT_TRUE(out) << out.error().message;
   if (!out) return {};
   for (auto t : {out->depth, out->normals, out->albedo, out->specular}) graph.markOutput(t);
@@ -134,7 +135,7 @@ TEST(GBuffer, SkyIsDepthZeroAndCulledMeshesAreNotDrawn) {
   ASSERT_TRUE(out);
   EXPECT_EQ(out->drawCount, 0u);
   EXPECT_EQ(out->culledCount, 2u);
-  EXPECT_EQ(scene.meshes.uploadCount(), 0u) << "culled meshes are not uploaded";
+  EXPECT_EQ(scene.gpu.meshes.uploadCount(), 0u) << "culled meshes are not uploaded";
   EXPECT_TRUE(shaders.compiledVariants().empty()) << "no draw: no variant compiled";
   graph.markOutput(out->depth);
   graph.markOutput(out->albedo);
@@ -175,7 +176,7 @@ TEST(GBuffer, TexturedVariantOnlyWhenASceneUsesTextures) {
   const GBufferReadBack textured = renderGBuffer(scene, shaders, executor);
   EXPECT_EQ(shaders.compiledVariants(),
             std::vector<std::string>{gbufferShaderPrograms()[1].variantKey()});
-  EXPECT_EQ(scene.textures.uploadCount(), 1u);
+  EXPECT_EQ(scene.gpu.textures.uploadCount(), 1u);
   ASSERT_FALSE(textured.albedo.empty());
   // Quadrant centres, e.g. view (−0.5, −0.5, −2) → pixel (34, 18).
   const struct {
@@ -194,10 +195,10 @@ TEST(GBuffer, TexturedVariantOnlyWhenASceneUsesTextures) {
 
   // Without textures (scene feature off) the same scene uses the plain variant only.
   gpu::ShaderLibrary plainShaders;
-  renderGBuffer(scene, plainShaders, executor, {.useTextures = false});
+  renderGBuffer(scene, plainShaders, executor, {}, /*useTextures=*/false);
   EXPECT_EQ(plainShaders.compiledVariants(),
             std::vector<std::string>{gbufferShaderPrograms()[0].variantKey()});
-  EXPECT_EQ(scene.meshes.uploadCount(), 1u) << "the quad was uploaded once for both frames";
+  EXPECT_EQ(scene.gpu.meshes.uploadCount(), 1u) << "the quad was uploaded once for both frames";
 }
 
 TEST(GpuMeshRegistry, KeepsEachSceneAssetsMeshesApart) {
@@ -208,7 +209,7 @@ TEST(GpuMeshRegistry, KeepsEachSceneAssetsMeshesApart) {
   const auto sphere = second.add(test::makeSphere(1.0f, 8, 16));
   ASSERT_EQ(quad.index, sphere.index);
   ASSERT_NE(first.mesh(quad).vertices.size(), second.mesh(sphere).vertices.size());
-  scene::GpuMeshRegistry registry;
+  render::GpuMeshRegistry registry;
   EXPECT_EQ(registry.get(quad, first).vertexCount(), first.mesh(quad).vertices.size());
   EXPECT_FALSE(registry.isUploaded(sphere, second));
   EXPECT_EQ(registry.get(sphere, second).vertexCount(), second.mesh(sphere).vertices.size());

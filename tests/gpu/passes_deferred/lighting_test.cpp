@@ -51,14 +51,14 @@ class Lighting : public ::testing::Test {
     std::mt19937 random(7);
     std::uniform_real_distribution<float> unit(0.0f, 1.0f);
     for (int i = 0; i < 300; ++i) {
-      PointLight light;
+      render::PointLight light;
       light.positionView = {-4.0f + 8.0f * unit(random), -1.5f + 4.0f * unit(random),
                             -2.0f - 6.0f * unit(random)};
       light.rangeM = 0.5f + 3.5f * unit(random);
       light.radiance = glm::vec3(unit(random), unit(random), unit(random)) * 0.3f;
       lights.points.push_back(light);
     }
-    PointLight spot;
+    render::PointLight spot;
     spot.positionView = {0, 3, -4};
     spot.radiance = glm::vec3(8.0f);
     spot.spotDirectionView = glm::normalize(glm::vec3(0, -1, -0.3f));
@@ -153,7 +153,7 @@ class Lighting : public ::testing::Test {
   gpu::ShaderLibrary shaders;
   graph::Executor executor{test::glContext().info()};
   std::unique_ptr<gpu::Texture2D> ao;
-  SceneLights lights;
+  render::SceneLights lights;
 };
 
 TEST_F(Lighting, AmbientOnlyAoMatchesTheCpuReference) {

@@ -7,9 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include "engine/ao/ssao_kernel.hpp"
 #include "engine/gpu/texture.hpp"
 #include "engine/graph/executor.hpp"
-#include "engine/reference/ssao_kernel.hpp"
 #include "engine/reference/ssao_reference.hpp"
 #include "tests/gpu/passes_ssao/ssao_scenes.hpp"
 #include "tests/gpu/passes_ssao/ssao_test_harness.hpp"
@@ -49,11 +49,11 @@ class GdSsao : public ::testing::Test {
     GdSsaoSettings settings = base;
     settings.blur = false;
     settings.mode = AoMode::full;
-    auto full =
-        addGdSsaoPass(graph, shaders, {d, n, g.projection, gazePx, testDisplay()}, settings);
+    auto full = addGdSsaoPass(
+        graph, shaders, {d, n, g.projection, {.positionPx = gazePx}, testDisplay()}, settings);
     settings.mode = AoMode::gaze;
-    auto gaze =
-        addGdSsaoPass(graph, shaders, {d, n, g.projection, gazePx, testDisplay()}, settings);
+    auto gaze = addGdSsaoPass(
+        graph, shaders, {d, n, g.projection, {.positionPx = gazePx}, testDisplay()}, settings);
     EXPECT_TRUE(full && gaze) << (full ? gaze.error().message : full.error().message);
     if (!full || !gaze) return frame;
     graph.markOutput(full->aoRaw);
@@ -114,12 +114,12 @@ TEST_F(GdSsao, MatchesTheCpuReferenceWithPerPixelCounts) {
     const auto g = test::rayCast(scene, kSize);
     const Frame frame = render(g, {40.0, 100.0}, {});
     std::vector<int> counts(frame.samples.begin(), frame.samples.end());
-    auto kernel = reference::ssaoKernel(32);
+    auto kernel = ao::ssaoKernel(32);
     ASSERT_TRUE(kernel);
     const SsaoSettings s;
     reference::SsaoReferenceSettings ref{s.radiusM, s.biasM, s.biasDepthFactor, 32, counts};
     auto cpu = reference::ssaoReference(test::view(g), g.projection, *kernel,
-                                        reference::ssaoRotationNoise(), ref);
+                                        ao::ssaoRotationNoise(), ref);
     ASSERT_TRUE(cpu) << cpu.error().message;
     const test::Difference d = test::compare(frame.gaze, *cpu);
     std::printf("GD-SSAO vs CPU reference: max |diff| %.5f, mean %.2e, %.3f%% over 1/255\n",
@@ -140,21 +140,22 @@ TEST_F(GdSsao, ModesFallbacksAndCulling) {
   const graph::Texture n = graph.importTexture("normals", *normals);
   GdSsaoSettings off;
   off.mode = AoMode::off;
-  auto none = addGdSsaoPass(graph, shaders, {d, n, g.projection, {0, 0}, testDisplay()}, off);
+  auto none = addGdSsaoPass(graph, shaders,
+                            {d, n, g.projection, {.positionPx = {0, 0}}, testDisplay()}, off);
   ASSERT_TRUE(none);
   EXPECT_FALSE(none->ao.valid());
   EXPECT_EQ(graph.passCount(), 0u);
 
-  GdSsaoInputs lost{d, n, g.projection, {10, 10}, testDisplay()};
-  lost.forceFullQuality = true;
+  GdSsaoInputs lost{d, n, g.projection, {.positionPx = {10, 10}}, testDisplay()};
+  lost.gaze.fullQuality = true;
   auto full = addGdSsaoPass(graph, shaders, lost, {});
   ASSERT_TRUE(full);
   EXPECT_EQ(full->effectiveMode, AoMode::full);
   EXPECT_FALSE(full->samples.valid());
 
-  GdSsaoInputs centred{d, n, g.projection, {10, 10}, testDisplay()};
-  centred.foveateAtScreenCentre = true;
-  centred.scaleMultiplier = 3.0;
+  GdSsaoInputs centred{d, n, g.projection, {.positionPx = {10, 10}}, testDisplay()};
+  centred.gaze.atScreenCentre = true;
+  centred.gaze.scaleMultiplier = 3.0;
   auto wide = addGdSsaoPass(graph, shaders, centred, {});
   ASSERT_TRUE(wide);
   EXPECT_EQ(foveation::sampleCountAt(wide->budget, 120, 67), 32);
@@ -167,13 +168,13 @@ TEST_F(GdSsao, ModesFallbacksAndCulling) {
   EXPECT_EQ(culled.size(), 3u) << graph.dump();
   EXPECT_EQ(graph.compiled().order.size(), 2u);  // wide's ssao + blur
 
-  GdSsaoInputs notANumber{d, n, g.projection, {std::nan(""), 10.0}, testDisplay()};
+  GdSsaoInputs notANumber{d, n, g.projection, {.positionPx = {std::nan(""), 10.0}}, testDisplay()};
   auto invalidGaze = addGdSsaoPass(graph, shaders, notANumber, {});
   ASSERT_TRUE(invalidGaze);
   EXPECT_EQ(invalidGaze->effectiveMode, AoMode::full) << "a NaN gaze is an invalid gaze";
 
-  GdSsaoInputs bad{d, n, g.projection, {10, 10}, testDisplay()};
-  bad.scaleMultiplier = 0.5;
+  GdSsaoInputs bad{d, n, g.projection, {.positionPx = {10, 10}}, testDisplay()};
+  bad.gaze.scaleMultiplier = 0.5;
   EXPECT_FALSE(addGdSsaoPass(graph, shaders, bad, {}));
 }
 

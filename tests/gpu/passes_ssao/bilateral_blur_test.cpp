@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "engine/reference/ssao_kernel.hpp"
+#include "engine/ao/ssao_kernel.hpp"
 #include "tests/gpu/passes_ssao/ssao_scenes.hpp"
 #include "tests/gpu/passes_ssao/ssao_test_harness.hpp"
 
@@ -38,7 +38,7 @@ TEST(BilateralBlur, RemovesTheNoisePatternOnASurface) {
   s.target = {0.0, 0.0, -0.8};  // floor in every pixel (no sky, where nothing is blurred)
   s.planes = {floorPlane};
   const SyntheticGBuffer g = rayCast(s, {96, 64});
-  const reference::SsaoNoise noise = reference::ssaoRotationNoise();
+  const ao::SsaoNoise noise = ao::ssaoRotationNoise();
   std::vector<float> raw(g.depth.size());
   for (int y = 0; y < 64; ++y)
     for (int x = 0; x < 96; ++x)

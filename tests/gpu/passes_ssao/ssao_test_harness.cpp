@@ -71,12 +71,12 @@ reference::SsaoReferenceSettings referenceSettings(const passes::SsaoSettings& s
 }
 
 std::vector<double> cpuSsao(const SyntheticGBuffer& g, const passes::SsaoSettings& s) {
-  auto kernel = reference::ssaoKernel(s.kernelSize);
+  auto kernel = ao::ssaoKernel(s.kernelSize);
   if (!kernel) {
     ADD_FAILURE() << kernel.error().message;
     return {};
   }
-  auto ao = reference::ssaoReference(view(g), g.projection, *kernel, reference::ssaoRotationNoise(),
+  auto ao = reference::ssaoReference(view(g), g.projection, *kernel, ao::ssaoRotationNoise(),
                                      referenceSettings(s));
   if (!ao) {
     ADD_FAILURE() << ao.error().message;

@@ -12,10 +12,11 @@ namespace {
 
 constexpr float kPi = std::numbers::pi_v<float>;
 
-scene::CameraPathDescription path(std::vector<scene::CameraKeyframe> keys) {
-  return {"test", std::move(keys)};
+core::Result<CameraPath> make(std::vector<anim::CameraKeyframe> keys, anim::SpeedProfile speed = {},
+                              anim::PathEnd end = anim::PathEnd::clamp) {
+  return CameraPath::create("test", std::move(keys), speed, end);
 }
-scene::CameraKeyframe key(double t, glm::vec3 p, float yawRad = 0.0f) {
+anim::CameraKeyframe key(double t, glm::vec3 p, float yawRad = 0.0f) {
   return {t, p, glm::angleAxis(yawRad, glm::vec3(0, 1, 0))};
 }
 bool finite(const anim::CameraPose& pose) {
@@ -34,7 +35,7 @@ void expectFiniteAlong(const CameraPath& camera) {
 TEST(CameraPath, StraightLineByHand) {
   // 12 m in 6 s with ramps of 1/4: the cruise speed is 12/6 · 4/3 = 8/3 m/s;
   // halfway in time is halfway in distance; after the first ramp 12/6 = 2 m.
-  auto made = CameraPath::create(path({key(0, {0, 0, 0}), key(6, {0, 0, -12})}), {0.25});
+  auto made = make({key(0, {0, 0, 0}), key(6, {0, 0, -12})}, {0.25});
   ASSERT_TRUE(made) << made.error().message;
   EXPECT_NEAR(made->lengthM(), 12.0, 1e-6);
   EXPECT_NEAR(made->at(3.0).position.z, -6.0f, 1e-4f);
@@ -46,10 +47,9 @@ TEST(CameraPath, StraightLineByHand) {
 }
 
 TEST(CameraPath, CruiseSpeedVariesUnderOnePercent) {
-  auto made = CameraPath::create(
-      path({key(0, {0, 1.7f, 0}), key(4, {0.5f, 1.7f, -4}), key(7, {3, 2.5f, -6}),
-            key(12, {3.2f, 1.7f, -12}), key(16, {-2, 1.7f, -13})}),
-      {0.2});
+  auto made = make({key(0, {0, 1.7f, 0}), key(4, {0.5f, 1.7f, -4}), key(7, {3, 2.5f, -6}),
+                    key(12, {3.2f, 1.7f, -12}), key(16, {-2, 1.7f, -13})},
+                   {0.2});
   ASSERT_TRUE(made);
   // Inside the cruise (x in [0.2, 0.8]) the speed is L / (T · 0.8) everywhere.
   const double expected = made->lengthM() / (16.0 * 0.8);
@@ -66,19 +66,19 @@ TEST(CameraPath, CruiseSpeedVariesUnderOnePercent) {
 TEST(CameraPath, OrientationSlerpsByTheEasedClock) {
   // Halfway (x = ½ → eased ½) a 170° turn about +Y is 85°: forward (−sin 85°, 0, −cos 85°).
   const float turn = kPi * 170.0f / 180.0f;
-  auto made = CameraPath::create(path({key(0, {0, 0, 0}), key(2, {0, 0, -2}, turn)}));
+  auto made = make({key(0, {0, 0, 0}), key(2, {0, 0, -2}, turn)});
   ASSERT_TRUE(made);
   const glm::vec3 f = made->at(1.0).orientation * glm::vec3(0, 0, -1);
   EXPECT_NEAR(f.x, -std::sin(turn / 2), 1e-4f);
   EXPECT_NEAR(f.z, -std::cos(turn / 2), 1e-4f);
   // An exact half turn between keys stays finite all along.
-  auto half = CameraPath::create(path({key(0, {0, 0, 0}), key(2, {0, 0, -2}, kPi)}));
+  auto half = make({key(0, {0, 0, 0}), key(2, {0, 0, -2}, kPi)});
   ASSERT_TRUE(half);
   expectFiniteAlong(*half);
 }
 
 TEST(CameraPath, OneKeyIsAStillCamera) {
-  auto made = CameraPath::create(path({key(3, {1, 2, 3}, 0.5f)}));
+  auto made = make({key(3, {1, 2, 3}, 0.5f)});
   ASSERT_TRUE(made);
   EXPECT_DOUBLE_EQ(made->durationSec(), 0.0);
   EXPECT_EQ(made->at(0.0).position, glm::vec3(1, 2, 3));
@@ -88,8 +88,8 @@ TEST(CameraPath, OneKeyIsAStillCamera) {
 TEST(CameraPath, DuplicatedAndSubMillimetreKeys) {
   // Same time twice: the later key wins. 0.5 mm apart: one spline point,
   // but the turn on the spot still happens over its 2 s.
-  auto made = CameraPath::create(path({key(0, {0, 0, 0}), key(0, {0, 0, 0}, 0.1f),
-                                       key(2, {0.0005f, 0, 0}, kPi / 2), key(4, {0, 0, -4}, kPi)}));
+  auto made = make({key(0, {0, 0, 0}), key(0, {0, 0, 0}, 0.1f), key(2, {0.0005f, 0, 0}, kPi / 2),
+                    key(4, {0, 0, -4}, kPi)});
   ASSERT_TRUE(made) << made.error().message;
   EXPECT_EQ(made->spline().points().size(), 2u);
   expectFiniteAlong(*made);
@@ -97,7 +97,7 @@ TEST(CameraPath, DuplicatedAndSubMillimetreKeys) {
 }
 
 TEST(CameraPath, AllKeysInOnePlaceStillTurn) {
-  auto made = CameraPath::create(path({key(0, {1, 1, 1}), key(1, {1, 1, 1}, kPi)}), {0.0});
+  auto made = make({key(0, {1, 1, 1}), key(1, {1, 1, 1}, kPi)}, {0.0});
   ASSERT_TRUE(made);
   EXPECT_DOUBLE_EQ(made->lengthM(), 0.0);
   EXPECT_NEAR(glm::angle(made->at(0.5).orientation), kPi / 2, 1e-4f);
@@ -105,29 +105,28 @@ TEST(CameraPath, AllKeysInOnePlaceStillTurn) {
 }
 
 TEST(CameraPath, LoopWraps) {
-  auto made =
-      CameraPath::create(path({key(0, {0, 0, 0}), key(4, {4, 0, 0})}), {0.0}, anim::PathEnd::loop);
+  auto made = make({key(0, {0, 0, 0}), key(4, {4, 0, 0})}, {0.0}, anim::PathEnd::loop);
   ASSERT_TRUE(made);
   EXPECT_NEAR(made->at(5.0).position.x, 1.0f, 1e-4f);
 }
 
 TEST(CameraPath, RejectsBadKeys) {
-  auto empty = CameraPath::create(path({}));
+  auto empty = make({});
   ASSERT_FALSE(empty);
   EXPECT_NE(empty.error().message.find("no keyframes"), std::string::npos);
-  auto backwards = CameraPath::create(path({key(2, {0, 0, 0}), key(1, {1, 0, 0})}));
+  auto backwards = make({key(2, {0, 0, 0}), key(1, {1, 0, 0})});
   ASSERT_FALSE(backwards);
   EXPECT_NE(backwards.error().message.find("keyframe 1"), std::string::npos);
-  auto nan = CameraPath::create(path({key(0, {NAN, 0, 0})}));
+  auto nan = make({key(0, {NAN, 0, 0})});
   EXPECT_FALSE(nan);
-  scene::CameraKeyframe zero = key(0, {0, 0, 0});
+  anim::CameraKeyframe zero = key(0, {0, 0, 0});
   zero.orientation = glm::quat(0, 0, 0, 0);
-  EXPECT_FALSE(CameraPath::create(path({zero})));
+  EXPECT_FALSE(make({zero}));
 }
 
 TEST(CameraPath, FindByName) {
   std::vector<CameraPath> paths;
-  paths.push_back(*CameraPath::create({"tour", {key(0, {0, 0, 0})}}));
+  paths.push_back(*CameraPath::create("tour", {key(0, {0, 0, 0})}));
   EXPECT_TRUE(anim::findCameraPath(paths, "tour"));
   auto missing = anim::findCameraPath(paths, "orbit");
   ASSERT_FALSE(missing);

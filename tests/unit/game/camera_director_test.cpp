@@ -8,11 +8,10 @@ using game::CameraDirector;
 namespace {
 
 std::vector<anim::CameraPath> onePath() {
-  scene::CameraPathDescription description{
-      "line",
-      {{0.0, {10, 0, 0}, glm::quat(1, 0, 0, 0)}, {4.0, {10, 0, -4}, glm::quat(1, 0, 0, 0)}}};
   std::vector<anim::CameraPath> paths;
-  paths.push_back(*anim::CameraPath::create(description, {0.0}));
+  paths.push_back(*anim::CameraPath::create(
+      "line", {{0.0, {10, 0, 0}, glm::quat(1, 0, 0, 0)}, {4.0, {10, 0, -4}, glm::quat(1, 0, 0, 0)}},
+      {0.0}));
   return paths;
 }
 

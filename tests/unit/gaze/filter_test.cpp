@@ -263,7 +263,8 @@ TEST(GazeTracker, CountsSaccadesOfTheSyntheticObserver) {
                       display);
   for (int frame = 1; frame <= 30 * 60; ++frame) {
     now = frame / 60.0;
-    expectFinite(tracker.update(now), "tracker");
+    tracker.update(now);
+    expectFinite(tracker.gaze(), "tracker");
   }
   const auto stats = tracker.stats();
   std::printf("30 s: %d true saccades; tracker counted %llu saccades, %llu fixations\n",

@@ -232,7 +232,7 @@ TEST(RenderGraph, ReadingAnOverwrittenVersionIsAnError) {
       HasSubstr("pass 'stale' reads 'x' v1 but pass 'overwrite' has already written 'x' v2"));
 }
 
-TEST(RenderGraph, APassReadingItsOwnOutputIsACycle) {
+TEST(RenderGraph, APassReadingItsOwnOutputIsRefused) {
   RenderGraph g({8, 8});
   g.addPass<InOut>(
       "feedback",
@@ -244,7 +244,8 @@ TEST(RenderGraph, APassReadingItsOwnOutputIsACycle) {
       noop);
   auto result = g.compile();
   ASSERT_FALSE(result);
-  EXPECT_THAT(result.error().message, HasSubstr("cycle between passes: 'feedback' -> 'feedback'"));
+  EXPECT_THAT(result.error().message,
+              HasSubstr("pass 'feedback' reads 'loop' v1, which it writes itself"));
 }
 
 TEST(RenderGraph, EmptyAndOversizedTexturesAreErrorsNamingThePass) {
@@ -260,6 +261,63 @@ TEST(RenderGraph, EmptyAndOversizedTexturesAreErrorsNamingThePass) {
   result = huge.compile({16384});
   ASSERT_FALSE(result);
   EXPECT_THAT(result.error().message, HasSubstr("40000x8, above GL_MAX_TEXTURE_SIZE 16384"));
+}
+
+// A pass states what it needs of a texture it reads; compile() names the
+// pass, the texture, the need and what the texture is.
+Texture needing(RenderGraph& g, const std::string& name, Texture in, const TextureNeeds& needs) {
+  return g
+      .addPass<InOut>(
+          name,
+          [&](PassBuilder& b, InOut& d) {
+            d.in = b.read(in, needs);
+            d.out = b.write(b.create(name, colour));
+          },
+          noop)
+      .out;
+}
+
+TEST(RenderGraph, APassNeedingAnotherSizeOrFormatFailsCompileNamingBoth) {
+  RenderGraph g({64, 32});
+  const Texture half =
+      source(g, "half depth", TextureDesc::fractionOfOutput(TextureFormat::r32f, 0.5f));
+  g.markOutput(needing(g, "ssao", half, {.format = TextureFormat::r32f, .outputSize = true}));
+  auto result = g.compile();
+  ASSERT_FALSE(result);
+  EXPECT_THAT(result.error().message,
+              HasSubstr("pass 'ssao' needs 'half depth' as 64x32 r32f (the graph's output size); "
+                        "it is 32x16 r32f"));
+
+  RenderGraph formats({8, 8});
+  formats.markOutput(
+      needing(formats, "lighting", source(formats, "normals"), {.format = TextureFormat::rg16f}));
+  result = formats.compile();
+  ASSERT_FALSE(result);
+  EXPECT_THAT(result.error().message,
+              HasSubstr("pass 'lighting' needs 'normals' as 8x8 rg16f; it is 8x8 rgba8"));
+
+  RenderGraph fine({8, 8});
+  fine.markOutput(needing(fine, "blur", source(fine, "ao", single),
+                          {.format = TextureFormat::r8, .outputSize = true}));
+  EXPECT_TRUE(fine.compile());
+}
+
+TEST(RenderGraph, SetupCanAskWhatATextureIs) {
+  RenderGraph g({40, 20});
+  const Texture quarter = source(g, "q", TextureDesc::fractionOfOutput(TextureFormat::r16f, 0.25f));
+  ResolvedTextureDesc seen, empty{1, 1, TextureFormat::r8};
+  g.addPass<InOut>(
+      "reader",
+      [&](PassBuilder& b, InOut& d) {
+        seen = b.describe(quarter);
+        empty = b.describe(Texture{});
+        EXPECT_EQ(b.outputSize(), glm::ivec2(40, 20));
+        d.in = b.read(quarter);
+        b.keep();
+      },
+      noop);
+  EXPECT_EQ(seen, (ResolvedTextureDesc{10, 5, TextureFormat::r16f}));
+  EXPECT_EQ(empty, (ResolvedTextureDesc{0, 0, TextureFormat::rgba8}));
 }
 
 TEST(RenderGraph, SeveralErrorsAreAllReported) {

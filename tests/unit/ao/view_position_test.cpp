@@ -5,10 +5,10 @@
 
 #include <gtest/gtest.h>
 
-#include "engine/reference/view_position.hpp"
+#include "engine/ao/view_position.hpp"
 #include "engine/scene/camera.hpp"
 
-namespace fovea::reference {
+namespace fovea::ao {
 namespace {
 
 TEST(ViewPosition, InvertsTheProjectionFromNearPlaneToTenThousandMetres) {
@@ -55,4 +55,4 @@ TEST(ViewPosition, RejectsOtherProjections) {
 }
 
 }  // namespace
-}  // namespace fovea::reference
+}  // namespace fovea::ao

@@ -1,9 +1,9 @@
-#include "engine/reference/view_position.hpp"
+#include "engine/ao/view_position.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace fovea::reference {
+namespace fovea::ao {
 
 core::Result<ReversedZProjection> reversedZProjection(const glm::mat4& m) {
   for (int c = 0; c < 4; ++c)
@@ -38,4 +38,4 @@ glm::dvec3 viewPositionFromDepth(glm::ivec2 pixel, glm::ivec2 size, double depth
   return {-z * (ndcX + p.xOffset) / p.xScale, -z * (ndcY + p.yOffset) / p.yScale, z};
 }
 
-}  // namespace fovea::reference
+}  // namespace fovea::ao

@@ -1,4 +1,4 @@
-#include "engine/passes/gbuffer_textures.hpp"
+#include "engine/render/gpu_textures.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -6,10 +6,10 @@
 
 #include "engine/scene/scene_assets.hpp"
 
-namespace fovea::passes {
+namespace fovea::render {
 
-core::Result<const gpu::Texture2D*> GBufferTextureRegistry::get(scene::TextureHandle handle,
-                                                                const scene::SceneAssets& assets) {
+core::Result<const gpu::Texture2D*> GpuTextureRegistry::get(scene::TextureHandle handle,
+                                                            const scene::SceneAssets& assets) {
   if (handle.index >= assets.textures.size())
     return core::fail("texture handle ", handle.index, " out of range (scene has ",
                       assets.textures.size(), " textures)");
@@ -39,4 +39,4 @@ core::Result<const gpu::Texture2D*> GBufferTextureRegistry::get(scene::TextureHa
   return slot.get();
 }
 
-}  // namespace fovea::passes
+}  // namespace fovea::render

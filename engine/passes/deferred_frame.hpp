@@ -20,15 +20,6 @@
 
 namespace fovea::passes {
 
-// Where the viewer looks, for AoMode::gaze (see GdSsaoInputs).
-struct FrameGaze {
-  glm::dvec2 gazePx{0.0};  // render pixels, origin top-left
-  foveation::DisplayGeometry display;
-  double scaleMultiplier = 1.0;
-  bool foveateAtScreenCentre = false;
-  bool forceFullQuality = false;
-};
-
 inline GdSsaoSettings offAo() {
   GdSsaoSettings settings;
   settings.mode = AoMode::off;
@@ -36,8 +27,9 @@ inline GdSsaoSettings offAo() {
 }
 
 struct DeferredFrameSettings {
-  GdSsaoSettings ao = offAo();  // mode, Nmin/Nmax/s, SSAO radius and bias, blur
-  FrameGaze gaze;
+  GdSsaoSettings ao = offAo();         // mode, Nmin/Nmax/s, SSAO radius and bias, blur
+  foveation::FoveaGaze gaze;           // for AoMode::gaze (see GdSsaoInputs)
+  foveation::DisplayGeometry display;  // the viewer's display; render size from the graph
   GBufferSettings gbuffer;
   LightingSettings lighting;
   CompositeSettings composite;
@@ -61,7 +53,7 @@ std::vector<gpu::ShaderProgramDesc> deferredShaderPrograms();
 core::Result<DeferredFrameOutputs> addDeferredFrame(graph::RenderGraph& graph,
                                                     gpu::ShaderLibrary& shaders,
                                                     const GBufferInputs& inputs,
-                                                    const SceneLights& lights,
+                                                    const render::SceneLights& lights,
                                                     const DeferredFrameSettings& settings);
 
 }  // namespace fovea::passes

@@ -1,8 +1,8 @@
-#include "engine/passes/frustum.hpp"
+#include "engine/render/frustum.hpp"
 
 #include <cmath>
 
-namespace fovea::passes {
+namespace fovea::render {
 
 Frustum frustumFromViewProjection(const glm::mat4& m) {
   // Rows of the matrix (glm is column-major: m[column][row]). Computed in
@@ -36,4 +36,4 @@ bool intersects(const Frustum& frustum, const scene::Aabb& box) {
   return true;
 }
 
-}  // namespace fovea::passes
+}  // namespace fovea::render

@@ -8,7 +8,7 @@
 
 #include "engine/core/result.hpp"
 
-namespace fovea::reference {
+namespace fovea::ao {
 
 // Depths at or below this (and NaN) are sky: nothing was drawn there.
 inline constexpr double skyDepthThreshold = 1e-30;
@@ -30,4 +30,4 @@ double viewZFromDepth(double depth, const ReversedZProjection& p);
 glm::dvec3 viewPositionFromDepth(glm::ivec2 pixel, glm::ivec2 size, double depth,
                                  const ReversedZProjection& p);
 
-}  // namespace fovea::reference
+}  // namespace fovea::ao

@@ -7,10 +7,10 @@
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "engine/passes/frustum.hpp"
+#include "engine/render/frustum.hpp"
 #include "engine/scene/camera.hpp"
 
-namespace fovea::passes {
+namespace fovea::render {
 namespace {
 
 scene::Aabb box(glm::vec3 center, float halfSize) {
@@ -79,4 +79,4 @@ TEST(Frustum, WorksForAConventionalProjectionToo) {
 }
 
 }  // namespace
-}  // namespace fovea::passes
+}  // namespace fovea::render

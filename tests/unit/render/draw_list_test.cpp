@@ -5,13 +5,13 @@
 #include <gtest/gtest.h>
 
 #include "engine/ecs/world.hpp"
-#include "engine/passes/gbuffer.hpp"
+#include "engine/render/collect_draws.hpp"
 #include "engine/scene/camera.hpp"
 #include "engine/scene/mesh_renderer.hpp"
 #include "engine/scene/scene_assets.hpp"
 #include "engine/scene/transform.hpp"
 
-namespace fovea::passes {
+namespace fovea::render {
 namespace {
 
 class GBufferDraws : public ::testing::Test {
@@ -83,4 +83,4 @@ TEST_F(GBufferDraws, TexturedOnlyWithATextureAndUvsAndUntexturedFirst) {
 }
 
 }  // namespace
-}  // namespace fovea::passes
+}  // namespace fovea::render

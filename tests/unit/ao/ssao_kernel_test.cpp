@@ -5,9 +5,9 @@
 
 #include <gtest/gtest.h>
 
-#include "engine/reference/ssao_kernel.hpp"
+#include "engine/ao/ssao_kernel.hpp"
 
-namespace fovea::reference {
+namespace fovea::ao {
 namespace {
 
 double degrees(double radians) { return radians * 180.0 / std::numbers::pi; }
@@ -90,4 +90,4 @@ TEST(RadicalInverse, MirrorsTheDigits) {
 }
 
 }  // namespace
-}  // namespace fovea::reference
+}  // namespace fovea::ao

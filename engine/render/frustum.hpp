@@ -9,7 +9,7 @@
 
 #include "engine/scene/aabb.hpp"
 
-namespace fovea::passes {
+namespace fovea::render {
 
 struct Frustum {
   // a·x + b·y + c·z + d >= 0 inside; normalised where the normal is not zero.
@@ -24,4 +24,4 @@ Frustum frustumFromViewProjection(const glm::mat4& viewProjection);
 // non-finite box is outside: it has nothing to draw or cannot be placed.
 bool intersects(const Frustum& frustum, const scene::Aabb& box);
 
-}  // namespace fovea::passes
+}  // namespace fovea::render

@@ -1,7 +1,7 @@
 #pragma once
 // GPU copies of the scene's base-colour textures (SRGB8_ALPHA8, mipmapped),
 // uploaded once per TextureHandle on first use and kept apart per
-// SceneAssets (by its id), like scene::GpuMeshRegistry does for meshes.
+// SceneAssets (by its id), like GpuMeshRegistry does for meshes.
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -15,9 +15,9 @@ namespace fovea::scene {
 struct SceneAssets;
 }
 
-namespace fovea::passes {
+namespace fovea::render {
 
-class GBufferTextureRegistry {
+class GpuTextureRegistry {
  public:
   // Fails when the TextureData is malformed (size or byte count), naming the texture.
   core::Result<const gpu::Texture2D*> get(scene::TextureHandle handle,
@@ -30,4 +30,4 @@ class GBufferTextureRegistry {
   std::size_t uploads_ = 0;
 };
 
-}  // namespace fovea::passes
+}  // namespace fovea::render

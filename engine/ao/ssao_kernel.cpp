@@ -1,9 +1,9 @@
-#include "engine/reference/ssao_kernel.hpp"
+#include "engine/ao/ssao_kernel.hpp"
 
 #include <cmath>
 #include <numbers>
 
-namespace fovea::reference {
+namespace fovea::ao {
 
 double radicalInverse(unsigned index, unsigned base) {
   double scale = 1.0, value = 0.0;
@@ -50,4 +50,4 @@ SsaoNoise ssaoRotationNoise() {
   return noise;
 }
 
-}  // namespace fovea::reference
+}  // namespace fovea::ao

@@ -17,8 +17,10 @@
 #include "engine/scene/scene_handles.hpp"
 
 namespace fovea::scene {
-
 struct SceneAssets;
+}
+
+namespace fovea::render {
 
 // Attribute locations the G-buffer vertex shader declares.
 inline constexpr GLuint positionAttribute = 0;
@@ -27,7 +29,7 @@ inline constexpr GLuint uvAttribute = 2;
 
 class GpuMesh {
  public:
-  explicit GpuMesh(const MeshData& mesh);
+  explicit GpuMesh(const scene::MeshData& mesh);
   GpuMesh(const GpuMesh&) = delete;
   GpuMesh& operator=(const GpuMesh&) = delete;
 
@@ -50,8 +52,8 @@ class GpuMeshRegistry {
   // index one SceneAssets' meshes, so the registry keeps the meshes of each
   // SceneAssets apart (by SceneAssets::id): a second scene's handle 0 is
   // never the first scene's mesh.
-  const GpuMesh& get(MeshHandle handle, const SceneAssets& assets);
-  bool isUploaded(MeshHandle handle, const SceneAssets& assets) const;
+  const GpuMesh& get(scene::MeshHandle handle, const scene::SceneAssets& assets);
+  bool isUploaded(scene::MeshHandle handle, const scene::SceneAssets& assets) const;
   // How many meshes have been uploaded (each at most once).
   std::size_t uploadCount() const { return uploads_; }
 
@@ -60,4 +62,4 @@ class GpuMeshRegistry {
   std::size_t uploads_ = 0;
 };
 
-}  // namespace fovea::scene
+}  // namespace fovea::render

@@ -1,4 +1,4 @@
-#include "engine/passes/composite_frame.hpp"
+#include "engine/passes/deferred_frame.hpp"
 
 namespace fovea::passes {
 
@@ -12,19 +12,20 @@ std::vector<gpu::ShaderProgramDesc> deferredShaderPrograms() {
 core::Result<DeferredFrameOutputs> addDeferredFrame(graph::RenderGraph& graph,
                                                     gpu::ShaderLibrary& shaders,
                                                     const GBufferInputs& inputs,
-                                                    const SceneLights& lights,
+                                                    const render::SceneLights& lights,
                                                     const DeferredFrameSettings& settings) {
   DeferredFrameOutputs out;
   auto gbuffer = addGBufferPass(graph, shaders, inputs, settings.gbuffer);
   if (!gbuffer) return std::unexpected(gbuffer.error());
   out.gbuffer = *gbuffer;
 
-  const FrameGaze& gaze = settings.gaze;
-  auto ao = addGdSsaoPass(
-      graph, shaders,
-      {out.gbuffer.depth, out.gbuffer.normals, inputs.projection, gaze.gazePx, gaze.display,
-       gaze.scaleMultiplier, gaze.foveateAtScreenCentre, gaze.forceFullQuality},
-      settings.ao);
+  auto ao = addGdSsaoPass(graph, shaders,
+                          {.depth = out.gbuffer.depth,
+                           .normals = out.gbuffer.normals,
+                           .projection = inputs.projection,
+                           .gaze = settings.gaze,
+                           .display = settings.display},
+                          settings.ao);
   if (!ao) return std::unexpected(ao.error());
   out.aoRaw = ao->aoRaw;
   out.ao = ao->ao;
@@ -32,24 +33,24 @@ core::Result<DeferredFrameOutputs> addDeferredFrame(graph::RenderGraph& graph,
   out.effectiveAo = ao->effectiveMode;
   out.budget = ao->budget;
 
-  LightingInputs lighting{out.gbuffer.depth,
-                          out.gbuffer.normals,
-                          out.gbuffer.albedo,
-                          out.gbuffer.specular,
-                          out.ao,
-                          inputs.projection,
-                          lights};
+  LightingInputs lighting{.depth = out.gbuffer.depth,
+                          .normals = out.gbuffer.normals,
+                          .albedo = out.gbuffer.albedo,
+                          .specular = out.gbuffer.specular,
+                          .ao = out.ao,
+                          .projection = inputs.projection,
+                          .lights = lights};
   auto lit = addLightingPass(graph, shaders, lighting, settings.lighting);
   if (!lit) return std::unexpected(lit.error());
   out.lit = lit->lit;
 
-  CompositeInputs composite{out.lit,
-                            out.ao,
-                            out.aoRaw,
-                            out.gbuffer.normals,
-                            out.gbuffer.depth,
-                            out.gbuffer.albedo,
-                            inputs.projection[3][2]};
+  CompositeInputs composite{.lit = out.lit,
+                            .ao = out.ao,
+                            .aoRaw = out.aoRaw,
+                            .normals = out.gbuffer.normals,
+                            .depth = out.gbuffer.depth,
+                            .albedo = out.gbuffer.albedo,
+                            .nearM = inputs.projection[3][2]};
   auto display = addCompositePass(graph, shaders, composite, settings.composite);
   if (!display) return std::unexpected(display.error());
   out.display = display->display;

@@ -9,7 +9,7 @@
 
 #include "engine/core/result.hpp"
 
-namespace fovea::reference {
+namespace fovea::ao {
 
 inline constexpr int maxSsaoKernelSize = 64;
 // Lowest sample elevation above the tangent plane, as the z of a unit
@@ -41,4 +41,4 @@ core::Result<std::vector<glm::vec3>> ssaoKernel(int size);
 using SsaoNoise = std::array<glm::vec2, 16>;
 SsaoNoise ssaoRotationNoise();
 
-}  // namespace fovea::reference
+}  // namespace fovea::ao
