@@ -57,4 +57,17 @@ void Framebuffer::bind() const {
   glViewport(0, 0, width_, height_);
 }
 
+void Framebuffer::blitColorTo(const Framebuffer& target) const {
+  glBlitNamedFramebuffer(id(), target.id(), 0, 0, width_, height_, 0, 0, target.width_,
+                         target.height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+}
+
+std::vector<std::byte> Framebuffer::readRgba8() const {
+  std::vector<std::byte> pixels(4 * static_cast<size_t>(width_) * static_cast<size_t>(height_));
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, id());
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+  return pixels;
+}
+
 }  // namespace fovea::gpu

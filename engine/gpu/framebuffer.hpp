@@ -1,6 +1,7 @@
 #pragma once
 // Framebuffer objects over Texture2D attachments, checked for completeness;
 // and the window's default framebuffer behind the same type.
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,11 @@ class Framebuffer {
   int height() const { return height_; }
   // Binds for drawing and sets the viewport to the whole framebuffer.
   void bind() const;
+  // Copies colour attachment 0 (for the default framebuffer, the back
+  // buffer) onto the whole of `target`, nearest-neighbour when sizes differ.
+  void blitColorTo(const Framebuffer& target) const;
+  // Reads the colour buffer back as RGBA8, bottom row first (GL's order).
+  std::vector<std::byte> readRgba8() const;
 
  private:
   Framebuffer(GLuint name, int width, int height) : handle_(name), width_(width), height_(height) {}

@@ -68,6 +68,7 @@ void Window::pollEvents() { glfwPollEvents(); }
 bool Window::shouldClose() const { return glfwWindowShouldClose(window_); }
 void Window::requestClose() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
 void Window::setVsync(bool on) { glfwSwapInterval(on ? 1 : 0); }
+void Window::setTitle(const std::string& title) { glfwSetWindowTitle(window_, title.c_str()); }
 
 void Window::toggleFullscreen() {
   if (!fullscreen_) {

@@ -33,6 +33,7 @@ class Window final : public Context {
   bool shouldClose() const;
   void requestClose();
   void setVsync(bool on);
+  void setTitle(const std::string& title);
   void toggleFullscreen();
   bool isFullscreen() const { return fullscreen_; }
   // Cursor position in window pixels, origin top-left; nullopt when outside.

@@ -6,6 +6,7 @@ target_sources(fovea_engine PRIVATE
   foveation_views.cpp
   gd_ssao.cpp
   host_gbuffer.cpp
+  present.cpp
   shader_catalog.cpp
   # deferred pipeline
   composite.cpp

@@ -7,6 +7,7 @@
 #include "engine/gpu/window.hpp"
 #include "engine/graph/executor.hpp"
 #include "engine/graph/render_graph.hpp"
+#include "engine/passes/present.hpp"
 
 namespace fovea::gpu {
 namespace {
@@ -51,6 +52,44 @@ TEST(Window, GivesAGl45CoreContextAndDrawsThroughTheGraph) {
   (*window)->pollEvents();
   (*window)->setVsync(true);
   EXPECT_FALSE((*window)->shouldClose());
+  EXPECT_EQ(debugErrorCount(), errorsBefore);
+}
+
+TEST(Window, PresentPassCopiesAPictureOntoTheImportedWindow) {
+  auto window = Window::create({.title = "fovea present test", .size = {64, 48}, .vsync = false});
+  ASSERT_TRUE(window) << window.error().message;
+  enableDebugOutput();
+  const std::uint64_t errorsBefore = debugErrorCount();
+  const glm::ivec2 size = (*window)->drawableSize();
+  Framebuffer screen = Framebuffer::defaultFramebuffer(size.x, size.y);
+  graph::Executor executor((*window)->info());
+  graph::RenderGraph frame(size);
+  struct Fill {
+    graph::Texture picture;
+  };
+  const auto& fill = frame.addPass<Fill>(
+      "fill",
+      [](graph::PassBuilder& b, Fill& d) {
+        d.picture =
+            b.write(b.create("picture", graph::TextureDesc::sameAsOutput(TextureFormat::rgba8)));
+      },
+      [](const Fill& d, graph::PassResources& r) {
+        r.framebuffer({d.picture}).bind();
+        glClearColor(0.2f, 0.4f, 0.6f, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+      });
+  passes::addPresentPass(frame, fill.picture, frame.importFramebuffer("window", screen));
+  ASSERT_TRUE(frame.compile(executor.limits()));
+  ASSERT_EQ(frame.compiled().order.size(), 2u) << "presenting keeps the picture's pass alive";
+  ASSERT_TRUE(frame.execute(executor));
+
+  const std::vector<std::byte> pixels = screen.readRgba8();
+  ASSERT_EQ(pixels.size(), 4u * size.x * size.y);
+  std::size_t wrong = 0;
+  for (std::size_t i = 0; i < pixels.size(); i += 4)
+    wrong += pixels[i] != std::byte{51} || pixels[i + 1] != std::byte{102} ||
+             pixels[i + 2] != std::byte{153};
+  EXPECT_EQ(wrong, 0u) << "of " << size.x * size.y << " pixels";
   EXPECT_EQ(debugErrorCount(), errorsBefore);
 }
 
