@@ -10,10 +10,13 @@ add_library(fovea_game STATIC
   hud.cpp
   headless_tour.cpp
   input_script.cpp
+  player_start.cpp
   screenshot.cpp
   tour_report.cpp
+  walk_input.cpp
   walk_options.cpp
   walk_scene.cpp
+  walk_toggles.cpp
   walker.cpp
   windowed_game.cpp
   # The fovea CLI's argument parser, shared rather than written twice.

@@ -2,6 +2,7 @@
 
 #include "engine/foveation/sample_budget.hpp"
 #include "engine/passes/foveation_views.hpp"
+#include "engine/passes/present.hpp"
 #include "engine/scene/camera.hpp"
 
 namespace fovea::game {
@@ -18,7 +19,8 @@ const char* walkViewName(WalkView view) {
 
 core::Result<RenderedFrame> FrameRenderer::render(WalkScene& scene, const FrameView& view,
                                                   passes::DeferredFrameSettings settings,
-                                                  graph::Executor& executor) {
+                                                  graph::Executor& executor,
+                                                  const gpu::Framebuffer* window) {
   if (view.size.x <= 0 || view.size.y <= 0)
     return core::fail("frame size ", view.size.x, "x", view.size.y, ": nothing to render");
   const glm::mat4 viewMatrix = glm::inverse(view.pose.world());
@@ -60,6 +62,7 @@ core::Result<RenderedFrame> FrameRenderer::render(WalkScene& scene, const FrameV
   }
   frame.outputs.display = shown;
   graph_->markOutput(shown);
+  if (window) passes::addPresentPass(*graph_, shown, graph_->importFramebuffer("window", *window));
   if (auto compiled = graph_->compile(executor.limits()); !compiled)
     return std::unexpected(compiled.error());
   if (auto executed = graph_->execute(executor); !executed)

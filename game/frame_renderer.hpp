@@ -8,6 +8,7 @@
 
 #include "engine/anim/camera_pose.hpp"
 #include "engine/core/result.hpp"
+#include "engine/gpu/framebuffer.hpp"
 #include "engine/gpu/program.hpp"
 #include "engine/gpu/texture.hpp"
 #include "engine/graph/executor.hpp"
@@ -39,10 +40,12 @@ struct RenderedFrame {
 
 class FrameRenderer {
  public:
-  // Builds, compiles and executes the frame's graph on `executor`.
+  // Builds, compiles and executes the frame's graph on `executor`; with a
+  // `window`, the graph's present pass also puts the picture on it.
   core::Result<RenderedFrame> render(WalkScene& scene, const FrameView& view,
                                      passes::DeferredFrameSettings settings,
-                                     graph::Executor& executor);
+                                     graph::Executor& executor,
+                                     const gpu::Framebuffer* window = nullptr);
 
  private:
   scene::GpuMeshRegistry meshes_;

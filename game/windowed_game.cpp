@@ -1,62 +1,282 @@
 #include "game/windowed_game.hpp"
 
-#include <GLFW/glfw3.h>
-
 #include <chrono>
 #include <cstdio>
-#include <map>
 #include <optional>
 #include <thread>
 
 #include "engine/foveation/display_geometry.hpp"
 #include "engine/gpu/debug.hpp"
+#include "engine/gpu/framebuffer.hpp"
 #include "engine/gpu/window.hpp"
 #include "engine/scene/camera.hpp"
 #include "engine/scene/mesh_renderer.hpp"
 #include "engine/scene/transform.hpp"
-#include "game/camera_director.hpp"
 #include "game/cathedral_props.hpp"
-#include "game/collision_mesh.hpp"
 #include "game/dwell_objective.hpp"
 #include "game/frame_renderer.hpp"
 #include "game/gaze_input.hpp"
 #include "game/hud.hpp"
 #include "game/input_script.hpp"
+#include "game/player_start.hpp"
 #include "game/screenshot.hpp"
-#include "game/walk_scene.hpp"
-#include "game/walker.hpp"
+#include "game/walk_input.hpp"
+#include "game/walk_toggles.hpp"
 
 namespace fovea::game {
 namespace {
 
+namespace fs = std::filesystem;
+
 constexpr double kScriptedDtSec = 1.0 / 30.0;
-constexpr float kMouseLookRadPerPx = 0.003f;
-constexpr float kKeyLookRadPerSec = 1.5f;
 constexpr float kCandleReachM = 6.0f;
 
-passes::AoMode nextAoMode(passes::AoMode mode) {
-  switch (mode) {
-    case passes::AoMode::off: return passes::AoMode::full;
-    case passes::AoMode::full: return passes::AoMode::gaze;
-    case passes::AoMode::gaze: return passes::AoMode::off;
+// Scripted runs use a virtual clock: the same script, the same frames.
+struct GameClock {
+  bool scripted = false;
+  std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
+  double nowSec = 0.0;  // the frame's time, what the gaze device sees
+  double wallSec() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   }
-  return passes::AoMode::gaze;
+};
+
+// What the frame's script lines ask for besides keys.
+struct ScriptRequests {
+  bool quit = false;
+  std::vector<fs::path> screenshots, windowshots;
+};
+
+// The game in its window, one frame() at a time.
+class WindowedGame {
+ public:
+  WindowedGame(const WalkOptions& options, WalkScene& scene, InputScript* script, Player& player,
+               gpu::Window& window, Hud& hud, const foveation::DisplayGeometry& display,
+               GameClock& clock, GazeInput& gaze)
+      : options_(options),
+        scene_(scene),
+        script_(script),
+        player_(player),
+        window_(window),
+        hud_(hud),
+        display_(display),
+        clock_(clock),
+        gaze_(gaze),
+        input_(window, script),
+        executor_(window.info()),
+        props_(CathedralProps::find(scene.world)),
+        // 40 px at 720 rows (about 1.3° on the paper's display), scaled with the window.
+        objective_(props_.candles().size(),
+                   {.radiusPx = std::max(8.0, 40.0 * options.size.y / 720.0)}),
+        shown_(player.walker.pose()) {
+    toggles_.settings.ao.mode = options.ao;
+    toggles_.vsync = options.vsync;
+  }
+
+  // Runs one frame; false once the game is over.
+  core::Result<bool> frame();
+  void printSummary() const;
+
+ private:
+  ScriptRequests scriptRequests();
+  void move(const WalkActions& actions, double dtSec);
+  void lightCandlesUnderGaze(const FrameView& view, glm::dvec2 gazePx, double dtSec);
+  core::Result<void> saveScreenshots(const RenderedFrame& rendered, bool keyPressed,
+                                     std::vector<fs::path> paths);
+  void drawHud(const RenderedFrame& rendered, const foveation::DisplayGeometry& frameDisplay,
+               const gpu::Framebuffer& screen);
+  void updateTitle();
+
+  const WalkOptions& options_;
+  WalkScene& scene_;
+  InputScript* script_;
+  Player& player_;
+  gpu::Window& window_;
+  Hud& hud_;
+  const foveation::DisplayGeometry& display_;
+  GameClock& clock_;
+  GazeInput& gaze_;
+  WalkInputReader input_;
+  graph::Executor executor_;
+  FrameRenderer renderer_;
+  WalkToggles toggles_;
+  CathedralProps props_;
+  DwellObjective objective_;
+  anim::CameraPose shown_;  // the pose on screen
+  int frame_ = 0, rendered_ = 0, skipped_ = 0, screenshots_ = 0, minimisedUntil_ = 0;
+  std::size_t litSoFar_ = 0;
+  double previousSec_ = 0.0, previousWallSec_ = 0.0, meanSamples_ = 0.0;
+  double lastTitleSec_ = 0.0, titleFrames_ = 0.0, completedAt_ = -1.0;
+  bool screenshotNext_ = false;  // the HUD's button, taken on the next frame
+};
+
+ScriptRequests WindowedGame::scriptRequests() {
+  ScriptRequests requests;
+  if (!script_) return requests;
+  for (const ScriptCommand& command : script_->advance(frame_)) {
+    if (command.kind == ScriptCommand::Kind::quit) requests.quit = true;
+    if (command.kind == ScriptCommand::Kind::minimise) minimisedUntil_ = frame_ + command.frames;
+    if (command.kind == ScriptCommand::Kind::windowshot)
+      requests.windowshots.push_back(command.argument);
+    if (command.kind == ScriptCommand::Kind::screenshot)
+      requests.screenshots.push_back(command.argument);
+  }
+  return requests;
 }
 
-WalkView nextView(WalkView view) {
-  switch (view) {
-    case WalkView::final: return WalkView::ao;
-    case WalkView::ao: return WalkView::roi;
-    case WalkView::roi: return WalkView::samples;
-    case WalkView::samples: return WalkView::final;
-  }
-  return WalkView::final;
+void WindowedGame::move(const WalkActions& actions, double dtSec) {
+  CameraDirector& director = player_.director;
+  for (int camera : actions.cameras)
+    if (director.select(camera, clock_.nowSec, shown_))
+      std::printf("camera: %s\n", director.describe().c_str());
+  if (director.mode() == 0) player_.walker.update(actions.walk, dtSec, player_.collision);
+  shown_ = director.pose(clock_.nowSec, player_.walker.pose());
 }
 
-const NamedCamera* startCamera(const WalkScene& scene) {
-  for (const NamedCamera& camera : scene.cameras)
-    if (camera.name == scene.description.activeCamera) return &camera;
-  return scene.cameras.empty() ? nullptr : &scene.cameras.front();
+// Candles under the gaze for the dwell time light up.
+void WindowedGame::lightCandlesUnderGaze(const FrameView& view, glm::dvec2 gazePx, double dtSec) {
+  const float aspect = static_cast<float>(view.size.x) / static_cast<float>(view.size.y);
+  const glm::mat4 viewProjection =
+      scene::reversedZInfinitePerspective(view.verticalFovRad, aspect, view.nearM) *
+      glm::inverse(view.pose.world());
+  // Only candles within reach count: from the door the altar's six are a
+  // few pixels apart and one glance would light them all.
+  std::vector<std::optional<glm::dvec2>> onScreen;
+  for (const Candle& candle : props_.candles())
+    onScreen.push_back(glm::distance(candle.positionM, view.pose.position) <= kCandleReachM
+                           ? projectToWindow(candle.positionM, viewProjection, view.size)
+                           : std::nullopt);
+  for (std::size_t lit : objective_.update(onScreen, gazePx, gaze_.gaze().valid, dtSec)) {
+    props_.light(scene_.world, lit);
+    std::printf("lit %s (%zu of %zu)\n", props_.candles()[lit].name.c_str(), ++litSoFar_,
+                objective_.size());
+  }
+  if (objective_.size() > 0 && objective_.complete() && completedAt_ < 0.0) {
+    completedAt_ = clock_.nowSec;
+    std::printf("all %zu candles lit in %.1f s\n", objective_.size(), completedAt_);
+  }
+}
+
+// The rendered frame without the HUD: P or the HUD's button (numbered files
+// in --out), and the script's `screenshot` lines.
+core::Result<void> WindowedGame::saveScreenshots(const RenderedFrame& rendered, bool keyPressed,
+                                                 std::vector<fs::path> paths) {
+  if (keyPressed) {
+    char name[64];
+    std::snprintf(name, sizeof name, "fovea-walk-%03d.png", screenshots_);
+    paths.push_back((options_.out.empty() ? fs::current_path() : options_.out) / name);
+  }
+  for (const fs::path& path : paths) {
+    if (auto saved = saveDisplay(*rendered.display, path); !saved) return saved;
+    ++screenshots_;
+    std::printf("screenshot: %s (ao %s, view %s)\n", fs::absolute(path).c_str(),
+                passes::aoModeName(rendered.outputs.effectiveAo), walkViewName(toggles_.view));
+  }
+  return {};
+}
+
+// The HUD goes on top in the window only: after the timed graph and the screenshots.
+void WindowedGame::drawHud(const RenderedFrame& rendered,
+                           const foveation::DisplayGeometry& frameDisplay,
+                           const gpu::Framebuffer& screen) {
+  const glm::ivec2 size{screen.width(), screen.height()};
+  if (frame_ % 30 == 0) meanSamples_ = meanSamplesPerPixel(rendered, toggles_.settings.ao, size);
+  HudModel model;
+  const double wallNow = clock_.wallSec();
+  model.frameMs = 1000.0 * (wallNow - previousWallSec_);
+  previousWallSec_ = wallNow;
+  model.timings = &executor_.timings();
+  model.settings = &toggles_.settings;
+  model.effectiveAo = rendered.outputs.effectiveAo;
+  model.meanSamples = meanSamples_;
+  model.view = &toggles_.view;
+  model.showGaze = &toggles_.showGaze;
+  model.display = frameDisplay;
+  model.gazeSource = gaze_.describe();
+  model.gaze = gaze_.gaze();
+  model.adjustment = gaze_.adjustment();
+  model.camera = player_.director.describe();
+  model.candlesLit = objective_.litCount();
+  model.candles = objective_.size();
+  model.completedAtSec = completedAt_;
+  screen.bind();
+  hud_.draw(model);
+  if (model.screenshotRequested) screenshotNext_ = true;
+}
+
+void WindowedGame::updateTitle() {
+  ++titleFrames_;
+  const double elapsedSec = clock_.nowSec - lastTitleSec_;
+  if (elapsedSec < 0.5) return;
+  char title[256];
+  std::snprintf(title, sizeof title,
+                "fovea-walk  %.0f fps  GPU %.2f ms  AO %s  %s  gaze %s  candles %zu/%zu",
+                titleFrames_ / elapsedSec, executor_.timings().totalMs(),
+                passes::aoModeName(toggles_.settings.ao.mode), player_.director.describe().c_str(),
+                gaze_.gaze().valid ? "valid" : "lost", objective_.litCount(), objective_.size());
+  window_.setTitle(title);
+  lastTitleSec_ = clock_.nowSec;
+  titleFrames_ = 0.0;
+}
+
+core::Result<bool> WindowedGame::frame() {
+  window_.pollEvents();
+  clock_.nowSec = clock_.scripted ? frame_ * kScriptedDtSec : clock_.wallSec();
+  const double dt = clock_.nowSec - previousSec_;
+  previousSec_ = clock_.nowSec;
+  const ScriptRequests requests = scriptRequests();
+  const WalkActions actions = input_.read(dt);
+  applyToggles(actions, toggles_, hud_, window_);
+  const bool quit = requests.quit || actions.quit;
+  const bool screenshot = actions.screenshot || screenshotNext_;
+  screenshotNext_ = false;
+  move(actions, dt);
+  props_.animate(scene_.world, clock_.nowSec);
+  scene::updateWorldTransforms(scene_.world);
+  scene::updateWorldBounds(scene_.world);
+
+  // A scripted minimise stands in for the 0 × 0 framebuffer of an iconified
+  // window (Xvfb has no window manager to iconify with).
+  const glm::ivec2 size = frame_ < minimisedUntil_ ? glm::ivec2(0) : window_.drawableSize();
+  if (size.x <= 0 || size.y <= 0) {  // minimised: nothing to draw into
+    ++skipped_;
+    ++frame_;
+    if (!quit) std::this_thread::sleep_for(std::chrono::milliseconds(16));
+    return !quit;
+  }
+  const foveation::DisplayGeometry frameDisplay = display_.withRenderSize(size);
+  toggles_.settings.gaze = gaze_.update(clock_.nowSec, frameDisplay);
+  const FrameView view{.pose = shown_,
+                       .verticalFovRad = player_.lens.verticalFovRad,
+                       .nearM = player_.lens.nearM,
+                       .size = size,
+                       .view = toggles_.view,
+                       .showGaze = toggles_.showGaze};
+  lightCandlesUnderGaze(view, toggles_.settings.gaze.gazePx, dt);
+
+  const gpu::Framebuffer screen = gpu::Framebuffer::defaultFramebuffer(size.x, size.y);
+  auto rendered = renderer_.render(scene_, view, toggles_.settings, executor_, &screen);
+  if (!rendered) return core::fail("frame ", frame_, ": ", rendered.error().message);
+  if (auto saved = saveScreenshots(*rendered, screenshot, requests.screenshots); !saved)
+    return std::unexpected(saved.error());
+  drawHud(*rendered, frameDisplay, screen);
+  for (const fs::path& path : requests.windowshots) {
+    if (auto saved = saveFramebuffer(screen, path); !saved) return std::unexpected(saved.error());
+    std::printf("windowshot: %s (with the HUD)\n", fs::absolute(path).c_str());
+  }
+  window_.swapBuffers();
+  ++rendered_;
+  ++frame_;
+  updateTitle();
+  return !quit && !(options_.frames > 0 && frame_ >= options_.frames);
+}
+
+void WindowedGame::printSummary() const {
+  std::printf(
+      "fovea-walk: %d frames rendered, %d skipped (0x0 framebuffer), %d screenshots, "
+      "candles %zu/%zu, GL errors %llu\n",
+      rendered_, skipped_, screenshots_, objective_.litCount(), objective_.size(),
+      static_cast<unsigned long long>(gpu::debugErrorCount()));
 }
 
 }  // namespace
@@ -70,36 +290,8 @@ core::Result<void> runWindowedGame(const WalkOptions& options) {
     if (!commands) return std::unexpected(commands.error());
     script.emplace(std::move(*commands));
   }
-
-  const NamedCamera* lens = startCamera(scene);
-  NamedCamera fallback{"origin", {glm::vec3(0, 1.7f, 0), glm::quat(1, 0, 0, 0)}};
-  if (!lens) lens = &fallback;
-  CollisionMesh collision = CollisionMesh::fromWorld(scene.world, scene.assets);
-  Walker walker = Walker::fromPose(lens->pose);
-  if (auto settled = walker.settle(collision); !settled)
-    return core::fail("camera \"", lens->name, "\": ", settled.error().message);
-  CameraDirector director(scene.paths);
-  if (options.camera) {
-    bool found = false;
-    for (std::size_t i = 0; i < scene.paths.size() && !found; ++i)
-      if (scene.paths[i].name() == *options.camera) {
-        director.cut(static_cast<int>(i) + 1, 0.0);  // from its beginning, nothing to blend from
-        found = true;
-      }
-    for (const NamedCamera& camera : scene.cameras)
-      if (!found && camera.name == *options.camera) {
-        walker = Walker::fromPose(camera.pose);
-        if (auto settled = walker.settle(collision); !settled)
-          return core::fail("camera \"", camera.name, "\": ", settled.error().message);
-        found = true;
-      }
-    if (!found) return core::fail("--camera: no camera path or camera \"", *options.camera, "\"");
-  }
-  CathedralProps props = CathedralProps::find(scene.world);
-  // 40 px at 720 rows (about 1.3° on the paper's display), scaled with the window.
-  DwellObjective objective(props.candles().size(),
-                           {.radiusPx = std::max(8.0, 40.0 * options.size.y / 720.0)});
-  std::size_t litSoFar = 0;
+  auto player = startPlayer(scene, options.camera);
+  if (!player) return std::unexpected(player.error());
 
   auto window = gpu::Window::create({.title = "fovea-walk",
                                      .size = options.size,
@@ -113,233 +305,27 @@ core::Result<void> runWindowedGame(const WalkOptions& options) {
   if (options.fullscreen) win.toggleFullscreen();
   auto hud = Hud::create(win.handle());
   if (!hud) return std::unexpected(hud.error());
-  bool vsync = options.vsync;
 
   const auto& d = scene.description.display;
   auto display = foveation::DisplayGeometry::make(
       d.widthCm, d.heightCm, d.distanceCm, d.resolutionPx,
       win.drawableSize().x > 0 ? win.drawableSize() : options.size, "the scene's display");
   if (!display) return std::unexpected(display.error());
-  // Scripted runs use a virtual clock: the same script, the same frames.
-  const auto started = std::chrono::steady_clock::now();
-  double nowSec = 0.0;
-  auto steadyNow = [started] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  };
-  auto gazeInput = GazeInput::open(
-      options.gaze, *display, [&nowSec] { return nowSec; },
+  GameClock clock{.scripted = script.has_value()};
+  auto gaze = GazeInput::open(
+      options.gaze, *display, [&clock] { return clock.nowSec; },
       [&win]() -> std::optional<glm::dvec2> { return win.cursorPosition(); });
-  if (!gazeInput) return std::unexpected(gazeInput.error());
+  if (!gaze) return std::unexpected(gaze.error());
 
-  graph::Executor executor(win.info());
-  FrameRenderer renderer;
-  passes::DeferredFrameSettings settings;
-  settings.ao.mode = options.ao;
-  WalkView view = WalkView::final;
-  bool showGaze = false;
-  std::map<int, bool> wasDown;
-  auto keyDown = [&](int key) { return win.keyDown(key) || (script && script->keyDown(key)); };
-  auto pressed = [&](int key) {
-    const bool down = keyDown(key);
-    const bool edge = down && !wasDown[key];
-    wasDown[key] = down;
-    return edge;
-  };
-  std::optional<glm::dvec2> lastCursor;
-  int frame = 0, rendered = 0, skipped = 0, screenshots = 0, minimisedUntil = 0;
-  double lastTitleSec = 0.0, titleFrames = 0.0, completedAt = -1.0;
-  double previousSec = 0.0, previousWallSec = 0.0, meanSamples = 0.0;
-  bool screenshotNext = false;
-  anim::CameraPose shown = walker.pose();
+  WindowedGame game(options, scene, script ? &*script : nullptr, *player, win, **hud, *display,
+                    clock, *gaze);
   std::printf("%s", kWalkHelp);
-
   while (!win.shouldClose()) {
-    win.pollEvents();
-    nowSec = script ? frame * kScriptedDtSec : steadyNow();
-    const double dt = nowSec - previousSec;
-    previousSec = nowSec;
-    std::vector<ScriptCommand> due = script ? script->advance(frame) : std::vector<ScriptCommand>{};
-    bool quit = false, screenshot = false;
-    std::vector<std::string> screenshotPaths, windowshotPaths;
-    for (const ScriptCommand& command : due) {
-      if (command.kind == ScriptCommand::Kind::quit) quit = true;
-      if (command.kind == ScriptCommand::Kind::minimise) minimisedUntil = frame + command.frames;
-      if (command.kind == ScriptCommand::Kind::windowshot)
-        windowshotPaths.push_back(command.argument);
-      if (command.kind == ScriptCommand::Kind::screenshot)
-        screenshotPaths.push_back(command.argument);
-    }
-
-    // Toggles, on the key's press.
-    if (pressed(GLFW_KEY_ESCAPE)) quit = true;
-    if (pressed(GLFW_KEY_H)) {
-      (*hud)->toggleHelp();
-      std::printf("%s", kWalkHelp);
-    }
-    if (pressed(GLFW_KEY_TAB)) (*hud)->toggleVisible();
-    if (pressed(GLFW_KEY_M)) settings.ao.mode = nextAoMode(settings.ao.mode);
-    if (pressed(GLFW_KEY_B))
-      settings.ao.mode =
-          settings.ao.mode == passes::AoMode::gaze ? passes::AoMode::full : passes::AoMode::gaze;
-    if (pressed(GLFW_KEY_V)) view = nextView(view);
-    if (pressed(GLFW_KEY_G)) showGaze = !showGaze;
-    if (pressed(GLFW_KEY_F11)) win.toggleFullscreen();
-    if (pressed(GLFW_KEY_F9)) win.setVsync(vsync = !vsync);
-    if (pressed(GLFW_KEY_P) || screenshotNext) screenshot = true;
-    screenshotNext = false;
-    auto& foveation = settings.ao.foveation;
-    if (pressed(GLFW_KEY_LEFT_BRACKET) && foveation.maxSamples > foveation.minSamples)
-      --foveation.maxSamples;
-    if (pressed(GLFW_KEY_RIGHT_BRACKET) && foveation.maxSamples < 64) ++foveation.maxSamples;
-    for (int digit = 0; digit <= 9; ++digit)
-      if (pressed(GLFW_KEY_0 + digit) && director.select(digit, nowSec, shown))
-        std::printf("camera: %s\n", director.describe().c_str());
-
-    // Walking and looking.
-    WalkInput input;
-    input.move.y = (keyDown(GLFW_KEY_W) || keyDown(GLFW_KEY_UP) ? 1.0f : 0.0f) -
-                   (keyDown(GLFW_KEY_S) || keyDown(GLFW_KEY_DOWN) ? 1.0f : 0.0f);
-    input.move.x = (keyDown(GLFW_KEY_D) || keyDown(GLFW_KEY_RIGHT) ? 1.0f : 0.0f) -
-                   (keyDown(GLFW_KEY_A) || keyDown(GLFW_KEY_LEFT) ? 1.0f : 0.0f);
-    input.run = keyDown(GLFW_KEY_LEFT_SHIFT) || keyDown(GLFW_KEY_RIGHT_SHIFT);
-    const float keyTurn = kKeyLookRadPerSec * static_cast<float>(std::min(dt, 0.1));
-    input.yawDeltaRad =
-        ((keyDown(GLFW_KEY_J) ? 1.0f : 0.0f) - (keyDown(GLFW_KEY_L) ? 1.0f : 0.0f)) * keyTurn;
-    input.pitchDeltaRad =
-        ((keyDown(GLFW_KEY_I) ? 1.0f : 0.0f) - (keyDown(GLFW_KEY_K) ? 1.0f : 0.0f)) * keyTurn;
-    const auto cursor = win.cursorPosition();
-    if (win.mouseButtonDown(GLFW_MOUSE_BUTTON_RIGHT) && cursor && lastCursor) {
-      input.yawDeltaRad -= static_cast<float>(cursor->x - lastCursor->x) * kMouseLookRadPerPx;
-      input.pitchDeltaRad -= static_cast<float>(cursor->y - lastCursor->y) * kMouseLookRadPerPx;
-    }
-    lastCursor = cursor;
-    if (director.mode() == 0) walker.update(input, dt, collision);
-    shown = director.pose(nowSec, walker.pose());
-
-    props.animate(scene.world, nowSec);
-    scene::updateWorldTransforms(scene.world);
-    scene::updateWorldBounds(scene.world);
-
-    // A scripted minimise stands in for the 0 × 0 framebuffer of an iconified
-    // window (Xvfb has no window manager to iconify with).
-    const glm::ivec2 size = frame < minimisedUntil ? glm::ivec2(0) : win.drawableSize();
-    if (size.x <= 0 || size.y <= 0) {  // minimised: nothing to draw into
-      ++skipped;
-      ++frame;
-      if (quit) break;
-      std::this_thread::sleep_for(std::chrono::milliseconds(16));
-      continue;
-    }
-    const foveation::DisplayGeometry frameDisplay = display->withRenderSize(size);
-    settings.gaze = gazeInput->update(nowSec, frameDisplay);
-
-    FrameView frameView;
-    frameView.pose = shown;
-    frameView.size = size;
-    frameView.verticalFovRad = lens->verticalFovRad;
-    frameView.nearM = lens->nearM;
-    frameView.view = view;
-    frameView.showGaze = showGaze;
-
-    // The objective: candles under the gaze for the dwell time light up.
-    const float aspect = static_cast<float>(size.x) / static_cast<float>(size.y);
-    const glm::mat4 viewProjection =
-        scene::reversedZInfinitePerspective(frameView.verticalFovRad, aspect, frameView.nearM) *
-        glm::inverse(shown.world());
-    // Only candles within reach count: from the door the altar's six are a
-    // few pixels apart and one glance would light them all.
-    std::vector<std::optional<glm::dvec2>> onScreen;
-    for (const Candle& candle : props.candles())
-      onScreen.push_back(glm::distance(candle.positionM, shown.position) <= kCandleReachM
-                             ? projectToWindow(candle.positionM, viewProjection, size)
-                             : std::nullopt);
-    for (std::size_t lit :
-         objective.update(onScreen, settings.gaze.gazePx, gazeInput->gaze().valid, dt)) {
-      props.light(scene.world, lit);
-      std::printf("lit %s (%zu of %zu)\n", props.candles()[lit].name.c_str(), ++litSoFar,
-                  objective.size());
-    }
-    if (objective.size() > 0 && objective.complete() && completedAt < 0.0) {
-      completedAt = nowSec;
-      std::printf("all %zu candles lit in %.1f s\n", objective.size(), completedAt);
-    }
-
-    auto rendering = renderer.render(scene, frameView, settings, executor);
-    if (!rendering) return core::fail("frame ", frame, ": ", rendering.error().message);
-    const gpu::Texture2D* picture = rendering->display;
-    const gpu::Framebuffer& source = executor.framebuffer({picture}, nullptr);
-    glBlitNamedFramebuffer(source.id(), 0, 0, 0, picture->width(), picture->height(), 0, 0, size.x,
-                           size.y, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    if (screenshot) {
-      char name[64];
-      std::snprintf(name, sizeof name, "fovea-walk-%03d.png", screenshots);
-      screenshotPaths.push_back(
-          (options.out.empty() ? std::filesystem::current_path() : options.out) / name);
-    }
-    for (const std::string& path : screenshotPaths) {
-      if (auto saved = saveDisplay(*picture, path); !saved) return saved;
-      ++screenshots;
-      std::printf("screenshot: %s (ao %s, view %s)\n", std::filesystem::absolute(path).c_str(),
-                  passes::aoModeName(rendering->outputs.effectiveAo), walkViewName(view));
-    }
-    // The HUD goes on top in the window only: after the timed graph and the screenshots.
-    if (frame % 30 == 0) meanSamples = meanSamplesPerPixel(*rendering, settings.ao, size);
-    HudModel model;
-    const double wallNow = steadyNow();
-    model.frameMs = 1000.0 * (wallNow - previousWallSec);
-    previousWallSec = wallNow;
-    model.timings = &executor.timings();
-    model.settings = &settings;
-    model.effectiveAo = rendering->outputs.effectiveAo;
-    model.meanSamples = meanSamples;
-    model.view = &view;
-    model.showGaze = &showGaze;
-    model.display = frameDisplay;
-    model.gazeSource = gazeInput->describe();
-    model.gaze = gazeInput->gaze();
-    model.adjustment = gazeInput->adjustment();
-    model.camera = director.describe();
-    model.candlesLit = objective.litCount();
-    model.candles = objective.size();
-    model.completedAtSec = completedAt;
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    glViewport(0, 0, size.x, size.y);
-    (*hud)->draw(model);
-    if (model.screenshotRequested) screenshotNext = true;
-    for (const std::string& path : windowshotPaths) {
-      image::Image8 shot{size.x, size.y, 4,
-                         std::vector<std::uint8_t>(static_cast<std::size_t>(size.x) * size.y * 4)};
-      glNamedFramebufferReadBuffer(0, GL_BACK);
-      glReadPixels(0, 0, size.x, size.y, GL_RGBA, GL_UNSIGNED_BYTE, shot.pixels.data());
-      image::flipRows(shot.pixels, size.x, size.y, 4);
-      if (auto saved = image::writeImage(path, shot); !saved) return saved;
-      std::printf("windowshot: %s (with the HUD)\n", std::filesystem::absolute(path).c_str());
-    }
-    win.swapBuffers();
-    ++rendered;
-    ++frame;
-    ++titleFrames;
-
-    if (nowSec - lastTitleSec >= 0.5) {
-      const gpu::FrameTimings& timings = executor.timings();
-      char title[256];
-      std::snprintf(title, sizeof title,
-                    "fovea-walk  %.0f fps  GPU %.2f ms  AO %s  %s  gaze %s  candles %zu/%zu",
-                    titleFrames / (nowSec - lastTitleSec), timings.totalMs(),
-                    passes::aoModeName(settings.ao.mode), director.describe().c_str(),
-                    gazeInput->gaze().valid ? "valid" : "lost", objective.litCount(),
-                    objective.size());
-      glfwSetWindowTitle(win.handle(), title);
-      lastTitleSec = nowSec;
-      titleFrames = 0.0;
-    }
-    if (quit || (options.frames > 0 && frame >= options.frames)) break;
+    auto more = game.frame();
+    if (!more) return std::unexpected(more.error());
+    if (!*more) break;
   }
-  std::printf(
-      "fovea-walk: %d frames rendered, %d skipped (0x0 framebuffer), %d screenshots, "
-      "candles %zu/%zu, GL errors %llu\n",
-      rendered, skipped, screenshots, objective.litCount(), objective.size(),
-      static_cast<unsigned long long>(gpu::debugErrorCount()));
+  game.printSummary();
   return {};
 }
 
