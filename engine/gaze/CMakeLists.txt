@@ -5,7 +5,6 @@ target_sources(fovea_engine PRIVATE
   device_spec.cpp
   fovea_widening.cpp
   gaze_filter.cpp
-  gaze_system.cpp
   gaze_sample.cpp
   gaze_tracker.cpp
   ivt_classifier.cpp
