@@ -1,4 +1,3 @@
-# ecs: World, generational entities, sparse-set storage, views, phases.
+# ecs: World, generational entities, sparse-set storage, views, resources.
 target_sources(fovea_engine PRIVATE
-  world.cpp
-  schedule.cpp)
+  world.cpp)

@@ -1,8 +1,7 @@
 #pragma once
-// World: entities, their components (one sparse set per type), singleton
-// resources (the filtered gaze, the active camera, settings) and the systems
-// of a frame. Not thread-safe; the gaze thread hands samples over through its
-// own queue and a gaze-phase system moves them into a resource.
+// World: entities, their components (one sparse set per type) and singleton
+// resources (the active camera, settings). Not thread-safe; the gaze thread
+// hands samples over through its own queue, which the frame drains.
 //
 // Inside a view loop, destroy/emplace/remove are deferred to the end of the
 // outermost loop: the entity stays alive and components stay as they were
@@ -12,13 +11,11 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
-#include <string>
 #include <utility>
 #include <vector>
 
 #include "engine/ecs/deferred_changes.hpp"
 #include "engine/ecs/entity.hpp"
-#include "engine/ecs/schedule.hpp"
 #include "engine/ecs/sparse_set.hpp"
 #include "engine/ecs/type_id.hpp"
 #include "engine/ecs/view.hpp"
@@ -131,13 +128,6 @@ class World {
     if (id < resources_.size()) resources_[id].reset();
   }
 
-  void addSystem(Phase phase, std::string name, SystemFunction system) {
-    schedule_.add(phase, std::move(name), std::move(system));
-  }
-  void runSystems(double dtSec) { schedule_.run(*this, dtSec); }
-  void runPhase(Phase phase, double dtSec) { schedule_.runPhase(phase, *this, dtSec); }
-  const Schedule& schedule() const { return schedule_; }
-
   // True while a view loop runs (structural changes are being deferred).
   bool iterating() const { return changes_.iterating(); }
   std::size_t pendingChangeCount() const { return changes_.pendingCount(); }
@@ -195,7 +185,6 @@ class World {
   std::vector<std::unique_ptr<SparseSetBase>> sets_;
   std::vector<std::unique_ptr<ResourceBase>> resources_;
   DeferredChanges changes_;
-  Schedule schedule_;
 };
 
 }  // namespace fovea::ecs

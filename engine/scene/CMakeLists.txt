@@ -5,7 +5,6 @@ target_sources(fovea_engine PRIVATE
   material.cpp
   mesh_data.cpp
   mesh_renderer.cpp
-  scene_systems.cpp
   transform.cpp
   gltf_accessor.cpp
   gltf_import.cpp
