@@ -16,7 +16,7 @@ const char* walkViewName(WalkView view) {
   return "?";
 }
 
-core::Result<RenderedFrame> FrameRenderer::render(WalkScene& scene, const FrameView& view,
+core::Result<RenderedFrame> FrameRenderer::render(scene::LoadedScene& scene, const FrameView& view,
                                                   passes::DeferredFrameSettings settings,
                                                   graph::Executor& executor) {
   if (view.size.x <= 0 || view.size.y <= 0)
@@ -26,8 +26,8 @@ core::Result<RenderedFrame> FrameRenderer::render(WalkScene& scene, const FrameV
   const glm::mat4 projection =
       scene::reversedZInfinitePerspective(view.verticalFovRad, aspect, view.nearM);
   const passes::SceneLights lights = passes::collectSceneLights(scene.world, viewMatrix);
-  settings.gbuffer.useTextures = scene.description.features.textured;
-  settings.lighting.specular = scene.description.features.specular;
+  settings.gbuffer.useTextures = scene.textured;
+  settings.lighting.specular = scene.specular;
   // The foveation views show the gaze budget; outside gaze mode they show the AO.
   const bool gaze = settings.ao.mode == passes::AoMode::gaze;
   if (view.view == WalkView::ao || (!gaze && view.view != WalkView::final))

@@ -40,7 +40,7 @@ struct RenderedFrame {
 class FrameRenderer {
  public:
   // Builds, compiles and executes the frame's graph on `executor`.
-  core::Result<RenderedFrame> render(WalkScene& scene, const FrameView& view,
+  core::Result<RenderedFrame> render(scene::LoadedScene& scene, const FrameView& view,
                                      passes::DeferredFrameSettings settings,
                                      graph::Executor& executor);
 

@@ -21,13 +21,13 @@ namespace fovea::game {
 namespace fs = std::filesystem;
 
 core::Result<void> runHeadlessTour(const WalkOptions& options) {
-  WalkScene scene;
+  scene::LoadedScene scene;
   if (auto loaded = loadWalkScene(options.scene, options.buildDir, scene); !loaded) return loaded;
   auto found = anim::findCameraPath(scene.paths, *options.camera);
   if (!found) return core::fail("--camera: ", found.error().message);
   const anim::CameraPath& path = **found;
 
-  const auto& d = scene.description.display;
+  const auto& d = scene.display;
   auto display = foveation::DisplayGeometry::make(
       d.widthCm, d.heightCm, d.distanceCm, d.resolutionPx, options.size, "the scene's display");
   if (!display) return std::unexpected(display.error());
@@ -55,7 +55,8 @@ core::Result<void> runHeadlessTour(const WalkOptions& options) {
   CathedralProps props = CathedralProps::find(scene.world);
   for (std::size_t i = 0; i < props.candles().size(); ++i) props.light(scene.world, i);
 
-  const NamedCamera* lens = scene.cameras.empty() ? nullptr : &scene.cameras.front();
+  const std::vector<NamedCamera> cameras = namedCameras(scene);
+  const NamedCamera* lens = cameras.empty() ? nullptr : &cameras.front();
   std::vector<TourRow> rows;
   std::vector<std::size_t> rowOfExecutedFrame[2];  // [mode] executor frame − 1 → row
   auto collectTimings = [&](int slot, const graph::Executor& executor) {
@@ -116,9 +117,8 @@ core::Result<void> runHeadlessTour(const WalkOptions& options) {
   std::snprintf(header, sizeof header,
                 "fovea-walk headless tour: scene \"%s\", camera path \"%s\" (%.1f m, %.1f s), "
                 "%d frames at %dx%d, gaze %s",
-                scene.description.name.c_str(), path.name().c_str(), path.lengthM(),
-                path.durationSec(), options.frames, options.size.x, options.size.y,
-                gazeInput->describe().c_str());
+                scene.name.c_str(), path.name().c_str(), path.lengthM(), path.durationSec(),
+                options.frames, options.size.x, options.size.y, gazeInput->describe().c_str());
   const std::string text = describeSummary(summary, header);
   const fs::path summaryFile = options.out / "summary.txt";
   if (auto ok = core::writeFileAtomic(summaryFile, text); !ok) return ok;

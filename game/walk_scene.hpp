@@ -1,18 +1,18 @@
 #pragma once
-// The walkthrough's scene: a scene description instantiated into a World,
-// with its cameras and its camera paths ready to play. Closed paths (last
-// key where the first is) loop at constant speed, e.g. an orbit.
+// The walkthrough's scene: the engine's loaded scene
+// (engine/scene/scene_file.hpp) from a scene description, and its cameras as
+// the poses the walker and the camera director start from.
 #include <filesystem>
 #include <string>
 #include <vector>
 
-#include "engine/anim/camera_path.hpp"
+#include "engine/anim/camera_pose.hpp"
 #include "engine/core/result.hpp"
-#include "engine/ecs/world.hpp"
-#include "engine/scene/scene_assets.hpp"
-#include "engine/scene/scene_description.hpp"
+#include "engine/scene/scene_file.hpp"
 
 namespace fovea::game {
+
+using scene::defaultBuildDir;
 
 struct NamedCamera {
   std::string name;
@@ -21,19 +21,13 @@ struct NamedCamera {
   float nearM = 0.05f;
 };
 
-struct WalkScene {
-  ecs::World world;
-  scene::SceneAssets assets;
-  scene::SceneDescription description;
-  std::vector<NamedCamera> cameras;
-  std::vector<anim::CameraPath> paths;
-};
-
-// The build tree holding generated assets: the folder above the one this
-// executable lives in (<build>/game/fovea-walk).
-std::filesystem::path defaultBuildDir();
-
+// A scene description (.json) only: the walkthrough plays its cameras and
+// camera paths.
 core::Result<void> loadWalkScene(const std::filesystem::path& file,
-                                 const std::filesystem::path& buildDir, WalkScene& out);
+                                 const std::filesystem::path& buildDir, scene::LoadedScene& out);
+
+// The scene's cameras in its order. A scene file's cameras are roots, so
+// their Transform is their pose.
+std::vector<NamedCamera> namedCameras(const scene::LoadedScene& scene);
 
 }  // namespace fovea::game

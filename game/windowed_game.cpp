@@ -53,16 +53,18 @@ WalkView nextView(WalkView view) {
   return WalkView::final;
 }
 
-const NamedCamera* startCamera(const WalkScene& scene) {
-  for (const NamedCamera& camera : scene.cameras)
-    if (camera.name == scene.description.activeCamera) return &camera;
-  return scene.cameras.empty() ? nullptr : &scene.cameras.front();
+// The scene's active camera, else its first.
+const NamedCamera* startCamera(scene::LoadedScene& scene, const std::vector<NamedCamera>& cameras) {
+  if (const auto* active = scene.world.tryResource<scene::ActiveCamera>())
+    for (std::size_t i = 0; i < cameras.size(); ++i)
+      if (scene.cameras[i] == active->entity) return &cameras[i];
+  return cameras.empty() ? nullptr : &cameras.front();
 }
 
 }  // namespace
 
 core::Result<void> runWindowedGame(const WalkOptions& options) {
-  WalkScene scene;
+  scene::LoadedScene scene;
   if (auto loaded = loadWalkScene(options.scene, options.buildDir, scene); !loaded) return loaded;
   std::optional<InputScript> script;
   if (options.script) {
@@ -71,7 +73,8 @@ core::Result<void> runWindowedGame(const WalkOptions& options) {
     script.emplace(std::move(*commands));
   }
 
-  const NamedCamera* lens = startCamera(scene);
+  const std::vector<NamedCamera> cameras = namedCameras(scene);
+  const NamedCamera* lens = startCamera(scene, cameras);
   NamedCamera fallback{"origin", {glm::vec3(0, 1.7f, 0), glm::quat(1, 0, 0, 0)}};
   if (!lens) lens = &fallback;
   CollisionMesh collision = CollisionMesh::fromWorld(scene.world, scene.assets);
@@ -86,7 +89,7 @@ core::Result<void> runWindowedGame(const WalkOptions& options) {
         director.cut(static_cast<int>(i) + 1, 0.0);  // from its beginning, nothing to blend from
         found = true;
       }
-    for (const NamedCamera& camera : scene.cameras)
+    for (const NamedCamera& camera : cameras)
       if (!found && camera.name == *options.camera) {
         walker = Walker::fromPose(camera.pose);
         if (auto settled = walker.settle(collision); !settled)
@@ -115,7 +118,7 @@ core::Result<void> runWindowedGame(const WalkOptions& options) {
   if (!hud) return std::unexpected(hud.error());
   bool vsync = options.vsync;
 
-  const auto& d = scene.description.display;
+  const auto& d = scene.display;
   auto display = foveation::DisplayGeometry::make(
       d.widthCm, d.heightCm, d.distanceCm, d.resolutionPx,
       win.drawableSize().x > 0 ? win.drawableSize() : options.size, "the scene's display");

@@ -1,4 +1,5 @@
-# scene: components, CPU meshes, glTF import, scene description files.
+# scene: components, CPU meshes, glTF import, scene description files and
+# loading a scene file for a program.
 target_sources(fovea_engine PRIVATE
   aabb.cpp
   camera.cpp
@@ -13,6 +14,7 @@ target_sources(fovea_engine PRIVATE
   gltf_material.cpp
   gltf_primitive.cpp
   scene_description.cpp
+  scene_file.cpp
   scene_instantiate.cpp
   scene_json.cpp)
 # Debian's libtinygltf is a shared library with the implementation (and stb
@@ -21,3 +23,8 @@ target_link_libraries(fovea_engine PRIVATE TinyGLTF::TinyGLTF)
 
 # The .glb writer (another module owner) adds its sources here.
 include(${CMAKE_CURRENT_LIST_DIR}/gltf_export.cmake OPTIONAL)
+
+# What ${source} stands for in scene files (one source file, so that the
+# rest of the engine's objects do not depend on where the checkout lies).
+set_property(SOURCE scene_description.cpp TARGET_DIRECTORY fovea_engine APPEND PROPERTY
+  COMPILE_DEFINITIONS FOVEA_SCENE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

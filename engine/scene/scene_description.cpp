@@ -293,7 +293,11 @@ core::Result<SceneDescription> parseSceneDescription(std::string_view json,
     return std::unexpected(k.error());
 
   SceneDescription scene;
-  const std::filesystem::path sceneDir = file.parent_path();
+  // Absolute, so that a file named without a folder ("cathedral.json") still
+  // has one for ${scene_dir}.
+  std::error_code noCurrentDir;
+  std::filesystem::path sceneDir = std::filesystem::absolute(file, noCurrentDir).parent_path();
+  if (noCurrentDir) sceneDir = file.parent_path();
   std::optional<std::string> s;
   FOVEA_TRY_ASSIGN(s, o.string("name"));
   scene.name = s.value_or(file.stem().string());
@@ -348,11 +352,13 @@ core::Result<SceneDescription> parseSceneDescription(std::string_view json,
   return scene;
 }
 
+std::filesystem::path sourceDir() { return FOVEA_SCENE_SOURCE_DIR; }
+
 core::Result<SceneDescription> loadSceneDescription(const std::filesystem::path& file,
-                                                    const ScenePlaceholders& placeholders) {
+                                                    const std::filesystem::path& buildDir) {
   auto text = core::readTextFile(file);
   if (!text) return std::unexpected(text.error());
-  return parseSceneDescription(*text, file, placeholders);
+  return parseSceneDescription(*text, file, {buildDir, sourceDir()});
 }
 
 core::Result<void> checkSceneFilesExist(const SceneDescription& scene,

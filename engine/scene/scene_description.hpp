@@ -18,7 +18,10 @@
 
 namespace fovea::scene {
 
-// What ${build} and ${source} stand for in file names.
+// What ${build} and ${source} stand for in file names (${scene_dir} is the
+// scene file's folder). Programs do not fill this in: loadSceneDescription
+// (and loadScene, engine/scene/scene_file.hpp) does; tests parsing JSON from
+// memory give their own.
 struct ScenePlaceholders {
   std::filesystem::path buildDir;
   std::filesystem::path sourceDir;
@@ -85,11 +88,19 @@ struct SceneDescription {
   SceneFeatures features;
 };
 
+// `file` names the JSON in messages; its folder (made absolute) is ${scene_dir}
+// and the base of relative file names.
 core::Result<SceneDescription> parseSceneDescription(std::string_view json,
                                                      const std::filesystem::path& file,
                                                      const ScenePlaceholders& placeholders);
+// Reads and parses `file` with every placeholder set: ${build} = `buildDir`,
+// ${source} = the repository fovea was built from, ${scene_dir} = the file's
+// folder.
 core::Result<SceneDescription> loadSceneDescription(const std::filesystem::path& file,
-                                                    const ScenePlaceholders& placeholders);
+                                                    const std::filesystem::path& buildDir);
+
+// The repository fovea was built from (what ${source} stands for).
+std::filesystem::path sourceDir();
 
 // Expands ${build}, ${source} and ${scene_dir}; a relative result is taken
 // relative to `sceneDir`. An unknown ${name} is an error.

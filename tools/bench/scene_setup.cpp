@@ -5,17 +5,14 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "engine/gpu/shader_source.hpp"
 #include "engine/scene/aabb.hpp"
 #include "engine/scene/camera.hpp"
-#include "engine/scene/gltf_import.hpp"
 #include "engine/scene/mesh_renderer.hpp"
-#include "engine/scene/scene_instantiate.hpp"
 #include "engine/scene/transform.hpp"
 
 namespace fovea::tools {
 namespace {
-namespace fs = std::filesystem;
+
 scene::Aabb sceneBounds(ecs::World& world) {
   scene::Aabb bounds;
   world.view<scene::MeshRenderer>().each(
@@ -52,43 +49,6 @@ core::Result<int> wholeNumberOption(const cli::Args& args, const std::string& na
     return core::fail("--", name, ": expected a whole number from 1 to 1048576, found \"", *text,
                       "\"");
   return static_cast<int>(*n);
-}
-
-fs::path defaultBuildDir() {
-  std::error_code error;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", error);
-  return error ? fs::current_path() : exe.parent_path().parent_path();
-}
-
-core::Result<void> loadScene(const fs::path& file, const fs::path& buildDir, LoadedScene& out) {
-  if (!fs::exists(file)) return core::fail("--scene: ", file.string(), " does not exist");
-  const std::string extension = file.extension().string();
-  if (extension == ".json") {
-    const scene::ScenePlaceholders placeholders{buildDir, gpu::shaderRoot().parent_path()};
-    auto description = scene::loadSceneDescription(file, placeholders);
-    if (!description) return std::unexpected(description.error());
-    auto instantiated = scene::instantiateScene(*description, file, out.world, out.assets);
-    if (!instantiated) return std::unexpected(instantiated.error());
-    out.cameras = instantiated->cameras;
-    out.textured = description->features.textured;
-    out.specular = description->features.specular;
-    out.name = description->name;
-    out.display = description->display;
-    out.defaultGazePx = description->defaultGazePx;
-  } else if (extension == ".gltf" || extension == ".glb") {
-    auto imported = scene::importGltf(file, out.world, out.assets);
-    if (!imported) return std::unexpected(imported.error());
-    out.world.view<scene::Camera>().each(
-        [&](ecs::Entity e, const scene::Camera&) { out.cameras.push_back(e); });
-    out.bareGltf = true;
-    out.name = file.stem().string();
-  } else {
-    return core::fail("--scene: ", file.string(),
-                      ": expected a scene description (.json) or a glTF file (.gltf, .glb)");
-  }
-  scene::updateWorldTransforms(out.world);
-  scene::updateWorldBounds(out.world);
-  return {};
 }
 
 core::Result<ChosenCamera> chooseCamera(const cli::Args& args, LoadedScene& loaded) {

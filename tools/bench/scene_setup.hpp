@@ -1,7 +1,7 @@
 #pragma once
-// Loading a scene and choosing its camera for the headless commands (render,
-// aoref, bench): one place for the options they share (--scene, --camera,
-// --eye/--look-at, --fov, --build-dir).
+// Choosing the camera of a loaded scene for the headless commands (render,
+// aoref, bench): one place for the options they share (--camera,
+// --eye/--look-at, --fov).
 #include <filesystem>
 #include <numbers>
 #include <optional>
@@ -11,9 +11,7 @@
 #include <glm/glm.hpp>
 
 #include "engine/core/result.hpp"
-#include "engine/ecs/world.hpp"
-#include "engine/scene/scene_assets.hpp"
-#include "engine/scene/scene_description.hpp"
+#include "engine/scene/scene_file.hpp"
 #include "tools/cli.hpp"
 
 namespace fovea::tools {
@@ -25,25 +23,10 @@ core::Result<double> parsePositive(const std::string& text, const std::string& o
 // --NAME as a whole number from 1 to 2^20, `fallback` when absent.
 core::Result<int> wholeNumberOption(const cli::Args& args, const std::string& name, int fallback);
 
-// The build tree holding generated assets: --build-dir, else the folder
-// above the one this executable lives in (<build>/tools/fovea).
-std::filesystem::path defaultBuildDir();
-
-struct LoadedScene {
-  ecs::World world;
-  scene::SceneAssets assets;
-  std::vector<ecs::Entity> cameras;
-  bool textured = true;
-  bool specular = true;
-  bool bareGltf = false;
-  std::string name;
-  scene::SceneDisplay display;             // the paper's unless the scene says otherwise
-  std::optional<glm::vec2> defaultGazePx;  // in the display's resolution
-};
-
-// A scene description (.json) or a bare .gltf/.glb, transforms and bounds updated.
-core::Result<void> loadScene(const std::filesystem::path& file,
-                             const std::filesystem::path& buildDir, LoadedScene& out);
+// Scenes are loaded by the engine (engine/scene/scene_file.hpp); the
+// commands name its types plainly.
+using scene::defaultBuildDir;
+using scene::LoadedScene;
 
 struct ChosenCamera {
   glm::mat4 world{1.0f};

@@ -10,6 +10,7 @@
 #include "engine/gpu/headless_context.hpp"
 #include "engine/image/image_file.hpp"
 #include "engine/passes/ssao.hpp"
+#include "engine/scene/scene_file.hpp"
 #include "tools/bench/gbuffer_capture.hpp"
 #include "tools/bench/progress.hpp"
 #include "tools/cli.hpp"
@@ -46,7 +47,7 @@ core::Result<void> aoref(const cli::Args& args) {
       std::filesystem::absolute(args.valueOr("build-dir", defaultBuildDir().string()));
 
   LoadedScene loaded;
-  if (auto ok = loadScene(*sceneArg, buildDir, loaded); !ok) return ok;
+  if (auto ok = scene::loadScene(*sceneArg, buildDir, loaded); !ok) return ok;
   auto camera = chooseCamera(args, loaded);
   if (!camera) return std::unexpected(camera.error());
   if (auto used = args.checkAllUsed(); !used) return used;

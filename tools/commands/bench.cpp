@@ -25,6 +25,7 @@
 #include "engine/passes/composite_frame.hpp"
 #include "engine/passes/gbuffer_textures.hpp"
 #include "engine/scene/gpu_mesh.hpp"
+#include "engine/scene/scene_file.hpp"
 #include "tools/bench/bench_gazes.hpp"
 #include "tools/bench/bench_results.hpp"
 #include "tools/bench/converged_ssao.hpp"
@@ -188,7 +189,7 @@ class Bench {
     meta_.command = o_.command;
     for (const auto& file : o_.scenes) {
       LoadedScene loaded;
-      if (auto ok = loadScene(file, o_.buildDir, loaded); !ok) {
+      if (auto ok = scene::loadScene(file, o_.buildDir, loaded); !ok) {
         std::printf("skipping %s: %s\n", file.string().c_str(), ok.error().message.c_str());
         continue;
       }

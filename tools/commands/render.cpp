@@ -31,12 +31,10 @@
 #include "engine/passes/foveation_views.hpp"
 #include "engine/passes/gbuffer_textures.hpp"
 #include "engine/scene/camera.hpp"
-#include "engine/scene/gltf_import.hpp"
 #include "engine/scene/gpu_mesh.hpp"
 #include "engine/scene/mesh_renderer.hpp"
 #include "engine/scene/scene_assets.hpp"
-#include "engine/scene/scene_description.hpp"
-#include "engine/scene/scene_instantiate.hpp"
+#include "engine/scene/scene_file.hpp"
 #include "engine/scene/transform.hpp"
 #include "tools/bench/scene_setup.hpp"
 #include "tools/cli.hpp"
@@ -128,7 +126,7 @@ core::Result<void> render(const cli::Args& args) {
   const auto graphFile = args.value("graph");
 
   LoadedScene loaded;
-  if (auto ok = loadScene(*sceneArg, buildDir, loaded); !ok) return ok;
+  if (auto ok = scene::loadScene(*sceneArg, buildDir, loaded); !ok) return ok;
   const glm::ivec2 renderSize(res->first, res->second);
   // Display geometry and gaze: the options, else the scene's defaults.
   const auto& sceneDisplay = loaded.display;

@@ -7,4 +7,5 @@ fovea_add_gtest(scene_tests LABEL unit SOURCES
   gltf_import_test.cpp
   gltf_broken_test.cpp
   scene_description_test.cpp
-  scene_instantiate_test.cpp)
+  scene_instantiate_test.cpp
+  scene_file_test.cpp)

@@ -162,7 +162,7 @@ TEST(SceneDescription, CommittedScenesParse) {
   // baked dragon, scaled and set on the floor.
   for (const auto& [name, files] : {std::pair{"cathedral.json", 1u}, {"dragon_box.json", 2u}}) {
     auto r = loadSceneDescription(std::filesystem::path(FOVEA_SOURCE_DIR) / "assets/scenes" / name,
-                                  placeholders);
+                                  placeholders.buildDir);
     ASSERT_TRUE(r.has_value()) << r.error().message;
     EXPECT_EQ(r->gltf.size(), files) << name;
     EXPECT_FALSE(r->cameras.empty()) << name;

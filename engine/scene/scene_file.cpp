@@ -1,0 +1,76 @@
+#include "engine/scene/scene_file.hpp"
+
+#include "engine/scene/camera.hpp"
+#include "engine/scene/gltf_import.hpp"
+#include "engine/scene/mesh_renderer.hpp"
+#include "engine/scene/scene_instantiate.hpp"
+#include "engine/scene/transform.hpp"
+
+namespace fovea::scene {
+namespace {
+
+namespace fs = std::filesystem;
+
+core::Result<void> loadDescription(const fs::path& file, const fs::path& buildDir,
+                                   LoadedScene& out) {
+  auto description = loadSceneDescription(file, buildDir);
+  if (!description) return std::unexpected(description.error());
+  auto instantiated = instantiateScene(*description, file, out.world, out.assets);
+  if (!instantiated) return std::unexpected(instantiated.error());
+  out.name = description->name;
+  out.cameras = instantiated->cameras;
+  out.display = description->display;
+  out.defaultGazePx = description->defaultGazePx;
+  out.textured = description->features.textured;
+  out.specular = description->features.specular;
+  for (std::size_t i = 0; i < description->cameraPaths.size(); ++i) {
+    const CameraPathDescription& path = description->cameraPaths[i];
+    const auto& keys = path.keyframes;
+    const bool closed =
+        keys.size() > 2 && glm::distance(keys.front().position, keys.back().position) < 1e-3f;
+    auto made = closed ? anim::CameraPath::create(path, {0.0}, anim::PathEnd::loop)
+                       : anim::CameraPath::create(path);
+    if (!made) return core::fail(file.string(), ": camera_paths[", i, "]: ", made.error().message);
+    out.paths.push_back(std::move(*made));
+  }
+  return {};
+}
+
+core::Result<void> loadBareGltf(const fs::path& file, LoadedScene& out) {
+  auto imported = importGltf(file, out.world, out.assets);
+  if (!imported) return std::unexpected(imported.error());
+  out.world.view<Camera>().each([&](ecs::Entity e, const Camera&) { out.cameras.push_back(e); });
+  out.name = file.stem().string();
+  out.bareGltf = true;
+  return {};
+}
+
+}  // namespace
+
+fs::path defaultBuildDir() {
+  std::error_code error;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", error);
+  return error ? fs::current_path() : exe.parent_path().parent_path();
+}
+
+core::Result<void> loadScene(const fs::path& file, const fs::path& buildDir, LoadedScene& out) {
+  if (!fs::exists(file)) return core::fail(file.string(), ": the scene file does not exist");
+  const std::string extension = file.extension().string();
+  core::Result<void> loaded;
+  if (extension == ".json") {
+    loaded = loadDescription(file, buildDir, out);
+  } else if (extension == ".gltf" || extension == ".glb") {
+    loaded = loadBareGltf(file, out);
+  } else {
+    return core::fail(file.string(),
+                      ": expected a scene description (.json) or a glTF file (.gltf, .glb), "
+                      "found the extension \"",
+                      extension, "\"");
+  }
+  if (!loaded) return loaded;
+  updateWorldTransforms(out.world);
+  updateWorldBounds(out.world);
+  return {};
+}
+
+}  // namespace fovea::scene
