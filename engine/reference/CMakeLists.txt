@@ -2,6 +2,7 @@
 target_sources(fovea_engine PRIVATE
   octahedral.cpp
   bilateral_blur_reference.cpp
+  converged_ssao.cpp
   gbuffer_view.cpp
   ssao_kernel.cpp
   ssao_reference.cpp

@@ -24,11 +24,11 @@
 #include "engine/image/image_file.hpp"
 #include "engine/passes/composite_frame.hpp"
 #include "engine/passes/gbuffer_textures.hpp"
+#include "engine/reference/converged_ssao.hpp"
 #include "engine/scene/gpu_mesh.hpp"
 #include "engine/scene/scene_file.hpp"
 #include "tools/bench/bench_gazes.hpp"
 #include "tools/bench/bench_results.hpp"
-#include "tools/bench/converged_ssao.hpp"
 #include "tools/bench/gbuffer_capture.hpp"
 #include "tools/bench/progress.hpp"
 #include "tools/cli.hpp"
@@ -271,9 +271,16 @@ class Bench {
     if (!traced) return interrupted() ? core::Result<bool>(false) : std::unexpected(traced.error());
     seconds[1] = phase.elapsedSec();
     phase.restart();
-    auto converged =
-        convergedSsao(gbuffer->view(), setup.projection, base.ao.ssao, base.ao.blurSettings,
-                      kConvergedSamples, core::hardwareThreads());
+    auto converged = reference::convergedSsao(
+        gbuffer->view(), setup.projection,
+        {.radiusM = base.ao.ssao.radiusM,
+         .biasM = base.ao.ssao.biasM,
+         .biasDepthFactor = base.ao.ssao.biasDepthFactor,
+         .sampleCount = kConvergedSamples,
+         .perPixelSampleCount = {}},
+        {.relativeDepthThreshold = base.ao.blurSettings.relativeDepthThreshold,
+         .normalThresholdDeg = base.ao.blurSettings.normalThresholdDeg},
+        core::hardwareThreads());
     if (!converged) return std::unexpected(converged.error());
     if (interrupted()) return false;
     seconds[2] = phase.elapsedSec();
