@@ -10,6 +10,7 @@
 
 #include "engine/foveation/display_geometry.hpp"
 #include "engine/gpu/debug.hpp"
+#include "engine/gpu/readback.hpp"
 #include "engine/gpu/window.hpp"
 #include "engine/scene/camera.hpp"
 #include "engine/scene/mesh_renderer.hpp"
@@ -310,11 +311,8 @@ core::Result<void> runWindowedGame(const WalkOptions& options) {
     (*hud)->draw(model);
     if (model.screenshotRequested) screenshotNext = true;
     for (const std::string& path : windowshotPaths) {
-      image::Image8 shot{size.x, size.y, 4,
-                         std::vector<std::uint8_t>(static_cast<std::size_t>(size.x) * size.y * 4)};
-      glNamedFramebufferReadBuffer(0, GL_BACK);
-      glReadPixels(0, 0, size.x, size.y, GL_RGBA, GL_UNSIGNED_BYTE, shot.pixels.data());
-      image::flipRows(shot.pixels, size.x, size.y, 4);
+      const image::Image8 shot{size.x, size.y, 4,
+                               gpu::readWindowRgba8(size, gpu::RowOrder::topFirst)};
       if (auto saved = image::writeImage(path, shot); !saved) return saved;
       std::printf("windowshot: %s (with the HUD)\n", std::filesystem::absolute(path).c_str());
     }

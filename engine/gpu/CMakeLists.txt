@@ -7,6 +7,7 @@ target_sources(fovea_engine PRIVATE
   framebuffer.cpp
   headless_context.cpp
   program.cpp
+  readback.cpp
   sampler.cpp
   texture.cpp
   timer.cpp

@@ -76,17 +76,19 @@ void Texture2D::upload(std::span<const std::byte> pixels) {
                       pixels.data());
 }
 
-std::vector<std::byte> Texture2D::readBytes() const {
+std::vector<std::byte> Texture2D::readBytes(RowOrder rows) const {
   const auto& info = formatInfo(desc_.format);
   std::vector<std::byte> pixels(info.bytesPerPixel * static_cast<size_t>(desc_.width) *
                                 static_cast<size_t>(desc_.height));
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glGetTextureImage(id(), 0, info.pixelFormat, info.pixelType, static_cast<GLsizei>(pixels.size()),
                     pixels.data());
+  if (rows == RowOrder::topFirst)
+    flipRows(pixels, pixels.size() / static_cast<size_t>(desc_.height));
   return pixels;
 }
 
-std::vector<float> Texture2D::readFloats() const {
+std::vector<float> Texture2D::readFloats(RowOrder rows) const {
   const auto& info = formatInfo(desc_.format);
   assert(info.pixelType == GL_FLOAT);
   std::vector<float> values(static_cast<size_t>(info.channels) * static_cast<size_t>(desc_.width) *
@@ -94,6 +96,9 @@ std::vector<float> Texture2D::readFloats() const {
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glGetTextureImage(id(), 0, info.pixelFormat, GL_FLOAT,
                     static_cast<GLsizei>(values.size() * sizeof(float)), values.data());
+  if (rows == RowOrder::topFirst)
+    flipRows(std::as_writable_bytes(std::span(values)),
+             values.size() * sizeof(float) / static_cast<size_t>(desc_.height));
   return values;
 }
 

@@ -9,6 +9,7 @@
 #include "engine/core/result.hpp"
 #include "engine/gpu/format.hpp"
 #include "engine/gpu/handle.hpp"
+#include "engine/gpu/readback.hpp"
 
 namespace fovea::gpu {
 
@@ -49,9 +50,10 @@ class Texture2D {
 
   // Uploads level 0 from client memory laid out as formatInfo(format()) says.
   void upload(std::span<const std::byte> pixels);
-  // Reads level 0 back in the client layout (bytes or 32-bit floats per channel).
-  std::vector<std::byte> readBytes() const;
-  std::vector<float> readFloats() const;  // for float and depth formats
+  // Reads level 0 back in the client layout (bytes or 32-bit floats per
+  // channel), rows in GL's order unless asked otherwise (readback.hpp).
+  std::vector<std::byte> readBytes(RowOrder rows = RowOrder::bottomFirst) const;
+  std::vector<float> readFloats(RowOrder rows = RowOrder::bottomFirst) const;  // float, depth
 
  private:
   Texture2D(GLuint name, const std::string& label, const TextureDesc2D& desc);

@@ -96,13 +96,4 @@ core::Result<ImageFloat> readImageFloat(const std::filesystem::path& path) {
   return read<ImageFloat>(path, OIIO::TypeDesc::FLOAT);
 }
 
-void flipRows(std::span<std::uint8_t> pixels, int width, int height, int channels) {
-  const auto row = static_cast<size_t>(width) * static_cast<size_t>(channels);
-  for (int y = 0; y < height / 2; ++y)
-    std::swap_ranges(
-        pixels.begin() + static_cast<std::ptrdiff_t>(static_cast<size_t>(y) * row),
-        pixels.begin() + static_cast<std::ptrdiff_t>(static_cast<size_t>(y + 1) * row),
-        pixels.begin() + static_cast<std::ptrdiff_t>(static_cast<size_t>(height - 1 - y) * row));
-}
-
 }  // namespace fovea::image

@@ -4,7 +4,6 @@
 // screenshot or report image is there whole or not at all.
 #include <cstdint>
 #include <filesystem>
-#include <span>
 #include <vector>
 
 #include "engine/core/result.hpp"
@@ -30,8 +29,5 @@ core::Result<void> writeImage(const std::filesystem::path& path, const Image8& i
 core::Result<void> writeImage(const std::filesystem::path& path, const ImageFloat& image);
 core::Result<Image8> readImage8(const std::filesystem::path& path);
 core::Result<ImageFloat> readImageFloat(const std::filesystem::path& path);
-
-// GL reads rows bottom-up; images are stored top-down.
-void flipRows(std::span<std::uint8_t> pixels, int width, int height, int channels);
 
 }  // namespace fovea::image

@@ -1,5 +1,6 @@
 #include "tools/bench/gbuffer_capture.hpp"
 
+#include "engine/gpu/readback.hpp"
 #include "engine/graph/executor.hpp"
 #include "engine/passes/composite_frame.hpp"
 #include "engine/passes/gbuffer_textures.hpp"
@@ -64,10 +65,10 @@ core::Result<reference::RayScene> viewSpaceRayScene(LoadedScene& loaded, const g
 }
 
 std::vector<float> flipRows(std::span<const float> values, int width, int height) {
-  std::vector<float> out(values.size());
-  for (int y = 0; y < height; ++y)
-    std::copy_n(values.begin() + static_cast<std::ptrdiff_t>(y) * width, width,
-                out.begin() + static_cast<std::ptrdiff_t>(height - 1 - y) * width);
+  std::vector<float> out(values.begin(),
+                         values.begin() + static_cast<std::ptrdiff_t>(width) * height);
+  gpu::flipRows(std::as_writable_bytes(std::span(out)),
+                static_cast<std::size_t>(width) * sizeof(float));
   return out;
 }
 

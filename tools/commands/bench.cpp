@@ -20,6 +20,7 @@
 #include "engine/core/parallel.hpp"
 #include "engine/foveation/sample_budget.hpp"
 #include "engine/gpu/headless_context.hpp"
+#include "engine/gpu/readback.hpp"
 #include "engine/gpu/shader_source.hpp"
 #include "engine/image/image_file.hpp"
 #include "engine/passes/composite_frame.hpp"
@@ -381,9 +382,8 @@ class Bench {
       v.frameMs.push_back(t.totalMs());
     }
     if (readBack) {
-      v.ao = flipRows(frame.outputTexture(outputs->ao).readFloats(), setup.size.x, setup.size.y);
-      v.aoRaw =
-          flipRows(frame.outputTexture(outputs->aoRaw).readFloats(), setup.size.x, setup.size.y);
+      v.ao = frame.outputTexture(outputs->ao).readFloats(gpu::RowOrder::topFirst);
+      v.aoRaw = frame.outputTexture(outputs->aoRaw).readFloats(gpu::RowOrder::topFirst);
       v.budget = outputs->budget;
     }
     return {};

@@ -5,6 +5,7 @@
 #include "engine/core/file.hpp"
 #include "engine/gpu/debug.hpp"
 #include "engine/gpu/headless_context.hpp"
+#include "engine/gpu/readback.hpp"
 #include "engine/gpu/texture.hpp"
 #include "engine/graph/executor.hpp"
 #include "engine/image/image_file.hpp"
@@ -42,11 +43,8 @@ core::Result<void> renderDemoFrame(const cli::Args& args) {
   if (auto executed = frame.execute(executor); !executed) return executed;
 
   const gpu::Texture2D& display = frame.outputTexture(outputs->display);
-  image::Image8 picture{display.width(), display.height(), 4, {}};
-  const auto bytes = display.readBytes();
-  picture.pixels.assign(reinterpret_cast<const std::uint8_t*>(bytes.data()),
-                        reinterpret_cast<const std::uint8_t*>(bytes.data()) + bytes.size());
-  image::flipRows(picture.pixels, picture.width, picture.height, 4);
+  const image::Image8 picture{display.width(), display.height(), 4,
+                              gpu::readRgba8(display, gpu::RowOrder::topFirst)};
   if (auto written = image::writeImage(out, picture); !written) return written;
 
   std::printf("%s", frame.dump().c_str());

@@ -23,6 +23,7 @@
 #include "engine/foveation/display_geometry.hpp"
 #include "engine/gpu/debug.hpp"
 #include "engine/gpu/headless_context.hpp"
+#include "engine/gpu/readback.hpp"
 #include "engine/gpu/shader_source.hpp"
 #include "engine/gpu/texture.hpp"
 #include "engine/graph/executor.hpp"
@@ -204,11 +205,8 @@ core::Result<void> render(const cli::Args& args) {
   }
 
   const gpu::Texture2D& display = frame->outputTexture(outputs.display);
-  image::Image8 picture{display.width(), display.height(), 4, {}};
-  const auto bytes = display.readBytes();
-  picture.pixels.assign(reinterpret_cast<const std::uint8_t*>(bytes.data()),
-                        reinterpret_cast<const std::uint8_t*>(bytes.data()) + bytes.size());
-  image::flipRows(picture.pixels, picture.width, picture.height, 4);
+  const image::Image8 picture{display.width(), display.height(), 4,
+                              gpu::readRgba8(display, gpu::RowOrder::topFirst)};
   if (auto written = image::writeImage(*outArg, picture); !written) return written;
 
   std::printf("scene: %s (%s); %zu draws, %zu culled; %zu point and %zu directional lights\n",

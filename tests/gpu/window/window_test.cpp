@@ -4,6 +4,7 @@
 
 #include "engine/gpu/debug.hpp"
 #include "engine/gpu/framebuffer.hpp"
+#include "engine/gpu/readback.hpp"
 #include "engine/gpu/window.hpp"
 #include "engine/graph/executor.hpp"
 #include "engine/graph/render_graph.hpp"
@@ -41,9 +42,9 @@ TEST(Window, GivesAGl45CoreContextAndDrawsThroughTheGraph) {
   ASSERT_EQ(frame.compiled().order.size(), 1u) << "a write to the window is an output";
   ASSERT_TRUE(frame.execute(executor));
 
-  std::uint8_t pixel[4] = {};
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-  glReadPixels(10, 10, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pixel);
+  const std::vector<std::uint8_t> pixels = readWindowRgba8(size, RowOrder::bottomFirst);
+  ASSERT_EQ(pixels.size(), 64u * 48u * 4u);
+  const std::uint8_t* pixel = &pixels[(10 * 64 + 10) * 4];
   EXPECT_EQ(pixel[0], 0);
   EXPECT_EQ(pixel[1], 255);
   EXPECT_EQ(pixel[2], 0);

@@ -61,11 +61,5 @@ TEST(ImageFile, UndecodableFileIsAnErrorNamingIt) {
   EXPECT_THAT(image.error().message, ::testing::HasSubstr("garbage.png"));
 }
 
-TEST(ImageFile, FlipRowsSwapsTopAndBottom) {
-  std::vector<std::uint8_t> pixels = {1, 2, 3, 4, 5, 6};  // 1 wide, 3 high, 2 channels
-  flipRows(pixels, 1, 3, 2);
-  EXPECT_THAT(pixels, ::testing::ElementsAre(5, 6, 3, 4, 1, 2));
-}
-
 }  // namespace
 }  // namespace fovea::image

@@ -1,0 +1,48 @@
+#include "engine/gpu/readback.hpp"
+
+#include <algorithm>
+#include <cassert>
+
+#include "engine/gpu/gl.hpp"
+#include "engine/gpu/texture.hpp"
+
+namespace fovea::gpu {
+namespace {
+
+std::vector<std::uint8_t> toUint8(std::span<const std::byte> bytes) {
+  std::vector<std::uint8_t> out(bytes.size());
+  std::transform(bytes.begin(), bytes.end(), out.begin(),
+                 [](std::byte b) { return std::to_integer<std::uint8_t>(b); });
+  return out;
+}
+
+}  // namespace
+
+void flipRows(std::span<std::byte> pixels, std::size_t rowBytes) {
+  assert(rowBytes > 0 && pixels.size() % rowBytes == 0);
+  const std::size_t rows = pixels.size() / rowBytes;
+  for (std::size_t y = 0; y < rows / 2; ++y)
+    std::swap_ranges(pixels.begin() + static_cast<std::ptrdiff_t>(y * rowBytes),
+                     pixels.begin() + static_cast<std::ptrdiff_t>((y + 1) * rowBytes),
+                     pixels.begin() + static_cast<std::ptrdiff_t>((rows - 1 - y) * rowBytes));
+}
+
+std::vector<std::uint8_t> readRgba8(const Texture2D& texture, RowOrder rows) {
+  assert(formatInfo(texture.format()).bytesPerPixel == 4 &&
+         formatInfo(texture.format()).pixelType == GL_UNSIGNED_BYTE);
+  return toUint8(texture.readBytes(rows));
+}
+
+std::vector<std::uint8_t> readWindowRgba8(glm::ivec2 size, RowOrder rows) {
+  const auto rowBytes = static_cast<std::size_t>(size.x) * 4;
+  std::vector<std::byte> pixels(rowBytes * static_cast<std::size_t>(size.y));
+  glNamedFramebufferReadBuffer(0, GL_BACK);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadnPixels(0, 0, size.x, size.y, GL_RGBA, GL_UNSIGNED_BYTE,
+                static_cast<GLsizei>(pixels.size()), pixels.data());
+  if (rows == RowOrder::topFirst && !pixels.empty()) flipRows(pixels, rowBytes);
+  return toUint8(pixels);
+}
+
+}  // namespace fovea::gpu

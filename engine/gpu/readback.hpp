@@ -1,0 +1,34 @@
+#pragma once
+// Reading what the GPU drew back to client memory: a texture's level 0
+// (Texture2D::readBytes / readFloats) or the window's back buffer. GL hands
+// rows bottom first; image files, and everything shown to a person, want the
+// top row first. Every read-back in the engine, the tools and the game goes
+// through these.
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace fovea::gpu {
+
+class Texture2D;
+
+enum class RowOrder {
+  bottomFirst,  // GL's order (glGetTextureImage, glReadPixels); the CPU references use it
+  topFirst,     // image files' order
+};
+
+// Reverses the order of the rows of `rowBytes` bytes each (between the two
+// RowOrders). pixels.size() must be a multiple of rowBytes.
+void flipRows(std::span<std::byte> pixels, std::size_t rowBytes);
+
+// An RGBA8 texture (rgba8 or rgba8_srgb: what a display shows) as 4 bytes a
+// pixel, ready for image::Image8.
+std::vector<std::uint8_t> readRgba8(const Texture2D& texture, RowOrder rows);
+// The window's back buffer (what it shows after the next swap), `size` its
+// drawable size, as 4 bytes a pixel.
+std::vector<std::uint8_t> readWindowRgba8(glm::ivec2 size, RowOrder rows);
+
+}  // namespace fovea::gpu
