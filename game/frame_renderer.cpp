@@ -18,7 +18,7 @@ const char* walkViewName(WalkView view) {
   return "?";
 }
 
-core::Result<RenderedFrame> FrameRenderer::render(WalkScene& scene, const FrameView& view,
+core::Result<RenderedFrame> FrameRenderer::render(scene::LoadedScene& scene, const FrameView& view,
                                                   passes::DeferredFrameSettings settings,
                                                   graph::Executor& executor,
                                                   const gpu::Framebuffer* window) {
@@ -29,9 +29,9 @@ core::Result<RenderedFrame> FrameRenderer::render(WalkScene& scene, const FrameV
   const glm::mat4 projection =
       scene::reversedZInfinitePerspective(view.verticalFovRad, aspect, view.nearM);
   auto lists = render::collectFrameLists(scene.world, scene.assets, gpuScene_, viewMatrix,
-                                         projection, scene.description.features.textured);
+                                         projection, scene.textured);
   if (!lists) return std::unexpected(lists.error());
-  settings.lighting.specular = scene.description.features.specular;
+  settings.lighting.specular = scene.specular;
   // The foveation views show the gaze budget; outside gaze mode they show the AO.
   const bool gaze = settings.ao.mode == passes::AoMode::gaze;
   if (view.view == WalkView::ao || (!gaze && view.view != WalkView::final))

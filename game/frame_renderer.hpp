@@ -41,7 +41,7 @@ class FrameRenderer {
  public:
   // Builds, compiles and executes the frame's graph on `executor`; with a
   // `window`, the graph's present pass also puts the picture on it.
-  core::Result<RenderedFrame> render(WalkScene& scene, const FrameView& view,
+  core::Result<RenderedFrame> render(scene::LoadedScene& scene, const FrameView& view,
                                      passes::DeferredFrameSettings settings,
                                      graph::Executor& executor,
                                      const gpu::Framebuffer* window = nullptr);

@@ -1,12 +1,16 @@
 #include "game/player_start.hpp"
 
+#include "engine/scene/camera.hpp"
+
 namespace fovea::game {
 namespace {
 
-const NamedCamera* activeCamera(const WalkScene& scene) {
-  for (const NamedCamera& camera : scene.cameras)
-    if (camera.name == scene.description.activeCamera) return &camera;
-  return scene.cameras.empty() ? nullptr : &scene.cameras.front();
+// `cameras` are namedCameras(scene), in the order of scene.cameras.
+const NamedCamera* activeCamera(scene::LoadedScene& scene, const std::vector<NamedCamera>& cameras) {
+  if (const auto* active = scene.world.tryResource<scene::ActiveCamera>())
+    for (std::size_t i = 0; i < cameras.size(); ++i)
+      if (scene.cameras[i] == active->entity) return &cameras[i];
+  return cameras.empty() ? nullptr : &cameras.front();
 }
 
 core::Result<Walker> settledWalker(const NamedCamera& camera, const CollisionMesh& collision) {
@@ -16,13 +20,14 @@ core::Result<Walker> settledWalker(const NamedCamera& camera, const CollisionMes
   return walker;
 }
 
-core::Result<void> startOn(const WalkScene& scene, const std::string& name, Player& player) {
+core::Result<void> startOn(const scene::LoadedScene& scene, const std::vector<NamedCamera>& cameras,
+                           const std::string& name, Player& player) {
   for (std::size_t i = 0; i < scene.paths.size(); ++i)
     if (scene.paths[i].name() == name) {
       player.director.cut(static_cast<int>(i) + 1, 0.0);
       return {};
     }
-  for (const NamedCamera& camera : scene.cameras)
+  for (const NamedCamera& camera : cameras)
     if (camera.name == name) {
       auto walker = settledWalker(camera, player.collision);
       if (!walker) return std::unexpected(walker.error());
@@ -34,8 +39,10 @@ core::Result<void> startOn(const WalkScene& scene, const std::string& name, Play
 
 }  // namespace
 
-core::Result<Player> startPlayer(WalkScene& scene, const std::optional<std::string>& camera) {
-  const NamedCamera* active = activeCamera(scene);
+core::Result<Player> startPlayer(scene::LoadedScene& scene,
+                                 const std::optional<std::string>& camera) {
+  const std::vector<NamedCamera> cameras = namedCameras(scene);
+  const NamedCamera* active = activeCamera(scene, cameras);
   const NamedCamera lens =
       active ? *active : NamedCamera{"origin", {glm::vec3(0, 1.7f, 0), glm::quat(1, 0, 0, 0)}};
   CollisionMesh collision = CollisionMesh::fromWorld(scene.world, scene.assets);
@@ -43,7 +50,7 @@ core::Result<Player> startPlayer(WalkScene& scene, const std::optional<std::stri
   if (!walker) return std::unexpected(walker.error());
   Player player{lens, std::move(collision), *walker, CameraDirector(scene.paths)};
   if (camera)
-    if (auto started = startOn(scene, *camera, player); !started)
+    if (auto started = startOn(scene, cameras, *camera, player); !started)
       return std::unexpected(started.error());
   return player;
 }

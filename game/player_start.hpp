@@ -23,6 +23,7 @@ struct Player {
 };
 
 // Errors when the walker cannot be settled or --camera names nothing in the scene.
-core::Result<Player> startPlayer(WalkScene& scene, const std::optional<std::string>& camera);
+core::Result<Player> startPlayer(scene::LoadedScene& scene,
+                                 const std::optional<std::string>& camera);
 
 }  // namespace fovea::game

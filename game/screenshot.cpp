@@ -1,21 +1,11 @@
 #include "game/screenshot.hpp"
 
+#include "engine/gpu/readback.hpp"
+
 namespace fovea::game {
-namespace {
-
-// GL gives the bottom row first; images start at the top.
-image::Image8 fromGlRows(int width, int height, const std::vector<std::byte>& rgba8) {
-  image::Image8 picture{width, height, 4, {}};
-  picture.pixels.assign(reinterpret_cast<const std::uint8_t*>(rgba8.data()),
-                        reinterpret_cast<const std::uint8_t*>(rgba8.data()) + rgba8.size());
-  image::flipRows(picture.pixels, picture.width, picture.height, 4);
-  return picture;
-}
-
-}  // namespace
 
 image::Image8 readDisplay(const gpu::Texture2D& display) {
-  return fromGlRows(display.width(), display.height(), display.readBytes());
+  return {display.width(), display.height(), 4, gpu::readRgba8(display, gpu::RowOrder::topFirst)};
 }
 
 core::Result<void> saveDisplay(const gpu::Texture2D& display, const std::filesystem::path& file) {
@@ -24,8 +14,8 @@ core::Result<void> saveDisplay(const gpu::Texture2D& display, const std::filesys
 
 core::Result<void> saveFramebuffer(const gpu::Framebuffer& framebuffer,
                                    const std::filesystem::path& file) {
-  return image::writeImage(
-      file, fromGlRows(framebuffer.width(), framebuffer.height(), framebuffer.readRgba8()));
+  return image::writeImage(file, {framebuffer.width(), framebuffer.height(), 4,
+                                  gpu::readRgba8(framebuffer, gpu::RowOrder::topFirst)});
 }
 
 }  // namespace fovea::game

@@ -8,6 +8,7 @@
 #include "engine/foveation/display_geometry.hpp"
 #include "engine/gpu/debug.hpp"
 #include "engine/gpu/framebuffer.hpp"
+#include "engine/gpu/readback.hpp"
 #include "engine/gpu/window.hpp"
 #include "engine/scene/camera.hpp"
 #include "engine/scene/mesh_renderer.hpp"
@@ -50,7 +51,7 @@ struct ScriptRequests {
 // The game in its window, one frame() at a time.
 class WindowedGame {
  public:
-  WindowedGame(const WalkOptions& options, WalkScene& scene, InputScript* script, Player& player,
+  WindowedGame(const WalkOptions& options, scene::LoadedScene& scene, InputScript* script, Player& player,
                gpu::Window& window, Hud& hud, const foveation::DisplayGeometry& display,
                GameClock& clock, GazeInput& gaze)
       : options_(options),
@@ -88,7 +89,7 @@ class WindowedGame {
   void updateTitle();
 
   const WalkOptions& options_;
-  WalkScene& scene_;
+  scene::LoadedScene& scene_;
   InputScript* script_;
   Player& player_;
   gpu::Window& window_;
@@ -283,7 +284,7 @@ void WindowedGame::printSummary() const {
 }  // namespace
 
 core::Result<void> runWindowedGame(const WalkOptions& options) {
-  WalkScene scene;
+  scene::LoadedScene scene;
   if (auto loaded = loadWalkScene(options.scene, options.buildDir, scene); !loaded) return loaded;
   std::optional<InputScript> script;
   if (options.script) {
@@ -307,7 +308,7 @@ core::Result<void> runWindowedGame(const WalkOptions& options) {
   auto hud = Hud::create(win.handle());
   if (!hud) return std::unexpected(hud.error());
 
-  const auto& d = scene.description.display;
+  const auto& d = scene.display;
   auto display = foveation::DisplayGeometry::make(
       d.widthCm, d.heightCm, d.distanceCm, d.resolutionPx,
       win.drawableSize().x > 0 ? win.drawableSize() : options.size, "the scene's display");

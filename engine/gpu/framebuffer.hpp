@@ -29,8 +29,6 @@ class Framebuffer {
   // Copies colour attachment 0 (for the default framebuffer, the back
   // buffer) onto the whole of `target`, nearest-neighbour when sizes differ.
   void blitColorTo(const Framebuffer& target) const;
-  // Reads the colour buffer back as RGBA8, bottom row first (GL's order).
-  std::vector<std::byte> readRgba8() const;
 
  private:
   Framebuffer(GLuint name, int width, int height) : handle_(name), width_(width), height_(height) {}

@@ -20,13 +20,15 @@
 #include "engine/core/parallel.hpp"
 #include "engine/foveation/sample_budget.hpp"
 #include "engine/gpu/headless_context.hpp"
+#include "engine/gpu/readback.hpp"
 #include "engine/gpu/shader_source.hpp"
 #include "engine/image/image_file.hpp"
 #include "engine/passes/deferred_frame.hpp"
+#include "engine/reference/converged_ssao.hpp"
 #include "engine/render/frame_lists.hpp"
+#include "engine/scene/scene_file.hpp"
 #include "tools/bench/bench_gazes.hpp"
 #include "tools/bench/bench_results.hpp"
-#include "tools/bench/converged_ssao.hpp"
 #include "tools/bench/gbuffer_capture.hpp"
 #include "tools/bench/progress.hpp"
 #include "tools/cli.hpp"
@@ -187,7 +189,7 @@ class Bench {
     meta_.command = o_.command;
     for (const auto& file : o_.scenes) {
       LoadedScene loaded;
-      if (auto ok = loadScene(file, o_.buildDir, loaded); !ok) {
+      if (auto ok = scene::loadScene(file, o_.buildDir, loaded); !ok) {
         std::printf("skipping %s: %s\n", file.string().c_str(), ok.error().message.c_str());
         continue;
       }
@@ -267,9 +269,16 @@ class Bench {
     if (!traced) return interrupted() ? core::Result<bool>(false) : std::unexpected(traced.error());
     seconds[1] = phase.elapsedSec();
     phase.restart();
-    auto converged =
-        convergedSsao(gbuffer->view(), setup.projection, base.ao.ssao, base.ao.blurSettings,
-                      kConvergedSamples, core::hardwareThreads());
+    auto converged = reference::convergedSsao(
+        gbuffer->view(), setup.projection,
+        {.radiusM = base.ao.ssao.radiusM,
+         .biasM = base.ao.ssao.biasM,
+         .biasDepthFactor = base.ao.ssao.biasDepthFactor,
+         .sampleCount = kConvergedSamples,
+         .perPixelSampleCount = {}},
+        {.relativeDepthThreshold = base.ao.blurSettings.relativeDepthThreshold,
+         .normalThresholdDeg = base.ao.blurSettings.normalThresholdDeg},
+        core::hardwareThreads());
     if (!converged) return std::unexpected(converged.error());
     if (interrupted()) return false;
     seconds[2] = phase.elapsedSec();
@@ -370,9 +379,8 @@ class Bench {
       v.frameMs.push_back(t.totalMs());
     }
     if (readBack) {
-      v.ao = flipRows(frame.outputTexture(outputs->ao).readFloats(), setup.size.x, setup.size.y);
-      v.aoRaw =
-          flipRows(frame.outputTexture(outputs->aoRaw).readFloats(), setup.size.x, setup.size.y);
+      v.ao = frame.outputTexture(outputs->ao).readFloats(gpu::RowOrder::topFirst);
+      v.aoRaw = frame.outputTexture(outputs->aoRaw).readFloats(gpu::RowOrder::topFirst);
       v.budget = outputs->budget;
     }
     return {};

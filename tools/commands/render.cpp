@@ -23,6 +23,7 @@
 #include "engine/foveation/display_geometry.hpp"
 #include "engine/gpu/debug.hpp"
 #include "engine/gpu/headless_context.hpp"
+#include "engine/gpu/readback.hpp"
 #include "engine/gpu/shader_source.hpp"
 #include "engine/gpu/texture.hpp"
 #include "engine/graph/executor.hpp"
@@ -31,11 +32,9 @@
 #include "engine/passes/foveation_views.hpp"
 #include "engine/render/frame_lists.hpp"
 #include "engine/scene/camera.hpp"
-#include "engine/scene/gltf_import.hpp"
 #include "engine/scene/mesh_renderer.hpp"
 #include "engine/scene/scene_assets.hpp"
-#include "engine/scene/scene_description.hpp"
-#include "engine/scene/scene_instantiate.hpp"
+#include "engine/scene/scene_file.hpp"
 #include "engine/scene/transform.hpp"
 #include "tools/bench/scene_setup.hpp"
 #include "tools/cli.hpp"
@@ -127,7 +126,7 @@ core::Result<void> render(const cli::Args& args) {
   const auto graphFile = args.value("graph");
 
   LoadedScene loaded;
-  if (auto ok = loadScene(*sceneArg, buildDir, loaded); !ok) return ok;
+  if (auto ok = scene::loadScene(*sceneArg, buildDir, loaded); !ok) return ok;
   const glm::ivec2 renderSize(res->first, res->second);
   // Display geometry and gaze: the options, else the scene's defaults.
   const auto& sceneDisplay = loaded.display;
@@ -206,11 +205,8 @@ core::Result<void> render(const cli::Args& args) {
   }
 
   const gpu::Texture2D& display = frame->outputTexture(outputs.display);
-  image::Image8 picture{display.width(), display.height(), 4, {}};
-  const auto bytes = display.readBytes();
-  picture.pixels.assign(reinterpret_cast<const std::uint8_t*>(bytes.data()),
-                        reinterpret_cast<const std::uint8_t*>(bytes.data()) + bytes.size());
-  image::flipRows(picture.pixels, picture.width, picture.height, 4);
+  const image::Image8 picture{display.width(), display.height(), 4,
+                              gpu::readRgba8(display, gpu::RowOrder::topFirst)};
   if (auto written = image::writeImage(*outArg, picture); !written) return written;
 
   std::printf("scene: %s (%s); %zu draws, %zu culled; %zu point and %zu directional lights\n",

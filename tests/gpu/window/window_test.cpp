@@ -4,6 +4,7 @@
 
 #include "engine/gpu/debug.hpp"
 #include "engine/gpu/framebuffer.hpp"
+#include "engine/gpu/readback.hpp"
 #include "engine/gpu/window.hpp"
 #include "engine/graph/executor.hpp"
 #include "engine/graph/render_graph.hpp"
@@ -42,9 +43,10 @@ TEST(Window, GivesAGl45CoreContextAndDrawsThroughTheGraph) {
   ASSERT_EQ(frame.compiled().order.size(), 1u) << "a write to the window is an output";
   ASSERT_TRUE(frame.execute(executor));
 
-  std::uint8_t pixel[4] = {};
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-  glReadPixels(10, 10, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pixel);
+  const std::vector<std::uint8_t> pixels =
+      readRgba8(Framebuffer::defaultFramebuffer(size.x, size.y), RowOrder::bottomFirst);
+  ASSERT_EQ(pixels.size(), 64u * 48u * 4u);
+  const std::uint8_t* pixel = &pixels[(10 * 64 + 10) * 4];
   EXPECT_EQ(pixel[0], 0);
   EXPECT_EQ(pixel[1], 255);
   EXPECT_EQ(pixel[2], 0);
@@ -83,12 +85,11 @@ TEST(Window, PresentPassCopiesAPictureOntoTheImportedWindow) {
   ASSERT_EQ(frame.compiled().order.size(), 2u) << "presenting keeps the picture's pass alive";
   ASSERT_TRUE(frame.execute(executor));
 
-  const std::vector<std::byte> pixels = screen.readRgba8();
+  const std::vector<std::uint8_t> pixels = readRgba8(screen, RowOrder::bottomFirst);
   ASSERT_EQ(pixels.size(), 4u * size.x * size.y);
   std::size_t wrong = 0;
   for (std::size_t i = 0; i < pixels.size(); i += 4)
-    wrong += pixels[i] != std::byte{51} || pixels[i + 1] != std::byte{102} ||
-             pixels[i + 2] != std::byte{153};
+    wrong += pixels[i] != 51 || pixels[i + 1] != 102 || pixels[i + 2] != 153;
   EXPECT_EQ(wrong, 0u) << "of " << size.x * size.y << " pixels";
   EXPECT_EQ(debugErrorCount(), errorsBefore);
 }

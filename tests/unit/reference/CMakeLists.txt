@@ -1,1 +1,3 @@
-fovea_add_gtest(reference_tests LABEL unit SOURCES octahedral_test.cpp)
+fovea_add_gtest(reference_tests LABEL unit SOURCES
+  octahedral_test.cpp
+  converged_ssao_test.cpp)
