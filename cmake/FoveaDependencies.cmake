@@ -26,3 +26,5 @@ find_package(embree 3 REQUIRED)
 # The game's HUD (game/hud.cpp): Dear ImGui from libimgui-dev, whose static
 # library already holds the GLFW and OpenGL 3 backends (headers in backends/).
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+# Command lines of `fovea` and `fovea-walk`: CLI11 (header-only) from libcli11-dev.
+find_package(CLI11 CONFIG REQUIRED)

@@ -22,6 +22,8 @@ packages=(
   zlib1g-dev
   # ground-truth AO (Embree) and the bench's plots (Debian's matplotlib, /usr/bin/python3)
   libembree-dev python3-matplotlib
+  # command lines of fovea and fovea-walk (header-only)
+  libcli11-dev
 )
 
 missing=()
