@@ -15,11 +15,10 @@ add_library(fovea_game STATIC
   walk_options.cpp
   walk_scene.cpp
   walker.cpp
-  windowed_game.cpp
-  # The fovea CLI's argument parser, shared rather than written twice.
-  ${PROJECT_SOURCE_DIR}/tools/cli.cpp)
+  windowed_game.cpp)
 target_include_directories(fovea_game PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(fovea_game PUBLIC fovea::engine glfw PRIVATE PkgConfig::IMGUI fovea_warnings)
+target_link_libraries(fovea_game PUBLIC fovea::engine glfw
+                                 PRIVATE PkgConfig::IMGUI CLI11::CLI11 fovea_warnings)
 
 add_executable(fovea-walk main.cpp)
 target_link_libraries(fovea-walk PRIVATE fovea_game fovea_warnings)

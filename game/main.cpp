@@ -10,13 +10,18 @@
 
 int main(int argc, char** argv) {
   using namespace fovea;
-  auto options = game::parseWalkOptions(argc, argv);
-  if (!options) {
-    std::fprintf(stderr, "fovea-walk: %s\n", options.error().message.c_str());
+  auto commandLine = game::parseWalkCommandLine(argc, argv);
+  if (!commandLine) {
+    std::fprintf(stderr, "fovea-walk: %s\n", commandLine.error().message.c_str());
     return 2;
   }
+  if (commandLine->help) {
+    std::fputs(commandLine->help->c_str(), stdout);
+    return 0;
+  }
+  const game::WalkOptions& options = commandLine->options;
   const auto done =
-      options->headless ? game::runHeadlessTour(*options) : game::runWindowedGame(*options);
+      options.headless ? game::runHeadlessTour(options) : game::runWindowedGame(options);
   if (!done) {
     std::fprintf(stderr, "fovea-walk: %s\n", done.error().message.c_str());
     return 1;

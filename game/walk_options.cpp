@@ -1,74 +1,90 @@
 #include "game/walk_options.hpp"
 
-#include <cmath>
-#include <cstdlib>
-#include <vector>
+#include <CLI/CLI.hpp>
 
 #include "engine/gpu/shader_source.hpp"
 #include "game/walk_scene.hpp"
-#include "tools/cli.hpp"
 
 namespace fovea::game {
 namespace {
 
-core::Result<int> wholeNumber(const cli::Args& args, const std::string& key, int fallback,
-                              int minimum, int maximum) {
-  const auto text = args.value(key);
-  if (!text) return fallback;
-  char* end = nullptr;
-  const long n = std::strtol(text->c_str(), &end, 10);
-  if (end == text->c_str() || *end != '\0' || n < minimum || n > maximum)
-    return core::fail("--", key, ": expected a whole number from ", minimum, " to ", maximum,
-                      ", found \"", *text, "\"");
-  return static_cast<int>(n);
+// The checks that join several options: what a headless tour needs.
+core::Result<void> checkHeadless(const WalkOptions& options) {
+  if (options.out.empty()) return core::fail("--headless needs --out DIR");
+  if (!options.camera) return core::fail("--headless needs --camera PATH (e.g. tour)");
+  if (options.frames < 1) return core::fail("--headless needs --frames N with N ≥ 1");
+  if (options.gaze == "mouse")
+    return core::fail("--gaze mouse needs a window; headless takes synthetic or trace:FILE");
+  if (options.script) return core::fail("--script drives the window; not with --headless");
+  return {};
 }
 
 }  // namespace
 
-core::Result<WalkOptions> parseWalkOptions(int argc, char** argv) {
-  std::vector<std::string> words(argv + 1, argv + argc);
-  auto args = cli::Args::parse("fovea-walk", words, {"headless", "fullscreen", "no-vsync", "help"});
-  if (!args) return std::unexpected(args.error());
-  if (args->flag("help")) return core::fail(kWalkUsage);
-  if (!args->positional().empty())
-    return core::fail("unexpected argument \"", args->positional().front(), "\"\n", kWalkUsage);
-  WalkOptions options;
-  options.headless = args->flag("headless");
-  options.fullscreen = args->flag("fullscreen");
-  options.vsync = !args->flag("no-vsync");
-  options.scene = args->valueOr(
-      "scene", (gpu::shaderRoot().parent_path() / "assets/scenes/cathedral.json").string());
-  options.buildDir =
-      std::filesystem::absolute(args->valueOr("build-dir", defaultBuildDir().string()));
-  options.gaze = args->valueOr("gaze", options.headless ? "synthetic" : "mouse");
-  options.camera = args->value("camera");
-  const std::string ao = args->valueOr("ao", "gaze");
-  const auto mode = passes::parseAoMode(ao);
-  if (!mode) return core::fail("--ao: expected off, full or gaze, found \"", ao, "\"");
-  options.ao = *mode;
-  auto width = wholeNumber(*args, "width", 1280, 16, 8192);
-  if (!width) return std::unexpected(width.error());
-  auto height = wholeNumber(*args, "height", 720, 16, 8192);
-  if (!height) return std::unexpected(height.error());
-  options.size = {*width, *height};
-  auto frames = wholeNumber(*args, "frames", options.headless ? 120 : 0, 0, 1000000);
-  if (!frames) return std::unexpected(frames.error());
-  options.frames = *frames;
-  auto every = wholeNumber(*args, "every", 10, 1, 1000000);
-  if (!every) return std::unexpected(every.error());
-  options.every = *every;
-  if (auto out = args->value("out")) options.out = *out;
-  if (auto script = args->value("script")) options.script = std::filesystem::path(*script);
-  if (auto used = args->checkAllUsed(); !used) return std::unexpected(used.error());
-  if (options.headless) {
-    if (options.out.empty()) return core::fail("--headless needs --out DIR");
-    if (!options.camera) return core::fail("--headless needs --camera PATH (e.g. tour)");
-    if (options.frames < 1) return core::fail("--headless needs --frames N with N ≥ 1");
-    if (options.gaze == "mouse")
-      return core::fail("--gaze mouse needs a window; headless takes synthetic or trace:FILE");
-    if (options.script) return core::fail("--script drives the window; not with --headless");
+core::Result<WalkCommandLine> parseWalkCommandLine(int argc, char** argv) {
+  CLI::App app{
+      "fovea-walk: walk the cathedral with gaze-dependent AO in a window, or (--headless) "
+      "render a camera path through EGL with a per-frame CSV (docs/game.md)",
+      "fovea-walk"};
+  WalkCommandLine parsed;
+  WalkOptions& options = parsed.options;
+  // Defaults that depend on --headless are filled in after parsing.
+  std::optional<std::string> gaze;
+  std::optional<int> frames;
+  std::string ao = "gaze";
+  bool noVsync = false;
+  options.scene = gpu::shaderRoot().parent_path() / "assets/scenes/cathedral.json";
+  options.buildDir = defaultBuildDir();
+  app.option_defaults()->always_capture_default();
+  app.add_option("--scene", options.scene, "the scene description")->type_name("S.json");
+  app.add_option("--gaze", gaze, "the gaze device (default: mouse, headless: synthetic)")
+      ->type_name("mouse|trace:F|synthetic[:SEED]|opengaze[:H:P]|pupil[...]");
+  app.add_option("--camera", options.camera, "ride a camera path or sit at a scene camera")
+      ->type_name("PATH|CAMERA");
+  app.add_option("--ao", ao, "ambient occlusion: none, full-frame SSAO or GD-SSAO")
+      ->type_name("off|full|gaze")
+      ->check([](const std::string& text) {
+        return passes::parseAoMode(text) ? std::string()
+                                         : "expected off, full or gaze, found \"" + text + "\"";
+      });
+  app.add_option("--width", options.size.x, "window or frame width")
+      ->type_name("W")
+      ->check(CLI::Range(16, 8192));
+  app.add_option("--height", options.size.y, "window or frame height")
+      ->type_name("H")
+      ->check(CLI::Range(16, 8192));
+  app.add_flag("--fullscreen", options.fullscreen, "a fullscreen window");
+  app.add_flag("--no-vsync", noVsync, "present without waiting for vertical sync");
+  app.add_option("--frames", frames, "frames to run (default: until closed; headless: 120)")
+      ->type_name("N")
+      ->check(CLI::Range(0, 1000000));
+  app.add_option("--script", options.script, "scripted input for the window (docs/game.md)")
+      ->type_name("F");
+  app.add_option("--out", options.out, "where screenshots, frames and the CSV go")
+      ->type_name("DIR");
+  app.add_option("--build-dir", options.buildDir, "the build tree holding assets/cathedral.glb")
+      ->type_name("DIR");
+  app.add_flag("--headless", options.headless,
+               "render --camera's path through EGL, no window (needs --frames and --out)");
+  app.add_option("--every", options.every, "headless: write every K-th frame as PNG")
+      ->type_name("K")
+      ->check(CLI::Range(1, 1000000));
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    parsed.help = app.help();
+    return parsed;
+  } catch (const CLI::ParseError& error) {
+    return core::fail(error.what(), " (see `fovea-walk --help`)");
   }
-  return options;
+  options.vsync = !noVsync;
+  options.buildDir = std::filesystem::absolute(options.buildDir);
+  options.gaze = gaze.value_or(options.headless ? "synthetic" : "mouse");
+  options.frames = frames.value_or(options.headless ? 120 : 0);
+  options.ao = *passes::parseAoMode(ao);
+  if (options.headless)
+    if (auto ok = checkHeadless(options); !ok) return std::unexpected(ok.error());
+  return parsed;
 }
 
 }  // namespace fovea::game

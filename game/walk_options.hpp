@@ -28,13 +28,14 @@ struct WalkOptions {
   std::optional<std::filesystem::path> script;
 };
 
-inline constexpr const char* kWalkUsage =
-    "usage: fovea-walk [--scene S.json] [--gaze mouse|trace:F|synthetic[:SEED]|opengaze[:H:P]|"
-    "pupil[...]] [--camera PATH|CAMERA] [--ao off|full|gaze] [--width W --height H] "
-    "[--fullscreen] [--no-vsync] [--frames N] [--script F] [--out DIR] [--build-dir DIR]\n"
-    "       fovea-walk --headless --camera tour --gaze synthetic|trace:F --frames N "
-    "[--width W --height H] --out DIR [--every K]";
+// The command line read (by CLI11): the options to run with, unless --help
+// was asked for; then `help` holds the text to print, and the exit code is 0.
+struct WalkCommandLine {
+  WalkOptions options;
+  std::optional<std::string> help;
+};
 
-core::Result<WalkOptions> parseWalkOptions(int argc, char** argv);
+// Errors name the option, what was found and what was expected.
+core::Result<WalkCommandLine> parseWalkCommandLine(int argc, char** argv);
 
 }  // namespace fovea::game
