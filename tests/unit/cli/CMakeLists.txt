@@ -1,5 +1,8 @@
 # The command lines of `fovea` and `fovea-walk` (CLI11): --help on every
 # subcommand, and what a bad command line answers. No GL context is made.
+fovea_add_gtest(option_text_tests LABEL unit
+  SOURCES option_text_test.cpp ${PROJECT_SOURCE_DIR}/tools/option_text.cpp)
+
 set(help ${CMAKE_CURRENT_SOURCE_DIR}/expect_help.sh)
 set(failure ${PROJECT_SOURCE_DIR}/tests/gpu/cli/expect_failure.sh)
 set(walk $<TARGET_FILE:fovea-walk>)
