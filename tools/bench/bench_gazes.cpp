@@ -8,7 +8,7 @@
 #include "engine/gaze/fovea_widening.hpp"
 #include "engine/gaze/gaze_tracker.hpp"
 #include "engine/gaze/trace_device.hpp"
-#include "tools/cli.hpp"
+#include "tools/option_text.hpp"
 
 namespace fovea::tools {
 namespace {

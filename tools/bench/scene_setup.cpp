@@ -1,7 +1,7 @@
 #include "tools/bench/scene_setup.hpp"
 
 #include <cmath>
-#include <sstream>
+#include <string>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -12,6 +12,7 @@
 #include "engine/scene/mesh_renderer.hpp"
 #include "engine/scene/scene_instantiate.hpp"
 #include "engine/scene/transform.hpp"
+#include "tools/option_text.hpp"
 
 namespace fovea::tools {
 namespace {
@@ -24,35 +25,6 @@ scene::Aabb sceneBounds(ecs::World& world) {
 }
 
 }  // namespace
-
-core::Result<glm::vec3> parseVec3(const std::string& text, const std::string& option) {
-  std::istringstream in(text);
-  glm::vec3 v;
-  char comma1 = 0, comma2 = 0;
-  if (!(in >> v.x >> comma1 >> v.y >> comma2 >> v.z) || comma1 != ',' || comma2 != ',' ||
-      !in.eof() || !std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
-    return core::fail(option, ": expected X,Y,Z (three numbers), found \"", text, "\"");
-  return v;
-}
-
-core::Result<double> parsePositive(const std::string& text, const std::string& option,
-                                   double maximum) {
-  char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  if (end == text.c_str() || *end != '\0' || !(value > 0.0) || !(value <= maximum))
-    return core::fail(option, ": expected a number in (0, ", maximum, "], found \"", text, "\"");
-  return value;
-}
-
-core::Result<int> wholeNumberOption(const cli::Args& args, const std::string& name, int fallback) {
-  const auto text = args.value(name);
-  if (!text) return fallback;
-  auto n = parsePositive(*text, "--" + name, 1 << 20);
-  if (!n || *n != static_cast<int>(*n))
-    return core::fail("--", name, ": expected a whole number from 1 to 1048576, found \"", *text,
-                      "\"");
-  return static_cast<int>(*n);
-}
 
 fs::path defaultBuildDir() {
   std::error_code error;
@@ -91,24 +63,21 @@ core::Result<void> loadScene(const fs::path& file, const fs::path& buildDir, Loa
   return {};
 }
 
-core::Result<ChosenCamera> chooseCamera(const cli::Args& args, LoadedScene& loaded) {
+core::Result<ChosenCamera> chooseCamera(const CameraChoice& choice, LoadedScene& loaded) {
   ChosenCamera camera;
-  if (auto fov = args.value("fov")) {
-    auto degrees = parsePositive(*fov, "--fov", 179.0);
-    if (!degrees) return std::unexpected(degrees.error());
-    camera.verticalFovRad = static_cast<float>(*degrees * std::numbers::pi / 180.0);
-  }
-  const auto eye = args.value("eye");
-  const auto lookAt = args.value("look-at");
-  const auto index = args.value("camera");
+  if (choice.fovDeg)
+    camera.verticalFovRad = static_cast<float>(*choice.fovDeg * std::numbers::pi / 180.0);
+  const auto& eye = choice.eye;
+  const auto& lookAt = choice.lookAt;
+  const auto& index = choice.index;
   if (eye.has_value() != lookAt.has_value())
     return core::fail("--eye and --look-at go together; give both or neither");
   if (eye) {
     if (index) return core::fail("--camera and --eye/--look-at exclude each other");
-    auto from = parseVec3(*eye, "--eye");
-    if (!from) return std::unexpected(from.error());
-    auto to = parseVec3(*lookAt, "--look-at");
-    if (!to) return std::unexpected(to.error());
+    auto from = cli::parseVec3(*eye);
+    if (!from) return core::prefixed(from.error(), "--eye: ");
+    auto to = cli::parseVec3(*lookAt);
+    if (!to) return core::prefixed(to.error(), "--look-at: ");
     if (glm::length(*to - *from) < 1e-6f) return core::fail("--look-at: the same point as --eye");
     const glm::vec3 forward = glm::normalize(*to - *from);
     const glm::vec3 up = std::abs(forward.y) > 0.999f ? glm::vec3(0, 0, -1) : glm::vec3(0, 1, 0);
@@ -118,15 +87,12 @@ core::Result<ChosenCamera> chooseCamera(const cli::Args& args, LoadedScene& load
   }
   ecs::Entity entity = ecs::nullEntity;
   if (index) {
-    char* end = nullptr;
-    const long n = std::strtol(index->c_str(), &end, 10);
-    if (end == index->c_str() || *end != '\0' || n < 0 ||
-        n >= static_cast<long>(loaded.cameras.size()))
+    if (*index < 0 || *index >= static_cast<long long>(loaded.cameras.size()))
       return core::fail("--camera: expected a camera index from 0 to ",
                         static_cast<long>(loaded.cameras.size()) - 1, " (the scene has ",
                         loaded.cameras.size(), " cameras), found \"", *index, "\"");
-    entity = loaded.cameras[static_cast<std::size_t>(n)];
-    camera.what = "camera " + *index;
+    entity = loaded.cameras[static_cast<std::size_t>(*index)];
+    camera.what = "camera " + std::to_string(*index);
   } else if (auto* active = loaded.world.tryResource<scene::ActiveCamera>()) {
     entity = active->entity;
     camera.what = "the active camera";
@@ -136,7 +102,7 @@ core::Result<ChosenCamera> chooseCamera(const cli::Args& args, LoadedScene& load
   }
   if (!entity.isNull()) {
     const auto& component = loaded.world.get<scene::Camera>(entity);
-    if (!args.value("fov")) camera.verticalFovRad = component.verticalFovRad;
+    if (!choice.fovDeg) camera.verticalFovRad = component.verticalFovRad;
     camera.nearM = component.nearM;
     camera.world = loaded.world.get<scene::Transform>(entity).world;
     return camera;

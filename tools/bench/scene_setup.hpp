@@ -14,16 +14,8 @@
 #include "engine/ecs/world.hpp"
 #include "engine/scene/scene_assets.hpp"
 #include "engine/scene/scene_description.hpp"
-#include "tools/cli.hpp"
 
 namespace fovea::tools {
-
-core::Result<glm::vec3> parseVec3(const std::string& text, const std::string& option);
-core::Result<double> parsePositive(const std::string& text, const std::string& option,
-                                   double maximum);
-
-// --NAME as a whole number from 1 to 2^20, `fallback` when absent.
-core::Result<int> wholeNumberOption(const cli::Args& args, const std::string& name, int fallback);
 
 // The build tree holding generated assets: --build-dir, else the folder
 // above the one this executable lives in (<build>/tools/fovea).
@@ -52,9 +44,16 @@ struct ChosenCamera {
   std::string what;
 };
 
+// The camera options as given (tools/bench/scene_options.hpp declares them).
+struct CameraChoice {
+  std::optional<long long> index;          // --camera N
+  std::optional<std::string> eye, lookAt;  // --eye X,Y,Z --look-at X,Y,Z, as typed
+  std::optional<double> fovDeg;            // --fov DEG
+};
+
 // --camera N, --eye/--look-at, --fov; else the active camera, camera 0, or
 // one framing the scene's bounds.
-core::Result<ChosenCamera> chooseCamera(const cli::Args& args, LoadedScene& loaded);
+core::Result<ChosenCamera> chooseCamera(const CameraChoice& choice, LoadedScene& loaded);
 // Scene camera `index` (the scene must have it).
 ChosenCamera sceneCamera(LoadedScene& loaded, std::size_t index);
 

@@ -6,54 +6,46 @@
 // measure the same thing. Ctrl-C stops without writing.
 #include <chrono>
 #include <cstdio>
+#include <memory>
+#include <optional>
 
 #include "engine/gpu/headless_context.hpp"
 #include "engine/image/image_file.hpp"
 #include "engine/passes/ssao.hpp"
 #include "tools/bench/gbuffer_capture.hpp"
 #include "tools/bench/progress.hpp"
+#include "tools/bench/scene_options.hpp"
 #include "tools/cli.hpp"
+#include "tools/cli_options.hpp"
 
 namespace {
 
 using namespace fovea;
 using namespace fovea::tools;
 
-core::Result<void> aoref(const cli::Args& args) {
-  const auto sceneArg = args.value("scene");
-  const auto outArg = args.value("out");
-  if (!sceneArg) return core::fail("--scene FILE is required (.json, .gltf or .glb)");
-  if (!outArg) return core::fail("--out FILE.exr is required");
-  auto res = cli::parseSize(args.valueOr("res", "1280x720"), "--res");
-  if (!res) return std::unexpected(res.error());
+struct Options {
+  std::string scene, out;
+  glm::ivec2 res{1280, 720};
   reference::AoRaytraceSettings settings;
-  settings.radiusM = passes::SsaoSettings{}.radiusM;
-  if (auto text = args.value("radius")) {
-    auto r = parsePositive(*text, "--radius", 1e6);
-    if (!r) return std::unexpected(r.error());
-    settings.radiusM = *r;
-  }
-  auto rays = wholeNumberOption(args, "rays", 256);
-  auto seed = wholeNumberOption(args, "seed", 1);
-  auto threads = wholeNumberOption(args, "threads", 1);
-  if (!rays) return std::unexpected(rays.error());
-  if (!seed) return std::unexpected(seed.error());
-  if (!threads) return std::unexpected(threads.error());
-  settings.raysPerPixel = *rays;
-  settings.seed = static_cast<std::uint64_t>(*seed);
-  settings.threads = args.value("threads") ? *threads : 0;
-  const auto buildDir =
-      std::filesystem::absolute(args.valueOr("build-dir", defaultBuildDir().string()));
+  std::optional<int> threads;
+  CameraChoice camera;
+  std::filesystem::path buildDir;
+};
+
+core::Result<void> aoref(Options& o) {
+  reference::AoRaytraceSettings& settings = o.settings;
+  settings.threads = o.threads.value_or(0);
+  const auto buildDir = std::filesystem::absolute(o.buildDir);
+  const glm::ivec2 size = o.res;
 
   LoadedScene loaded;
-  if (auto ok = loadScene(*sceneArg, buildDir, loaded); !ok) return ok;
-  auto camera = chooseCamera(args, loaded);
+  if (auto ok = loadScene(o.scene, buildDir, loaded); !ok) return ok;
+  auto camera = chooseCamera(o.camera, loaded);
   if (!camera) return std::unexpected(camera.error());
-  if (auto used = args.checkAllUsed(); !used) return used;
 
   auto context = gpu::createHeadlessContext({});
   if (!context) return std::unexpected(context.error());
-  const ViewSetup setup = makeViewSetup(*camera, {res->first, res->second});
+  const ViewSetup setup = makeViewSetup(*camera, size);
   gpu::ShaderLibrary shaders;
   graph::Executor executor((*context)->info());
   auto gbuffer = captureGBuffer(loaded, setup, shaders, executor);
@@ -76,32 +68,47 @@ core::Result<void> aoref(const cli::Args& args) {
   const double totalS =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  image::ImageFloat picture{res->first, res->second, 1,
-                            flipRows(toFloats(*ao), res->first, res->second)};
-  if (auto written = image::writeImage(*outArg, picture); !written) return written;
+  image::ImageFloat picture{size.x, size.y, 1, flipRows(toFloats(*ao), size.x, size.y)};
+  if (auto written = image::writeImage(o.out, picture); !written) return written;
   double mean = 0.0;
   for (double v : *ao) mean += v;
   mean /= static_cast<double>(ao->size());
   const double rayCount = static_cast<double>(ao->size()) * settings.raysPerPixel;
   std::printf("scene: %s (%s), %zu triangles; %dx%d, %d rays per pixel, radius %.3g m, seed %llu\n",
-              loaded.name.c_str(), camera->what.c_str(), rayScene->triangleCount(), res->first,
-              res->second, settings.raysPerPixel, settings.radiusM,
+              loaded.name.c_str(), camera->what.c_str(), rayScene->triangleCount(), size.x, size.y,
+              settings.raysPerPixel, settings.radiusM,
               static_cast<unsigned long long>(settings.seed));
   std::printf("time: %.2f s (BVH %.2f s), %.1f M rays/s; mean AO %.4f\n", totalS, buildS,
               rayCount / (totalS - buildS) * 1e-6, mean);
-  std::printf("wrote %s (%dx%d)\n", outArg->c_str(), res->first, res->second);
+  std::printf("wrote %s (%dx%d)\n", o.out.c_str(), size.x, size.y);
   return {};
 }
 
-int runAoref(const cli::Args& args) {
-  if (auto done = aoref(args); !done) return cli::reportError("aoref", done.error());
-  return 0;
+cli::Run declareAoref(CLI::App& app) {
+  auto o = std::make_shared<Options>();
+  o->settings.radiusM = passes::SsaoSettings{}.radiusM;  // see the top of the file
+  app.add_option("--scene", o->scene, "a scene description or a bare glTF file")
+      ->required()
+      ->type_name("S.json|S.gltf|S.glb");
+  app.add_option("--out", o->out, "the one-channel EXR to write (1 = unoccluded)")
+      ->required()
+      ->type_name("ref.exr");
+  cli::addSize(app, "--res", o->res, "the G-buffer's size in pixels");
+  cli::addWholeNumber(app, "--rays", o->settings.raysPerPixel, 1, 1 << 20, "rays per pixel", "R");
+  cli::addPositiveNumber(app, "--radius", o->settings.radiusM, 1e6,
+                         "the occlusion radius in metres", "M");
+  cli::addWholeNumber(app, "--seed", o->settings.seed, 1, 1 << 20, "the rays' random seed");
+  cli::addWholeNumber(app, "--threads", o->threads, 1, 1 << 20,
+                      "threads tracing rays (default: every core)");
+  addCameraOptions(app, o->camera);
+  addBuildDirOption(app, o->buildDir);
+  return [o](const std::string&) {
+    if (auto done = aoref(*o); !done) return cli::reportError("aoref", done.error());
+    return 0;
+  };
 }
 
-const cli::Registration registration{
-    "aoref",
-    "ray-traced ground-truth AO (Embree): --scene S --out ref.exr [--camera N] [--res WxH] "
-    "[--rays R] [--radius M] [--seed N] [--threads N]",
-    runAoref};
+const cli::Registration registration{"aoref", "ray-traced ground-truth AO (Embree) as an EXR",
+                                     declareAoref};
 
 }  // namespace

@@ -30,7 +30,9 @@
 #include "tools/bench/converged_ssao.hpp"
 #include "tools/bench/gbuffer_capture.hpp"
 #include "tools/bench/progress.hpp"
+#include "tools/bench/scene_options.hpp"
 #include "tools/cli.hpp"
+#include "tools/cli_options.hpp"
 
 namespace {
 
@@ -93,8 +95,8 @@ core::Result<void> writeGray(const fs::path& file, std::span<const float> values
 
 struct Options {
   std::vector<fs::path> scenes;
-  std::string cameras = "all";
-  std::vector<glm::ivec2> resolutions;
+  std::vector<std::size_t> cameras;  // empty: all
+  std::vector<glm::ivec2> resolutions{{1280, 720}};
   std::vector<GazeChoice> gazes;
   int frames = 5, warmup = 1, rays = 256;
   fs::path out = "out/bench";
@@ -102,42 +104,6 @@ struct Options {
   bool plots = true;
   std::string command;
 };
-
-core::Result<Options> parseOptions(const cli::Args& args) {
-  Options o;
-  const std::string scene = args.valueOr("scene", "all");
-  if (scene == "all") {
-    const fs::path dir = gpu::shaderRoot().parent_path() / "assets" / "scenes";
-    o.scenes = {dir / "cathedral.json", dir / "dragon_box.json"};
-  } else {
-    for (const auto& s : cli::splitList(scene)) o.scenes.emplace_back(s);
-  }
-  for (const auto& r : cli::splitList(args.valueOr("res", "1280x720"))) {
-    auto size = cli::parseSize(r, "--res");
-    if (!size) return std::unexpected(size.error());
-    o.resolutions.emplace_back(size->first, size->second);
-  }
-  o.cameras = args.valueOr("cameras", "all");
-  // Read now, trace files included, so a typo fails before minutes of work.
-  auto gazes = readGazeChoices(args.valueOr("gaze", "center"));
-  if (!gazes) return std::unexpected(gazes.error());
-  o.gazes = std::move(*gazes);
-  auto frames = wholeNumberOption(args, "frames", o.frames);
-  auto warmup = args.value("warmup") == std::optional<std::string>("0")
-                    ? core::Result<int>(0)
-                    : wholeNumberOption(args, "warmup", o.warmup);
-  auto rays = wholeNumberOption(args, "rays", o.rays);
-  if (!frames) return std::unexpected(frames.error());
-  if (!warmup) return std::unexpected(warmup.error());
-  if (!rays) return std::unexpected(rays.error());
-  o.frames = *frames;
-  o.warmup = *warmup;
-  o.rays = *rays;
-  o.out = args.valueOr("out", o.out.string());
-  o.plots = !args.flag("no-plots");
-  o.buildDir = fs::absolute(args.valueOr("build-dir", defaultBuildDir().string()));
-  return o;
-}
 
 std::vector<Variant> makeVariants(const passes::DeferredFrameSettings& base,
                                   const std::vector<BenchGaze>& gazes,
@@ -207,17 +173,14 @@ class Bench {
 
  private:
   core::Result<std::vector<std::size_t>> cameraIndices(const LoadedScene& loaded) const {
-    std::vector<std::size_t> indices;
-    if (o_.cameras == "all") {
+    std::vector<std::size_t> indices = o_.cameras;
+    if (indices.empty()) {
       for (std::size_t i = 0; i < loaded.cameras.size(); ++i) indices.push_back(i);
     } else {
-      for (const auto& c : cli::splitList(o_.cameras)) {
-        const long n = std::strtol(c.c_str(), nullptr, 10);
-        if (n < 0 || n >= static_cast<long>(loaded.cameras.size()))
+      for (std::size_t c : indices)
+        if (c >= loaded.cameras.size())
           return core::fail("--cameras: ", loaded.name, " has ", loaded.cameras.size(),
                             " cameras, no camera ", c);
-        indices.push_back(static_cast<std::size_t>(n));
-      }
     }
     if (indices.empty()) return core::fail(loaded.name, ": the scene has no camera");
     return indices;
@@ -515,12 +478,63 @@ class Bench {
   BenchMeta meta_;
 };
 
-core::Result<int> bench(const cli::Args& args) {
+// The options as typed where reading them takes more than CLI11 does:
+// the scene list, and the gazes with their trace files.
+struct CommandLine {
+  Options options;
+  std::string scene = "all";
+  std::string gaze = "center";
+  bool noPlots = false;
+};
+
+// --cameras all|0,1,…: empty for all.
+core::Result<std::vector<std::size_t>> readCameraList(std::string_view text) {
+  std::vector<std::size_t> cameras;
+  if (text == "all") return cameras;
+  for (const auto& item : cli::splitList(text)) {
+    auto n = cli::parseWholeNumber(item, 0);
+    if (!n) return core::fail("expected all or camera indices such as 0,2, found \"", text, "\"");
+    cameras.push_back(static_cast<std::size_t>(*n));
+  }
+  if (cameras.empty())
+    return core::fail("expected all or camera indices such as 0,2, found \"", text, "\"");
+  return cameras;
+}
+
+// --res 1280x720,1920x1080.
+core::Result<std::vector<glm::ivec2>> readSizeList(std::string_view text) {
+  std::vector<glm::ivec2> sizes;
+  for (const auto& item : cli::splitList(text)) {
+    auto size = cli::parseSize(item);
+    if (!size) return std::unexpected(size.error());
+    sizes.push_back(*size);
+  }
+  if (sizes.empty()) return std::unexpected(cli::parseSize(text).error());
+  return sizes;
+}
+
+core::Result<Options> readOptions(const CommandLine& given) {
+  Options o = given.options;
+  if (given.scene == "all") {
+    const fs::path dir = gpu::shaderRoot().parent_path() / "assets" / "scenes";
+    o.scenes = {dir / "cathedral.json", dir / "dragon_box.json"};
+  } else {
+    for (const auto& s : cli::splitList(given.scene)) o.scenes.emplace_back(s);
+  }
+  // Read now, trace files included, so a typo fails before minutes of work.
+  auto gazes = readGazeChoices(given.gaze);
+  if (!gazes) return std::unexpected(gazes.error());
+  o.gazes = std::move(*gazes);
+  o.plots = !given.noPlots;
+  o.buildDir = fs::absolute(o.buildDir);
+  return o;
+}
+
+core::Result<int> bench(const CommandLine& given, const std::string& commandLine) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress lines reach a log as they happen
-  auto options = parseOptions(args);
+  auto options = readOptions(given);
   if (!options) return std::unexpected(options.error());
-  options->command = args.commandLine();
-  if (auto used = args.checkAllUsed(); !used) return std::unexpected(used.error());
+  options->command = commandLine;
   auto context = gpu::createHeadlessContext({});
   if (!context) return std::unexpected(context.error());
   std::printf("context: %s\n", gpu::describe((*context)->info()).c_str());
@@ -543,17 +557,32 @@ core::Result<int> bench(const cli::Args& args) {
   return *finished ? 0 : 130;
 }
 
-int runBench(const cli::Args& args) {
-  auto code = bench(args);
-  if (!code) return cli::reportError("bench", code.error());
-  return *code;
+cli::Run declareBench(CLI::App& app) {
+  auto given = std::make_shared<CommandLine>();
+  Options& o = given->options;
+  app.add_option("--scene", given->scene, "scene files, or all: the cathedral and the dragon")
+      ->type_name("S.json,...|all");
+  cli::addRead(app, "--cameras", o.cameras, readCameraList, "the scenes' cameras (default: all)",
+               "all|0,1,...");
+  cli::addRead(app, "--res", o.resolutions, readSizeList, "render sizes", "WxH,...");
+  app.add_option("--gaze", given->gaze,
+                 "where GD-SSAO looks: the centre, the four corners, or a recorded gaze trace")
+      ->type_name("center,corners,trace:F");
+  cli::addWholeNumber(app, "--frames", o.frames, 1, 1 << 20, "frames timed per method");
+  cli::addWholeNumber(app, "--warmup", o.warmup, 0, 1 << 20, "frames before the timed ones");
+  cli::addWholeNumber(app, "--rays", o.rays, 1, 1 << 20, "rays per pixel of the ray-traced AO",
+                      "R");
+  app.add_option("--out", o.out, "the folder for results, report and images")->type_name("DIR");
+  app.add_flag("--no-plots", given->noPlots, "skip tools/plot_bench.py");
+  addBuildDirOption(app, o.buildDir);
+  return [given](const std::string& commandLine) {
+    auto code = bench(*given, commandLine);
+    if (!code) return cli::reportError("bench", code.error());
+    return *code;
+  };
 }
 
-const cli::Registration registration{
-    "bench",
-    "error against run time: --scene S|all --res 1280x720,... --gaze center,corners,trace:F "
-    "[--cameras all|0,1] [--frames N] [--warmup N] [--rays R] --out DIR [--no-plots]",
-    runBench,
-    {"no-plots"}};
+const cli::Registration registration{"bench", "error against run time (docs/bench.md)",
+                                     declareBench};
 
 }  // namespace

@@ -4,9 +4,11 @@
 // faces the inside; the floor is at y = 0.
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
 #include "engine/scene/gltf_export.hpp"
 #include "tools/cli.hpp"
+#include "tools/cli_options.hpp"
 
 namespace {
 
@@ -26,25 +28,13 @@ scene::ExportNode quad(const std::string& name, glm::vec3 a, glm::vec3 b, glm::v
   return node;
 }
 
-core::Result<void> run(const cli::Args& args) {
-  const auto out = args.value("out");
-  if (!out) return core::fail("--out FILE.glb is required");
-  auto metres = [&](const char* option, float fallback) -> core::Result<float> {
-    const auto text = args.value(option);
-    if (!text) return fallback;
-    char* end = nullptr;
-    const double value = std::strtod(text->c_str(), &end);
-    if (end == text->c_str() || *end != '\0' || !(value > 0.0) || !(value < 1e4))
-      return core::fail("--", option, ": expected a size in metres (0, 10000), found \"", *text,
-                        "\"");
-    return static_cast<float>(value);
-  };
-  auto width = metres("width", 2.4f), height = metres("height", 1.6f),
-       depth = metres("depth", 2.4f);
-  for (const auto* r : {&width, &height, &depth})
-    if (!*r) return std::unexpected(r->error());
-  if (auto used = args.checkAllUsed(); !used) return used;
-  const float x = *width / 2, y = *height, z = *depth / 2;
+struct Options {
+  std::string out;
+  float width = 2.4f, height = 1.6f, depth = 2.4f;
+};
+
+core::Result<void> run(const Options& o) {
+  const float x = o.width / 2, y = o.height, z = o.depth / 2;
 
   scene::ExportScene box;
   box.materials = {{"box walls", {0.75f, 0.73f, 0.7f, 1.0f}, 0.0f, 0.9f, {}}};
@@ -55,19 +45,24 @@ core::Result<void> run(const cli::Args& args) {
       quad("left wall", {-x, 0, z}, {-x, 0, -z}, {-x, y, -z}, {-x, y, z}),
       quad("right wall", {x, 0, -z}, {x, 0, z}, {x, y, z}, {x, y, -z}),
   };
-  if (auto written = scene::writeGlb(*out, box); !written) return written;
-  std::printf("wrote %s: five walls, %.2f x %.2f x %.2f m, open towards +z\n", out->c_str(), *width,
-              *height, *depth);
+  if (auto written = scene::writeGlb(o.out, box); !written) return written;
+  std::printf("wrote %s: five walls, %.2f x %.2f x %.2f m, open towards +z\n", o.out.c_str(),
+              o.width, o.height, o.depth);
   return {};
 }
 
-int runBox(const cli::Args& args) {
-  if (auto done = run(args); !done) return cli::reportError("box", done.error());
-  return 0;
+cli::Run declareBox(CLI::App& app) {
+  auto o = std::make_shared<Options>();
+  app.add_option("--out", o->out, "the binary glTF to write")->required()->type_name("F.glb");
+  cli::addPositiveNumber(app, "--width", o->width, 1e4, "inside width in metres (x)", "M");
+  cli::addPositiveNumber(app, "--height", o->height, 1e4, "inside height in metres (y)", "M");
+  cli::addPositiveNumber(app, "--depth", o->depth, 1e4, "inside depth in metres (z)", "M");
+  return [o](const std::string&) {
+    if (auto done = run(*o); !done) return cli::reportError("box", done.error());
+    return 0;
+  };
 }
 
-const cli::Registration registration{
-    "box", "the dragon's five-walled box: --out F.glb [--width M] [--height M] [--depth M]",
-    runBox};
+const cli::Registration registration{"box", "the dragon's five-walled box as a .glb", declareBox};
 
 }  // namespace

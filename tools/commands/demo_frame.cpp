@@ -1,6 +1,8 @@
 // `fovea demo-frame --out FILE.png [--size WxH] [--exposure E] [--graph FILE.dot]`:
 // renders the demo frame headless through the render graph and writes it.
 #include <cstdio>
+#include <memory>
+#include <optional>
 
 #include "engine/core/file.hpp"
 #include "engine/gpu/debug.hpp"
@@ -10,23 +12,20 @@
 #include "engine/image/image_file.hpp"
 #include "engine/passes/demo_frame.hpp"
 #include "tools/cli.hpp"
+#include "tools/cli_options.hpp"
 
 namespace {
 
 using namespace fovea;
 
-core::Result<void> renderDemoFrame(const cli::Args& args) {
-  const std::string out = args.valueOr("out", "out/demo.png");
-  auto size = cli::parseSize(args.valueOr("size", "1280x720"), "--size");
-  if (!size) return std::unexpected(size.error());
-  const std::string exposureText = args.valueOr("exposure", "1.0");
-  char* end = nullptr;
-  const float exposure = std::strtof(exposureText.c_str(), &end);
-  if (end == exposureText.c_str() || *end != '\0' || !(exposure > 0.0f))
-    return core::fail("--exposure: expected a positive number, found \"", exposureText, "\"");
-  const auto graphFile = args.value("graph");
-  if (auto used = args.checkAllUsed(); !used) return used;
+struct Options {
+  std::string out = "out/demo.png";
+  glm::ivec2 size{1280, 720};
+  float exposure = 1.0f;
+  std::optional<std::string> graphFile;
+};
 
+core::Result<void> renderDemoFrame(const Options& o) {
   auto context = gpu::createHeadlessContext({.debugContext = true});
   if (!context) return std::unexpected(context.error());
   gpu::enableDebugOutput();
@@ -34,8 +33,8 @@ core::Result<void> renderDemoFrame(const cli::Args& args) {
 
   gpu::ShaderLibrary shaders;
   graph::Executor executor((*context)->info());
-  graph::RenderGraph frame({size->first, size->second});
-  auto outputs = passes::addDemoFramePasses(frame, shaders, exposure);
+  graph::RenderGraph frame(o.size);
+  auto outputs = passes::addDemoFramePasses(frame, shaders, o.exposure);
   if (!outputs) return std::unexpected(outputs.error());
   frame.markOutput(outputs->display);
   if (auto compiled = frame.compile(executor.limits()); !compiled) return compiled;
@@ -47,28 +46,36 @@ core::Result<void> renderDemoFrame(const cli::Args& args) {
   picture.pixels.assign(reinterpret_cast<const std::uint8_t*>(bytes.data()),
                         reinterpret_cast<const std::uint8_t*>(bytes.data()) + bytes.size());
   image::flipRows(picture.pixels, picture.width, picture.height, 4);
-  if (auto written = image::writeImage(out, picture); !written) return written;
+  if (auto written = image::writeImage(o.out, picture); !written) return written;
 
   std::printf("%s", frame.dump().c_str());
   for (const auto& pass : executor.timings().passes)
     std::printf("pass %-12s %8.2f ms\n", pass.name.c_str(), pass.milliseconds);
   std::printf("timing mode: %s\n", gpu::timingModeName(executor.timings().mode));
-  if (graphFile) {
-    if (auto written = core::writeFileAtomic(*graphFile, frame.dumpGraphviz()); !written)
+  if (o.graphFile) {
+    if (auto written = core::writeFileAtomic(*o.graphFile, frame.dumpGraphviz()); !written)
       return written;
-    std::printf("graph: %s\n", graphFile->c_str());
+    std::printf("graph: %s\n", o.graphFile->c_str());
   }
-  std::printf("wrote %s (%dx%d)\n", out.c_str(), picture.width, picture.height);
+  std::printf("wrote %s (%dx%d)\n", o.out.c_str(), picture.width, picture.height);
   return {};
 }
 
-int runDemoFrame(const cli::Args& args) {
-  if (auto done = renderDemoFrame(args); !done) return cli::reportError("demo-frame", done.error());
-  return 0;
+cli::Run declareDemoFrame(CLI::App& app) {
+  auto o = std::make_shared<Options>();
+  app.add_option("--out", o->out, "the image to write")->type_name("FILE.png");
+  cli::addSize(app, "--size", o->size, "the frame's size in pixels");
+  cli::addPositiveNumber(app, "--exposure", o->exposure, std::numeric_limits<double>::infinity(),
+                         "the tone mapper's exposure", "E");
+  app.add_option("--graph", o->graphFile, "also write the render graph as Graphviz")
+      ->type_name("FILE.dot");
+  return [o](const std::string&) {
+    if (auto done = renderDemoFrame(*o); !done) return cli::reportError("demo-frame", done.error());
+    return 0;
+  };
 }
 
-const cli::Registration registration{
-    "demo-frame", "render the demo frame headless: --out FILE.png [--size WxH] [--graph FILE.dot]",
-    runDemoFrame};
+const cli::Registration registration{"demo-frame", "render the demo frame headless",
+                                     declareDemoFrame};
 
 }  // namespace

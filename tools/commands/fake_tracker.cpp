@@ -11,11 +11,13 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 #include <string>
 
 #include "engine/core/clock.hpp"
 #include "engine/gaze/synthetic_observer.hpp"
 #include "tools/cli.hpp"
+#include "tools/cli_options.hpp"
 
 namespace {
 
@@ -56,52 +58,34 @@ bool sendAll(int fd, const std::string& bytes) {
   return true;
 }
 
-int runFakeTracker(const cli::Args& args) {
-  const auto protocol = args.valueOr("protocol", "opengaze");
-  const auto portText = args.valueOr("port", "4242");
-  const auto secondsText = args.valueOr("seconds", "10");
-  const auto rateText = args.valueOr("rate", "250");
-  const auto seedText = args.valueOr("seed", "1");
-  if (auto used = args.checkAllUsed(); !used) return cli::reportError("fake-tracker", used.error());
-  if (protocol != "opengaze")
-    return cli::reportError(
-        "fake-tracker", {"--protocol: only \"opengaze\" is served, found \"" + protocol + "\""});
-  int port = 0;
-  double seconds = 0, rate = 0;
-  unsigned long long seed = 0;
-  char extra = 0;
-  if (std::sscanf(portText.c_str(), "%d%c", &port, &extra) != 1 || port < 0 || port > 65535)
-    return cli::reportError("fake-tracker",
-                            {"--port: expected 0..65535, found \"" + portText + "\""});
-  if (std::sscanf(secondsText.c_str(), "%lf%c", &seconds, &extra) != 1 || !(seconds > 0))
-    return cli::reportError(
-        "fake-tracker", {"--seconds: expected a positive number, found \"" + secondsText + "\""});
-  if (std::sscanf(rateText.c_str(), "%lf%c", &rate, &extra) != 1 || !(rate >= 1 && rate <= 2000))
-    return cli::reportError("fake-tracker",
-                            {"--rate: expected 1..2000 Hz, found \"" + rateText + "\""});
-  if (std::sscanf(seedText.c_str(), "%llu%c", &seed, &extra) != 1)
-    return cli::reportError("fake-tracker",
-                            {"--seed: expected a whole number, found \"" + seedText + "\""});
+struct Options {
+  std::string protocol = "opengaze";
+  int port = 4242;
+  double seconds = 10.0;
+  double rate = 250.0;
+  std::uint64_t seed = 1;
+};
 
+int runFakeTracker(const Options& o) {
   Fd listener, client;
-  auto bound = listenLoopback(port, listener);
+  auto bound = listenLoopback(o.port, listener);
   if (!bound) return cli::reportError("fake-tracker", bound.error());
-  std::printf("fake-tracker: Open Gaze API on 127.0.0.1:%d for %g s at %g Hz\n", *bound, seconds,
-              rate);
+  std::printf("fake-tracker: Open Gaze API on 127.0.0.1:%d for %g s at %g Hz\n", *bound, o.seconds,
+              o.rate);
   std::fflush(stdout);
 
   // Screen fractions: the observer looks at a 1280 x 720 picture of the paper's display.
   const auto display = foveation::DisplayGeometry::paper();
   gaze::SyntheticObserverSettings settings;
-  settings.seed = seed;
-  settings.rateHz = rate;
+  settings.seed = o.seed;
+  settings.rateHz = o.rate;
   const double startSec = core::steadySeconds();
   gaze::SyntheticObserver observer(display, settings, startSec);
   bool sending = false;
   std::string commands;
   int clients = 0;
   unsigned long long records = 0;
-  while (core::steadySeconds() - startSec < seconds) {
+  while (core::steadySeconds() - startSec < o.seconds) {
     if (client.fd < 0) {
       pollfd waiting{listener.fd, POLLIN, 0};
       if (::poll(&waiting, 1, 5) > 0) {
@@ -155,10 +139,21 @@ int runFakeTracker(const cli::Args& args) {
   return 0;
 }
 
+cli::Run declareFakeTracker(CLI::App& app) {
+  auto o = std::make_shared<Options>();
+  cli::addChoice(app, "--protocol", o->protocol, {"opengaze"},
+                 "the tracker protocol served (Gazepoint's Open Gaze API)");
+  cli::addWholeNumber(app, "--port", o->port, 0, 65535, "the TCP port; 0 picks a free one", "P");
+  cli::addPositiveNumber(app, "--seconds", o->seconds, std::numeric_limits<double>::infinity(),
+                         "how long to serve", "T");
+  cli::addNumber(app, "--rate", o->rate, 1.0, 2000.0, "samples per second", "HZ");
+  cli::addWholeNumber(app, "--seed", o->seed, 0, std::numeric_limits<long long>::max(),
+                      "the synthetic observer's seed", "S");
+  return [o](const std::string&) { return runFakeTracker(*o); };
+}
+
 const cli::Registration registration{
-    "fake-tracker",
-    "serve a synthetic observer over the Gazepoint Open Gaze API on 127.0.0.1: --protocol "
-    "opengaze --port P --seconds T [--rate HZ --seed S]",
-    runFakeTracker};
+    "fake-tracker", "serve a synthetic observer over the Gazepoint Open Gaze API on 127.0.0.1",
+    declareFakeTracker};
 
 }  // namespace

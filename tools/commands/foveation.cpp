@@ -6,12 +6,14 @@
 // --gaze X,Y (in 1920x1080 display pixels, like the paper's Fig. 4) adds a row.
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <optional>
 
 #include "engine/foveation/display_geometry.hpp"
 #include "engine/foveation/gd_csf.hpp"
 #include "engine/foveation/sample_budget.hpp"
 #include "tools/cli.hpp"
+#include "tools/cli_options.hpp"
 
 namespace {
 
@@ -35,50 +37,31 @@ double radiusPx(const DisplayGeometry& display, double radiusDeg) {
   return lo;
 }
 
-core::Result<void> run(const cli::Args& args) {
+struct Options {
   foveation::FoveationSettings settings;
-  auto number = [&](const char* option, double& target) -> core::Result<void> {
-    if (auto text = args.value(option)) {
-      char* end = nullptr;
-      target = std::strtod(text->c_str(), &end);
-      if (end == text->c_str() || *end != '\0' || !std::isfinite(target))
-        return core::fail("--", option, ": expected a number, found \"", *text, "\"");
-    }
-    return {};
-  };
-  double nmin = settings.minSamples, nmax = settings.maxSamples;
-  for (auto [option, target] :
-       {std::pair{"scale", &settings.scale}, {"nmin", &nmin}, {"nmax", &nmax}})
-    if (auto ok = number(option, *target); !ok) return ok;
-  if (nmin != std::floor(nmin) || nmax != std::floor(nmax))
-    return core::fail("--nmin/--nmax: expected whole numbers");
-  settings.minSamples = static_cast<int>(nmin);
-  settings.maxSamples = static_cast<int>(nmax);
+  bool native = false;
+  std::optional<std::string> display;  // absent: the paper's, at a 1920x1080 native size
+  std::optional<glm::dvec2> gaze;      // in 1920x1080 display pixels
+};
+
+core::Result<void> run(Options& o) {
+  foveation::FoveationSettings& settings = o.settings;
   if (auto valid = settings.validate("--nmin/--nmax/--scale"); !valid) return valid;
-  settings.limitGrid =
-      args.flag("native") ? foveation::PixelGrid::native : foveation::PixelGrid::render;
-  auto base = DisplayGeometry::parse(args.valueOr("display", "paper"), {1920, 1080});
+  settings.limitGrid = o.native ? foveation::PixelGrid::native : foveation::PixelGrid::render;
+  auto base = DisplayGeometry::parse(o.display.value_or("paper"), {1920, 1080});
   if (!base) return std::unexpected(base.error());
-  std::optional<glm::dvec2> extraGaze;
-  if (auto text = args.value("gaze")) {
-    auto gaze = cli::parsePoint(*text, "--gaze", "in 1920x1080 display pixels");
-    if (!gaze) return std::unexpected(gaze.error());
-    extraGaze = *gaze;
-  }
-  if (auto used = args.checkAllUsed(); !used) return used;
 
   std::printf(
       "display %.1f x %.2f cm at %.0f cm, native %dx%d; N %d..%d, s %.2f; f_d on the %s "
       "grid at the screen centre\n",
       base->widthCm, base->heightCm, base->viewingDistanceCm, base->nativePx.x, base->nativePx.y,
-      settings.minSamples, settings.maxSamples, settings.scale,
-      args.flag("native") ? "native" : "render");
+      settings.minSamples, settings.maxSamples, settings.scale, o.native ? "native" : "render");
   std::printf("%-10s %8s %10s %10s %8s %8s %8s %8s %8s %8s\n", "render", "f_d cpd", "white deg",
               "white px", "corner E", "centre", "TL", "TR", "BL", "BR");
   for (const glm::ivec2 size :
        {glm::ivec2(1280, 720), glm::ivec2(1920, 1080), glm::ivec2(3840, 2160)}) {
     DisplayGeometry display = base->withRenderSize(size);
-    if (!args.value("display")) display.nativePx = {1920, 1080};
+    if (!o.display) display.nativePx = {1920, 1080};
     const double fd = foveation::displayLimitCpd(display, settings.limitGrid);
     const double whiteDeg =
         std::max(0.0, foveation::kFovealCutoffCpd * foveation::kHalfCutoffEccentricityDeg *
@@ -93,8 +76,8 @@ core::Result<void> run(const cli::Args& args) {
       std::printf(" %8.2f", meanSamples(display, gaze, settings));
     std::printf("   ideal %.2fx at the centre\n",
                 settings.maxSamples / meanSamples(display, s * 0.5, settings));
-    if (extraGaze) {
-      const glm::dvec2 gaze = *extraGaze * s / glm::dvec2(1920.0, 1080.0);
+    if (o.gaze) {
+      const glm::dvec2 gaze = *o.gaze * s / glm::dvec2(1920.0, 1080.0);
       std::printf("%10s gaze (%.0f, %.0f): mean %.2f samples per pixel\n", "", gaze.x, gaze.y,
                   meanSamples(display, gaze, settings));
     }
@@ -103,16 +86,29 @@ core::Result<void> run(const cli::Args& args) {
   return {};
 }
 
-int runFoveation(const cli::Args& args) {
-  if (auto done = run(args); !done) return cli::reportError("foveation", done.error());
-  return 0;
+cli::Run declareFoveation(CLI::App& app) {
+  auto o = std::make_shared<Options>();
+  app.add_option("--display", o->display, "the display: paper, or its size and distance in cm")
+      ->type_name("paper|W_CM,H_CM,D_CM");
+  cli::addRead(
+      app, "--gaze", o->gaze,
+      [](std::string_view text) { return cli::parsePoint(text, "in 1920x1080 display pixels"); },
+      "adds a row for this gaze, in 1920x1080 display pixels", "X,Y");
+  cli::addNumber(app, "--scale", o->settings.scale, -std::numeric_limits<double>::infinity(),
+                 std::numeric_limits<double>::infinity(), "s, the fovea's widening (>= 1)", "S");
+  cli::addWholeNumber(app, "--nmin", o->settings.minSamples, 1, 64, "fewest samples per pixel");
+  cli::addWholeNumber(app, "--nmax", o->settings.maxSamples, 1, 64, "most samples per pixel");
+  app.add_flag("--native", o->native, "f_d on the display's native pixel grid, not the render's");
+  return [o](const std::string&) {
+    if (auto done = run(*o); !done) return cli::reportError("foveation", done.error());
+    return 0;
+  };
 }
 
 const cli::Registration registration{
     "foveation",
     "the model's numbers: white spot, corner eccentricity, mean samples per pixel at 720p, "
-    "1080p, 4K [--display paper|W,H,D] [--gaze X,Y] [--scale S] [--nmin N] [--nmax N] [--native]",
-    runFoveation,
-    {"native"}};
+    "1080p, 4K",
+    declareFoveation};
 
 }  // namespace

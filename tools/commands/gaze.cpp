@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <thread>
 
 #include "engine/core/clock.hpp"
@@ -12,68 +13,49 @@
 #include "engine/gaze/gaze_tracker.hpp"
 #include "engine/gaze/trace_device.hpp"
 #include "tools/cli.hpp"
+#include "tools/cli_options.hpp"
 
 namespace {
 
 using namespace fovea;
 
-core::Result<double> positiveNumber(const std::string& text, const char* option) {
-  try {
-    size_t used = 0;
-    const double value = std::stod(text, &used);
-    if (used == text.size() && value > 0.0 && std::isfinite(value)) return value;
-  } catch (const std::exception&) {
-  }
-  return core::fail("--", option, ": expected a positive number, found \"", text, "\"");
-}
+struct Options {
+  std::string device = "synthetic";
+  double seconds = 5.0;
+  int width = 1280, height = 720;
+  double rate = 250.0;
+  std::string display = "paper";
+  std::optional<std::string> record;
+  bool oneEuro = false;
+};
 
-core::Result<int> positiveInt(const std::string& text, const char* option) {
-  auto value = positiveNumber(text, option);
-  if (!value || *value != double(int(*value)))
-    return core::fail("--", option, ": expected a positive whole number, found \"", text, "\"");
-  return int(*value);
-}
-
-int runGaze(const cli::Args& args) {
-  const auto deviceText = args.valueOr("device", "synthetic");
-  auto seconds = positiveNumber(args.valueOr("seconds", "5"), "seconds");
-  auto width = positiveInt(args.valueOr("width", "1280"), "width");
-  auto height = positiveInt(args.valueOr("height", "720"), "height");
-  auto rate = positiveNumber(args.valueOr("rate", "250"), "rate");
-  const auto displayText = args.valueOr("display", "paper");
-  const auto record = args.value("record");
-  const bool oneEuro = args.flag("one-euro");
-  if (auto used = args.checkAllUsed(); !used) return cli::reportError("gaze", used.error());
-  for (const auto* bad : {&seconds, &rate})
-    if (!*bad) return cli::reportError("gaze", bad->error());
-  for (const auto* bad : {&width, &height})
-    if (!*bad) return cli::reportError("gaze", bad->error());
-  auto display = foveation::DisplayGeometry::parse(displayText, {*width, *height}, "--display");
+int runGaze(const Options& o) {
+  auto display = foveation::DisplayGeometry::parse(o.display, {o.width, o.height}, "--display");
   if (!display) return cli::reportError("gaze", display.error());
-  auto spec = gaze::parseGazeDeviceSpec(deviceText);
+  auto spec = gaze::parseGazeDeviceSpec(o.device);
   if (!spec) return cli::reportError("gaze", spec.error());
 
   gaze::GazeDeviceContext context;
   context.display = *display;
-  context.synthetic.rateHz = *rate;
+  context.synthetic.rateHz = o.rate;
   auto device = gaze::openGazeDevice(*spec, context);
   if (!device) return cli::reportError("gaze", device.error());
   const double startSec = core::steadySeconds();
   gaze::TraceRecorder* recorder = nullptr;
-  if (record) {
+  if (o.record) {
     auto wrapped = std::make_unique<gaze::TraceRecorder>(std::move(*device), *display, startSec);
     recorder = wrapped.get();
     *device = std::move(wrapped);
   }
   gaze::GazeFilterSettings settings;
-  settings.oneEuro = oneEuro;
+  settings.oneEuro = o.oneEuro;
   gaze::GazeTracker tracker(std::move(*device), *display, settings);
 
   std::printf("# %s, display %s, filter: pooling since state change%s, I-VT %.0f deg/s\n",
               tracker.device().describe().c_str(), foveation::describe(*display).c_str(),
-              oneEuro ? " + 1-euro" : "", settings.ivt.thresholdDegPerSec);
+              o.oneEuro ? " + 1-euro" : "", settings.ivt.thresholdDegPerSec);
   std::printf("# time_s x_px y_px state\n");
-  const int frames = int(*seconds * 60.0);
+  const int frames = int(o.seconds * 60.0);
   for (int frame = 1; frame <= frames; ++frame) {
     const double frameSec = startSec + frame / 60.0;
     std::this_thread::sleep_until(std::chrono::steady_clock::time_point(
@@ -94,19 +76,36 @@ int runGaze(const cli::Args& args) {
               static_cast<unsigned long long>(stats.device.malformed),
               static_cast<unsigned long long>(stats.device.reconnects), stats.longestPollMs);
   if (recorder) {
-    if (auto saved = recorder->save(*record); !saved)
+    if (auto saved = recorder->save(*o.record); !saved)
       return cli::reportError("gaze", saved.error());
-    std::printf("recorded %zu samples to %s\n", recorder->trace().samples.size(), record->c_str());
+    std::printf("recorded %zu samples to %s\n", recorder->trace().samples.size(),
+                o.record->c_str());
   }
   return 0;
 }
 
-const cli::Registration registration{
-    "gaze",
-    "print the filtered gaze of a device at 60 Hz: --device mouse|trace:FILE|synthetic[:SEED]|"
-    "opengaze[:HOST:PORT]|pupil[:HOST:PORT[:SURFACE]] --seconds T [--width W --height H "
-    "--display paper|W_CM,H_CM,D_CM --rate HZ --record FILE --one-euro]",
-    runGaze,
-    {"one-euro"}};
+cli::Run declareGaze(CLI::App& app) {
+  auto o = std::make_shared<Options>();
+  app.add_option("--device", o->device, "the gaze device")
+      ->type_name(
+          "mouse|trace:FILE|synthetic[:SEED]|opengaze[:HOST:PORT]|pupil[:HOST:PORT[:SURFACE]]");
+  cli::addPositiveNumber(app, "--seconds", o->seconds, std::numeric_limits<double>::infinity(),
+                         "how long to run", "T");
+  cli::addWholeNumber(app, "--width", o->width, 1, 1 << 20, "the render width the gaze is given in",
+                      "W");
+  cli::addWholeNumber(app, "--height", o->height, 1, 1 << 20,
+                      "the render height the gaze is given in", "H");
+  app.add_option("--display", o->display, "the display: paper, or its size and distance in cm")
+      ->type_name("paper|W_CM,H_CM,D_CM");
+  cli::addPositiveNumber(app, "--rate", o->rate, std::numeric_limits<double>::infinity(),
+                         "the synthetic device's samples per second", "HZ");
+  app.add_option("--record", o->record, "also write the device's samples as a gaze trace")
+      ->type_name("FILE");
+  app.add_flag("--one-euro", o->oneEuro, "add the 1-euro filter after pooling");
+  return [o](const std::string&) { return runGaze(*o); };
+}
+
+const cli::Registration registration{"gaze", "print the filtered gaze of a device at 60 Hz",
+                                     declareGaze};
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <numbers>
 #include <optional>
 #include <sstream>
@@ -38,8 +39,10 @@
 #include "engine/scene/scene_description.hpp"
 #include "engine/scene/scene_instantiate.hpp"
 #include "engine/scene/transform.hpp"
+#include "tools/bench/scene_options.hpp"
 #include "tools/bench/scene_setup.hpp"
 #include "tools/cli.hpp"
+#include "tools/cli_options.hpp"
 
 namespace {
 
@@ -47,110 +50,71 @@ using namespace fovea;
 using namespace fovea::tools;
 namespace fs = std::filesystem;
 
-core::Result<void> render(const cli::Args& args) {
-  const auto sceneArg = args.value("scene");
-  const auto outArg = args.value("out");
-  if (!sceneArg) return core::fail("--scene FILE is required (.json, .gltf or .glb)");
-  if (!outArg) return core::fail("--out FILE.png is required");
-  auto res = cli::parseSize(args.valueOr("res", "1280x720"), "--res");
-  if (!res) return std::unexpected(res.error());
-  // --width W --height H, as issue 4 spells it, override --res.
-  const auto width = args.value("width"), height = args.value("height");
-  if (width.has_value() != height.has_value())
+struct Options {
+  std::string scene, out;
+  glm::ivec2 res{1280, 720};
+  std::optional<int> width, height;  // --width W --height H, as issue 4 spells it, override --res
+  std::string ao = "full";
+  std::string view = "final";
+  std::optional<int> samples, nmax, nmin;
+  std::optional<double> scale, exposure;
+  bool showGaze = false, aoAllTerms = false;
+  int frames = 1;
+  std::optional<std::string> display;
+  std::optional<glm::dvec2> gaze;
+  CameraChoice camera;
+  fs::path buildDir;
+  std::optional<std::string> graphFile;
+};
+
+core::Result<void> render(const Options& o) {
+  if (o.width.has_value() != o.height.has_value())
     return core::fail("--width and --height go together");
-  if (width) {
-    res = cli::parseSize(*width + "x" + *height, "--width/--height");
-    if (!res) return std::unexpected(res.error());
-  }
+  const glm::ivec2 renderSize = o.width ? glm::ivec2(*o.width, *o.height) : o.res;
 
   passes::DeferredFrameSettings settings;
-  const std::string aoText = args.valueOr("ao", "full");
-  const auto aoMode = passes::parseAoMode(aoText);
-  if (!aoMode) return core::fail("--ao: expected off, full or gaze, found \"", aoText, "\"");
-  settings.ao.mode = *aoMode;
+  settings.ao.mode = passes::parseAoMode(o.ao).value();
   // roi and samples show the foveation model; the rest are composite views.
-  const std::string viewText = args.valueOr("view", "final");
+  const std::string& viewText = o.view;
   const bool foveationView = viewText == "roi" || viewText == "samples";
   if (!foveationView) {
-    const auto view = passes::parseCompositeView(viewText);
-    if (!view)
-      return core::fail(
-          "--view: expected final, ao, ao-raw, normals, depth, albedo, roi or "
-          "samples, found \"",
-          viewText, "\"");
-    settings.composite.view = *view;
+    settings.composite.view = passes::parseCompositeView(viewText).value();
   } else if (settings.ao.mode != passes::AoMode::gaze) {
     return core::fail("--view ", viewText, " shows the gaze-dependent budget: it needs --ao gaze");
   }
-  auto wholeNumber = [](const std::string& text, const std::string& option) -> core::Result<int> {
-    auto n = parsePositive(text, option, 64);
-    if (!n || *n != std::floor(*n))
-      return core::fail(option, ": expected a whole number from 1 to 64, found \"", text, "\"");
-    return static_cast<int>(*n);
-  };
   foveation::FoveationSettings& foveation = settings.ao.foveation;
-  if (auto samples = args.value("samples")) {  // full-frame SSAO with N samples
-    auto n = wholeNumber(*samples, "--samples");
-    if (!n) return std::unexpected(n.error());
-    foveation.maxSamples = *n;
-    foveation.minSamples = std::min(foveation.minSamples, *n);
+  if (o.samples) {  // full-frame SSAO with N samples
+    foveation.maxSamples = *o.samples;
+    foveation.minSamples = std::min(foveation.minSamples, *o.samples);
   }
-  if (auto text = args.value("nmax")) {
-    auto n = wholeNumber(*text, "--nmax");
-    if (!n) return std::unexpected(n.error());
-    foveation.maxSamples = *n;
-  }
-  if (auto text = args.value("nmin")) {
-    auto n = wholeNumber(*text, "--nmin");
-    if (!n) return std::unexpected(n.error());
-    foveation.minSamples = *n;
-  }
-  if (auto text = args.value("scale")) {
-    auto scale = parsePositive(*text, "--scale", 1e6);
-    if (!scale) return std::unexpected(scale.error());
-    foveation.scale = *scale;
-  }
+  if (o.nmax) foveation.maxSamples = *o.nmax;
+  if (o.nmin) foveation.minSamples = *o.nmin;
+  if (o.scale) foveation.scale = *o.scale;
   if (auto valid = foveation.validate("--nmin/--nmax/--scale"); !valid) return valid;
-  const bool showGaze = args.flag("show-gaze");
-  if (auto exposure = args.value("exposure")) {
-    auto e = parsePositive(*exposure, "--exposure", 1e6);
-    if (!e) return std::unexpected(e.error());
-    settings.composite.exposure = static_cast<float>(*e);
-  }
-  settings.lighting.aoOnAllTerms = args.flag("ao-all-terms");
-  int frames = 1;
-  if (auto text = args.value("frames")) {
-    auto n = parsePositive(*text, "--frames", 1000);
-    if (!n) return std::unexpected(n.error());
-    frames = static_cast<int>(*n);
-  }
-  const fs::path buildDir = fs::absolute(args.valueOr("build-dir", defaultBuildDir().string()));
-  const auto graphFile = args.value("graph");
+  const bool showGaze = o.showGaze;
+  if (o.exposure) settings.composite.exposure = static_cast<float>(*o.exposure);
+  settings.lighting.aoOnAllTerms = o.aoAllTerms;
+  const int frames = o.frames;
+  const fs::path buildDir = fs::absolute(o.buildDir);
+  const auto& graphFile = o.graphFile;
 
   LoadedScene loaded;
-  if (auto ok = loadScene(*sceneArg, buildDir, loaded); !ok) return ok;
-  const glm::ivec2 renderSize(res->first, res->second);
+  if (auto ok = loadScene(o.scene, buildDir, loaded); !ok) return ok;
   // Display geometry and gaze: the options, else the scene's defaults.
   const auto& sceneDisplay = loaded.display;
   auto displayGeometry = foveation::DisplayGeometry::make(
       sceneDisplay.widthCm, sceneDisplay.heightCm, sceneDisplay.distanceCm,
       sceneDisplay.resolutionPx, renderSize, "the scene's display");
-  if (auto text = args.value("display"))
-    displayGeometry = foveation::DisplayGeometry::parse(*text, renderSize);
+  if (o.display) displayGeometry = foveation::DisplayGeometry::parse(*o.display, renderSize);
   if (!displayGeometry) return std::unexpected(displayGeometry.error());
   settings.gaze.display = displayGeometry->withRenderSize(renderSize);
   settings.gaze.gazePx = loaded.defaultGazePx
                              ? glm::dvec2(*loaded.defaultGazePx) * glm::dvec2(renderSize) /
                                    glm::dvec2(sceneDisplay.resolutionPx)
                              : settings.gaze.display.centrePx();
-  if (auto text = args.value("gaze")) {
-    auto gaze = cli::parsePoint(*text, "--gaze", "in render pixels (origin top-left)");
-    if (!gaze) return std::unexpected(gaze.error());
-    settings.gaze.gazePx = *gaze;
-  }
-  auto camera = chooseCamera(args, loaded);
+  if (o.gaze) settings.gaze.gazePx = *o.gaze;
+  auto camera = chooseCamera(o.camera, loaded);
   if (!camera) return std::unexpected(camera.error());
-  if (auto used = args.checkAllUsed(); !used) return used;
   settings.gbuffer.useTextures = loaded.textured;
   settings.lighting.specular = loaded.specular;
 
@@ -159,7 +123,7 @@ core::Result<void> render(const cli::Args& args) {
   gpu::enableDebugOutput();
   std::printf("context: %s\n", gpu::describe((*context)->info()).c_str());
 
-  const float aspect = static_cast<float>(res->first) / static_cast<float>(res->second);
+  const float aspect = static_cast<float>(renderSize.x) / static_cast<float>(renderSize.y);
   const glm::mat4 viewMatrix = glm::inverse(camera->world);
   const glm::mat4 projection =
       scene::reversedZInfinitePerspective(camera->verticalFovRad, aspect, camera->nearM);
@@ -177,7 +141,7 @@ core::Result<void> render(const cli::Args& args) {
   std::unique_ptr<graph::RenderGraph> frame;
   passes::DeferredFrameOutputs outputs;
   for (int i = 0; i < frames; ++i) {
-    frame = std::make_unique<graph::RenderGraph>(glm::ivec2(res->first, res->second));
+    frame = std::make_unique<graph::RenderGraph>(renderSize);
     passes::GBufferInputs inputs{loaded.world, loaded.assets, meshes,
                                  textures,     viewMatrix,    projection};
     auto added = passes::addDeferredFrame(*frame, shaders, inputs, lights, settings);
@@ -211,7 +175,7 @@ core::Result<void> render(const cli::Args& args) {
   picture.pixels.assign(reinterpret_cast<const std::uint8_t*>(bytes.data()),
                         reinterpret_cast<const std::uint8_t*>(bytes.data()) + bytes.size());
   image::flipRows(picture.pixels, picture.width, picture.height, 4);
-  if (auto written = image::writeImage(*outArg, picture); !written) return written;
+  if (auto written = image::writeImage(o.out, picture); !written) return written;
 
   std::printf("scene: %s (%s); %zu draws, %zu culled; %zu point and %zu directional lights\n",
               loaded.name.c_str(), camera->what.c_str(), outputs.gbuffer.drawCount,
@@ -245,21 +209,60 @@ core::Result<void> render(const cli::Args& args) {
       return written;
     std::printf("graph: %s\n", graphFile->c_str());
   }
-  std::printf("wrote %s (%dx%d)\n", outArg->c_str(), picture.width, picture.height);
+  std::printf("wrote %s (%dx%d)\n", o.out.c_str(), picture.width, picture.height);
   return {};
 }
 
-int runRender(const cli::Args& args) {
-  if (auto done = render(args); !done) return cli::reportError("render", done.error());
-  return 0;
+cli::Run declareRender(CLI::App& app) {
+  auto o = std::make_shared<Options>();
+  app.add_option("--scene", o->scene, "a scene description or a bare glTF file")
+      ->required()
+      ->type_name("S.json|S.gltf|S.glb");
+  app.add_option("--out", o->out, "the image to write")->required()->type_name("F.png");
+  cli::addSize(app, "--res", o->res, "the render size in pixels");
+  cli::addWholeNumber(app, "--width", o->width, 1, 1 << 20, "with --height: the render size", "W");
+  cli::addWholeNumber(app, "--height", o->height, 1, 1 << 20, "with --width: the render size", "H");
+  cli::addChoice(app, "--ao", o->ao, {"off", "full", "gaze"},
+                 "ambient occlusion: none, full-frame SSAO or GD-SSAO");
+  cli::addRead(
+      app, "--gaze", o->gaze,
+      [](std::string_view text) {
+        return cli::parsePoint(text, "in render pixels (origin top-left)");
+      },
+      "the gaze in render pixels, origin top-left (default: the scene's, else the centre)", "X,Y");
+  app.add_option("--display", o->display,
+                 "the display: paper, or its size and distance in cm (default: the scene's)")
+      ->type_name("paper|W,H,D");
+  // Optional, so that --samples and --nmax/--nmin combine as documented; their
+  // defaults are the settings'.
+  const passes::DeferredFrameSettings defaults;
+  const foveation::FoveationSettings& foveation = defaults.ao.foveation;
+  cli::addPositiveNumber(app, "--scale", o->scale, 1e6, "s, the fovea's widening (>= 1)", "S")
+      ->default_str(cli::defaultText(foveation.scale));
+  cli::addWholeNumber(app, "--nmin", o->nmin, 1, 64, "GD-SSAO's fewest samples per pixel")
+      ->default_str(cli::defaultText(foveation.minSamples));
+  cli::addWholeNumber(app, "--nmax", o->nmax, 1, 64, "GD-SSAO's most samples per pixel")
+      ->default_str(cli::defaultText(foveation.maxSamples));
+  cli::addChoice(app, "--view", o->view,
+                 {"final", "ao", "ao-raw", "normals", "depth", "albedo", "roi", "samples"},
+                 "what to write; roi and samples show the sample budget (with --ao gaze)");
+  app.add_flag("--show-gaze", o->showGaze, "mark the gaze on the image");
+  cli::addWholeNumber(app, "--samples", o->samples, 1, 64, "full-frame SSAO with N samples");
+  app.add_flag("--ao-all-terms", o->aoAllTerms, "AO darkens direct light too, not only ambient");
+  cli::addPositiveNumber(app, "--exposure", o->exposure, 1e6, "the tone mapper's exposure", "E")
+      ->default_str(cli::defaultText(defaults.composite.exposure));
+  cli::addWholeNumber(app, "--frames", o->frames, 1, 1000,
+                      "frames rendered; GPU timer results arrive frames later");
+  app.add_option("--graph", o->graphFile, "also write the render graph as Graphviz")
+      ->type_name("F.dot");
+  addCameraOptions(app, o->camera);
+  addBuildDirOption(app, o->buildDir);
+  return [o](const std::string&) {
+    if (auto done = render(*o); !done) return cli::reportError("render", done.error());
+    return 0;
+  };
 }
 
-const cli::Registration registration{
-    "render",
-    "render a scene headless: --scene S.json|S.glb --out F.png [--res WxH] [--camera N] "
-    "[--ao off|full|gaze] [--gaze X,Y] [--display paper|W,H,D] [--scale S] [--nmin N] [--nmax N] "
-    "[--view final|ao|ao-raw|normals|depth|albedo|roi|samples] [--show-gaze] [--samples N]",
-    runRender,
-    {"ao-all-terms", "show-gaze"}};
+const cli::Registration registration{"render", "render a scene headless", declareRender};
 
 }  // namespace

@@ -11,10 +11,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <memory>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
 #include "engine/core/file.hpp"
 #include "engine/gpu/shader_source.hpp"
 #include "engine/passes/shader_catalog.hpp"
@@ -143,35 +146,43 @@ int mapLog(const fs::path& logFile, const fs::path& sourcesFile) {
   return 0;
 }
 
-int runShaders(const fovea::cli::Args& args) {
-  const bool listing = args.flag("list");
-  const auto emitDir = args.value("emit");
-  const auto root = args.value("root");
-  const auto logFile = args.value("map-log");
-  const auto sourcesFile = args.value("sources");
-  if (auto used = args.checkAllUsed(); !used)
-    return fovea::cli::reportError(kCommand, used.error());
-  if (!args.positional().empty())
-    return fovea::cli::reportError(kCommand, {"unexpected argument \"" + args.positional().front() +
-                                              "\"; expected options only"});
-  const int modes = int(listing) + int(emitDir.has_value()) + int(logFile.has_value());
+struct Options {
+  bool list = false;
+  std::optional<std::string> emitDir, root, logFile, sourcesFile;
+};
+
+int runShaders(const Options& o) {
+  const int modes = int(o.list) + int(o.emitDir.has_value()) + int(o.logFile.has_value());
   if (modes != 1)
     return fovea::cli::reportError(
         kCommand, {"expected exactly one of --list, --emit DIR, --map-log LOG --sources FILE"});
-  if (root && !emitDir) return fovea::cli::reportError(kCommand, {"--root applies to --emit only"});
-  if (sourcesFile && !logFile)
+  if (o.root && !o.emitDir)
+    return fovea::cli::reportError(kCommand, {"--root applies to --emit only"});
+  if (o.sourcesFile && !o.logFile)
     return fovea::cli::reportError(kCommand, {"--sources applies to --map-log only"});
-  if (listing) return list();
-  if (emitDir) return emit(*emitDir, root ? fs::path(*root) : gpu::shaderRoot());
-  if (!sourcesFile)
+  if (o.list) return list();
+  if (o.emitDir) return emit(*o.emitDir, o.root ? fs::path(*o.root) : gpu::shaderRoot());
+  if (!o.sourcesFile)
     return fovea::cli::reportError(kCommand, {"--map-log expects --sources FILE.sources too"});
-  return mapLog(*logFile, *sourcesFile);
+  return mapLog(*o.logFile, *o.sourcesFile);
+}
+
+fovea::cli::Run declareShaders(CLI::App& app) {
+  auto o = std::make_shared<Options>();
+  app.add_flag("--list", o->list, "one line per program variant");
+  app.add_option("--emit", o->emitDir, "preprocess every stage of every variant into DIR")
+      ->type_name("DIR");
+  app.add_option("--root", o->root, "with --emit: the shader sources (default: the engine's)")
+      ->type_name("DIR");
+  app.add_option("--map-log", o->logFile,
+                 "print a glslang/driver log with its locations mapped back to the sources")
+      ->type_name("LOG");
+  app.add_option("--sources", o->sourcesFile, "with --map-log: the emitted stage's .sources file")
+      ->type_name("FILE.sources");
+  return [o](const std::string&) { return runShaders(*o); };
 }
 
 const fovea::cli::Registration registration{
-    kCommand,
-    "list or emit every declared shader variant (--list, --emit DIR)",
-    runShaders,
-    {"list"}};
+    kCommand, "list or emit every declared shader variant (--list, --emit DIR)", declareShaders};
 
 }  // namespace

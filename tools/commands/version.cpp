@@ -5,13 +5,13 @@
 
 namespace {
 
-int runVersion(const fovea::cli::Args& args) {
-  if (auto used = args.checkAllUsed(); !used)
-    return fovea::cli::reportError("version", used.error());
-  std::printf("fovea 0.1.0\n");
-  return 0;
+fovea::cli::Run declareVersion(CLI::App&) {
+  return [](const std::string&) {
+    std::printf("fovea 0.1.0\n");
+    return 0;
+  };
 }
 
-const fovea::cli::Registration registration{"version", "print the version", runVersion};
+const fovea::cli::Registration registration{"version", "print the version", declareVersion};
 
 }  // namespace

@@ -5,6 +5,7 @@ fovea_add_gtest(option_text_tests LABEL unit
 
 set(help ${CMAKE_CURRENT_SOURCE_DIR}/expect_help.sh)
 set(failure ${PROJECT_SOURCE_DIR}/tests/gpu/cli/expect_failure.sh)
+set(fovea $<TARGET_FILE:fovea>)
 set(walk $<TARGET_FILE:fovea-walk>)
 
 # cli_help_NAME: `PROGRAM ARGS... --help` exits 0 and lists each WORD.
@@ -13,6 +14,29 @@ function(cli_help name)
   set_tests_properties(cli_help_${name} PROPERTIES LABELS unit TIMEOUT 30)
 endfunction()
 
+cli_help(fovea ${fovea} -- aoref bake bench box cathedral demo-frame fake-tracker foveation gaze
+  render shaders version)
+cli_help(aoref ${fovea} aoref -- "Usage: fovea aoref" --scene --out --res --rays --radius --seed
+  --threads --camera --eye --look-at --fov --build-dir)
+cli_help(bake ${fovea} bake -- "Usage: fovea bake" input --out --target-triangles --up --scale)
+cli_help(bench ${fovea} bench -- "Usage: fovea bench" --scene --cameras --res --gaze --frames
+  --warmup --rays --out --no-plots --build-dir)
+cli_help(box ${fovea} box -- "Usage: fovea box" --out --width --height --depth)
+cli_help(cathedral ${fovea} cathedral -- "Usage: fovea cathedral" --out --seed --detail)
+cli_help(demo_frame ${fovea} demo-frame -- "Usage: fovea demo-frame" --out --size --exposure
+  --graph)
+cli_help(fake_tracker ${fovea} fake-tracker -- "Usage: fovea fake-tracker" --protocol --port
+  --seconds --rate --seed)
+cli_help(foveation ${fovea} foveation -- "Usage: fovea foveation" --display --gaze --scale --nmin
+  --nmax --native)
+cli_help(gaze ${fovea} gaze -- "Usage: fovea gaze" --device --seconds --width --height --display
+  --rate --record --one-euro)
+cli_help(render ${fovea} render -- "Usage: fovea render" --scene --out --res --width --height --ao
+  --gaze --display --scale --nmin --nmax --view --show-gaze --samples --ao-all-terms --exposure
+  --frames --graph --camera --eye --look-at --fov --build-dir)
+cli_help(shaders ${fovea} shaders -- "Usage: fovea shaders" --list --emit --root --map-log
+  --sources)
+cli_help(version ${fovea} version -- "Usage: fovea version")
 cli_help(walk ${walk} -- "Usage: fovea-walk" --scene --gaze --camera --ao --width --height
   --fullscreen --no-vsync --frames --script --out --build-dir --headless --every)
 
@@ -22,6 +46,22 @@ function(cli_refuses name regex)
   set_tests_properties(cli_refuses_${name} PROPERTIES LABELS unit TIMEOUT 30)
 endfunction()
 
+cli_refuses(unknown_option "fovea render: unknown option --bogus \\(see `fovea render --help`"
+  ${fovea} render --scene s.json --out x.png --bogus 1)
+cli_refuses(unknown_options "unknown option --one, --two" ${fovea} version --one --two)
+cli_refuses(stray_argument "fovea cathedral: unexpected argument \"stray\""
+  ${fovea} cathedral --out x.glb stray)
+cli_refuses(missing_value "fovea render: --scene: 1 required .* missing" ${fovea} render --scene)
+cli_refuses(required_option "fovea render: --scene is required" ${fovea} render --out x.png)
+cli_refuses(bad_whole_number
+  "fovea render: --frames: expected a whole number from 1 to 1000, found \"2.5\""
+  ${fovea} render --scene s.json --out x.png --frames 2.5)
+cli_refuses(bad_number "fovea fake-tracker: --rate: expected a number from 1 to 2000, found \"0.5\""
+  ${fovea} fake-tracker --rate 0.5)
+cli_refuses(bad_choice "fovea render: --view: expected final, ao, .* or samples, found \"nope\""
+  ${fovea} render --scene s.json --out x.png --view nope)
+cli_refuses(bad_camera_list "fovea bench: --cameras: expected all or camera indices"
+  ${fovea} bench --cameras one)
 cli_refuses(walk_unknown_option "fovea-walk: .*not expected: --bogus" ${walk} --bogus)
 cli_refuses(walk_bad_width "fovea-walk: --width: Value 10 not in range 16 to 8192" ${walk} --width 10)
 cli_refuses(walk_bad_ao "fovea-walk: --ao: expected off, full or gaze, found \"x\"" ${walk} --ao x)
