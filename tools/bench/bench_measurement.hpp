@@ -1,0 +1,42 @@
+#pragma once
+// The frame loop of one view: every variant's frames rendered interleaved
+// (warm-up first, the order rotated each frame), each frame's passes timed
+// by its variant's executor and the whole frame by the process's CPU clock;
+// the last frame's AO and sample budget are read back into the variant.
+#include <vector>
+
+#include "engine/core/result.hpp"
+#include "engine/gpu/program.hpp"
+#include "engine/passes/gbuffer_textures.hpp"
+#include "engine/scene/gpu_mesh.hpp"
+#include "tools/bench/bench_options.hpp"
+#include "tools/bench/bench_variants.hpp"
+#include "tools/bench/gbuffer_capture.hpp"
+#include "tools/bench/scene_setup.hpp"
+
+namespace fovea::tools::bench {
+
+// Borrows the run's options and shaders and the current scene's GPU meshes
+// and textures (tools/bench/bench_run.hpp owns them).
+class Measurement {
+ public:
+  Measurement(const Options& o, gpu::ShaderLibrary& shaders, scene::GpuMeshRegistry& meshes,
+              passes::GBufferTextureRegistry& textures)
+      : o_(o), shaders_(shaders), meshes_(meshes), textures_(textures) {}
+
+  // o.warmup + o.frames frames of every variant; false: interrupted.
+  core::Result<bool> renderVariants(LoadedScene& loaded, const ViewSetup& setup,
+                                    std::vector<Variant>& variants);
+
+ private:
+  core::Result<void> renderFrame(LoadedScene& loaded, const ViewSetup& setup,
+                                 const passes::SceneLights& lights, Variant& v, bool readBack,
+                                 bool record);
+
+  const Options& o_;
+  gpu::ShaderLibrary& shaders_;
+  scene::GpuMeshRegistry& meshes_;
+  passes::GBufferTextureRegistry& textures_;
+};
+
+}  // namespace fovea::tools::bench

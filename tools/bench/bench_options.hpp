@@ -1,0 +1,28 @@
+#pragma once
+// What one `fovea bench` run is asked for; tools/commands/bench.cpp fills it
+// from the command line (docs/bench.md).
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "tools/bench/bench_gazes.hpp"
+
+namespace fovea::tools::bench {
+
+namespace fs = std::filesystem;
+
+struct Options {
+  std::vector<fs::path> scenes;
+  std::vector<std::size_t> cameras;  // empty: all
+  std::vector<glm::ivec2> resolutions{{1280, 720}};
+  std::vector<GazeChoice> gazes;
+  int frames = 5, warmup = 1, rays = 256;
+  fs::path out = "out/bench";
+  fs::path buildDir;
+  bool plots = true;
+  std::string command;
+};
+
+}  // namespace fovea::tools::bench

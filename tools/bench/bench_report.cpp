@@ -1,0 +1,152 @@
+#include "tools/bench/bench_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "engine/core/parallel.hpp"
+#include "engine/foveation/sample_budget.hpp"
+#include "engine/image/image_file.hpp"
+#include "engine/reference/foveated_metrics.hpp"
+
+namespace fovea::tools::bench {
+namespace {
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t m = v.size() / 2;
+  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+
+// The white spot (1 where N(E) = Nmax) and N(E)/Nmax of a GD-SSAO variant.
+std::pair<std::vector<float>, std::vector<float>> whiteSpot(const Variant& v, glm::ivec2 size) {
+  const auto counts = foveation::sampleCountMap(v.budget, size.x, size.y);
+  std::vector<float> mask(counts.size()), level(counts.size());
+  for (std::size_t i = 0; i < counts.size(); ++i) {
+    mask[i] = counts[i] >= v.budget.maxSamples ? 1.0f : 0.0f;
+    level[i] = static_cast<float>(counts[i]) / static_cast<float>(v.budget.maxSamples);
+  }
+  return {mask, level};
+}
+
+}  // namespace
+
+core::Result<void> writeGray(const fs::path& file, std::span<const float> values, glm::ivec2 size) {
+  image::Image8 picture{size.x, size.y, 1, {}};
+  picture.pixels.resize(values.size());
+  for (std::size_t i = 0; i < values.size(); ++i)
+    picture.pixels[i] =
+        static_cast<std::uint8_t>(std::lround(255.0 * std::clamp(values[i], 0.0f, 1.0f)));
+  return image::writeImage(file, picture);
+}
+
+void fullFrameErrors(std::vector<Variant>& variants, const References& refs, glm::ivec2 size) {
+  std::vector<std::pair<Variant*, std::size_t>> pairs;
+  for (auto& v : variants)
+    if (v.gaze < 0)
+      for (std::size_t r = 0; r < refs.size(); ++r) pairs.emplace_back(&v, r);
+  core::parallelFor(pairs.size(), core::hardwareThreads(), [&](std::size_t i) {
+    auto [v, r] = pairs[i];
+    if (auto e = image::compare({size.x, size.y, v->ao}, {size.x, size.y, *refs[r]}))
+      v->global[r] = *e;
+  });
+}
+
+void Report::appendRows(const std::string& sceneName, std::size_t cameraIndex, glm::ivec2 size,
+                        const std::string& viewTag, const foveation::DisplayGeometry& display,
+                        const BenchGaze& gaze, int gazeIndex, const std::vector<Variant>& variants,
+                        const References& refs) {
+  const std::string tag = viewTag + "_" + gaze.name;
+  std::vector<const Variant*> methods;
+  const Variant* full32 = nullptr;
+  const Variant* paper = nullptr;
+  for (const auto& v : variants) {
+    if (v.gaze >= 0 && v.gaze != gazeIndex) continue;
+    methods.push_back(&v);
+    if (v.gaze < 0 && v.samples == kReferenceSamples) full32 = &v;
+    if (v.gaze >= 0 && v.scale == 1.0) paper = &v;
+    if (v.gaze >= 0)
+      (void)writeGray(o_.out / "images" / (tag + "_" + v.label() + ".png"), v.ao, size);
+  }
+  const auto [paperMask, paperLevels] = whiteSpot(*paper, size);
+  (void)writeGray(o_.out / "images" / (tag + "_roi.png"), paperLevels, size);
+
+  // Each image low-passed once (the filter is linear): references first.
+  const reference::FoveationField field(display, gaze.px);
+  std::vector<const std::vector<float>*> images(refs.begin(), refs.end());
+  for (const Variant* v : methods) images.push_back(&v->ao);
+  std::vector<std::vector<double>> lowPassed(images.size());
+  core::parallelFor(images.size(), core::hardwareThreads(), [&](std::size_t i) {
+    lowPassed[i] = field.lowPass(image::GrayView{size.x, size.y, *images[i]});
+  });
+
+  const double fullAo = median(full32->ssaoMs) + median(full32->blurMs);
+  const double fullFrame = median(full32->frameMs);
+  const double fullCpu = median(full32->frameCpuMs);
+  std::vector<BenchRow> rows(methods.size());
+  core::parallelFor(methods.size(), core::hardwareThreads(), [&](std::size_t m) {
+    const Variant& v = *methods[m];
+    BenchRow& row = rows[m];
+    row.scene = sceneName;
+    row.camera = static_cast<int>(cameraIndex);
+    row.width = size.x;
+    row.height = size.y;
+    row.gaze = gaze.name;
+    row.gazeX = gaze.px.x;
+    row.gazeY = gaze.px.y;
+    row.method = v.method;
+    row.samples = v.samples;
+    row.scale = v.scale;
+    std::vector<float> mask = paperMask;
+    if (v.gaze >= 0) {
+      const auto [ownMask, levels] = whiteSpot(v, size);
+      mask = ownMask;
+      double sum = 0.0;
+      for (float l : levels) sum += l * v.budget.maxSamples;
+      row.meanSamples = sum / static_cast<double>(levels.size());
+    } else {
+      row.meanSamples = v.samples;
+    }
+    row.ssaoMs = median(v.ssaoMs);
+    row.blurMs = median(v.blurMs);
+    row.aoMs = row.ssaoMs + row.blurMs;
+    row.frameMs = median(v.frameMs);
+    row.aoRatio = row.aoMs > 0.0 ? fullAo / row.aoMs : 0.0;
+    row.frameRatio = row.frameMs > 0.0 ? fullFrame / row.frameMs : 0.0;
+    row.frameCpuMs = median(v.frameCpuMs);
+    row.frameCpuRatio = row.frameCpuMs > 0.0 ? fullCpu / row.frameCpuMs : 0.0;
+    row.frames = static_cast<int>(v.frameMs.size());
+    row.timingMode = meta_.timingMode;
+    row.whiteSpotRawRmse =
+        image::rmse({size.x, size.y, v.aoRaw}, {size.x, size.y, full32->aoRaw}, mask);
+    const image::GrayView mine{size.x, size.y, v.ao};
+    for (std::size_t r = 0; r < refs.size(); ++r) {
+      const image::GrayView ref{size.x, size.y, *refs[r]};
+      if (v.gaze < 0) {
+        row.errors[r].global = v.global[r];
+      } else if (auto global = image::compare(mine, ref)) {
+        row.errors[r].global = *global;
+      }
+      if (auto fov = reference::foveatedErrors(mine, ref, lowPassed[refs.size() + m], lowPassed[r],
+                                               field, mask))
+        row.errors[r].foveated = *fov;
+    }
+  });
+  const auto find = [&](const std::string& label) {
+    return *std::find_if(rows.begin(), rows.end(),
+                         [&](const BenchRow& r) { return r.label() == label; });
+  };
+  const BenchRow p = find("gaze-s1");
+  const BenchRow f = find("full-32");
+  std::printf(
+      "  %s: full-32 AO %.2f ms, frame %.2f ms; GD-SSAO s=1: mean N %.2f, AO ratio %.2f, frame "
+      "ratio %.2f, frame CPU ratio %.2f; RMSE vs full-32 %.4f (white spot %.2g, raw %.2g), vs "
+      "ray-traced %.4f (full-32: %.4f)\n",
+      gaze.name.c_str(), fullAo, fullFrame, p.meanSamples, p.aoRatio, p.frameRatio, p.frameCpuRatio,
+      p.errors[0].global.rmse, p.errors[0].foveated.whiteSpotRmse, p.whiteSpotRawRmse,
+      p.errors[2].global.rmse, f.errors[2].global.rmse);
+  for (auto& row : rows) rows_.push_back(std::move(row));
+}
+
+}  // namespace fovea::tools::bench

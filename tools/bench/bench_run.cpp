@@ -1,0 +1,159 @@
+#include "tools/bench/bench_run.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <string>
+
+#include "engine/core/clock.hpp"
+#include "engine/core/parallel.hpp"
+#include "engine/foveation/display_geometry.hpp"
+#include "tools/bench/converged_ssao.hpp"
+#include "tools/bench/gbuffer_capture.hpp"
+#include "tools/bench/progress.hpp"
+
+namespace fovea::tools::bench {
+namespace {
+
+constexpr int kConvergedSamples = 512;
+
+}  // namespace
+
+core::Result<bool> Bench::run() {  // false: interrupted
+  std::error_code error;
+  fs::create_directories(o_.out / "images", error);
+  if (error) return core::fail("--out: cannot create ", (o_.out / "images").string());
+  meta_.context = gpu::describe(context_.info());
+  meta_.timingMode = gpu::timingModeName(gpu::chooseTimingMode(context_.info()));
+  meta_.frames = o_.frames;
+  meta_.warmup = o_.warmup;
+  meta_.rays = o_.rays;
+  meta_.command = o_.command;
+  for (const auto& file : o_.scenes) {
+    LoadedScene loaded;
+    if (auto ok = loadScene(file, o_.buildDir, loaded); !ok) {
+      std::printf("skipping %s: %s\n", file.string().c_str(), ok.error().message.c_str());
+      continue;
+    }
+    // The previous scene's GPU meshes and textures are not needed again.
+    meshes_ = scene::GpuMeshRegistry{};
+    textures_ = passes::GBufferTextureRegistry{};
+    auto done = runScene(loaded);
+    if (!done) return done;
+    if (!*done) return false;
+  }
+  return true;
+}
+
+core::Result<std::vector<std::size_t>> Bench::cameraIndices(const LoadedScene& loaded) const {
+  std::vector<std::size_t> indices = o_.cameras;
+  if (indices.empty()) {
+    for (std::size_t i = 0; i < loaded.cameras.size(); ++i) indices.push_back(i);
+  } else {
+    for (std::size_t c : indices)
+      if (c >= loaded.cameras.size())
+        return core::fail("--cameras: ", loaded.name, " has ", loaded.cameras.size(),
+                          " cameras, no camera ", c);
+  }
+  if (indices.empty()) return core::fail(loaded.name, ": the scene has no camera");
+  return indices;
+}
+
+core::Result<bool> Bench::runScene(LoadedScene& loaded) {
+  auto cameras = cameraIndices(loaded);
+  if (!cameras) return std::unexpected(cameras.error());
+  for (std::size_t camera : *cameras)
+    for (glm::ivec2 size : o_.resolutions) {
+      auto done = runView(loaded, camera, size);
+      if (!done || !*done) return done;
+    }
+  return true;
+}
+
+// References and full-frame SSAO depend on the view only: made once for all
+// gazes; GD-SSAO for every gaze is rendered interleaved with them.
+core::Result<bool> Bench::runView(LoadedScene& loaded, std::size_t cameraIndex, glm::ivec2 size) {
+  const ChosenCamera camera = sceneCamera(loaded, cameraIndex);
+  const ViewSetup setup = makeViewSetup(camera, size);
+  const std::string tag = loaded.name + "_cam" + std::to_string(cameraIndex) + "_" +
+                          std::to_string(size.x) + "x" + std::to_string(size.y);
+  core::Stopwatch phase;
+  std::array<double, 5> seconds{};  // G-buffer, ray tracing, 512-sample SSAO, frames, metrics
+  graph::Executor captureExecutor(context_.info());
+  auto gbuffer = captureGBuffer(loaded, setup, shaders_, captureExecutor);
+  if (!gbuffer) return std::unexpected(gbuffer.error());
+  seconds[0] = phase.elapsedSec();
+
+  passes::DeferredFrameSettings base;
+  base.ao.mode = passes::AoMode::full;
+  base.gbuffer.useTextures = loaded.textured;
+  base.lighting.specular = loaded.specular;
+  std::printf("%s: references (%d rays per pixel, %d-sample SSAO)\n", tag.c_str(), o_.rays,
+              kConvergedSamples);
+  phase.restart();
+  auto rayScene = viewSpaceRayScene(loaded, setup.view);
+  if (!rayScene) return std::unexpected(rayScene.error());
+  reference::AoRaytraceSettings raySettings;
+  raySettings.radiusM = base.ao.ssao.radiusM;
+  raySettings.raysPerPixel = o_.rays;
+  ProgressBar rayBar("  ray-traced AO", static_cast<double>(gbuffer->depth.size()));
+  auto traced = reference::raytraceAo(*rayScene, gbuffer->view(), setup.projection, raySettings,
+                                      [&](std::size_t done, std::size_t) {
+                                        rayBar.update(static_cast<double>(done));
+                                        return !interrupted();
+                                      });
+  rayBar.finish();
+  if (!traced) return interrupted() ? core::Result<bool>(false) : std::unexpected(traced.error());
+  seconds[1] = phase.elapsedSec();
+  phase.restart();
+  auto converged = convergedSsao(gbuffer->view(), setup.projection, base.ao.ssao,
+                                 base.ao.blurSettings, kConvergedSamples, core::hardwareThreads());
+  if (!converged) return std::unexpected(converged.error());
+  if (interrupted()) return false;
+  seconds[2] = phase.elapsedSec();
+  const std::vector<float> tracedTop = flipRows(toFloats(*traced), size.x, size.y);
+  const std::vector<float> convergedTop = flipRows(toFloats(*converged), size.x, size.y);
+  if (auto ok = writeGray(o_.out / "images" / (tag + "_raytraced.png"), tracedTop, size); !ok)
+    return std::unexpected(ok.error());
+  if (auto ok = writeGray(o_.out / "images" / (tag + "_ssao512.png"), convergedTop, size); !ok)
+    return std::unexpected(ok.error());
+
+  auto display = foveation::DisplayGeometry::make(
+      loaded.display.widthCm, loaded.display.heightCm, loaded.display.distanceCm,
+      loaded.display.resolutionPx, size, "the scene's display");
+  if (!display) return std::unexpected(display.error());
+  base.gaze.display = display->withRenderSize(size);
+  const std::vector<BenchGaze> gazes =
+      placeGazes(o_.gazes, base.gaze.display, o_.warmup + o_.frames);
+
+  phase.restart();
+  std::vector<Variant> variants = makeVariants(base, gazes, context_.info());
+  auto rendered = measurement_.renderVariants(loaded, setup, variants);
+  if (!rendered || !*rendered) return rendered;
+  seconds[3] = phase.elapsedSec();
+
+  phase.restart();
+  for (const auto& v : variants)
+    if (v.gaze < 0 && (v.samples == kReferenceSamples || v.samples == 8))
+      (void)writeGray(o_.out / "images" / (tag + "_" + v.label() + ".png"), v.ao, size);
+  const Variant& full32 = *std::find_if(variants.begin(), variants.end(), [](const Variant& v) {
+    return v.gaze < 0 && v.samples == kReferenceSamples;
+  });
+  const References refs{&full32.ao, &convergedTop, &tracedTop};
+  fullFrameErrors(variants, refs, size);
+  for (std::size_t g = 0; g < gazes.size(); ++g)
+    report_.appendRows(loaded.name, cameraIndex, size, tag, base.gaze.display, gazes[g],
+                       static_cast<int>(g), variants, refs);
+  seconds[4] = phase.elapsedSec();
+  std::printf(
+      "  %s took %.1f s: G-buffer %.1f s, ray-traced AO %.1f s, %d-sample SSAO %.1f s, %zu "
+      "frames %.1f s, metrics %.1f s\n",
+      tag.c_str(), seconds[0] + seconds[1] + seconds[2] + seconds[3] + seconds[4], seconds[0],
+      seconds[1], kConvergedSamples, seconds[2], variants.size() * (o_.warmup + o_.frames),
+      seconds[3], seconds[4]);
+  if (auto ok = writeBenchResults(o_.out, rows_, meta_); !ok)
+    std::fprintf(stderr, "fovea bench: %s\n", ok.error().message.c_str());
+  return true;
+}
+
+}  // namespace fovea::tools::bench

@@ -1,0 +1,53 @@
+#pragma once
+// One `fovea bench` run (docs/bench.md): for each scene, camera and
+// resolution, the G-buffer and the references (ray-traced AO, converged
+// 512-sample SSAO), then every variant's frames (bench_measurement) and
+// their rows (bench_report). The result files are rewritten after each view,
+// so an interrupted run keeps the finished rows.
+#include <cstddef>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "engine/core/result.hpp"
+#include "engine/gpu/context.hpp"
+#include "engine/gpu/program.hpp"
+#include "engine/passes/gbuffer_textures.hpp"
+#include "engine/scene/gpu_mesh.hpp"
+#include "tools/bench/bench_measurement.hpp"
+#include "tools/bench/bench_options.hpp"
+#include "tools/bench/bench_report.hpp"
+#include "tools/bench/bench_results.hpp"
+#include "tools/bench/scene_setup.hpp"
+
+namespace fovea::tools::bench {
+
+class Bench {
+ public:
+  Bench(Options options, gpu::Context& context) : o_(std::move(options)), context_(context) {}
+  // measurement_ and report_ refer to the members above them.
+  Bench(const Bench&) = delete;
+  Bench& operator=(const Bench&) = delete;
+
+  core::Result<bool> run();  // false: interrupted
+
+  const std::vector<BenchRow>& rows() const { return rows_; }
+  BenchMeta& meta() { return meta_; }
+
+ private:
+  core::Result<std::vector<std::size_t>> cameraIndices(const LoadedScene& loaded) const;
+  core::Result<bool> runScene(LoadedScene& loaded);
+  core::Result<bool> runView(LoadedScene& loaded, std::size_t cameraIndex, glm::ivec2 size);
+
+  Options o_;
+  gpu::Context& context_;
+  gpu::ShaderLibrary shaders_;
+  scene::GpuMeshRegistry meshes_;
+  passes::GBufferTextureRegistry textures_;
+  std::vector<BenchRow> rows_;
+  BenchMeta meta_;
+  Measurement measurement_{o_, shaders_, meshes_, textures_};
+  Report report_{o_, meta_, rows_};
+};
+
+}  // namespace fovea::tools::bench

@@ -1,0 +1,46 @@
+#include "tools/bench/bench_variants.hpp"
+
+#include <algorithm>
+
+namespace fovea::tools::bench {
+namespace {
+
+const std::vector<int> kFullSamples{2, 4, 8, 16, 24, 32, 48, 64};
+const std::vector<double> kGazeScales{1.0, 1.5, 2.0};
+
+}  // namespace
+
+std::vector<Variant> makeVariants(const passes::DeferredFrameSettings& base,
+                                  const std::vector<BenchGaze>& gazes,
+                                  const gpu::ContextInfo& info) {
+  std::vector<Variant> variants;
+  for (int n : kFullSamples) {
+    Variant v;
+    v.method = "full";
+    v.samples = n;
+    v.settings = base;
+    v.settings.ao.mode = passes::AoMode::full;
+    v.settings.ao.foveation.maxSamples = n;
+    v.settings.ao.foveation.minSamples = std::min(v.settings.ao.foveation.minSamples, n);
+    variants.push_back(std::move(v));
+  }
+  for (std::size_t g = 0; g < gazes.size(); ++g)
+    for (double s : kGazeScales) {
+      Variant v;
+      v.method = "gaze";
+      v.samples = kReferenceSamples;
+      v.scale = s;
+      v.gaze = static_cast<int>(g);
+      v.settings = base;
+      v.settings.gaze.gazePx = gazes[g].px;
+      if (!gazes[g].path.empty()) v.path = &gazes[g].path;
+      v.settings.ao.mode = passes::AoMode::gaze;
+      v.settings.ao.foveation.maxSamples = kReferenceSamples;
+      v.settings.ao.foveation.scale = s;
+      variants.push_back(std::move(v));
+    }
+  for (auto& v : variants) v.executor = std::make_unique<graph::Executor>(info);
+  return variants;
+}
+
+}  // namespace fovea::tools::bench
