@@ -6,7 +6,8 @@ namespace fovea::game {
 namespace {
 
 // `cameras` are namedCameras(scene), in the order of scene.cameras.
-const NamedCamera* activeCamera(scene::LoadedScene& scene, const std::vector<NamedCamera>& cameras) {
+const NamedCamera* activeCamera(scene::LoadedScene& scene,
+                                const std::vector<NamedCamera>& cameras) {
   if (const auto* active = scene.world.tryResource<scene::ActiveCamera>())
     for (std::size_t i = 0; i < cameras.size(); ++i)
       if (scene.cameras[i] == active->entity) return &cameras[i];

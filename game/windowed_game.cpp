@@ -51,9 +51,9 @@ struct ScriptRequests {
 // The game in its window, one frame() at a time.
 class WindowedGame {
  public:
-  WindowedGame(const WalkOptions& options, scene::LoadedScene& scene, InputScript* script, Player& player,
-               gpu::Window& window, Hud& hud, const foveation::DisplayGeometry& display,
-               GameClock& clock, GazeInput& gaze)
+  WindowedGame(const WalkOptions& options, scene::LoadedScene& scene, InputScript* script,
+               Player& player, gpu::Window& window, Hud& hud,
+               const foveation::DisplayGeometry& display, GameClock& clock, GazeInput& gaze)
       : options_(options),
         scene_(scene),
         script_(script),

@@ -1,7 +1,7 @@
 #include "engine/reference/converged_ssao.hpp"
 
-#include "engine/core/parallel.hpp"
 #include "engine/ao/ssao_kernel.hpp"
+#include "engine/core/parallel.hpp"
 
 namespace fovea::reference {
 
@@ -24,7 +24,8 @@ core::Result<std::vector<double>> convergedSsao(const GBufferView& gbuffer,
       static_cast<std::size_t>(slices), core::fail("converged SSAO: slice not run"));
   core::parallelFor(static_cast<std::size_t>(slices), threads, [&](std::size_t s) {
     std::vector<glm::vec3> kernel(slice);
-    for (int i = 0; i < slice; ++i) kernel[i] = ao::ssaoKernelSample(static_cast<int>(s) * slice + i);
+    for (int i = 0; i < slice; ++i)
+      kernel[i] = ao::ssaoKernelSample(static_cast<int>(s) * slice + i);
     results[s] = ssaoReference(gbuffer, projection, kernel, noise, settings);
   });
   std::vector<double> mean(gbuffer.depth.size(), 0.0);

@@ -7,9 +7,9 @@
 #include <cmath>
 #include <vector>
 
+#include "engine/ao/ssao_kernel.hpp"
 #include "engine/reference/bilateral_blur_reference.hpp"
 #include "engine/reference/converged_ssao.hpp"
-#include "engine/ao/ssao_kernel.hpp"
 #include "engine/reference/ssao_reference.hpp"
 #include "engine/scene/camera.hpp"
 

@@ -1,0 +1,77 @@
+#include "tools/bench/bench_measurement.hpp"
+
+#include <time.h>
+
+#include "engine/gpu/readback.hpp"
+#include "tools/bench/progress.hpp"
+
+namespace fovea::tools::bench {
+namespace {
+
+double processCpuMs() {
+  timespec now{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) * 1e3 + static_cast<double>(now.tv_nsec) * 1e-6;
+}
+
+}  // namespace
+
+core::Result<bool> Measurement::renderVariants(LoadedScene& loaded, const ViewSetup& setup,
+                                               std::vector<Variant>& variants) {
+  // The view does not move: its draw and light lists serve every frame.
+  auto lists = render::collectFrameLists(loaded.world, loaded.assets, gpuScene_, setup.view,
+                                         setup.projection, loaded.textured);
+  if (!lists) return std::unexpected(lists.error());
+  const int total = o_.warmup + o_.frames;
+  ProgressBar bar("  frames", static_cast<double>(total * variants.size()));
+  for (int f = 0; f < total; ++f)
+    for (std::size_t k = 0; k < variants.size(); ++k) {
+      if (interrupted()) {
+        bar.finish();
+        return false;
+      }
+      // Rotate the order each frame so no variant always runs first.
+      Variant& v = variants[(k + static_cast<std::size_t>(f)) % variants.size()];
+      if (v.path) v.settings.gaze = (*v.path)[static_cast<std::size_t>(f)];
+      auto ran = renderFrame(setup, *lists, v, f == total - 1, f >= o_.warmup);
+      if (!ran) return std::unexpected(ran.error());
+      bar.update(static_cast<double>(f * variants.size() + k + 1));
+    }
+  bar.finish();
+  return true;
+}
+
+core::Result<void> Measurement::renderFrame(const ViewSetup& setup, const render::FrameLists& lists,
+                                            Variant& v, bool readBack, bool record) {
+  graph::RenderGraph frame(setup.size);
+  auto outputs = passes::addDeferredFrame(
+      frame, shaders_, {lists.draws, setup.view, setup.projection}, lists.lights, v.settings);
+  if (!outputs) return std::unexpected(outputs.error());
+  frame.markOutput(outputs->display);
+  if (readBack) {
+    frame.markOutput(outputs->ao);
+    frame.markOutput(outputs->aoRaw);
+  }
+  if (auto ok = frame.compile(v.executor->limits()); !ok) return ok;
+  // On llvmpipe the process's CPU time measures the frame's work however
+  // busy the shared machine is, where wall time does not.
+  const double cpuBefore = processCpuMs();
+  if (auto ok = frame.execute(*v.executor); !ok) return ok;
+  const double cpuMs = processCpuMs() - cpuBefore;
+  if (record) v.frameCpuMs.push_back(cpuMs);
+  const gpu::FrameTimings& t = v.executor->timings();
+  if (record && !t.passes.empty() && t.frame != v.lastFrame) {
+    v.lastFrame = t.frame;
+    v.ssaoMs.push_back(t.passMs("ssao").value_or(0.0));
+    v.blurMs.push_back(t.passMs("ao blur").value_or(0.0));
+    v.frameMs.push_back(t.totalMs());
+  }
+  if (readBack) {
+    v.ao = frame.outputTexture(outputs->ao).readFloats(gpu::RowOrder::topFirst);
+    v.aoRaw = frame.outputTexture(outputs->aoRaw).readFloats(gpu::RowOrder::topFirst);
+    v.budget = outputs->budget;
+  }
+  return {};
+}
+
+}  // namespace fovea::tools::bench
