@@ -14,8 +14,6 @@ packages=(
   libopenmesh-dev libopenimageio-dev openimageio-tools
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev glslang-tools
-  # command-line parsing of the fovea tool and the game
-  libcli11-dev
   # windowed tests of the game run under a virtual X server; the game's HUD (Dear ImGui)
   xvfb xauth libimgui-dev
   # eye trackers: Pupil Labs network API (ZeroMQ + msgpack)
