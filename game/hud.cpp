@@ -95,9 +95,9 @@ void Hud::draw(HudModel& m) {
       ImGui::Text("%s, (%.0f, %.0f) px, %.0f deg/s, sample age %.0f ms",
                   m.gaze.valid ? gaze::gazeStateName(m.gaze.state) : "lost", m.gaze.positionPx.x,
                   m.gaze.positionPx.y, m.gaze.velocityDegPerSec, 1000.0 * m.gaze.ageSec);
-      ImGui::Text("fovea x%.1f%s%s", m.fovea.scaleMultiplier,
-                  m.fovea.fullQuality ? ", full quality (fallback)" : "",
-                  m.fovea.atScreenCentre ? ", centre foveation" : "");
+      ImGui::Text("fovea x%.1f%s%s", m.fovea.adjustment.scaleMultiplier,
+                  m.fovea.adjustment.fullQuality ? ", full quality (fallback)" : "",
+                  m.fovea.adjustment.atScreenCentre ? ", centre foveation" : "");
       ImGui::TextWrapped("display: %s", foveation::describe(m.display).c_str());
     }
     if (ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) {

@@ -1,6 +1,6 @@
 #include "game/player_start.hpp"
 
-#include "engine/scene/camera.hpp"
+#include "engine/scene/scene_file.hpp"
 
 namespace fovea::game {
 namespace {
@@ -8,9 +8,9 @@ namespace {
 // `cameras` are namedCameras(scene), in the order of scene.cameras.
 const NamedCamera* activeCamera(scene::LoadedScene& scene,
                                 const std::vector<NamedCamera>& cameras) {
-  if (const auto* active = scene.world.tryResource<scene::ActiveCamera>())
-    for (std::size_t i = 0; i < cameras.size(); ++i)
-      if (scene.cameras[i] == active->entity) return &cameras[i];
+  const ecs::Entity start = scene::startCamera(scene);
+  for (std::size_t i = 0; i < cameras.size(); ++i)
+    if (scene.cameras[i] == start) return &cameras[i];
   return cameras.empty() ? nullptr : &cameras.front();
 }
 

@@ -7,18 +7,26 @@
 
 namespace fovea::foveation {
 
+// How the renderer reacts to the gaze's state (gaze::FoveaWidening decides
+// it from fixations, saccades and losses): a wider fovea, or a fallback.
+struct FoveaAdjustment {
+  double scaleMultiplier = 1.0;  // multiplies s: a wider fovea in saccades and while lost
+  bool fullQuality = false;      // fallback: every pixel gets Nmax samples
+  bool atScreenCentre = false;   // fallback: foveate around the screen centre, not the gaze
+  bool inFallback() const { return fullQuality || atScreenCentre; }
+  bool operator==(const FoveaAdjustment&) const = default;
+};
+
 struct FoveaGaze {
   // Render pixels, origin top-left, +y down; may lie off the screen. Before
   // the tracker's first valid sample it rests at the screen centre; a lost
   // gaze keeps its last position.
   glm::dvec2 positionPx{0.0};
   // The tracker's filter holds a measured gaze (false while lost): for HUDs
-  // and objectives. The renderer's reaction to a lost gaze is already in the
-  // three fields below (gaze::FoveaWidening decided it).
+  // and objectives. The renderer's reaction to a lost gaze is already in
+  // `adjustment`.
   bool valid = false;
-  double scaleMultiplier = 1.0;  // multiplies s: a wider fovea in saccades and while lost
-  bool fullQuality = false;      // fallback: every pixel gets Nmax samples
-  bool atScreenCentre = false;   // fallback: foveate around the screen centre, not positionPx
+  FoveaAdjustment adjustment{};
   bool operator==(const FoveaGaze&) const = default;
 };
 

@@ -5,6 +5,7 @@
 // (default), or to fixed foveation at the screen centre with a wider fovea.
 // A fixation must last returnAfterSec before the narrow fovea returns, so a
 // flaky tracker does not make the picture flip back and forth.
+#include "engine/foveation/fovea_gaze.hpp"
 #include "engine/gaze/gaze.hpp"
 
 namespace fovea::gaze {
@@ -20,13 +21,7 @@ struct FoveaWideningSettings {
   double centreScale = 3.0;  // multiplies s in the centre-foveation fallback
 };
 
-struct FoveaAdjustment {
-  double scaleMultiplier = 1.0;
-  bool fullQuality = false;
-  bool atScreenCentre = false;  // foveate around the screen centre, not the gaze
-  bool inFallback() const { return fullQuality || atScreenCentre; }
-  bool operator==(const FoveaAdjustment&) const = default;
-};
+using foveation::FoveaAdjustment;
 
 class FoveaWidening {
  public:

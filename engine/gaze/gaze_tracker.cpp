@@ -24,14 +24,11 @@ const foveation::FoveaGaze& GazeTracker::update(double frameTimeSec) {
   device_->poll(samples_);
   longestPollMs_ = std::max(longestPollMs_, poll.elapsedMs());
   const Gaze gaze = filter_.update(samples_, frameTimeSec);
-  adjustment_ = widening_.update(gaze, frameTimeSec);
   // The filter reports (0, 0) until its first valid sample: rest at the centre until then.
   const bool seen = gaze.valid || gaze.positionPx != glm::dvec2(0.0);
   foveaGaze_ = {.positionPx = seen ? gaze.positionPx : centrePx_,
                 .valid = gaze.valid,
-                .scaleMultiplier = adjustment_.scaleMultiplier,
-                .fullQuality = adjustment_.fullQuality,
-                .atScreenCentre = adjustment_.atScreenCentre};
+                .adjustment = widening_.update(gaze, frameTimeSec)};
   return foveaGaze_;
 }
 

@@ -30,7 +30,6 @@ class GazeTracker {
   const foveation::FoveaGaze& foveaGaze() const { return foveaGaze_; }
   // The filter's state behind it (fixation / saccade / lost, velocity, age).
   const Gaze& gaze() const { return filter_.gaze(); }
-  const FoveaAdjustment& adjustment() const { return adjustment_; }
   GazeTrackerStats stats() const;
   GazeDevice& device() { return *device_; }
   // The samples of the last update, e.g. for recording or a debug overlay.
@@ -40,7 +39,6 @@ class GazeTracker {
   std::unique_ptr<GazeDevice> device_;
   GazeFilter filter_;
   FoveaWidening widening_;
-  FoveaAdjustment adjustment_;
   glm::dvec2 centrePx_;
   foveation::FoveaGaze foveaGaze_;
   std::vector<GazeSample> samples_;

@@ -89,7 +89,7 @@ core::Result<CompositeOutputs> addCompositePass(graph::RenderGraph& graph,
   const auto& data = graph.addPass<Data>(
       "composite",
       [&](graph::PassBuilder& b, Data& d) {
-        d.source = b.read(source);
+        d.source = b.read(source, {.outputSize = true});  // fetched texel for texel
         d.display = b.write(
             b.create("display", graph::TextureDesc::sameAsOutput(gpu::TextureFormat::rgba8)));
       },

@@ -48,7 +48,7 @@ core::Result<DemoFrameOutputs> addDemoFramePasses(graph::RenderGraph& graph,
   const auto& tonemapData = graph.addPass<TonemapData>(
       "tonemap",
       [&](graph::PassBuilder& b, TonemapData& d) {
-        d.hdr = b.read(sceneData.hdr);
+        d.hdr = b.read(sceneData.hdr, {.outputSize = true});
         d.display = b.write(
             b.create("display", graph::TextureDesc::sameAsOutput(gpu::TextureFormat::rgba8)));
       },
@@ -59,7 +59,7 @@ core::Result<DemoFrameOutputs> addDemoFramePasses(graph::RenderGraph& graph,
         program->use();
         r.drawFullscreenTriangle();
       });
-  return DemoFrameOutputs{sceneData.hdr, tonemapData.display};
+  return DemoFrameOutputs{.hdr = sceneData.hdr, .display = tonemapData.display};
 }
 
 }  // namespace fovea::passes

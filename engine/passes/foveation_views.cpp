@@ -81,7 +81,7 @@ core::Result<graph::Texture> addSampleHeatMapPass(graph::RenderGraph& graph,
       .addPass<Filter>(
           "sample heat map",
           [&](graph::PassBuilder& b, Filter& d) {
-            d.input = b.read(sampleCounts);
+            d.input = b.read(sampleCounts, {.format = TextureFormat::r32ui, .outputSize = true});
             d.output = b.write(
                 b.create("sample heat map", TextureDesc::sameAsOutput(TextureFormat::rgba8)));
           },
@@ -127,7 +127,7 @@ core::Result<graph::Texture> addGazeOverlayPass(graph::RenderGraph& graph,
       .addPass<Filter>(
           "gaze overlay",
           [&](graph::PassBuilder& b, Filter& d) {
-            d.input = b.read(image);
+            d.input = b.read(image, {.outputSize = true});
             d.output =
                 b.write(b.create("with gaze", TextureDesc::sameAsOutput(TextureFormat::rgba8)));
           },

@@ -36,7 +36,7 @@ struct GBufferState {
   const gpu::Program* texturedProgram = nullptr;
   glm::mat4 projection{1.0f};
   bool cullBackFaces = true;
-  std::unique_ptr<gpu::Sampler> sampler;
+  const gpu::Sampler* sampler = nullptr;  // render::GpuTextureRegistry's, outlives the frame
 };
 
 // Sets the G-buffer's fixed-function state and puts GL's defaults back
@@ -123,11 +123,14 @@ core::Result<GBufferOutputs> addGBufferPass(graph::RenderGraph& graph, gpu::Shad
     state->untexturedProgram = *program;
   }
   if (!state->textured.empty()) {
+    if (!inputs.draws.baseColorSampler)
+      return core::fail("g-buffer: ", state->textured.size(),
+                        " draws have a base-colour texture but the draw list has no sampler "
+                        "(render::uploadDraws sets it)");
     auto program = shaders.program(gbufferProgram(true));
     if (!program) return std::unexpected(program.error());
     state->texturedProgram = *program;
-    state->sampler = std::make_unique<gpu::Sampler>(
-        "g-buffer base colour", gpu::SamplerDesc{GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, GL_REPEAT});
+    state->sampler = inputs.draws.baseColorSampler;
   }
 
   struct Data {
@@ -158,9 +161,12 @@ core::Result<GBufferOutputs> addGBufferPass(graph::RenderGraph& graph, gpu::Shad
         if (state->texturedProgram) drawAll(*state->texturedProgram, state->textured, *state);
         glBindVertexArray(0);
       });
-  return GBufferOutputs{
-      data.depth,         data.normals, data.albedo, data.specular, inputs.draws.draws.size(),
-      inputs.draws.culled};
+  return GBufferOutputs{.depth = data.depth,
+                        .normals = data.normals,
+                        .albedo = data.albedo,
+                        .specular = data.specular,
+                        .drawCount = inputs.draws.draws.size(),
+                        .culledCount = inputs.draws.culled};
 }
 
 }  // namespace fovea::passes

@@ -49,13 +49,14 @@ core::Result<GdSsaoOutputs> addGdSsaoPass(graph::RenderGraph& graph, gpu::Shader
   // never a NaN in the budget.
   const foveation::FoveaGaze& gaze = inputs.gaze;
   const bool gazeUsable = std::isfinite(gaze.positionPx.x) && std::isfinite(gaze.positionPx.y);
-  const bool fallBack = gaze.fullQuality || (!gazeUsable && !gaze.atScreenCentre);
+  const foveation::FoveaAdjustment& adjustment = gaze.adjustment;
+  const bool fallBack = adjustment.fullQuality || (!gazeUsable && !adjustment.atScreenCentre);
   outputs.effectiveMode = fallBack && settings.mode == AoMode::gaze ? AoMode::full : settings.mode;
   if (outputs.effectiveMode == AoMode::off) return outputs;
   if (auto valid = settings.foveation.validate("GD-SSAO settings"); !valid)
     return std::unexpected(valid.error());
-  if (!(gaze.scaleMultiplier >= 1.0) || !std::isfinite(gaze.scaleMultiplier))
-    return core::fail("GD-SSAO: scale multiplier ", gaze.scaleMultiplier,
+  if (!(adjustment.scaleMultiplier >= 1.0) || !std::isfinite(adjustment.scaleMultiplier))
+    return core::fail("GD-SSAO: scale multiplier ", adjustment.scaleMultiplier,
                       "; expected a finite number >= 1");
 
   SsaoSettings ssao = settings.ssao;
@@ -64,8 +65,8 @@ core::Result<GdSsaoOutputs> addGdSsaoPass(graph::RenderGraph& graph, gpu::Shader
   if (outputs.effectiveMode == AoMode::gaze) {
     const foveation::DisplayGeometry display = inputs.display.withRenderSize(graph.outputSize());
     foveation::FoveationSettings foveation = settings.foveation;
-    foveation.scale *= gaze.scaleMultiplier;
-    const glm::dvec2 centre = gaze.atScreenCentre ? display.centrePx() : gaze.positionPx;
+    foveation.scale *= adjustment.scaleMultiplier;
+    const glm::dvec2 centre = adjustment.atScreenCentre ? display.centrePx() : gaze.positionPx;
     outputs.budget = foveation::makeSampleBudget(display, centre, foveation);
     ssao.extraDefines.insert(ssao.extraDefines.end(), gazeDefines.begin(), gazeDefines.end());
     const auto budget = outputs.budget;

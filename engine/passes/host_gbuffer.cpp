@@ -50,8 +50,9 @@ core::Result<ImportedGBuffer> importHostGBuffer(graph::RenderGraph& graph,
                       host.nearM, ")");
   if (!(host.hostProjection[0][0] != 0.0f && host.hostProjection[1][1] != 0.0f))
     return core::fail("host G-buffer: the projection has a zero x or y scale");
-  ImportedGBuffer out{host.depth, host.normals,
-                      reversedInfiniteFromHost(host.hostProjection, host.nearM)};
+  ImportedGBuffer out{.depth = host.depth,
+                      .normals = host.normals,
+                      .projection = reversedInfiniteFromHost(host.hostProjection, host.nearM)};
 
   if (host.depthConvention != HostDepth::reversedInfinite) {
     auto program = shaders.program(depthProgram);
@@ -62,7 +63,7 @@ core::Result<ImportedGBuffer> importHostGBuffer(graph::RenderGraph& graph,
             .addPass<Convert>(
                 "import depth",
                 [&](graph::PassBuilder& b, Convert& d) {
-                  d.input = b.read(host.depth);
+                  d.input = b.read(host.depth, {.outputSize = true});
                   d.output = b.write(b.create(
                       "depth", graph::TextureDesc::sameAsOutput(gpu::TextureFormat::depth32f)));
                 },
@@ -92,7 +93,7 @@ core::Result<ImportedGBuffer> importHostGBuffer(graph::RenderGraph& graph,
             .addPass<Convert>(
                 "import normals",
                 [&](graph::PassBuilder& b, Convert& d) {
-                  d.input = b.read(host.normals);
+                  d.input = b.read(host.normals, {.outputSize = true});
                   d.output = b.write(b.create(
                       "normals", graph::TextureDesc::sameAsOutput(gpu::TextureFormat::rg16f)));
                 },

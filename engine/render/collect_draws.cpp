@@ -52,6 +52,7 @@ core::Result<DrawList> uploadDraws(const GBufferDrawList& list, const scene::Sce
       if (!texture)
         return core::prefixed(texture.error(), "g-buffer: material '" + material.name + "': ");
       gpu.baseColor = *texture;
+      out.baseColorSampler = &cache.textures.sampler();
     }
     out.draws.push_back(gpu);
   }

@@ -8,8 +8,9 @@
 #include <glm/glm.hpp>
 
 namespace fovea::gpu {
+class Sampler;
 class Texture2D;
-}
+}  // namespace fovea::gpu
 
 namespace fovea::render {
 
@@ -25,8 +26,9 @@ struct GpuDraw {
 };
 
 struct DrawList {
-  std::vector<GpuDraw> draws;  // visible, untextured first, then by material
-  std::size_t culled = 0;      // MeshRenderers outside the frustum
+  std::vector<GpuDraw> draws;                      // visible, untextured first, then by material
+  std::size_t culled = 0;                          // MeshRenderers outside the frustum
+  const gpu::Sampler* baseColorSampler = nullptr;  // set when a draw has a base colour
 };
 
 }  // namespace fovea::render

@@ -39,4 +39,11 @@ core::Result<const gpu::Texture2D*> GpuTextureRegistry::get(scene::TextureHandle
   return slot.get();
 }
 
+const gpu::Sampler& GpuTextureRegistry::sampler() {
+  if (!sampler_)
+    sampler_ = std::make_unique<gpu::Sampler>(
+        "g-buffer base colour", gpu::SamplerDesc{GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, GL_REPEAT});
+  return *sampler_;
+}
+
 }  // namespace fovea::render

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "engine/core/result.hpp"
+#include "engine/gpu/sampler.hpp"
 #include "engine/gpu/texture.hpp"
 #include "engine/scene/scene_handles.hpp"
 
@@ -23,8 +24,12 @@ class GpuTextureRegistry {
   core::Result<const gpu::Texture2D*> get(scene::TextureHandle handle,
                                           const scene::SceneAssets& assets);
   std::size_t uploadCount() const { return uploads_; }
+  // The one sampler base-colour textures are drawn with (trilinear, repeat),
+  // made on first use.
+  const gpu::Sampler& sampler();
 
  private:
+  std::unique_ptr<gpu::Sampler> sampler_;
   std::map<std::uint64_t, std::vector<std::unique_ptr<gpu::Texture2D>>>
       textures_;  // by SceneAssets::id
   std::size_t uploads_ = 0;

@@ -73,4 +73,9 @@ core::Result<void> loadScene(const fs::path& file, const fs::path& buildDir, Loa
   return {};
 }
 
+ecs::Entity startCamera(LoadedScene& scene) {
+  if (const auto* active = scene.world.tryResource<ActiveCamera>()) return active->entity;
+  return scene.cameras.empty() ? ecs::nullEntity : scene.cameras.front();
+}
+
 }  // namespace fovea::scene

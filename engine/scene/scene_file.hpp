@@ -37,6 +37,10 @@ struct LoadedScene {
   bool bareGltf = false;
 };
 
+// The camera a program starts from: the ActiveCamera resource's, else the
+// first of `cameras`, else the null entity.
+ecs::Entity startCamera(LoadedScene& scene);
+
 // The build tree holding generated assets, for programs that live one folder
 // below it (<build>/tools/fovea, <build>/game/fovea-walk): the folder above
 // the executable's.

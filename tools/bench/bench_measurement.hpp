@@ -11,8 +11,8 @@
 #include "engine/render/gpu_scene_cache.hpp"
 #include "tools/bench/bench_options.hpp"
 #include "tools/bench/bench_variants.hpp"
+#include "tools/bench/camera_choice.hpp"
 #include "tools/bench/gbuffer_capture.hpp"
-#include "tools/bench/scene_setup.hpp"
 
 namespace fovea::tools::bench {
 

@@ -17,7 +17,7 @@
 #include "tools/bench/bench_options.hpp"
 #include "tools/bench/bench_report.hpp"
 #include "tools/bench/bench_results.hpp"
-#include "tools/bench/scene_setup.hpp"
+#include "tools/bench/camera_choice.hpp"
 
 namespace fovea::tools::bench {
 

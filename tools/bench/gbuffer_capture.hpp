@@ -11,7 +11,7 @@
 #include "engine/graph/executor.hpp"
 #include "engine/reference/ao_raytrace.hpp"
 #include "engine/reference/gbuffer_view.hpp"
-#include "tools/bench/scene_setup.hpp"
+#include "tools/bench/camera_choice.hpp"
 
 namespace fovea::tools {
 

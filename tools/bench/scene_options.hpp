@@ -1,10 +1,10 @@
 #pragma once
-// The options of scene_setup.hpp that render and aoref share, declared on
+// The options of camera_choice.hpp that render and aoref share, declared on
 // their CLI11 subcommands: the camera (--camera, --eye/--look-at, --fov)
 // and the build tree (--build-dir).
 #include <filesystem>
 
-#include "tools/bench/scene_setup.hpp"
+#include "tools/bench/camera_choice.hpp"
 
 namespace CLI {
 class App;

@@ -37,8 +37,8 @@
 #include "engine/scene/scene_assets.hpp"
 #include "engine/scene/scene_file.hpp"
 #include "engine/scene/transform.hpp"
+#include "tools/bench/camera_choice.hpp"
 #include "tools/bench/scene_options.hpp"
-#include "tools/bench/scene_setup.hpp"
 #include "tools/cli.hpp"
 #include "tools/cli_options.hpp"
 

@@ -49,11 +49,21 @@ class GdSsao : public ::testing::Test {
     GdSsaoSettings settings = base;
     settings.blur = false;
     settings.mode = AoMode::full;
-    auto full = addGdSsaoPass(
-        graph, shaders, {d, n, g.projection, {.positionPx = gazePx}, testDisplay()}, settings);
+    auto full = addGdSsaoPass(graph, shaders,
+                              {.depth = d,
+                               .normals = n,
+                               .projection = g.projection,
+                               .gaze = {.positionPx = gazePx},
+                               .display = testDisplay()},
+                              settings);
     settings.mode = AoMode::gaze;
-    auto gaze = addGdSsaoPass(
-        graph, shaders, {d, n, g.projection, {.positionPx = gazePx}, testDisplay()}, settings);
+    auto gaze = addGdSsaoPass(graph, shaders,
+                              {.depth = d,
+                               .normals = n,
+                               .projection = g.projection,
+                               .gaze = {.positionPx = gazePx},
+                               .display = testDisplay()},
+                              settings);
     EXPECT_TRUE(full && gaze) << (full ? gaze.error().message : full.error().message);
     if (!full || !gaze) return frame;
     graph.markOutput(full->aoRaw);
@@ -141,21 +151,34 @@ TEST_F(GdSsao, ModesFallbacksAndCulling) {
   GdSsaoSettings off;
   off.mode = AoMode::off;
   auto none = addGdSsaoPass(graph, shaders,
-                            {d, n, g.projection, {.positionPx = {0, 0}}, testDisplay()}, off);
+                            {.depth = d,
+                             .normals = n,
+                             .projection = g.projection,
+                             .gaze = {.positionPx = {0, 0}},
+                             .display = testDisplay()},
+                            off);
   ASSERT_TRUE(none);
   EXPECT_FALSE(none->ao.valid());
   EXPECT_EQ(graph.passCount(), 0u);
 
-  GdSsaoInputs lost{d, n, g.projection, {.positionPx = {10, 10}}, testDisplay()};
-  lost.gaze.fullQuality = true;
+  GdSsaoInputs lost{.depth = d,
+                    .normals = n,
+                    .projection = g.projection,
+                    .gaze = {.positionPx = {10, 10}},
+                    .display = testDisplay()};
+  lost.gaze.adjustment.fullQuality = true;
   auto full = addGdSsaoPass(graph, shaders, lost, {});
   ASSERT_TRUE(full);
   EXPECT_EQ(full->effectiveMode, AoMode::full);
   EXPECT_FALSE(full->samples.valid());
 
-  GdSsaoInputs centred{d, n, g.projection, {.positionPx = {10, 10}}, testDisplay()};
-  centred.gaze.atScreenCentre = true;
-  centred.gaze.scaleMultiplier = 3.0;
+  GdSsaoInputs centred{.depth = d,
+                       .normals = n,
+                       .projection = g.projection,
+                       .gaze = {.positionPx = {10, 10}},
+                       .display = testDisplay()};
+  centred.gaze.adjustment.atScreenCentre = true;
+  centred.gaze.adjustment.scaleMultiplier = 3.0;
   auto wide = addGdSsaoPass(graph, shaders, centred, {});
   ASSERT_TRUE(wide);
   EXPECT_EQ(foveation::sampleCountAt(wide->budget, 120, 67), 32);
@@ -168,13 +191,21 @@ TEST_F(GdSsao, ModesFallbacksAndCulling) {
   EXPECT_EQ(culled.size(), 3u) << graph.dump();
   EXPECT_EQ(graph.compiled().order.size(), 2u);  // wide's ssao + blur
 
-  GdSsaoInputs notANumber{d, n, g.projection, {.positionPx = {std::nan(""), 10.0}}, testDisplay()};
+  GdSsaoInputs notANumber{.depth = d,
+                          .normals = n,
+                          .projection = g.projection,
+                          .gaze = {.positionPx = {std::nan(""), 10.0}},
+                          .display = testDisplay()};
   auto invalidGaze = addGdSsaoPass(graph, shaders, notANumber, {});
   ASSERT_TRUE(invalidGaze);
   EXPECT_EQ(invalidGaze->effectiveMode, AoMode::full) << "a NaN gaze is an invalid gaze";
 
-  GdSsaoInputs bad{d, n, g.projection, {.positionPx = {10, 10}}, testDisplay()};
-  bad.gaze.scaleMultiplier = 0.5;
+  GdSsaoInputs bad{.depth = d,
+                   .normals = n,
+                   .projection = g.projection,
+                   .gaze = {.positionPx = {10, 10}},
+                   .display = testDisplay()};
+  bad.gaze.adjustment.scaleMultiplier = 0.5;
   EXPECT_FALSE(addGdSsaoPass(graph, shaders, bad, {}));
 }
 

@@ -2,6 +2,7 @@ fovea_add_gtest(gaze_tests LABEL unit SOURCES
   calibration_test.cpp
   device_spec_test.cpp
   filter_test.cpp
+  gaze_tracker_test.cpp
   sample_queue_test.cpp
   synthetic_observer_test.cpp
   trace_test.cpp)

@@ -1,4 +1,4 @@
-#include "tools/bench/scene_setup.hpp"
+#include "tools/bench/camera_choice.hpp"
 
 #include <cmath>
 #include <string>
@@ -53,12 +53,10 @@ core::Result<ChosenCamera> chooseCamera(const CameraChoice& choice, LoadedScene&
                         loaded.cameras.size(), " cameras), found \"", *index, "\"");
     entity = loaded.cameras[static_cast<std::size_t>(*index)];
     camera.what = "camera " + std::to_string(*index);
-  } else if (auto* active = loaded.world.tryResource<scene::ActiveCamera>()) {
-    entity = active->entity;
-    camera.what = "the active camera";
-  } else if (!loaded.cameras.empty()) {
-    entity = loaded.cameras.front();
-    camera.what = "camera 0";
+  } else {
+    entity = scene::startCamera(loaded);
+    camera.what =
+        loaded.world.tryResource<scene::ActiveCamera>() ? "the active camera" : "camera 0";
   }
   if (!entity.isNull()) {
     const auto& component = loaded.world.get<scene::Camera>(entity);
