@@ -6,6 +6,7 @@ target_sources(fovea_engine PRIVATE
   format.cpp
   framebuffer.cpp
   headless_context.cpp
+  keys.cpp
   program.cpp
   readback.cpp
   sampler.cpp

@@ -19,6 +19,56 @@ void onGlfwError(int code, const char* description) {
 
 int openWindows = 0;
 
+// gpu::Key and gpu::MouseButton to GLFW's codes; the only place they meet.
+int glfwKeyCode(Key key) {
+  switch (key) {
+    case Key::W: return GLFW_KEY_W;
+    case Key::A: return GLFW_KEY_A;
+    case Key::S: return GLFW_KEY_S;
+    case Key::D: return GLFW_KEY_D;
+    case Key::Up: return GLFW_KEY_UP;
+    case Key::Down: return GLFW_KEY_DOWN;
+    case Key::Left: return GLFW_KEY_LEFT;
+    case Key::Right: return GLFW_KEY_RIGHT;
+    case Key::LeftShift: return GLFW_KEY_LEFT_SHIFT;
+    case Key::RightShift: return GLFW_KEY_RIGHT_SHIFT;
+    case Key::J: return GLFW_KEY_J;
+    case Key::L: return GLFW_KEY_L;
+    case Key::I: return GLFW_KEY_I;
+    case Key::K: return GLFW_KEY_K;
+    case Key::Digit0: return GLFW_KEY_0;
+    case Key::Digit1: return GLFW_KEY_1;
+    case Key::Digit2: return GLFW_KEY_2;
+    case Key::Digit3: return GLFW_KEY_3;
+    case Key::Digit4: return GLFW_KEY_4;
+    case Key::Digit5: return GLFW_KEY_5;
+    case Key::Digit6: return GLFW_KEY_6;
+    case Key::Digit7: return GLFW_KEY_7;
+    case Key::Digit8: return GLFW_KEY_8;
+    case Key::Digit9: return GLFW_KEY_9;
+    case Key::M: return GLFW_KEY_M;
+    case Key::B: return GLFW_KEY_B;
+    case Key::V: return GLFW_KEY_V;
+    case Key::G: return GLFW_KEY_G;
+    case Key::H: return GLFW_KEY_H;
+    case Key::P: return GLFW_KEY_P;
+    case Key::Tab: return GLFW_KEY_TAB;
+    case Key::Escape: return GLFW_KEY_ESCAPE;
+    case Key::F9: return GLFW_KEY_F9;
+    case Key::F11: return GLFW_KEY_F11;
+    case Key::LeftBracket: return GLFW_KEY_LEFT_BRACKET;
+    case Key::RightBracket: return GLFW_KEY_RIGHT_BRACKET;
+  }
+  return GLFW_KEY_UNKNOWN;
+}
+
+int glfwButtonCode(MouseButton button) {
+  switch (button) {
+    case MouseButton::Right: return GLFW_MOUSE_BUTTON_RIGHT;
+  }
+  return GLFW_MOUSE_BUTTON_RIGHT;
+}
+
 }  // namespace
 
 core::Result<std::unique_ptr<Window>> Window::create(const WindowOptions& options) {
@@ -97,9 +147,9 @@ std::optional<glm::dvec2> Window::cursorPosition() const {
   return position * scale;
 }
 
-bool Window::keyDown(int glfwKey) const { return glfwGetKey(window_, glfwKey) == GLFW_PRESS; }
-bool Window::mouseButtonDown(int glfwButton) const {
-  return glfwGetMouseButton(window_, glfwButton) == GLFW_PRESS;
+bool Window::keyDown(Key key) const { return glfwGetKey(window_, glfwKeyCode(key)) == GLFW_PRESS; }
+bool Window::mouseButtonDown(MouseButton button) const {
+  return glfwGetMouseButton(window_, glfwButtonCode(button)) == GLFW_PRESS;
 }
 
 }  // namespace fovea::gpu

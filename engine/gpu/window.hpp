@@ -8,6 +8,7 @@
 #include <glm/glm.hpp>
 
 #include "engine/gpu/context.hpp"
+#include "engine/gpu/keys.hpp"
 
 struct GLFWwindow;
 
@@ -38,8 +39,8 @@ class Window final : public Context {
   bool isFullscreen() const { return fullscreen_; }
   // Cursor position in window pixels, origin top-left; nullopt when outside.
   std::optional<glm::dvec2> cursorPosition() const;
-  bool keyDown(int glfwKey) const;
-  bool mouseButtonDown(int glfwButton) const;
+  bool keyDown(Key key) const;
+  bool mouseButtonDown(MouseButton button) const;
   GLFWwindow* handle() const { return window_; }
 
  private:
