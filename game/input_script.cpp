@@ -1,62 +1,11 @@
 #include "game/input_script.hpp"
 
-#include <GLFW/glfw3.h>
-
-#include <map>
+#include <optional>
 #include <sstream>
 
 #include "engine/core/file.hpp"
 
 namespace fovea::game {
-namespace {
-
-const std::map<std::string, int>& keyTable() {
-  static const std::map<std::string, int> table = {{"W", GLFW_KEY_W},
-                                                   {"A", GLFW_KEY_A},
-                                                   {"S", GLFW_KEY_S},
-                                                   {"D", GLFW_KEY_D},
-                                                   {"UP", GLFW_KEY_UP},
-                                                   {"DOWN", GLFW_KEY_DOWN},
-                                                   {"LEFT", GLFW_KEY_LEFT},
-                                                   {"RIGHT", GLFW_KEY_RIGHT},
-                                                   {"SHIFT", GLFW_KEY_LEFT_SHIFT},
-                                                   {"J", GLFW_KEY_J},
-                                                   {"L", GLFW_KEY_L},
-                                                   {"I", GLFW_KEY_I},
-                                                   {"K", GLFW_KEY_K},
-                                                   {"0", GLFW_KEY_0},
-                                                   {"1", GLFW_KEY_1},
-                                                   {"2", GLFW_KEY_2},
-                                                   {"3", GLFW_KEY_3},
-                                                   {"4", GLFW_KEY_4},
-                                                   {"5", GLFW_KEY_5},
-                                                   {"M", GLFW_KEY_M},
-                                                   {"B", GLFW_KEY_B},
-                                                   {"V", GLFW_KEY_V},
-                                                   {"G", GLFW_KEY_G},
-                                                   {"H", GLFW_KEY_H},
-                                                   {"P", GLFW_KEY_P},
-                                                   {"TAB", GLFW_KEY_TAB},
-                                                   {"F9", GLFW_KEY_F9},
-                                                   {"F11", GLFW_KEY_F11},
-                                                   {"ESCAPE", GLFW_KEY_ESCAPE},
-                                                   {"LBRACKET", GLFW_KEY_LEFT_BRACKET},
-                                                   {"RBRACKET", GLFW_KEY_RIGHT_BRACKET}};
-  return table;
-}
-
-}  // namespace
-
-int keyFromName(const std::string& name) {
-  const auto it = keyTable().find(name);
-  return it == keyTable().end() ? -1 : it->second;
-}
-
-std::string keyNames() {
-  std::string names;
-  for (const auto& [name, key] : keyTable()) names += (names.empty() ? "" : " ") + name;
-  return names;
-}
 
 core::Result<std::vector<ScriptCommand>> parseInputScript(const std::string& text,
                                                           const std::string& source) {
@@ -87,9 +36,10 @@ core::Result<std::vector<ScriptCommand>> parseInputScript(const std::string& tex
       command.kind = verb == "hold"      ? ScriptCommand::Kind::hold
                      : verb == "release" ? ScriptCommand::Kind::release
                                          : ScriptCommand::Kind::press;
-      command.key = keyFromName(argument);
-      if (command.key < 0)
-        return core::fail(where, "unknown key \"", argument, "\" (keys: ", keyNames(), ")");
+      const std::optional<gpu::Key> key = gpu::keyFromName(argument);
+      if (!key)
+        return core::fail(where, "unknown key \"", argument, "\" (keys: ", gpu::keyNames(), ")");
+      command.key = *key;
     } else if (verb == "screenshot" || verb == "windowshot") {
       if (argument.empty()) return core::fail(where, verb, " needs a file name");
       command.kind =

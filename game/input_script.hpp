@@ -7,7 +7,7 @@
 // `minimise N` makes the next N frames see a 0 × 0 framebuffer (what an
 // iconified window reports; Xvfb has no window manager to iconify with).
 // `press` holds the key for that one frame. Frames count from 0 and must
-// not decrease; '#' starts a comment. KEY is a name from keyNames()
+// not decrease; '#' starts a comment. KEY is a name from gpu::keyNames()
 // (W, SHIFT, 1, M, F11, ...). While a script runs the frame time is a fixed
 // 1/30 s, so the same script walks the same path on every machine.
 #include <filesystem>
@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "engine/core/result.hpp"
+#include "engine/gpu/keys.hpp"
 
 namespace fovea::game {
 
@@ -23,14 +24,10 @@ struct ScriptCommand {
   enum class Kind { hold, release, press, screenshot, windowshot, minimise, quit };
   int frame = 0;
   Kind kind = Kind::hold;
-  int key = 0;           // GLFW key code (hold, release, press)
-  std::string argument;  // screenshot path
-  int frames = 0;        // minimise
+  gpu::Key key = gpu::Key::W;  // hold, release, press
+  std::string argument;        // screenshot path
+  int frames = 0;              // minimise
 };
-
-// Key names the scripts and the help overlay use, and their GLFW codes.
-int keyFromName(const std::string& name);  // −1 when unknown
-std::string keyNames();
 
 core::Result<std::vector<ScriptCommand>> parseInputScript(const std::string& text,
                                                           const std::string& source);
@@ -42,12 +39,12 @@ class InputScript {
   explicit InputScript(std::vector<ScriptCommand> commands) : commands_(std::move(commands)) {}
   // Advances to `frame`; returns the screenshot and quit commands due then.
   std::vector<ScriptCommand> advance(int frame);
-  bool keyDown(int key) const { return held_.count(key) || pressed_.count(key); }
+  bool keyDown(gpu::Key key) const { return held_.count(key) || pressed_.count(key); }
 
  private:
   std::vector<ScriptCommand> commands_;
   std::size_t next_ = 0;
-  std::set<int> held_, pressed_;
+  std::set<gpu::Key> held_, pressed_;
 };
 
 }  // namespace fovea::game

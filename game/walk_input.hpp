@@ -42,13 +42,13 @@ class WalkInputReader {
   WalkActions read(double dtSec);
 
  private:
-  bool down(int key) const;
-  bool pressed(int key);  // went down since the last read
+  bool down(gpu::Key key) const;
+  bool pressed(gpu::Key key);  // went down since the last read
   WalkInput walk(double dtSec);
 
   const gpu::Window& window_;
   const InputScript* script_;
-  std::map<int, bool> wasDown_;
+  std::map<gpu::Key, bool> wasDown_;
   std::optional<glm::dvec2> lastCursor_;
 };
 

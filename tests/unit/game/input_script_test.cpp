@@ -1,7 +1,5 @@
 #include "game/input_script.hpp"
 
-#include <GLFW/glfw3.h>
-
 #include <gtest/gtest.h>
 
 using namespace fovea::game;
@@ -15,14 +13,14 @@ TEST(InputScript, HoldPressReleaseAndCommands) {
   ASSERT_EQ(commands->size(), 5u);
   InputScript script(*commands);
   EXPECT_TRUE(script.advance(0).empty());
-  EXPECT_TRUE(script.keyDown(GLFW_KEY_W));
+  EXPECT_TRUE(script.keyDown(fovea::gpu::Key::W));
   script.advance(1);
-  EXPECT_FALSE(script.keyDown(GLFW_KEY_M));
+  EXPECT_FALSE(script.keyDown(fovea::gpu::Key::M));
   script.advance(2);
-  EXPECT_TRUE(script.keyDown(GLFW_KEY_M));
+  EXPECT_TRUE(script.keyDown(fovea::gpu::Key::M));
   const auto due = script.advance(3);
-  EXPECT_FALSE(script.keyDown(GLFW_KEY_M));
-  EXPECT_FALSE(script.keyDown(GLFW_KEY_W));
+  EXPECT_FALSE(script.keyDown(fovea::gpu::Key::M));
+  EXPECT_FALSE(script.keyDown(fovea::gpu::Key::W));
   ASSERT_EQ(due.size(), 1u);
   EXPECT_EQ(due[0].argument, "a.png");
   const auto last = script.advance(10);
@@ -45,4 +43,24 @@ TEST(InputScript, ErrorsNameTheLine) {
   auto minimise = parseInputScript("1 minimise 5\n", "t");
   ASSERT_TRUE(minimise);
   EXPECT_EQ((*minimise)[0].frames, 5);
+}
+
+TEST(InputScript, KeyNamesComeFromTheEngineTable) {
+  using fovea::gpu::Key;
+  EXPECT_EQ(fovea::gpu::keyFromName("SHIFT"), Key::LeftShift);
+  EXPECT_EQ(fovea::gpu::keyFromName("LBRACKET"), Key::LeftBracket);
+  EXPECT_EQ(fovea::gpu::keyFromName("5"), Key::Digit5);
+  EXPECT_FALSE(fovea::gpu::keyFromName("6"));
+  EXPECT_FALSE(fovea::gpu::keyFromName("w"));
+  EXPECT_EQ(fovea::gpu::digitKey(7), Key::Digit7);
+  const std::string names =
+      "0 1 2 3 4 5 A B D DOWN ESCAPE F11 F9 G H I J K L LBRACKET LEFT M P RBRACKET RIGHT S SHIFT "
+      "TAB UP V W";
+  EXPECT_EQ(fovea::gpu::keyNames(), names);
+  auto badKey = parseInputScript("0 press Q\n", "t.script");
+  ASSERT_FALSE(badKey);
+  EXPECT_EQ(badKey.error().message, "t.script:1: unknown key \"Q\" (keys: " + names + ")");
+  auto shift = parseInputScript("0 hold SHIFT\n", "t.script");
+  ASSERT_TRUE(shift);
+  EXPECT_EQ((*shift)[0].key, Key::LeftShift);
 }
