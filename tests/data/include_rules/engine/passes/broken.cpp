@@ -1,0 +1,2 @@
+#include "engine/scene/camera.hpp"
+#include "engine/graph/render_graph.hpp"
