@@ -1,2 +1,1 @@
 #include "engine/scene/camera.hpp"
-#include "engine/graph/render_graph.hpp"
