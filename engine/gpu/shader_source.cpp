@@ -255,6 +255,14 @@ core::Result<std::vector<ShaderDefine>> checkedSortedDefines(const std::string& 
 
 }  // namespace
 
+ShaderProgramDesc fullscreenProgram(std::string name, std::string fragmentPath,
+                                    std::vector<ShaderDefine> defines) {
+  return {.name = std::move(name),
+          .vertexPath = "fullscreen.vert",
+          .fragmentPath = std::move(fragmentPath),
+          .defines = std::move(defines)};
+}
+
 std::string ShaderProgramDesc::variantKey() const {
   std::string key;
   for (const std::string* path : {&vertexPath, &fragmentPath, &computePath})

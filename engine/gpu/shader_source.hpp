@@ -23,16 +23,21 @@ struct ShaderDefine {
 // One program variant: the stage sources (paths relative to the shader root)
 // and the defines that select the variant. Either vertex + fragment, or compute.
 struct ShaderProgramDesc {
-  std::string name;  // what the program is for, e.g. "ssao"
-  std::string vertexPath;
-  std::string fragmentPath;
-  std::string computePath;
-  std::vector<ShaderDefine> defines;
+  std::string name{};  // what the program is for, e.g. "ssao"
+  std::string vertexPath{};
+  std::string fragmentPath{};
+  std::string computePath{};
+  std::vector<ShaderDefine> defines{};
 
   // Canonical key: paths plus the defines sorted by name. Two descs with the
   // same key are the same compiled program.
   std::string variantKey() const;
 };
+
+// A fullscreen pass's program: shaders/fullscreen.vert's covering triangle
+// (PassResources::drawFullscreenTriangle) and `fragmentPath`.
+ShaderProgramDesc fullscreenProgram(std::string name, std::string fragmentPath,
+                                    std::vector<ShaderDefine> defines = {});
 
 // Each file's lines are numbered from sourceNumber × shaderLinesPerSource in
 // the `#line` directives, so the line alone names the file. Drivers honour

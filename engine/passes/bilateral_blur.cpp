@@ -11,8 +11,8 @@
 namespace fovea::passes {
 namespace {
 
-const gpu::ShaderProgramDesc blurProgram{
-    "bilateral_blur", "fullscreen.vert", "bilateral_blur.frag", "", {}};
+const gpu::ShaderProgramDesc blurProgram =
+    gpu::fullscreenProgram("bilateral_blur", "bilateral_blur.frag");
 
 }  // namespace
 

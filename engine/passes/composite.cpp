@@ -43,11 +43,8 @@ std::optional<CompositeView> parseCompositeView(std::string_view name) {
 }
 
 gpu::ShaderProgramDesc compositeProgram(CompositeView view) {
-  return {"composite",
-          "fullscreen.vert",
-          "composite.frag",
-          "",
-          {{"VIEW", std::to_string(viewDefine(view))}}};
+  return gpu::fullscreenProgram("composite", "composite.frag",
+                                {{"VIEW", std::to_string(viewDefine(view))}});
 }
 
 std::vector<gpu::ShaderProgramDesc> compositeShaderPrograms() {

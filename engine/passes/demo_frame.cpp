@@ -8,10 +8,10 @@
 namespace fovea::passes {
 namespace {
 
-const gpu::ShaderProgramDesc sceneProgram{
-    "demo_scene", "fullscreen.vert", "demo/analytic_scene.frag", "", {}};
-const gpu::ShaderProgramDesc tonemapProgram{
-    "demo_tonemap", "fullscreen.vert", "demo/tonemap.frag", "", {}};
+const gpu::ShaderProgramDesc sceneProgram =
+    gpu::fullscreenProgram("demo_scene", "demo/analytic_scene.frag");
+const gpu::ShaderProgramDesc tonemapProgram =
+    gpu::fullscreenProgram("demo_tonemap", "demo/tonemap.frag");
 
 }  // namespace
 

@@ -13,14 +13,14 @@ namespace {
 using gpu::TextureFormat;
 using graph::TextureDesc;
 
-const gpu::ShaderProgramDesc countMapProgram{
-    "sample_count_map", "fullscreen.vert", "foveation/sample_count_map.frag", "", {}};
-const gpu::ShaderProgramDesc heatMapProgram{
-    "sample_heatmap", "fullscreen.vert", "foveation/sample_heatmap.frag", "", {}};
-const gpu::ShaderProgramDesc roiProgram{
-    "roi_mask", "fullscreen.vert", "foveation/roi_mask.frag", "", {}};
-const gpu::ShaderProgramDesc overlayProgram{
-    "gaze_overlay", "fullscreen.vert", "foveation/gaze_overlay.frag", "", {}};
+const gpu::ShaderProgramDesc countMapProgram =
+    gpu::fullscreenProgram("sample_count_map", "foveation/sample_count_map.frag");
+const gpu::ShaderProgramDesc heatMapProgram =
+    gpu::fullscreenProgram("sample_heatmap", "foveation/sample_heatmap.frag");
+const gpu::ShaderProgramDesc roiProgram =
+    gpu::fullscreenProgram("roi_mask", "foveation/roi_mask.frag");
+const gpu::ShaderProgramDesc overlayProgram =
+    gpu::fullscreenProgram("gaze_overlay", "foveation/gaze_overlay.frag");
 
 core::Result<void> checkBudgetSize(const graph::RenderGraph& graph,
                                    const foveation::SampleBudget& budget, const char* pass) {

@@ -13,8 +13,9 @@ namespace fovea::passes {
 namespace {
 
 gpu::ShaderProgramDesc gbufferProgram(bool textured) {
-  gpu::ShaderProgramDesc desc{
-      textured ? "gbuffer_textured" : "gbuffer", "gbuffer.vert", "gbuffer.frag", "", {}};
+  gpu::ShaderProgramDesc desc{.name = textured ? "gbuffer_textured" : "gbuffer",
+                              .vertexPath = "gbuffer.vert",
+                              .fragmentPath = "gbuffer.frag"};
   if (textured) desc.defines.push_back({"TEXTURED", ""});
   return desc;
 }

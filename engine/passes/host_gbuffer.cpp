@@ -9,10 +9,10 @@
 namespace fovea::passes {
 namespace {
 
-const gpu::ShaderProgramDesc depthProgram{
-    "host_depth", "fullscreen.vert", "import/host_depth.frag", "", {}};
-const gpu::ShaderProgramDesc normalsProgram{
-    "host_normals", "fullscreen.vert", "import/host_normals.frag", "", {}};
+const gpu::ShaderProgramDesc depthProgram =
+    gpu::fullscreenProgram("host_depth", "import/host_depth.frag");
+const gpu::ShaderProgramDesc normalsProgram =
+    gpu::fullscreenProgram("host_normals", "import/host_normals.frag");
 
 struct Convert {
   graph::Texture input, output;

@@ -33,7 +33,7 @@ struct LightingState {
 }  // namespace
 
 gpu::ShaderProgramDesc lightingProgram(const LightingVariant& variant) {
-  gpu::ShaderProgramDesc desc{"lighting", "fullscreen.vert", "lighting.frag", "", {}};
+  gpu::ShaderProgramDesc desc = gpu::fullscreenProgram("lighting", "lighting.frag");
   if (variant.ao) desc.defines.push_back({"AO", ""});
   if (variant.ao && variant.aoOnAllTerms) desc.defines.push_back({"AO_ALL_TERMS", ""});
   if (variant.pointLights) desc.defines.push_back({"POINT_LIGHTS", ""});

@@ -22,8 +22,8 @@ std::vector<gpu::ShaderProgramDesc> declaredShaderPrograms() {
   append(gdSsaoShaderPrograms());
   append(hostGBufferShaderPrograms());
   // The render-graph gpu tests' pattern passes (tests/gpu/graph).
-  append({{"test_fill", "fullscreen.vert", "test/fill_pattern.frag", "", {}},
-          {"test_combine", "fullscreen.vert", "test/combine_pattern.frag", "", {{"SCALE", "3u"}}}});
+  append({gpu::fullscreenProgram("test_fill", "test/fill_pattern.frag"),
+          gpu::fullscreenProgram("test_combine", "test/combine_pattern.frag", {{"SCALE", "3u"}})});
   return programs;
 }
 

@@ -58,7 +58,7 @@ void uploadUniforms(const SsaoState& s) {
 }  // namespace
 
 gpu::ShaderProgramDesc ssaoProgram(const std::vector<gpu::ShaderDefine>& extraDefines) {
-  return {"ssao", "fullscreen.vert", "ssao.frag", "", extraDefines};
+  return gpu::fullscreenProgram("ssao", "ssao.frag", extraDefines);
 }
 
 std::vector<gpu::ShaderProgramDesc> ssaoShaderPrograms() {

@@ -63,7 +63,7 @@ class SampleCountMap : public ::testing::Test {
  protected:
   void SetUp() override {
     auto program = shaders.program(
-        {"sample_count_map", "fullscreen.vert", "foveation/sample_count_map.frag", "", {}});
+        gpu::fullscreenProgram("sample_count_map", "foveation/sample_count_map.frag"));
     ASSERT_TRUE(program) << program.error().message;
     mapProgram = *program;
     auto created =

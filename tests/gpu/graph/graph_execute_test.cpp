@@ -32,10 +32,10 @@ std::vector<std::uint32_t> readUints(const gpu::Texture2D& texture) {
 class GraphExecute : public ::testing::Test {
  protected:
   void SetUp() override {
-    auto fill = shaders.program({"test_fill", "fullscreen.vert", "test/fill_pattern.frag", "", {}});
+    auto fill = shaders.program(gpu::fullscreenProgram("test_fill", "test/fill_pattern.frag"));
     ASSERT_TRUE(fill) << fill.error().message;
     auto combine = shaders.program(
-        {"test_combine", "fullscreen.vert", "test/combine_pattern.frag", "", {{"SCALE", "3u"}}});
+        gpu::fullscreenProgram("test_combine", "test/combine_pattern.frag", {{"SCALE", "3u"}}));
     ASSERT_TRUE(combine) << combine.error().message;
     fillProgram = *fill;
     combineProgram = *combine;
