@@ -5,15 +5,10 @@
 #include <map>
 #include <sstream>
 
+#include "engine/core/median.hpp"
+
 namespace fovea::game {
 namespace {
-
-double median(std::vector<double> values) {
-  if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
-  const std::size_t mid = values.size() / 2;
-  return values.size() % 2 ? values[mid] : 0.5 * (values[mid - 1] + values[mid]);
-}
 
 std::string number(double value) {
   char text[32];
@@ -74,10 +69,10 @@ TourSummary summariseTour(const std::vector<TourRow>& rows) {
     frameFull.push_back(f->second->timings->totalMs());
   }
   summary.timedPairs = static_cast<int>(aoGaze.size());
-  summary.aoMsFull = median(aoFull);
-  summary.aoMsGaze = median(aoGaze);
-  summary.frameMsFull = median(frameFull);
-  summary.frameMsGaze = median(frameGaze);
+  summary.aoMsFull = core::median(aoFull);
+  summary.aoMsGaze = core::median(aoGaze);
+  summary.frameMsFull = core::median(frameFull);
+  summary.frameMsGaze = core::median(frameGaze);
   return summary;
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "engine/core/median.hpp"
 #include "engine/core/parallel.hpp"
 #include "engine/foveation/sample_budget.hpp"
 #include "engine/image/image_file.hpp"
@@ -11,13 +12,6 @@
 
 namespace fovea::tools::bench {
 namespace {
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t m = v.size() / 2;
-  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
-}
 
 // The white spot (1 where N(E) = Nmax) and N(E)/Nmax of a GD-SSAO variant.
 std::pair<std::vector<float>, std::vector<float>> whiteSpot(const Variant& v, glm::ivec2 size) {
@@ -81,9 +75,9 @@ void Report::appendRows(const std::string& sceneName, std::size_t cameraIndex, g
     lowPassed[i] = field.lowPass(image::GrayView{size.x, size.y, *images[i]});
   });
 
-  const double fullAo = median(full32->ssaoMs) + median(full32->blurMs);
-  const double fullFrame = median(full32->frameMs);
-  const double fullCpu = median(full32->frameCpuMs);
+  const double fullAo = core::median(full32->ssaoMs) + core::median(full32->blurMs);
+  const double fullFrame = core::median(full32->frameMs);
+  const double fullCpu = core::median(full32->frameCpuMs);
   std::vector<BenchRow> rows(methods.size());
   core::parallelFor(methods.size(), core::hardwareThreads(), [&](std::size_t m) {
     const Variant& v = *methods[m];
@@ -108,13 +102,13 @@ void Report::appendRows(const std::string& sceneName, std::size_t cameraIndex, g
     } else {
       row.meanSamples = v.samples;
     }
-    row.ssaoMs = median(v.ssaoMs);
-    row.blurMs = median(v.blurMs);
+    row.ssaoMs = core::median(v.ssaoMs);
+    row.blurMs = core::median(v.blurMs);
     row.aoMs = row.ssaoMs + row.blurMs;
-    row.frameMs = median(v.frameMs);
+    row.frameMs = core::median(v.frameMs);
     row.aoRatio = row.aoMs > 0.0 ? fullAo / row.aoMs : 0.0;
     row.frameRatio = row.frameMs > 0.0 ? fullFrame / row.frameMs : 0.0;
-    row.frameCpuMs = median(v.frameCpuMs);
+    row.frameCpuMs = core::median(v.frameCpuMs);
     row.frameCpuRatio = row.frameCpuMs > 0.0 ? fullCpu / row.frameCpuMs : 0.0;
     row.frames = static_cast<int>(v.frameMs.size());
     row.timingMode = meta_.timingMode;
