@@ -43,8 +43,7 @@ core::Result<BilateralBlurOutputs> addBilateralBlurPass(graph::RenderGraph& grap
   const auto& data = graph.addPass<BlurData>(
       "ao blur",
       [&](graph::PassBuilder& b, BlurData& d) {
-        const graph::TextureNeeds fullSize{.outputSize = true};
-        d.raw = b.read(inputs.ao, fullSize);
+        d.raw = b.read(inputs.ao, {.outputSize = true});
         d.depth =
             b.read(inputs.depth, {.format = gpu::TextureFormat::depth32f, .outputSize = true});
         d.normals =

@@ -49,21 +49,14 @@ class GdSsao : public ::testing::Test {
     GdSsaoSettings settings = base;
     settings.blur = false;
     settings.mode = AoMode::full;
-    auto full = addGdSsaoPass(graph, shaders,
-                              {.depth = d,
-                               .normals = n,
-                               .projection = g.projection,
-                               .gaze = {.positionPx = gazePx},
-                               .display = testDisplay()},
-                              settings);
+    const GdSsaoInputs inputs{.depth = d,
+                              .normals = n,
+                              .projection = g.projection,
+                              .gaze = {.positionPx = gazePx},
+                              .display = testDisplay()};
+    auto full = addGdSsaoPass(graph, shaders, inputs, settings);
     settings.mode = AoMode::gaze;
-    auto gaze = addGdSsaoPass(graph, shaders,
-                              {.depth = d,
-                               .normals = n,
-                               .projection = g.projection,
-                               .gaze = {.positionPx = gazePx},
-                               .display = testDisplay()},
-                              settings);
+    auto gaze = addGdSsaoPass(graph, shaders, inputs, settings);
     EXPECT_TRUE(full && gaze) << (full ? gaze.error().message : full.error().message);
     if (!full || !gaze) return frame;
     graph.markOutput(full->aoRaw);
