@@ -8,6 +8,11 @@ target_sources(fovea_engine PRIVATE
   lighting.cpp
   composite.cpp
   foveated_metrics.cpp
+  fft.cpp
+  contrast_sensitivity.cpp
+  displayed_luminance.cpp
+  jnd_bands.cpp
+  jnd.cpp
   ao_raytrace.cpp)
 # Embree (ray-traced ground-truth AO) only in engine/reference.
 target_link_libraries(fovea_engine PRIVATE embree)

@@ -19,6 +19,17 @@
 // Eccentricity (paper Sect. 3.1, Peli et al.): C_t(E, f) = C_t(0, f)·exp(k·f·E).
 namespace fovea::reference {
 
+// S(u) at one adapting luminance and field size, with the terms that do not
+// depend on u computed once (the JND viewer evaluates millions of u).
+class BartenCsf {
+ public:
+  BartenCsf(double adaptingCdM2, double fieldDeg);
+  double operator()(double cyclesPerDegree) const;
+
+ private:
+  double a0_, b_, fieldDeg_;
+};
+
 double bartenSensitivity(double cyclesPerDegree, double adaptingCdM2, double fieldDeg);
 
 // C_t(E, f) = exp(k·f·E) / S(f).

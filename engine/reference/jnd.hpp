@@ -26,6 +26,7 @@
 // as a filter with reflecting borders sees it. Images are top row first;
 // gazePx has its origin at the top left, as DisplayGeometry's.
 #include <array>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -34,8 +35,13 @@
 #include "engine/core/result.hpp"
 #include "engine/foveation/display_geometry.hpp"
 #include "engine/image/metrics.hpp"
+#include "engine/reference/fft.hpp"
+#include "engine/reference/foveated_metrics.hpp"
 
 namespace fovea::reference {
+
+struct JndBandPlan;  // jnd_bands.cpp: the padded transform and band windows
+class JndReference;
 
 inline constexpr int kJndBands = 7;  // 0.5 … 1/128 cycles per pixel
 
@@ -52,33 +58,58 @@ struct JndSettings {
   double blackCdM2 = 0.2;  // floor of the local mean (the display's black)
 };
 
-// The reference's local means per band and its mean luminance, computed once
-// and used for every test image compared with it.
-class JndReference {
- public:
-  // `luminance` in cd/m², every value finite and ≥ 0.
-  static core::Result<JndReference> make(const image::GrayView& luminance,
-                                         const JndSettings& settings = {});
-
-  glm::ivec2 size() const { return size_; }
-  double meanCdM2() const { return meanCdM2_; }
-  std::span<const float> luminance() const { return luminance_; }
-  // The local mean band `band`'s contrast divides by (already floored).
-  std::span<const float> localMean(int band) const { return localMean_[band]; }
-
- private:
-  glm::ivec2 size_{0};
-  double meanCdM2_ = 0.0;
-  std::vector<float> luminance_;
-  std::array<std::vector<float>, kJndBands> localMean_;
-};
-
 // |band contrast| per band and pixel of one test image against one
 // reference: what does not depend on the gaze, computed once per pair.
 struct BandContrasts {
   glm::ivec2 size{0};
   std::array<std::vector<float>, kJndBands> contrast;
 };
+
+// One image's mirror-padded transform. The transform is linear, so a test
+// image's spectrum is made once and compared with every reference of its
+// size (the bench compares each AO image with three references).
+class JndSpectrum {
+ public:
+  // `luminance` in cd/m², every value finite and ≥ 0; `what` names the
+  // image in errors ("test", "reference").
+  static core::Result<JndSpectrum> make(const image::GrayView& luminance,
+                                        const char* what = "test");
+
+  glm::ivec2 size() const { return size_; }
+
+ private:
+  glm::ivec2 size_{0};
+  double meanCdM2_ = 0.0;
+  std::vector<Complex> spectrum_;  // transposed layout (fft.hpp)
+  std::shared_ptr<const JndBandPlan> plan_;
+
+  friend class JndReference;
+  friend core::Result<BandContrasts> bandContrasts(const JndSpectrum&, const JndReference&);
+};
+
+// The reference's spectrum, local means per band and mean luminance,
+// computed once and used for every test image compared with it.
+class JndReference {
+ public:
+  // `luminance` in cd/m², every value finite and ≥ 0.
+  static core::Result<JndReference> make(const image::GrayView& luminance,
+                                         const JndSettings& settings = {});
+
+  glm::ivec2 size() const { return spectrum_.size(); }
+  double meanCdM2() const { return spectrum_.meanCdM2_; }
+  // The local mean band `band`'s contrast divides by (already floored).
+  std::span<const float> localMean(int band) const { return localMean_[band]; }
+
+ private:
+  JndSpectrum spectrum_;
+  std::array<std::vector<float>, kJndBands> localMean_;
+
+  friend core::Result<BandContrasts> bandContrasts(const JndSpectrum&, const JndReference&);
+};
+
+// The test image's band contrasts against the reference (the same size).
+core::Result<BandContrasts> bandContrasts(const JndSpectrum& test, const JndReference& reference);
+// `test` in cd/m², the reference's size, every value finite and ≥ 0.
 core::Result<BandContrasts> bandContrasts(const image::GrayView& test,
                                           const JndReference& reference);
 
@@ -87,9 +118,8 @@ core::Result<BandContrasts> bandContrasts(const image::GrayView& test,
 // `adaptingCdM2` (the bench: the reference frame's mean luminance).
 class JndViewer {
  public:
-  static core::Result<JndViewer> make(const foveation::DisplayGeometry& display,
-                                      glm::dvec2 gazePx, double adaptingCdM2,
-                                      const JndSettings& settings = {});
+  static core::Result<JndViewer> make(const foveation::DisplayGeometry& display, glm::dvec2 gazePx,
+                                      double adaptingCdM2, const JndSettings& settings = {});
 
   glm::ivec2 size() const { return size_; }
   const JndSettings& settings() const { return settings_; }
@@ -107,7 +137,7 @@ class JndViewer {
 core::Result<std::vector<float>> jndMap(const BandContrasts& contrasts, const JndViewer& viewer);
 
 struct JndStats {
-  double p99 = 0.0;          // 99th percentile (nearest rank)
+  double p99 = 0.0;  // 99th percentile (nearest rank)
   double max = 0.0;
   double shareAbove1 = 0.0;  // fraction of pixels with JND > 1
   double mean = 0.0;
@@ -116,7 +146,7 @@ struct JndStats {
 };
 
 // The 0–2°, 2–5°, 5–10°, 10–20° and > 20° bands of foveated_metrics.hpp.
-inline constexpr std::size_t kJndEccentricityBands = 5;
+inline constexpr std::size_t kJndEccentricityBands = kBandEdgesDeg.size();
 
 struct JndSummary {
   JndStats all;
