@@ -1,7 +1,10 @@
 # `fovea bench` end to end, at tiny sizes with few frames and rays: the files
-# and rows it promises, trace replay, scenes kept apart, Ctrl-C, bad input.
+# and rows it promises, the values that follow from the methods
+# (check_bench_values.py), trace replay, scenes kept apart, Ctrl-C, bad input.
 # No timing is asserted.
 set(cathedral ${PROJECT_SOURCE_DIR}/assets/scenes/cathedral.json)
+set(values ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_values.py)
+set(data ${PROJECT_SOURCE_DIR}/tests/data/bench)
 
 # bench_test(NAME [LABEL l] TIMEOUT seconds EXIT rc PASS regex COMMAND ...):
 # passes when COMMAND exits with rc AND a line of its output matches PASS
@@ -20,6 +23,16 @@ bench_test(bench_writes_every_file TIMEOUT 120 EXIT 0 PASS "^bench output comple
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_output.sh ${CMAKE_CURRENT_BINARY_DIR}/out
           $<TARGET_FILE:fovea> bench --scene ${cathedral}
           --cameras 0 --res 64x36 --gaze center --frames 2 --warmup 0 --rays 16)
+# The values that follow from the methods (check_bench_values.py), at the
+# centre and the four corners. 640x360, not 64x36: on the paper's display
+# N(E) < Nmax needs fc(E) below half the pixels per degree, and at a corner
+# gaze that first happens at about 300·s pixels across (docs/bench.md), so a
+# smaller run foveates nothing and "mean N < Nmax at a corner" could not
+# hold. One frame and 4 rays: the checks need no timing and no ray-traced AO.
+bench_test(bench_values_hold TIMEOUT 300 EXIT 0 PASS "^bench values hold: [0-9]+ rows, 5 configurations"
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_values.sh ${CMAKE_CURRENT_BINARY_DIR}/values
+          $<TARGET_FILE:fovea> bench --scene ${cathedral} --cameras 0 --res 640x360
+          --gaze center,corners --frames 1 --warmup 0 --rays 4 --no-plots)
 bench_test(bench_rejects_unknown_gaze TIMEOUT 60 EXIT 1
   PASS "--gaze: expected center, corners or trace:FILE"
   COMMAND $<TARGET_FILE:fovea> bench --gaze nowhere --out ${CMAKE_CURRENT_BINARY_DIR}/never)
@@ -37,3 +50,43 @@ bench_test(bench_stops_cleanly_on_ctrl_c TIMEOUT 120 EXIT 0
   PASS "^interrupted cleanly, first view kept"
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_interrupt.sh $<TARGET_FILE:fovea>
           ${CMAKE_CURRENT_BINARY_DIR}/interrupt ${cathedral})
+
+# check_bench_values.py on hand-made rows (tests/data/bench/*.csv, no GPU):
+# it passes good ones and names each deliberate break.
+function(bench_values name rc pass csv)
+  bench_test(bench_values_${name} LABEL unit TIMEOUT 30 EXIT ${rc} PASS "${pass}"
+    COMMAND /usr/bin/python3 ${values} ${data}/${csv})
+endfunction()
+bench_values(pass_without_jnd 0
+  "^skipped: no column full32_jnd_p99 in the CSV" values_ok.csv)
+bench_values(pass_with_jnd_and_nmax_rows 0
+  "^checked 4 JND column\\(s\\): finite and >= 0" values_ok_jnd.csv)
+bench_values(catch_whitespot 1
+  "^FAIL: cathedral cam 0 640x360 corner-tl gaze-s1.5: whitespot_raw_rmse_vs_full32 = 0.001, expected exactly 0"
+  broken_whitespot.csv)
+bench_values(catch_full32_rmse 1
+  "^FAIL: cathedral cam 0 640x360 center full-32: full32_rmse = 1e-07, expected exactly 0"
+  broken_full32_rmse.csv)
+bench_values(catch_corner_at_nmax 1
+  "^FAIL: cathedral cam 0 640x360 corner-tl gaze-s2: mean_samples = 32.0 at a corner gaze, expected < Nmax = 32"
+  broken_corner_mean.csv)
+bench_values(catch_centre_above_nmax 1
+  "^FAIL: cathedral cam 0 640x360 center gaze-s1: mean_samples = 32.5, expected <= Nmax = 32"
+  broken_centre_mean.csv)
+bench_values(catch_full_mean 1
+  "^FAIL: cathedral cam 0 640x360 center full-8: mean_samples = 7.9, expected n = 8"
+  broken_full_mean.csv)
+bench_values(catch_missing_count 1
+  "^FAIL: cathedral cam 0 640x360 center: full-frame n = \\[2, 4, 8, 16, 24, 32, 64\\], expected"
+  broken_full_counts.csv)
+bench_values(catch_missing_variant 1
+  "^FAIL: cathedral cam 0 640x360 corner-tl: GD-SSAO rows \\['gaze-s1', 'gaze-s1-n12', 'gaze-s1-n16', 'gaze-s1-n24', 'gaze-s1.5', 'gaze-s2'\\]"
+  broken_nmax_rows.csv)
+bench_values(catch_jnd_full32 1
+  "^FAIL: cathedral cam 0 640x360 corner-tl full-32: full32_jnd_pooled = 0.02, expected exactly 0"
+  broken_jnd_full32.csv)
+bench_values(catch_jnd_nan 1
+  "^FAIL: cathedral cam 0 640x360 center gaze-s1-n8: ssao512_jnd_p99 = nan, expected finite and >= 0"
+  broken_jnd_nan.csv)
+bench_values(catch_no_corner 1
+  "^FAIL: gazes \\['center'\\]: the checks need a centre and a corner gaze" broken_no_corner.csv)

@@ -1,0 +1,131 @@
+#!/usr/bin/python3
+"""check_bench_values.py RESULTS.csv: the values of `fovea bench`'s rows that
+follow from how the methods are built, so a wrong one is a bug, not noise.
+Timings are never checked: they vary.
+
+Per configuration (scene, camera, resolution, gaze):
+- the full-frame rows are n = 2, 4, …, 64, each once, with mean N = n;
+- GD-SSAO at Nmax 32 (s = 1, 1.5, 2) equals full-32 before the blur inside
+  its white spot, so its raw white-spot error is exactly 0;
+- full-32 against itself has RMSE 0 (and JND 0, where the columns exist);
+- GD-SSAO's mean N is below Nmax at a corner gaze (most of the screen is far
+  from the gaze) and at most Nmax anywhere;
+- every JND figure is finite and ≥ 0.
+The GD-SSAO rows at s = 1 and Nmax < 32 (`gaze-s1-n8` …) may be absent (a
+bench from before them) or all there. Exits 1 naming each failure.
+"""
+import csv
+import math
+import re
+import sys
+
+FULL_COUNTS = [2, 4, 8, 16, 24, 32, 48, 64]
+NMAX32_LABELS = ["gaze-s1", "gaze-s1.5", "gaze-s2"]
+NMAX_COUNTS = [8, 12, 16, 24]  # gaze-s1-nN, s = 1
+JND_FULL32 = ["full32_jnd_p99", "full32_jnd_max", "full32_jnd_pooled"]
+
+
+def number(text):
+    """A CSV field as a float; one that is not a number reads as NaN, which
+    every check below rejects (a blank field must not pass)."""
+    try:
+        return float(text)
+    except (TypeError, ValueError):
+        return math.nan
+
+
+def check(rows, columns):
+    failures = []
+    notes = []
+    configs = {}
+    for r in rows:
+        key = (r["scene"], r["camera"], f"{r['width']}x{r['height']}", r["gaze"])
+        configs.setdefault(key, []).append(r)
+
+    def fail(r, text):
+        failures.append(f"{r['scene']} cam {r['camera']} {r['width']}x{r['height']} "
+                        f"{r['gaze']} {r['label']}: {text}")
+
+    gazes = {key[3] for key in configs}
+    if "center" not in gazes or not any(g.startswith("corner-") for g in gazes):
+        failures.append(f"gazes {sorted(gazes)}: the checks need a centre and a corner gaze "
+                        "(--gaze center,corners)")
+
+    for key, group in configs.items():
+        where = f"{key[0]} cam {key[1]} {key[2]} {key[3]}"
+        full = [r for r in group if r["method"] == "full"]
+        counts = sorted(int(r["samples"]) for r in full)
+        if counts != FULL_COUNTS:
+            failures.append(f"{where}: full-frame n = {counts}, expected {FULL_COUNTS}")
+        for r in full:
+            if number(r["mean_samples"]) != int(r["samples"]):
+                fail(r, f"mean_samples = {r['mean_samples']}, expected n = {r['samples']}")
+            if r["label"] == "full-32" and number(r["full32_rmse"]) != 0:
+                fail(r, f"full32_rmse = {r['full32_rmse']}, expected exactly 0")
+
+        gaze = [r for r in group if r["method"] == "gaze"]
+        labels = sorted(r["label"] for r in gaze)
+        extra = sorted(set(labels) - set(NMAX32_LABELS))
+        nmax = [f"gaze-s1-n{n}" for n in NMAX_COUNTS]
+        if sorted(set(labels) & set(NMAX32_LABELS)) != NMAX32_LABELS or \
+                len(labels) != len(set(labels)) or extra not in ([], sorted(nmax)):
+            failures.append(f"{where}: GD-SSAO rows {labels}, expected {NMAX32_LABELS}, "
+                            f"with or without {nmax}")
+        for r in gaze:
+            samples, mean = int(r["samples"]), number(r["mean_samples"])
+            nmax_label = re.fullmatch(r"gaze-s1-n(\d+)", r["label"])
+            if nmax_label and (int(nmax_label.group(1)) != samples or number(r["scale"]) != 1):
+                fail(r, f"samples {samples}, scale {r['scale']}: expected Nmax "
+                        f"{nmax_label.group(1)}, s = 1")
+            if r["label"] in NMAX32_LABELS:
+                if samples != 32:
+                    fail(r, f"samples (Nmax) = {samples}, expected 32")
+                if number(r["whitespot_raw_rmse_vs_full32"]) != 0:
+                    fail(r, f"whitespot_raw_rmse_vs_full32 = {r['whitespot_raw_rmse_vs_full32']}, "
+                            "expected exactly 0")
+            if r["gaze"].startswith("corner-") and not mean < samples:
+                fail(r, f"mean_samples = {mean} at a corner gaze, expected < Nmax = {samples}")
+            elif not mean <= samples:
+                fail(r, f"mean_samples = {mean}, expected <= Nmax = {samples}")
+
+    for column in JND_FULL32:
+        if column not in columns:
+            notes.append(f"skipped: no column {column} in the CSV (a bench from before the JND "
+                         "metric), so full-32's JND = 0 is not checked")
+            continue
+        for r in rows:
+            if r["label"] == "full-32" and number(r[column]) != 0:
+                fail(r, f"{column} = {r[column]}, expected exactly 0")
+    jnd = [c for c in columns if "_jnd" in c]
+    for column in jnd:
+        for r in rows:
+            value = number(r[column])
+            if not (math.isfinite(value) and value >= 0):
+                fail(r, f"{column} = {r[column]}, expected finite and >= 0")
+    if jnd:
+        notes.append(f"checked {len(jnd)} JND column(s): finite and >= 0")
+    return failures, notes, len(configs)
+
+
+def main():
+    if len(sys.argv) != 2:
+        print("usage: check_bench_values.py RESULTS.csv", file=sys.stderr)
+        return 2
+    with open(sys.argv[1], encoding="utf-8") as f:
+        reader = csv.DictReader(f)
+        rows = list(reader)
+        columns = reader.fieldnames or []
+    failures, notes, configs = check(rows, columns)
+    for note in notes:
+        print(note)
+    for failure in failures:
+        print("FAIL:", failure)
+    if failures:
+        print(f"bench values: {len(failures)} failure(s) in {len(rows)} rows")
+        return 1
+    print(f"bench values hold: {len(rows)} rows, {configs} configurations")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
