@@ -8,8 +8,11 @@ images in DIR/images, writes DIR/plots/:
   crops_<config>.png          AO at the fovea and in the periphery, per method
                               and reference, beside the region of interest
 
-and DIR/summary.md, the README's table: full-32 and GD-SSAO (s = 1) per
-configuration, and the full-frame error at GD-SSAO's AO time.
+and DIR/summary.md: first the verdicts on the JND against 512-sample SSAO
+(equal time: does GD-SSAO s = 1 beat full-frame SSAO at its AO time; equal
+quality: the cheapest counts with p99 JND <= 1 and their AO-time ratio), then
+the README's table: full-32 and GD-SSAO (s = 1) per configuration, and the
+full-frame error at GD-SSAO's AO time.
 
 Run with Debian's matplotlib: /usr/bin/python3 tools/plot_bench.py DIR
 """
@@ -17,11 +20,14 @@ import json
 import os
 import sys
 
-import matplotlib
+try:
+    import matplotlib
 
-matplotlib.use("Agg")  # headless: no display here
-import matplotlib.image as mpimg  # noqa: E402
-import matplotlib.pyplot as plt  # noqa: E402
+    matplotlib.use("Agg")  # headless: no display here
+    import matplotlib.image as mpimg
+    import matplotlib.pyplot as plt
+except ImportError:  # the summary's functions need none: its unit test imports them alone
+    matplotlib = None
 
 MEASURES = [
     ("full32", "rmse", "RMSE vs full-32 SSAO"),
@@ -131,40 +137,260 @@ def plot_crops(key, rows, image_dir, out_dir):
     return path
 
 
-def equal_time_error(rows, time_ms, ref):
-    """Full-frame SSAO's RMSE against `ref` at the same AO time as `time_ms`.
-    Single medians are noisy on a shared machine, so the time is fitted as
-    linear in n over all full-frame rows (llvmpipe's cost is close to linear
-    in shader work), the fit gives the equal-time n, and the error is
-    interpolated between the measured counts around it (None outside them)."""
-    full = sorted((r for r in rows if r["method"] == "full"), key=lambda r: r["samples"])
+def full_rows(rows):
+    return sorted((r for r in rows if r["method"] == "full"), key=lambda r: r["samples"])
+
+
+def time_fit(rows):
+    """Full-frame SSAO's AO time as a + b·n, least squares over the
+    full-frame rows: single medians are noisy on a shared machine, and
+    llvmpipe's cost is close to linear in shader work. None where it cannot
+    be fitted (fewer than two rows, or time not growing with n)."""
+    full = full_rows(rows)
     if len(full) < 2:
-        return None, None
+        return None
     ns = [r["samples"] for r in full]
     ts = [r["ao_ms"] for r in full]
     mean_n, mean_t = sum(ns) / len(ns), sum(ts) / len(ts)
     slope = sum((n - mean_n) * (t - mean_t) for n, t in zip(ns, ts)) / \
         sum((n - mean_n) ** 2 for n in ns)
     if slope <= 0:
-        return None, None
-    n_equal = mean_n + (time_ms - mean_t) / slope
+        return None
+    return mean_t - slope * mean_n, slope
+
+
+def full_at(rows, n, value):
+    """value(row) of full-frame SSAO at n samples, interpolated linearly
+    between the measured counts around n; None outside them."""
+    full = full_rows(rows)
     for a, b in zip(full, full[1:]):
-        if a["samples"] <= n_equal <= b["samples"]:
-            t = (n_equal - a["samples"]) / (b["samples"] - a["samples"])
-            ea, eb = a["errors"][ref]["rmse"], b["errors"][ref]["rmse"]
-            return n_equal, ea + t * (eb - ea)
-    return n_equal, None
+        if a["samples"] <= n <= b["samples"]:
+            t = (n - a["samples"]) / (b["samples"] - a["samples"])
+            va, vb = value(a), value(b)
+            return None if va is None or vb is None else va + t * (vb - va)
+    return None
+
+
+def equal_time_n(rows, time_ms):
+    """The n at which the fitted full-frame AO time equals `time_ms`."""
+    fit = time_fit(rows)
+    return None if fit is None else (time_ms - fit[0]) / fit[1]
+
+
+def equal_time_error(rows, time_ms, ref):
+    """Full-frame SSAO's RMSE against `ref` at the same AO time as `time_ms`:
+    the fit gives the equal-time n, and the error is interpolated between the
+    measured counts around it (None outside them)."""
+    n_equal = equal_time_n(rows, time_ms)
+    if n_equal is None:
+        return None, None
+    return n_equal, full_at(rows, n_equal, lambda r: r["errors"][ref]["rmse"])
 
 
 def error_at_samples(rows, n, ref):
     """Full-frame SSAO's RMSE against `ref` at n samples, interpolated between
     the measured counts: the equal-work comparison (no timing noise)."""
-    full = sorted((r for r in rows if r["method"] == "full"), key=lambda r: r["samples"])
-    for a, b in zip(full, full[1:]):
-        if a["samples"] <= n <= b["samples"]:
-            t = (n - a["samples"]) / (b["samples"] - a["samples"])
-            return a["errors"][ref]["rmse"] + t * (b["errors"][ref]["rmse"] - a["errors"][ref]["rmse"])
+    return full_at(rows, n, lambda r: r["errors"][ref]["rmse"])
+
+
+# The JND verdicts (docs/metrics.md, "What the viewer sees") are taken
+# against 512-sample SSAO: against it a method's JND is its sampling error
+# alone, which is what foveation trades. Peli's k: the default (row["jnd"])
+# and the paper's two ends (row["jnd_k"]).
+JND_REF = "ssao512"
+JND_KS = [(None, "k = 0.0435"), ("0.03", "k = 0.030"), ("0.057", "k = 0.057")]
+GD_NMAX = (8, 12, 16, 24, 32)  # GD-SSAO's counts at s = 1 (`gaze-s1-n8` … `gaze-s1`)
+
+
+def has_jnd(rows):
+    return bool(rows) and all("jnd" in r for r in rows)
+
+
+def jnd_of(row, k=None):
+    """{p99, above1, pooled, …} of `row` against JND_REF at Peli's k (None:
+    the default); None where the row lacks it."""
+    try:
+        return row["jnd"][JND_REF] if k is None else row["jnd_k"][JND_REF][k]
+    except KeyError:
+        return None
+
+
+def gd_s1(rows, nmax=32):
+    """GD-SSAO's row at s = 1 and Nmax `nmax` of one configuration, or None."""
+    return next((r for r in rows if r["method"] == "gaze" and r["scale"] == 1
+                 and r["samples"] == nmax), None)
+
+
+def equal_time_jnd(rows, k=None):
+    """Equal time on the JND, one configuration: full-frame SSAO at the n
+    whose fitted AO time is GD-SSAO s = 1's (Nmax 32), its JND figures
+    interpolated in n, against GD-SSAO's own. `wins` is True where GD-SSAO
+    has both fewer pixels above 1 JND and a lower pooled JND, None where the
+    equal-time n lies outside the measured counts (no verdict)."""
+    gd = gd_s1(rows)
+    if gd is None or jnd_of(gd, k) is None:
+        return None
+    n = equal_time_n(rows, gd["ao_ms"])
+    own = {m: jnd_of(gd, k)[m] for m in ("above1", "pooled", "p99")}
+    full = {m: None if n is None else
+            full_at(rows, n, lambda r, m=m: (jnd_of(r, k) or {}).get(m))
+            for m in own}
+    wins = None
+    if full["above1"] is not None and full["pooled"] is not None:
+        wins = own["above1"] < full["above1"] and own["pooled"] < full["pooled"]
+    return {"n": n, "gd_ms": gd["ao_ms"], "full": full, "gd": own, "wins": wins}
+
+
+def cheapest_uniform(rows):
+    """Equal quality, full-frame SSAO of one configuration: the smallest
+    measured n with p99 JND ≤ 1 and its measured AO time; and the n where
+    p99, interpolated linearly in n, first reaches 1, with its AO time from
+    the fit. Each (n, ms), or None where no measured count reaches it."""
+    full = full_rows(rows)
+    fit = time_fit(rows)
+    previous = None
+    for r in full:
+        p99 = jnd_of(r)["p99"]
+        if p99 <= 1:
+            n = r["samples"]
+            if previous is not None:  # the crossing between previous and r
+                pa, na = jnd_of(previous)["p99"], previous["samples"]
+                n = na + (pa - 1) / (pa - p99) * (r["samples"] - na)
+            ms = None if fit is None else fit[0] + fit[1] * n
+            return (r["samples"], r["ao_ms"]), (n, ms)
+        previous = r
+    return None, None
+
+
+def cheapest_gd(rows):
+    """Equal quality, GD-SSAO at s = 1: the smallest Nmax of GD_NMAX with
+    p99 JND ≤ 1 and its measured AO time, or None."""
+    for nmax in GD_NMAX:
+        r = gd_s1(rows, nmax)
+        if r is not None and jnd_of(r)["p99"] <= 1:
+            return nmax, r["ao_ms"]
     return None
+
+
+def gaze_group(gaze):
+    return "corners" if gaze.startswith("corner-") else gaze
+
+
+def paper_ratio(scene):
+    return "1.56" if "dragon" in scene else "1.59"
+
+
+def equal_quality(groups):
+    """Equal quality per scene, resolution and gaze (the cameras and the four
+    corners pooled): each count is the largest of its configurations', so
+    the error is invisible in all of them, and its AO time the mean over
+    them. Returns {(scene, w, h, gaze): {configs, measured, interpolated,
+    gd, ratio_measured, ratio_interpolated}}; a count is None ("none") where
+    some configuration never reaches p99 ≤ 1."""
+    pooled = {}
+    for (scene, _, width, height, gaze), rows in groups.items():
+        pooled.setdefault((scene, width, height, gaze_group(gaze)), []).append(rows)
+    out = {}
+    for key, configs in pooled.items():
+        found = [(cheapest_uniform(rows), cheapest_gd(rows)) for rows in configs]
+        measured = interpolated = gd = None
+        if all(u[0] is not None for u, _ in found):
+            n = max(u[0][0] for u, _ in found)
+            ms = [next(r["ao_ms"] for r in full_rows(rows) if r["samples"] == n)
+                  for rows in configs]
+            measured = (n, sum(ms) / len(ms))
+            n = max(u[1][0] for u, _ in found)
+            fits = [time_fit(rows) for rows in configs]
+            if all(f is not None for f in fits):
+                interpolated = (n, sum(f[0] + f[1] * n for f in fits) / len(fits))
+        if all(g is not None for _, g in found):
+            nmax = max(g[0] for _, g in found)
+            at = [gd_s1(rows, nmax) for rows in configs]
+            if all(r is not None for r in at):
+                gd = (nmax, sum(r["ao_ms"] for r in at) / len(at))
+
+        def ratio(uniform):
+            if uniform is None or uniform[1] is None or gd is None:
+                return None
+            return uniform[1] / gd[1]
+        out[key] = {"configs": len(configs), "measured": measured, "interpolated": interpolated,
+                    "gd": gd, "ratio_measured": ratio(measured),
+                    "ratio_interpolated": ratio(interpolated)}
+    return out
+
+
+JND_NOTE = ("no JND figures in results.json (a bench from before the JND metric): the "
+            "equal-time and equal-quality verdicts on the JND are skipped")
+
+
+def verdict_sections(groups):
+    """summary.md's lead: equal time and equal quality on the JND."""
+    if not all(has_jnd(rows) for rows in groups.values()):
+        return ["## Verdicts on the JND", "", f"Skipped: {JND_NOTE}.", ""]
+    lines = [
+        "## Equal time, on the JND (against 512-sample SSAO)",
+        "",
+        "Per configuration: full-frame SSAO at the n whose AO time (fitted as linear in n over "
+        "the full-frame rows) equals GD-SSAO s = 1's (Nmax 32), its JND figures interpolated "
+        "linearly in n between the measured counts around it, against GD-SSAO's own. GD-SSAO "
+        "*wins* where it has both fewer pixels above 1 JND and a lower pooled JND; no verdict "
+        "(–) where the equal-time n lies outside the measured 2–64. Peli's k: the default "
+        "0.0435 and the paper's ends 0.030 and 0.057.",
+        "",
+    ]
+    verdicts = {key: [equal_time_jnd(rows, k) for k, _ in JND_KS] for key, rows in groups.items()}
+    counts = []
+    for i, (_, name) in enumerate(JND_KS):
+        decided = [v[i]["wins"] for v in verdicts.values() if v[i] and v[i]["wins"] is not None]
+        counts.append(f"{sum(decided)} of {len(decided)}" + (" configurations" if i == 0 else "")
+                      + f" at {name}")
+    undecided = len(groups) - sum(1 for v in verdicts.values() if v[0] and v[0]["wins"] is not None)
+    lines.append(f"**GD-SSAO wins on both in {', '.join(counts)}**"
+                 + (f" ({undecided} of {len(groups)} configurations without a verdict at "
+                    "k = 0.0435)." if undecided else "."))
+    lines += ["", "| scene (cam) | res | gaze | GD-SSAO AO ms | equal-time n | "
+              "above 1 JND: full / GD | pooled JND: full / GD | p99 JND: full / GD | "
+              "GD wins (k = 0.0435) | k = 0.030 | k = 0.057 |",
+              "|---|---|---|---|---|---|---|---|---|---|---|"]
+
+    def word(v):
+        return "–" if v is None or v["wins"] is None else ("yes" if v["wins"] else "no")
+    for (scene, camera, width, height, gaze), v in verdicts.items():
+        d = v[0]
+        if d is None:
+            continue
+        pair = {m: f"{fmt(d['full'][m])} / {fmt(d['gd'][m])}" for m in ("above1", "pooled", "p99")}
+        lines.append(f"| {scene} (cam {camera}) | {width}x{height} | {gaze} | {fmt(d['gd_ms'])} | "
+                     f"{fmt(d['n'])} | {pair['above1']} | {pair['pooled']} | {pair['p99']} | "
+                     f"{word(v[0])} | {word(v[1])} | {word(v[2])} |")
+    lines += [
+        "",
+        "## Equal quality: the cheapest count with p99 JND ≤ 1 "
+        "(against 512-sample SSAO, k = 0.0435)",
+        "",
+        "Per scene, resolution and gaze: each count is the largest over the scene's cameras (and "
+        "the four corners for `corners`), so the error is invisible in all of them; AO times are "
+        "means over them. Full-frame SSAO: *measured* is the smallest measured n with p99 ≤ 1 at "
+        "its measured median AO time; *interpolated* the n where p99, interpolated linearly in "
+        "n, reaches 1, at the AO time of the linear fit (the better estimate). The table shows "
+        "both. GD-SSAO: s = 1, the smallest Nmax of 8, 12, 16, 24, 32 with p99 ≤ 1, at its "
+        "measured AO time. The ratio (uniform AO time / GD-SSAO's) is what foveation saves at "
+        "invisible error; the paper's 1.59× (Sibenik) and 1.56× (dragon) are frame-rate ratios "
+        "on a GPU at Nmax 32. none: no measured count reaches p99 ≤ 1.",
+        "",
+        "| scene | res | gaze | configs | uniform n: measured | uniform n: interpolated | "
+        "GD-SSAO Nmax | AO ratio at measured n | AO ratio at interpolated n | paper |",
+        "|---|---|---|---|---|---|---|---|---|---|",
+    ]
+
+    def count(c):
+        return "none" if c is None else fmt(c[0])
+    for (scene, width, height, gaze), q in equal_quality(groups).items():
+        lines.append(f"| {scene} | {width}x{height} | {gaze} | {q['configs']} | "
+                     f"{count(q['measured'])} | {count(q['interpolated'])} | {count(q['gd'])} | "
+                     f"{fmt(q['ratio_measured'])} | {fmt(q['ratio_interpolated'])} | "
+                     f"{paper_ratio(scene)}× |")
+    return lines + [""]
 
 
 def raw_white_spot(root):
@@ -237,6 +463,9 @@ def summary(groups, results, raw):
         f"Timing: {results['timing_mode']}, median of {results['frames']} frames after "
         f"{results['warmup']} warm-up, methods interleaved; {results['context']}.",
         "",
+        *verdict_sections(groups),
+        "## Full 32 and GD-SSAO s = 1",
+        "",
         "Per scene, resolution and gaze: the mean over the scene's cameras (and over the four "
         "corners for `corners`); the foveal errors are the largest of them.",
         "",
@@ -246,10 +475,9 @@ def summary(groups, results, raw):
     pooled = {}
     for key, rows in groups.items():
         scene, camera, width, height, gaze = key
-        gaze_group = "corners" if gaze.startswith("corner-") else gaze
         for r in rows:
             if r["label"] in ("full-32", "gaze-s1"):
-                pooled.setdefault((scene, width, height, gaze_group, r["method"]), []).append(
+                pooled.setdefault((scene, width, height, gaze_group(gaze), r["method"]), []).append(
                     summary_columns(key, rows, r, raw))
     for (scene, width, height, gaze, method), columns in pooled.items():
         name = "full 32" if method == "full" else "GD-SSAO s=1"
@@ -272,6 +500,10 @@ def main():
     if len(sys.argv) != 2:
         print("usage: plot_bench.py DIR (a fovea bench output folder)", file=sys.stderr)
         return 2
+    if matplotlib is None:
+        print("plot_bench: needs matplotlib (Debian's python3-matplotlib, through "
+              "/usr/bin/python3)", file=sys.stderr)
+        return 1
     root = sys.argv[1]
     with open(os.path.join(root, "results.json"), encoding="utf-8") as f:
         results = json.load(f)
@@ -288,6 +520,8 @@ def main():
     with open(path + ".tmp", "w", encoding="utf-8") as f:
         f.write(summary(groups, results, raw_white_spot(root)))
     os.replace(path + ".tmp", path)
+    if not all(has_jnd(rows) for rows in groups.values()):
+        print(f"plot_bench: {JND_NOTE}")
     print(f"plot_bench: wrote {len(written)} plots to {out_dir} and {path}")
     return 0
 
