@@ -18,6 +18,9 @@ import unittest
 SOURCE = sys.argv.pop(1) if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__),
                                                                  "..", "..", "..")
 sys.path.insert(0, os.path.join(SOURCE, "tools"))
+# The verdicts need no matplotlib: blocking it keeps the test fast (its import
+# is most of a second) and shows the summary's functions work without it.
+sys.modules["matplotlib"] = None
 import plot_bench  # noqa: E402
 
 
