@@ -1,34 +1,92 @@
 # `fovea bench` end to end, at tiny sizes with few frames and rays: the files
-# and rows it promises, trace replay, scenes kept apart, Ctrl-C, bad input.
+# and rows it promises, the values that follow from the methods
+# (check_bench_values.py), trace replay, scenes kept apart, Ctrl-C, bad input.
 # No timing is asserted.
 set(cathedral ${PROJECT_SOURCE_DIR}/assets/scenes/cathedral.json)
+set(values ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_values.py)
+set(data ${PROJECT_SOURCE_DIR}/tests/data/bench)
 
-# bench_test(NAME TIMEOUT seconds PASS regex COMMAND ...): a gpu-labelled test
-# that passes when its output matches PASS.
+# bench_test(NAME [LABEL l] TIMEOUT seconds EXIT rc PASS regex COMMAND ...):
+# passes when COMMAND exits with rc AND a line of its output matches PASS
+# (expect.sh: ctest's PASS_REGULAR_EXPRESSION alone would ignore the exit).
 function(bench_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "TIMEOUT;PASS" "COMMAND")
-  add_test(NAME ${name} COMMAND ${arg_COMMAND})
-  set_tests_properties(${name} PROPERTIES LABELS gpu TIMEOUT ${arg_TIMEOUT}
-                       PASS_REGULAR_EXPRESSION "${arg_PASS}")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "LABEL;TIMEOUT;EXIT;PASS" "COMMAND")
+  if(NOT arg_LABEL)
+    set(arg_LABEL gpu)
+  endif()
+  add_test(NAME ${name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expect.sh ${arg_EXIT} "${arg_PASS}" ${arg_COMMAND})
+  set_tests_properties(${name} PROPERTIES LABELS ${arg_LABEL} TIMEOUT ${arg_TIMEOUT})
 endfunction()
 
-bench_test(bench_writes_every_file TIMEOUT 120 PASS "bench output complete"
+bench_test(bench_writes_every_file TIMEOUT 120 EXIT 0 PASS "^bench output complete"
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_output.sh ${CMAKE_CURRENT_BINARY_DIR}/out
           $<TARGET_FILE:fovea> bench --scene ${cathedral}
           --cameras 0 --res 64x36 --gaze center --frames 2 --warmup 0 --rays 16)
-bench_test(bench_rejects_unknown_gaze TIMEOUT 60
+# The values that follow from the methods (check_bench_values.py), at the
+# centre and the four corners. 640x360, not 64x36: on the paper's display
+# N(E) < Nmax needs fc(E) below half the pixels per degree, and at a corner
+# gaze that first happens at about 300·s pixels across (docs/bench.md), so a
+# smaller run foveates nothing and "mean N < Nmax at a corner" could not
+# hold. One frame and 4 rays: the checks need no timing and no ray-traced AO.
+bench_test(bench_values_hold TIMEOUT 300 EXIT 0 PASS "^bench values hold: [0-9]+ rows, 5 configurations"
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_values.sh ${CMAKE_CURRENT_BINARY_DIR}/values
+          $<TARGET_FILE:fovea> bench --scene ${cathedral} --cameras 0 --res 640x360
+          --gaze center,corners --frames 1 --warmup 0 --rays 4 --no-plots)
+bench_test(bench_rejects_unknown_gaze TIMEOUT 60 EXIT 1
   PASS "--gaze: expected center, corners or trace:FILE"
   COMMAND $<TARGET_FILE:fovea> bench --gaze nowhere --out ${CMAKE_CURRENT_BINARY_DIR}/never)
-bench_test(bench_replays_a_gaze_trace TIMEOUT 120 PASS "trace replayed at"
+bench_test(bench_replays_a_gaze_trace TIMEOUT 120 EXIT 0 PASS "^trace replayed at"
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_trace.sh $<TARGET_FILE:fovea>
           ${CMAKE_CURRENT_BINARY_DIR}/trace ${cathedral})
-bench_test(bench_rejects_a_missing_trace TIMEOUT 60 PASS "--gaze: .*/nonexistent/walk.csv"
+bench_test(bench_rejects_a_missing_trace TIMEOUT 60 EXIT 1 PASS "--gaze: .*/nonexistent/walk.csv"
   COMMAND $<TARGET_FILE:fovea> bench --gaze center,trace:/nonexistent/walk.csv
           --out ${CMAKE_CURRENT_BINARY_DIR}/never)
-bench_test(bench_scenes_do_not_share_gpu_meshes TIMEOUT 180 PASS "second scene unchanged"
+bench_test(bench_scenes_do_not_share_gpu_meshes TIMEOUT 180 EXIT 0 PASS "^second scene unchanged"
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_scenes.sh $<TARGET_FILE:fovea>
           ${CMAKE_CURRENT_BINARY_DIR}/scenes ${cathedral}
           ${PROJECT_SOURCE_DIR}/tests/data/scenes/open_box.json)
-bench_test(bench_stops_cleanly_on_ctrl_c TIMEOUT 120 PASS "interrupted cleanly, first view kept"
+bench_test(bench_stops_cleanly_on_ctrl_c TIMEOUT 120 EXIT 0
+  PASS "^interrupted cleanly, first view kept"
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_interrupt.sh $<TARGET_FILE:fovea>
           ${CMAKE_CURRENT_BINARY_DIR}/interrupt ${cathedral})
+
+# check_bench_values.py on hand-made rows (tests/data/bench/*.csv, no GPU):
+# it passes good ones and names each deliberate break.
+function(bench_values name rc pass csv)
+  bench_test(bench_values_${name} LABEL unit TIMEOUT 30 EXIT ${rc} PASS "${pass}"
+    COMMAND /usr/bin/python3 ${values} ${data}/${csv})
+endfunction()
+bench_values(pass_without_jnd 0
+  "^skipped: no column full32_jnd_p99 in the CSV" values_ok.csv)
+bench_values(pass_with_jnd_and_nmax_rows 0
+  "^checked 4 JND column\\(s\\): finite and >= 0" values_ok_jnd.csv)
+bench_values(catch_whitespot 1
+  "^FAIL: cathedral cam 0 640x360 corner-tl gaze-s1.5: whitespot_raw_rmse_vs_full32 = 0.001, expected exactly 0"
+  broken_whitespot.csv)
+bench_values(catch_full32_rmse 1
+  "^FAIL: cathedral cam 0 640x360 center full-32: full32_rmse = 1e-07, expected exactly 0"
+  broken_full32_rmse.csv)
+bench_values(catch_corner_at_nmax 1
+  "^FAIL: cathedral cam 0 640x360 corner-tl gaze-s2: mean_samples = 32.0 at a corner gaze, expected < Nmax = 32"
+  broken_corner_mean.csv)
+bench_values(catch_centre_above_nmax 1
+  "^FAIL: cathedral cam 0 640x360 center gaze-s1: mean_samples = 32.5, expected <= Nmax = 32"
+  broken_centre_mean.csv)
+bench_values(catch_full_mean 1
+  "^FAIL: cathedral cam 0 640x360 center full-8: mean_samples = 7.9, expected n = 8"
+  broken_full_mean.csv)
+bench_values(catch_missing_count 1
+  "^FAIL: cathedral cam 0 640x360 center: full-frame n = \\[2, 4, 8, 16, 24, 32, 64\\], expected"
+  broken_full_counts.csv)
+bench_values(catch_missing_variant 1
+  "^FAIL: cathedral cam 0 640x360 corner-tl: GD-SSAO rows \\['gaze-s1', 'gaze-s1-n12', 'gaze-s1-n16', 'gaze-s1-n24', 'gaze-s1.5', 'gaze-s2'\\]"
+  broken_nmax_rows.csv)
+bench_values(catch_jnd_full32 1
+  "^FAIL: cathedral cam 0 640x360 corner-tl full-32: full32_jnd_pooled = 0.02, expected exactly 0"
+  broken_jnd_full32.csv)
+bench_values(catch_jnd_nan 1
+  "^FAIL: cathedral cam 0 640x360 center gaze-s1-n8: ssao512_jnd_p99 = nan, expected finite and >= 0"
+  broken_jnd_nan.csv)
+bench_values(catch_no_corner 1
+  "^FAIL: gazes \\['center'\\]: the checks need a centre and a corner gaze" broken_no_corner.csv)
