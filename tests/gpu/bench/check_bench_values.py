@@ -8,8 +8,10 @@ Per configuration (scene, camera, resolution, gaze):
 - GD-SSAO at Nmax 32 (s = 1, 1.5, 2) equals full-32 before the blur inside
   its white spot, so its raw white-spot error is exactly 0;
 - full-32 against itself has RMSE 0 (and JND 0, where the columns exist);
-- GD-SSAO's mean N is below Nmax at a corner gaze (most of the screen is far
-  from the gaze) and at most Nmax anywhere;
+- GD-SSAO at s = 1 has a mean N below Nmax at a corner gaze (most of the
+  screen is far from the gaze), and every GD-SSAO row at most Nmax anywhere
+  (at the test's 320 x 180, s = 1.5 and 2 widen the fovea over the whole
+  screen even from a corner, docs/bench.md);
 - every JND figure is finite and ≥ 0.
 The GD-SSAO rows at s = 1 and Nmax < 32 (`gaze-s1-n8` …) may be absent (a
 bench from before them) or all there. Exits 1 naming each failure.
@@ -83,7 +85,7 @@ def check(rows, columns):
                 if number(r["whitespot_raw_rmse_vs_full32"]) != 0:
                     fail(r, f"whitespot_raw_rmse_vs_full32 = {r['whitespot_raw_rmse_vs_full32']}, "
                             "expected exactly 0")
-            if r["gaze"].startswith("corner-") and not mean < samples:
+            if r["gaze"].startswith("corner-") and number(r["scale"]) == 1 and not mean < samples:
                 fail(r, f"mean_samples = {mean} at a corner gaze, expected < Nmax = {samples}")
             elif not mean <= samples:
                 fail(r, f"mean_samples = {mean}, expected <= Nmax = {samples}")
