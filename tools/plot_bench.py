@@ -3,8 +3,9 @@
 images in DIR/images, writes DIR/plots/:
 
   error_vs_time_<config>.png  error against AO-pass time, one curve per method
-                              (full-frame SSAO n = 2..64, GD-SSAO s = 1, 1.5, 2),
-                              one panel per error measure
+                              (full-frame SSAO n = 2..64, GD-SSAO s = 1, 1.5, 2,
+                              GD-SSAO s = 1 at Nmax = 8..32), one panel per
+                              error measure
   crops_<config>.png          AO at the fovea and in the periphery, per method
                               and reference, beside the region of interest
 
@@ -23,14 +24,34 @@ matplotlib.use("Agg")  # headless: no display here
 import matplotlib.image as mpimg  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 
+# (table in a row, reference, measure, panel title).
 MEASURES = [
-    ("full32", "rmse", "RMSE vs full-32 SSAO"),
-    ("ssao512", "rmse", "RMSE vs 512-sample SSAO"),
-    ("raytraced", "rmse", "RMSE vs ray-traced AO"),
-    ("raytraced", "visible_rmse", "visible RMSE vs ray-traced"),
-    ("full32", "visible_rmse", "visible RMSE vs full-32"),
-    ("raytraced", "ssim", "SSIM vs ray-traced (higher is better)"),
+    ("errors", "full32", "rmse", "RMSE vs full-32 SSAO"),
+    ("errors", "ssao512", "rmse", "RMSE vs 512-sample SSAO"),
+    ("errors", "raytraced", "rmse", "RMSE vs ray-traced AO"),
+    ("errors", "raytraced", "visible_rmse", "visible RMSE vs ray-traced"),
+    ("errors", "full32", "visible_rmse", "visible RMSE vs full-32"),
+    ("errors", "raytraced", "ssim", "SSIM vs ray-traced (higher is better)"),
 ]
+
+
+def measure(row, table, ref, name):
+    """One measure of a row, None where the row lacks it (or it is null)."""
+    return row.get(table, {}).get(ref, {}).get(name)
+
+
+def curves(rows):
+    """The methods' curves of one configuration: full-frame SSAO over n,
+    GD-SSAO (Nmax 32) over s, and GD-SSAO at s = 1 over Nmax (the Nmax-32
+    row included, where the two curves meet)."""
+    full = [r for r in rows if r["method"] == "full"]
+    scales = [r for r in rows if r["method"] == "gaze" and r["samples"] == 32]
+    budgets = [r for r in rows if r["method"] == "gaze" and r["scale"] == 1]
+    return [
+        ("full-frame SSAO (n)", "o-", full, lambda r: str(r["samples"])),
+        ("GD-SSAO Nmax 32 (s)", "s-", scales, lambda r: f"s={r['scale']:g}"),
+        ("GD-SSAO s=1, Nmax 8..32", "^--", budgets, lambda r: f"N={r['samples']}"),
+    ]
 
 
 def save(fig, path):
@@ -52,17 +73,16 @@ def config_tag(key):
 
 def plot_errors(key, rows, out_dir):
     fig, axes = plt.subplots(2, 3, figsize=(15, 8))
-    for ax, (ref, measure, title) in zip(axes.flat, MEASURES):
-        for method, style in (("full", "o-"), ("gaze", "s-")):
-            chosen = [r for r in rows if r["method"] == method]
-            chosen.sort(key=lambda r: r["ao_ms"])
-            xs = [r["ao_ms"] for r in chosen]
-            ys = [r["errors"][ref][measure] for r in chosen]
-            name = "full-frame SSAO (n)" if method == "full" else "GD-SSAO (s)"
-            ax.plot(xs, ys, style, label=name)
-            for r, x, y in zip(chosen, xs, ys):
-                text = str(r["samples"]) if method == "full" else f"s={r['scale']:g}"
-                ax.annotate(text, (x, y), textcoords="offset points", xytext=(4, 4), fontsize=7)
+    for ax, (table, ref, name, title) in zip(axes.flat, MEASURES):
+        for label, style, chosen, text in curves(rows):
+            points = sorted(((r["ao_ms"], measure(r, table, ref, name), r) for r in chosen
+                             if measure(r, table, ref, name) is not None), key=lambda p: p[0])
+            if not points:
+                continue
+            ax.plot([p[0] for p in points], [p[1] for p in points], style, label=label)
+            for x, y, r in points:
+                ax.annotate(text(r), (x, y), textcoords="offset points", xytext=(4, 4),
+                            fontsize=7)
         ax.set_title(title, fontsize=10)
         ax.set_xlabel("AO pass + blur, median ms")
         ax.grid(True, alpha=0.3)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "engine/core/median.hpp"
 #include "engine/core/parallel.hpp"
@@ -22,6 +23,14 @@ std::pair<std::vector<float>, std::vector<float>> whiteSpot(const Variant& v, gl
     level[i] = static_cast<float>(counts[i]) / static_cast<float>(v.budget.maxSamples);
   }
   return {mask, level};
+}
+
+// The full-frame method with n samples, if it was measured.
+const Variant* fullFrameMethod(const std::vector<const Variant*>& methods, int samples) {
+  const auto found = std::find_if(methods.begin(), methods.end(), [&](const Variant* v) {
+    return v->gaze < 0 && v->samples == samples;
+  });
+  return found == methods.end() ? nullptr : *found;
 }
 
 }  // namespace
@@ -59,7 +68,7 @@ void Report::appendRows(const std::string& sceneName, std::size_t cameraIndex, g
     if (v.gaze >= 0 && v.gaze != gazeIndex) continue;
     methods.push_back(&v);
     if (v.gaze < 0 && v.samples == kReferenceSamples) full32 = &v;
-    if (v.gaze >= 0 && v.scale == 1.0) paper = &v;
+    if (v.isPaperGaze()) paper = &v;
     if (v.gaze >= 0)
       (void)writeGray(o_.out / "images" / (tag + "_" + v.label() + ".png"), v.ao, size);
   }
@@ -112,8 +121,11 @@ void Report::appendRows(const std::string& sceneName, std::size_t cameraIndex, g
     row.frameCpuRatio = row.frameCpuMs > 0.0 ? fullCpu / row.frameCpuMs : 0.0;
     row.frames = static_cast<int>(v.frameMs.size());
     row.timingMode = meta_.timingMode;
-    row.whiteSpotRawRmse =
-        image::rmse({size.x, size.y, v.aoRaw}, {size.x, size.y, full32->aoRaw}, mask);
+    // Inside its white spot GD-SSAO with Nmax = n takes full-n's samples.
+    const Variant* sameSamples = v.gaze < 0 ? full32 : fullFrameMethod(methods, v.samples);
+    row.whiteSpotRawRmse = sameSamples ? image::rmse({size.x, size.y, v.aoRaw},
+                                                     {size.x, size.y, sameSamples->aoRaw}, mask)
+                                       : std::numeric_limits<double>::quiet_NaN();
     const image::GrayView mine{size.x, size.y, v.ao};
     for (std::size_t r = 0; r < refs.size(); ++r) {
       const image::GrayView ref{size.x, size.y, *refs[r]};

@@ -92,7 +92,7 @@ nlohmann::json json(const std::vector<BenchRow>& rows, const BenchMeta& meta) {
                        {"frame_ratio", r.frameRatio},
                        {"frames", r.frames},
                        {"timing", r.timingMode}};
-    row["whitespot_raw_rmse_vs_full32"] = r.whiteSpotRawRmse;
+    row["whitespot_raw_rmse_vs_full32"] = jsonNumber(r.whiteSpotRawRmse);
     row["frame_cpu_ms"] = r.frameCpuMs;
     row["frame_cpu_ratio"] = r.frameCpuRatio;
     for (std::size_t k = 0; k < kReferenceNames.size(); ++k) {
@@ -130,7 +130,9 @@ std::string report(const std::vector<BenchRow>& rows, const BenchMeta& meta) {
   out << "\nRatios are full-frame 32-sample SSAO's time divided by the method's (> 1: faster). "
          "The paper reports frame-rate ratios of 1.59× (Sibenik) and 1.56× (dragon) for "
          "GD-SSAO against full 32-sample SSAO on a GPU. Errors are RMSE of the blurred AO "
-         "(docs/metrics.md); *white spot* is the RMSE where N(E) = Nmax, *visible* the RMSE "
+         "(docs/metrics.md); *white spot* is the RMSE where N(E) = Nmax (raw: before the "
+         "blur, against full-n for GD-SSAO with Nmax = n, nan where full-n is not measured), "
+         "*visible* the RMSE "
          "after low-pass filtering at fc(E).\n";
   std::map<std::string, std::vector<const BenchRow*>> groups;
   std::vector<std::string> order;
@@ -150,7 +152,7 @@ std::string report(const std::vector<BenchRow>& rows, const BenchMeta& meta) {
            "err vs ray-traced | visible vs ray-traced | SSIM vs ray-traced |\n"
         << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const BenchRow* r : groups[key]) {
-      const bool paperRow = r->method == "gaze" && r->scale == 1.0;
+      const bool paperRow = r->method == "gaze" && r->samples == 32 && r->scale == 1.0;
       const std::string paper =
           paperRow ? (r->scene.find("dragon") != std::string::npos ? "1.56" : "1.59") : "";
       out << "| " << r->label() << " | " << number(r->meanSamples, 4) << " | " << number(r->aoMs, 4)
@@ -174,7 +176,9 @@ std::string report(const std::vector<BenchRow>& rows, const BenchMeta& meta) {
 
 std::string methodLabel(const std::string& method, int samples, double scale) {
   if (method == "full") return "full-" + std::to_string(samples);
-  return "gaze-s" + number(scale, 3);
+  const std::string label = "gaze-s" + number(scale, 3);
+  // The paper's Nmax = 32 keeps the short label the tables and plots know.
+  return samples == 32 ? label : label + "-n" + std::to_string(samples);
 }
 
 core::Result<void> writeBenchResults(const std::filesystem::path& dir,

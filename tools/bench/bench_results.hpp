@@ -20,7 +20,8 @@ struct ErrorSet {
   reference::FoveatedErrors foveated;
 };
 
-// "full-32" (method "full", n samples) or "gaze-s1.5" (method "gaze", scale s).
+// "full-32" (method "full", n samples), "gaze-s1.5" (method "gaze", scale s,
+// Nmax 32) or "gaze-s1-n8" (Nmax 8).
 std::string methodLabel(const std::string& method, int samples, double scale);
 
 inline constexpr std::array<const char*, 3> kReferenceNames{"full32", "ssao512", "raytraced"};
@@ -44,6 +45,8 @@ struct BenchRow {
   std::string timingMode;
   // RMSE against full-32 inside the white spot before the blur (exactly 0:
   // the same samples); after the blur, neighbours from outside leak in.
+  // GD-SSAO with Nmax = n < 32 compares with full-n instead, NaN where n is
+  // not one of full-frame SSAO's counts.
   double whiteSpotRawRmse = 0.0;
   std::array<ErrorSet, kReferenceNames.size()> errors{};
 

@@ -7,6 +7,9 @@ namespace {
 
 const std::vector<int> kFullSamples{2, 4, 8, 16, 24, 32, 48, 64};
 const std::vector<double> kGazeScales{1.0, 1.5, 2.0};
+// GD-SSAO at s = 1 with smaller budgets: where it stands between full-frame
+// SSAO's sample counts in error (and JND) against time.
+const std::vector<int> kGazeBudgets{8, 12, 16, 24};
 
 }  // namespace
 
@@ -24,21 +27,24 @@ std::vector<Variant> makeVariants(const passes::DeferredFrameSettings& base,
     v.settings.ao.foveation.minSamples = std::min(v.settings.ao.foveation.minSamples, n);
     variants.push_back(std::move(v));
   }
-  for (std::size_t g = 0; g < gazes.size(); ++g)
-    for (double s : kGazeScales) {
-      Variant v;
-      v.method = "gaze";
-      v.samples = kReferenceSamples;
-      v.scale = s;
-      v.gaze = static_cast<int>(g);
-      v.settings = base;
-      v.settings.gaze = {.positionPx = gazes[g].px, .valid = true};
-      if (!gazes[g].path.empty()) v.path = &gazes[g].path;
-      v.settings.ao.mode = passes::AoMode::gaze;
-      v.settings.ao.foveation.maxSamples = kReferenceSamples;
-      v.settings.ao.foveation.scale = s;
-      variants.push_back(std::move(v));
-    }
+  const auto gazeVariant = [&](std::size_t g, int maxSamples, double s) {
+    Variant v;
+    v.method = "gaze";
+    v.samples = maxSamples;
+    v.scale = s;
+    v.gaze = static_cast<int>(g);
+    v.settings = base;
+    v.settings.gaze = {.positionPx = gazes[g].px, .valid = true};
+    if (!gazes[g].path.empty()) v.path = &gazes[g].path;
+    v.settings.ao.mode = passes::AoMode::gaze;
+    v.settings.ao.foveation.maxSamples = maxSamples;
+    v.settings.ao.foveation.scale = s;
+    variants.push_back(std::move(v));
+  };
+  for (std::size_t g = 0; g < gazes.size(); ++g) {
+    for (double s : kGazeScales) gazeVariant(g, kReferenceSamples, s);
+    for (int n : kGazeBudgets) gazeVariant(g, n, 1.0);
+  }
   for (auto& v : variants) v.executor = std::make_unique<graph::Executor>(info);
   return variants;
 }

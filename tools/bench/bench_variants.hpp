@@ -1,6 +1,7 @@
 #pragma once
 // The methods `fovea bench` compares on each view (docs/bench.md): full-frame
-// SSAO at n = 2 … 64 samples, and GD-SSAO at s = 1, 1.5, 2 for each gaze. A
+// SSAO at n = 2 … 64 samples, and for each gaze GD-SSAO at Nmax = 32 with
+// s = 1, 1.5, 2 and at s = 1 with Nmax = 8, 12, 16, 24. A
 // Variant is one method's settings and executor and, once its frames are
 // rendered (bench_measurement), their times and its AO.
 #include <array>
@@ -45,10 +46,14 @@ struct Variant {
   std::array<image::ErrorMeasures, kReferenceNames.size()> global{};
 
   std::string label() const { return methodLabel(method, samples, scale); }
+  // GD-SSAO as the paper runs it (Nmax = 32, s = 1): the white spot the
+  // full-frame rows' foveated errors are measured in.
+  bool isPaperGaze() const { return gaze >= 0 && samples == kReferenceSamples && scale == 1.0; }
 };
 
-// Full-frame SSAO at each sample count, then GD-SSAO at each scale for each
-// of the view's gazes, all on `base` (the view's settings).
+// Full-frame SSAO at each sample count, then for each of the view's gazes
+// GD-SSAO at each scale and each smaller budget, all on `base` (the view's
+// settings).
 std::vector<Variant> makeVariants(const passes::DeferredFrameSettings& base,
                                   const std::vector<BenchGaze>& gazes,
                                   const gpu::ContextInfo& info);

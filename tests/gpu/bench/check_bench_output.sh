@@ -9,9 +9,10 @@ rm -rf "$out"
 for f in results.csv results.json report.md; do
   test -s "$out/$f" || { echo "missing $out/$f"; exit 1; }
 done
-# 11 methods (full n = 2..64, GD-SSAO s = 1, 1.5, 2) + the header.
+# 15 methods (full n = 2..64, GD-SSAO s = 1, 1.5, 2 and s = 1 at Nmax = 8, 12, 16, 24)
+# + the header.
 rows=$(wc -l < "$out/results.csv")
-test "$rows" -eq 12 || { echo "results.csv has $rows lines, expected 12"; exit 1; }
+test "$rows" -eq 16 || { echo "results.csv has $rows lines, expected 16"; exit 1; }
 grep -q '| gaze-s1 |' "$out/report.md" || { echo "report.md has no GD-SSAO row"; exit 1; }
 # The report says how to reproduce it: the whole command line.
 grep -q 'command: `fovea bench .*--res 64x36 .*--out ' "$out/report.md" ||
