@@ -8,8 +8,8 @@
 #include "engine/core/median.hpp"
 #include "engine/core/parallel.hpp"
 #include "engine/foveation/sample_budget.hpp"
-#include "engine/image/image_file.hpp"
 #include "engine/reference/foveated_metrics.hpp"
+#include "tools/bench/bench_images.hpp"
 
 namespace fovea::tools::bench {
 namespace {
@@ -34,15 +34,6 @@ const Variant* fullFrameMethod(const std::vector<const Variant*>& methods, int s
 }
 
 }  // namespace
-
-core::Result<void> writeGray(const fs::path& file, std::span<const float> values, glm::ivec2 size) {
-  image::Image8 picture{size.x, size.y, 1, {}};
-  picture.pixels.resize(values.size());
-  for (std::size_t i = 0; i < values.size(); ++i)
-    picture.pixels[i] =
-        static_cast<std::uint8_t>(std::lround(255.0 * std::clamp(values[i], 0.0f, 1.0f)));
-  return image::writeImage(file, picture);
-}
 
 void fullFrameErrors(std::vector<Variant>& variants, const References& refs, glm::ivec2 size) {
   std::vector<std::pair<Variant*, std::size_t>> pairs;

@@ -5,13 +5,11 @@
 // written beside them. bench_results.hpp turns the rows into files.
 #include <array>
 #include <cstddef>
-#include <span>
 #include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
 
-#include "engine/core/result.hpp"
 #include "engine/foveation/display_geometry.hpp"
 #include "tools/bench/bench_gazes.hpp"
 #include "tools/bench/bench_options.hpp"
@@ -22,9 +20,6 @@ namespace fovea::tools::bench {
 
 // A view's reference AO images, in kReferenceNames' order, top row first.
 using References = std::array<const std::vector<float>*, kReferenceNames.size()>;
-
-// Values in [0, 1], top row first, as an 8-bit gray PNG.
-core::Result<void> writeGray(const fs::path& file, std::span<const float> values, glm::ivec2 size);
 
 // Whole-image errors of the full-frame methods, on all cores.
 void fullFrameErrors(std::vector<Variant>& variants, const References& refs, glm::ivec2 size);

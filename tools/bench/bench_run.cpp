@@ -10,6 +10,7 @@
 #include "engine/foveation/display_geometry.hpp"
 #include "engine/reference/converged_ssao.hpp"
 #include "engine/scene/scene_file.hpp"
+#include "tools/bench/bench_images.hpp"
 #include "tools/bench/gbuffer_capture.hpp"
 #include "tools/bench/progress.hpp"
 
