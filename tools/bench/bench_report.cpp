@@ -117,6 +117,8 @@ void Report::appendRows(const std::string& sceneName, std::size_t cameraIndex, g
     row.whiteSpotRawRmse = sameSamples ? image::rmse({size.x, size.y, v.aoRaw},
                                                      {size.x, size.y, sameSamples->aoRaw}, mask)
                                        : std::numeric_limits<double>::quiet_NaN();
+    if (const auto slot = static_cast<std::size_t>(v.gaze < 0 ? gazeIndex : 0); slot < v.jnd.size())
+      row.jnd = v.jnd[slot];
     const image::GrayView mine{size.x, size.y, v.ao};
     for (std::size_t r = 0; r < refs.size(); ++r) {
       const image::GrayView ref{size.x, size.y, *refs[r]};
@@ -139,10 +141,11 @@ void Report::appendRows(const std::string& sceneName, std::size_t cameraIndex, g
   std::printf(
       "  %s: full-32 AO %.2f ms, frame %.2f ms; GD-SSAO s=1: mean N %.2f, AO ratio %.2f, frame "
       "ratio %.2f, frame CPU ratio %.2f; RMSE vs full-32 %.4f (white spot %.2g, raw %.2g), vs "
-      "ray-traced %.4f (full-32: %.4f)\n",
+      "ray-traced %.4f (full-32: %.4f); JND p99 vs SSAO-512 %.3g (full-32: %.3g)\n",
       gaze.name.c_str(), fullAo, fullFrame, p.meanSamples, p.aoRatio, p.frameRatio, p.frameCpuRatio,
       p.errors[0].global.rmse, p.errors[0].foveated.whiteSpotRmse, p.whiteSpotRawRmse,
-      p.errors[2].global.rmse, f.errors[2].global.rmse);
+      p.errors[2].global.rmse, f.errors[2].global.rmse, p.jnd.lit[kSsao512].all.p99,
+      f.jnd.lit[kSsao512].all.p99);
   for (auto& row : rows) rows_.push_back(std::move(row));
 }
 

@@ -1,8 +1,9 @@
 #pragma once
 // The rows of one view: one per method and gaze, with the medians of the
 // method's times and their ratios to full-32's, and its AO's errors against
-// each reference, over the whole image and foveated; the AO images are
-// written beside them. bench_results.hpp turns the rows into files.
+// each reference, over the whole image and foveated, and its JND
+// (bench_jnd.hpp); the AO images are written beside them. bench_results.hpp
+// turns the rows into files.
 #include <array>
 #include <cstddef>
 #include <string>

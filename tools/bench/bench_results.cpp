@@ -30,6 +30,20 @@ const char* bandName(std::size_t band) {
   return names[band];
 }
 
+// "0.03", "0.057": kJndKs as the column names and JSON keys write them.
+std::string kName(double k) { return number(k, 3); }
+
+nlohmann::json jndJson(const reference::JndStats& s, bool whole) {
+  nlohmann::json j{{"p99", jsonNumber(s.p99)},
+                   {"above1", jsonNumber(s.shareAbove1)},
+                   {"pooled", jsonNumber(s.pooled)}};
+  if (whole) {
+    j["max"] = jsonNumber(s.max);
+    j["mean"] = jsonNumber(s.mean);
+  }
+  return j;
+}
+
 std::string csv(const std::vector<BenchRow>& rows) {
   std::ostringstream out;
   out << "scene,camera,width,height,gaze,gaze_x,gaze_y,method,label,samples,scale,mean_samples,"
@@ -42,6 +56,16 @@ std::string csv(const std::vector<BenchRow>& rows) {
     for (std::size_t b = 0; b < reference::kBandEdgesDeg.size(); ++b)
       out << ',' << ref << "_band_" << bandName(b) << "_rmse";
   }
+  for (const char* ref : kReferenceNames)
+    out << ',' << ref << "_jnd_p99," << ref << "_jnd_max," << ref << "_jnd_above1," << ref
+        << "_jnd_mean," << ref << "_jnd_pooled";
+  for (double k : kJndKs)
+    out << ",ssao512_jnd_p99_k" << kName(k) << ",ssao512_jnd_above1_k" << kName(k)
+        << ",ssao512_jnd_pooled_k" << kName(k);
+  out << ",ssao512_aojnd_p99,ssao512_aojnd_above1,ssao512_aojnd_pooled";
+  for (std::size_t b = 0; b < reference::kJndEccentricityBands; ++b)
+    out << ",ssao512_jnd_band_" << bandName(b) << "_p99,ssao512_jnd_band_" << bandName(b)
+        << "_above1";
   out << '\n';
   for (const auto& r : rows) {
     out << r.scene << ',' << r.camera << ',' << r.width << ',' << r.height << ',' << r.gaze << ','
@@ -57,6 +81,15 @@ std::string csv(const std::vector<BenchRow>& rows) {
           << number(e.foveated.whiteSpotRmse) << ',' << number(e.foveated.visibleRmse);
       for (const auto& band : e.foveated.bands) out << ',' << number(band.rmse);
     }
+    for (const auto& j : r.jnd.lit)
+      out << ',' << number(j.all.p99) << ',' << number(j.all.max) << ','
+          << number(j.all.shareAbove1) << ',' << number(j.all.mean) << ',' << number(j.all.pooled);
+    for (const auto& j : r.jnd.ssao512ByK)
+      out << ',' << number(j.p99) << ',' << number(j.shareAbove1) << ',' << number(j.pooled);
+    const auto& ao = r.jnd.ssao512Ao;
+    out << ',' << number(ao.p99) << ',' << number(ao.shareAbove1) << ',' << number(ao.pooled);
+    for (const auto& band : r.jnd.lit[kSsao512].byEccentricity)
+      out << ',' << number(band.p99) << ',' << number(band.shareAbove1);
     out << '\n';
   }
   return out.str();
@@ -112,7 +145,18 @@ nlohmann::json json(const std::vector<BenchRow>& rows, const BenchMeta& meta) {
                                            {"whitespot_pixels", e.foveated.whiteSpotPixels},
                                            {"visible_rmse", e.foveated.visibleRmse},
                                            {"bands", bands}};
+      row["jnd"][kReferenceNames[k]] = jndJson(r.jnd.lit[k].all, true);
     }
+    auto& jndBands = row["jnd"]["ssao512"]["bands"] = nlohmann::json::object();
+    for (std::size_t b = 0; b < reference::kJndEccentricityBands; ++b) {
+      const auto& band = r.jnd.lit[kSsao512].byEccentricity[b];
+      jndBands[bandName(b)] = {{"p99", jsonNumber(band.p99)},
+                               {"above1", jsonNumber(band.shareAbove1)},
+                               {"pixels", band.pixels}};
+    }
+    for (std::size_t k = 0; k < kJndKs.size(); ++k)
+      row["jnd_k"]["ssao512"][kName(kJndKs[k])] = jndJson(r.jnd.ssao512ByK[k], false);
+    row["jnd_ao"]["ssao512"] = jndJson(r.jnd.ssao512Ao, false);
     list.push_back(row);
   }
   return j;
@@ -132,8 +176,11 @@ std::string report(const std::vector<BenchRow>& rows, const BenchMeta& meta) {
          "GD-SSAO against full 32-sample SSAO on a GPU. Errors are RMSE of the blurred AO "
          "(docs/metrics.md); *white spot* is the RMSE where N(E) = Nmax (raw: before the "
          "blur, against full-n for GD-SSAO with Nmax = n, nan where full-n is not measured), "
-         "*visible* the RMSE "
-         "after low-pass filtering at fc(E).\n";
+         "*visible* the RMSE after low-pass filtering at fc(E). *JND* compares the displayed lit "
+         "frame with the "
+         "method's AO against the same frame with the 512-sample SSAO, in just-noticeable "
+         "differences at the gaze (docs/metrics.md, \"What the viewer sees\"): its 99th "
+         "percentile, the share of pixels above 1 JND and the Minkowski-pooled JND.\n";
   std::map<std::string, std::vector<const BenchRow*>> groups;
   std::vector<std::string> order;
   for (const auto& r : rows) {
@@ -149,10 +196,12 @@ std::string report(const std::vector<BenchRow>& rows, const BenchMeta& meta) {
            "paper | "
            "err vs full32 | white spot vs full32 (raw / blurred) | visible vs full32 | err vs "
            "ssao512 | "
-           "err vs ray-traced | visible vs ray-traced | SSIM vs ray-traced |\n"
-        << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+           "err vs ray-traced | visible vs ray-traced | SSIM vs ray-traced | JND p99 vs "
+           "SSAO-512 | above-1 JND % vs SSAO-512 | pooled JND vs SSAO-512 |\n"
+        << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const BenchRow* r : groups[key]) {
       const bool paperRow = r->method == "gaze" && r->samples == 32 && r->scale == 1.0;
+      const reference::JndStats& jnd = r->jnd.lit[kSsao512].all;
       const std::string paper =
           paperRow ? (r->scene.find("dragon") != std::string::npos ? "1.56" : "1.59") : "";
       out << "| " << r->label() << " | " << number(r->meanSamples, 4) << " | " << number(r->aoMs, 4)
@@ -163,7 +212,8 @@ std::string report(const std::vector<BenchRow>& rows, const BenchMeta& meta) {
           << number(r->errors[0].foveated.visibleRmse, 3) << " | "
           << number(r->errors[1].global.rmse, 3) << " | " << number(r->errors[2].global.rmse, 3)
           << " | " << number(r->errors[2].foveated.visibleRmse, 3) << " | "
-          << number(r->errors[2].global.ssim, 4) << " |\n";
+          << number(r->errors[2].global.ssim, 4) << " | " << number(jnd.p99, 3) << " | "
+          << number(100.0 * jnd.shareAbove1, 3) << " | " << number(jnd.pooled, 3) << " |\n";
     }
   }
   out << "\nPlots (tools/plot_bench.py): `plots/error_vs_time_*.png` (error against AO-pass "

@@ -11,6 +11,7 @@
 #include "engine/core/result.hpp"
 #include "engine/image/metrics.hpp"
 #include "engine/reference/foveated_metrics.hpp"
+#include "engine/reference/jnd.hpp"
 
 namespace fovea::tools {
 
@@ -25,6 +26,21 @@ struct ErrorSet {
 std::string methodLabel(const std::string& method, int samples, double scale);
 
 inline constexpr std::array<const char*, 3> kReferenceNames{"full32", "ssao512", "raytraced"};
+inline constexpr std::size_t kSsao512 = 1;  // kReferenceNames' index of the 512-sample SSAO
+
+// Peli's eccentricity constant at the ends of the paper's range (Sect. 3.1),
+// besides the JND's default (the middle): the band of the model's uncertainty.
+inline constexpr std::array<double, 2> kJndKs{0.030, 0.057};
+
+// The perceptual errors of one AO image (as the viewer sees the lit frame,
+// reference/jnd.hpp) at one gaze: NaN where they could not be measured.
+struct JndColumns {
+  // Against each reference (kReferenceNames), the default k. The
+  // eccentricity bands are written for the 512-sample SSAO only.
+  std::array<reference::JndSummary, kReferenceNames.size()> lit{};
+  std::array<reference::JndStats, kJndKs.size()> ssao512ByK{};  // lit, vs the 512-sample SSAO
+  reference::JndStats ssao512Ao;  // AO alone as the AO view shows it, vs the 512-sample SSAO
+};
 
 struct BenchRow {
   std::string scene;
@@ -49,6 +65,7 @@ struct BenchRow {
   // not one of full-frame SSAO's counts.
   double whiteSpotRawRmse = 0.0;
   std::array<ErrorSet, kReferenceNames.size()> errors{};
+  JndColumns jnd;
 
   std::string label() const { return methodLabel(method, samples, scale); }
 };

@@ -11,7 +11,9 @@
 #include "engine/reference/converged_ssao.hpp"
 #include "engine/scene/scene_file.hpp"
 #include "tools/bench/bench_images.hpp"
+#include "tools/bench/bench_jnd.hpp"
 #include "tools/bench/gbuffer_capture.hpp"
+#include "tools/bench/lit_capture.hpp"
 #include "tools/bench/progress.hpp"
 
 namespace fovea::tools::bench {
@@ -79,7 +81,8 @@ core::Result<bool> Bench::runView(LoadedScene& loaded, std::size_t cameraIndex, 
   const std::string tag = loaded.name + "_cam" + std::to_string(cameraIndex) + "_" +
                           std::to_string(size.x) + "x" + std::to_string(size.y);
   core::Stopwatch phase;
-  std::array<double, 5> seconds{};  // G-buffer, ray tracing, 512-sample SSAO, frames, metrics
+  // G-buffer, ray tracing, 512-sample SSAO, frames, metrics, JND (its lit frame included)
+  std::array<double, 6> seconds{};
   graph::Executor captureExecutor(context_.info());
   auto gbuffer = captureGBuffer(loaded, setup, shaders_, captureExecutor);
   if (!gbuffer) return std::unexpected(gbuffer.error());
@@ -139,25 +142,34 @@ core::Result<bool> Bench::runView(LoadedScene& loaded, std::size_t cameraIndex, 
   if (!rendered || !*rendered) return rendered;
   seconds[3] = phase.elapsedSec();
 
-  phase.restart();
-  for (const auto& v : variants)
-    if (v.gaze < 0 && (v.samples == kReferenceSamples || v.samples == 8))
-      (void)writeGray(o_.out / "images" / (tag + "_" + v.label() + ".png"), v.ao, size);
   const Variant& full32 = *std::find_if(variants.begin(), variants.end(), [](const Variant& v) {
     return v.gaze < 0 && v.samples == kReferenceSamples;
   });
   const References refs{&full32.ao, &convergedTop, &tracedTop};
+
+  phase.restart();
+  auto lit = captureLitParts(loaded, setup, base, shaders_, gpuScene_, captureExecutor);
+  if (!lit) return std::unexpected(lit.error());
+  measureJnd(variants, refs, *lit, base.display, gazes, o_.out / "images", tag);
+  if (interrupted()) return false;
+  seconds[5] = phase.elapsedSec();
+
+  phase.restart();
+  for (const auto& v : variants)
+    if (v.gaze < 0 && (v.samples == kReferenceSamples || v.samples == 8))
+      (void)writeGray(o_.out / "images" / (tag + "_" + v.label() + ".png"), v.ao, size);
   fullFrameErrors(variants, refs, size);
   for (std::size_t g = 0; g < gazes.size(); ++g)
     report_.appendRows(loaded.name, cameraIndex, size, tag, base.display, gazes[g],
                        static_cast<int>(g), variants, refs);
   seconds[4] = phase.elapsedSec();
+  double total = 0.0;
+  for (double s : seconds) total += s;
   std::printf(
       "  %s took %.1f s: G-buffer %.1f s, ray-traced AO %.1f s, %d-sample SSAO %.1f s, %zu "
-      "frames %.1f s, metrics %.1f s\n",
-      tag.c_str(), seconds[0] + seconds[1] + seconds[2] + seconds[3] + seconds[4], seconds[0],
-      seconds[1], kConvergedSamples, seconds[2], variants.size() * (o_.warmup + o_.frames),
-      seconds[3], seconds[4]);
+      "frames %.1f s, metrics %.1f s, JND %.1f s\n",
+      tag.c_str(), total, seconds[0], seconds[1], kConvergedSamples, seconds[2],
+      variants.size() * (o_.warmup + o_.frames), seconds[3], seconds[4], seconds[5]);
   if (auto ok = writeBenchResults(o_.out, rows_, meta_); !ok)
     std::fprintf(stderr, "fovea bench: %s\n", ok.error().message.c_str());
   return true;

@@ -44,6 +44,9 @@ struct Variant {
   // Full-frame methods: the whole-image errors against each reference, which
   // no gaze changes, computed once per view.
   std::array<image::ErrorMeasures, kReferenceNames.size()> global{};
+  // The perceptual errors (bench_jnd.hpp): for full-frame methods one per
+  // gaze of the view, for GD-SSAO one, at its own gaze.
+  std::vector<JndColumns> jnd;
 
   std::string label() const { return methodLabel(method, samples, scale); }
   // GD-SSAO as the paper runs it (Nmax = 32, s = 1): the white spot the

@@ -3,10 +3,11 @@
 //  [--no-plots] [--build-dir DIR]`:
 // error against run time (docs/bench.md). For each scene, camera, resolution
 // and gaze it renders the deferred frame with full-frame SSAO at n = 2 … 64
-// samples and GD-SSAO at s = 1, 1.5, 2, interleaved in one process, takes the
-// median time of the AO pass, the blur and the frame over N frames after the
-// warm-up, and measures each method's AO against full 32-sample SSAO (the
-// paper's reference), converged 512-sample SSAO and ray-traced AO. Writes
+// samples and GD-SSAO at s = 1, 1.5, 2 (and at s = 1 with Nmax = 8 … 24),
+// interleaved in one process, takes the median time of the AO pass, the blur
+// and the frame over N frames after the warm-up, and measures each method's AO
+// against full 32-sample SSAO (the paper's reference), converged 512-sample
+// SSAO and ray-traced AO, as AO and in JND of the displayed frame. Writes
 // results.csv/json and report.md after every configuration (atomically), AO
 // images, and plots through tools/plot_bench.py. Ctrl-C keeps finished rows.
 #include <cstdio>
