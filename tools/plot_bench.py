@@ -5,7 +5,7 @@ images in DIR/images, writes DIR/plots/:
   error_vs_time_<config>.png  error against AO-pass time, one curve per method
                               (full-frame SSAO n = 2..64, GD-SSAO s = 1, 1.5, 2,
                               GD-SSAO s = 1 at Nmax = 8..32), one panel per
-                              error measure
+                              error measure (RMSE, SSIM, JND)
   crops_<config>.png          AO at the fovea and in the periphery, per method
                               and reference, beside the region of interest
 
@@ -24,7 +24,8 @@ matplotlib.use("Agg")  # headless: no display here
 import matplotlib.image as mpimg  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 
-# (table in a row, reference, measure, panel title).
+# (table in a row, reference, measure, panel title); "jnd" rows come from a
+# bench with the perceptual columns, older results.json files lack them.
 MEASURES = [
     ("errors", "full32", "rmse", "RMSE vs full-32 SSAO"),
     ("errors", "ssao512", "rmse", "RMSE vs 512-sample SSAO"),
@@ -32,6 +33,8 @@ MEASURES = [
     ("errors", "raytraced", "visible_rmse", "visible RMSE vs ray-traced"),
     ("errors", "full32", "visible_rmse", "visible RMSE vs full-32"),
     ("errors", "raytraced", "ssim", "SSIM vs ray-traced (higher is better)"),
+    ("jnd", "ssao512", "p99", "JND p99 vs 512-sample SSAO (lit frame)"),
+    ("jnd", "ssao512", "above1", "share of pixels above 1 JND vs 512-sample SSAO"),
 ]
 
 
@@ -72,7 +75,7 @@ def config_tag(key):
 
 
 def plot_errors(key, rows, out_dir):
-    fig, axes = plt.subplots(2, 3, figsize=(15, 8))
+    fig, axes = plt.subplots(2, 4, figsize=(20, 8))
     for ax, (table, ref, name, title) in zip(axes.flat, MEASURES):
         for label, style, chosen, text in curves(rows):
             points = sorted(((r["ao_ms"], measure(r, table, ref, name), r) for r in chosen
