@@ -105,15 +105,20 @@ class VariantJnd {
 
   void measure(const reference::LitParts& lit, const reference::DisplayModel& model) {
     size_ = lit.size;
-    if (auto luminance = reference::displayedFrameLuminance(lit, v_.ao, model); !luminance)
-      warn(v_.label(), luminance.error());
+    // The test image's transform once, for all three references.
+    auto luminance = reference::displayedFrameLuminance(lit, v_.ao, model);
+    auto spectrum = luminance
+                        ? reference::JndSpectrum::make(view(*luminance))
+                        : core::Result<reference::JndSpectrum>(std::unexpected(luminance.error()));
+    if (!spectrum)
+      warn(v_.label(), spectrum.error());
     else
       for (std::size_t r = 0; r < refs_.lit.size(); ++r)
-        if (refs_.lit[r]) againstLit(*luminance, r);
+        if (refs_.lit[r]) againstLit(*spectrum, r);
     if (!refs_.ao) return;
-    auto luminance = reference::displayedAoLuminance(v_.ao, model);
-    if (!luminance) return warn(v_.label() + " (AO alone)", luminance.error());
-    auto contrasts = reference::bandContrasts(view(*luminance), *refs_.ao);
+    auto aoLuminance = reference::displayedAoLuminance(v_.ao, model);
+    if (!aoLuminance) return warn(v_.label() + " (AO alone)", aoLuminance.error());
+    auto contrasts = reference::bandContrasts(view(*aoLuminance), *refs_.ao);
     if (!contrasts) return warn(v_.label() + " (AO alone)", contrasts.error());
     for (auto [slot, g] : at_)
       if (auto summary = evaluate(*contrasts, g, 0, "AO alone"))
@@ -125,9 +130,9 @@ class VariantJnd {
     return {size_.x, size_.y, luminance};
   }
 
-  void againstLit(const std::vector<float>& luminance, std::size_t r) {
+  void againstLit(const reference::JndSpectrum& test, std::size_t r) {
     const std::string name = kReferenceNames[r];
-    auto contrasts = reference::bandContrasts(view(luminance), *refs_.lit[r]);
+    auto contrasts = reference::bandContrasts(test, *refs_.lit[r]);
     if (!contrasts) return warn(v_.label() + " vs " + name, contrasts.error());
     // The k ends of the range only against the 512-sample SSAO.
     const std::size_t viewers = r == kSsao512 ? kViewersPerGaze : 1;
