@@ -3,12 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "engine/core/median.hpp"
 #include "engine/core/parallel.hpp"
 #include "engine/foveation/sample_budget.hpp"
-#include "engine/image/image_file.hpp"
 #include "engine/reference/foveated_metrics.hpp"
+#include "tools/bench/bench_images.hpp"
 
 namespace fovea::tools::bench {
 namespace {
@@ -24,16 +25,15 @@ std::pair<std::vector<float>, std::vector<float>> whiteSpot(const Variant& v, gl
   return {mask, level};
 }
 
-}  // namespace
-
-core::Result<void> writeGray(const fs::path& file, std::span<const float> values, glm::ivec2 size) {
-  image::Image8 picture{size.x, size.y, 1, {}};
-  picture.pixels.resize(values.size());
-  for (std::size_t i = 0; i < values.size(); ++i)
-    picture.pixels[i] =
-        static_cast<std::uint8_t>(std::lround(255.0 * std::clamp(values[i], 0.0f, 1.0f)));
-  return image::writeImage(file, picture);
+// The full-frame method with n samples, if it was measured.
+const Variant* fullFrameMethod(const std::vector<const Variant*>& methods, int samples) {
+  const auto found = std::find_if(methods.begin(), methods.end(), [&](const Variant* v) {
+    return v->gaze < 0 && v->samples == samples;
+  });
+  return found == methods.end() ? nullptr : *found;
 }
+
+}  // namespace
 
 void fullFrameErrors(std::vector<Variant>& variants, const References& refs, glm::ivec2 size) {
   std::vector<std::pair<Variant*, std::size_t>> pairs;
@@ -59,7 +59,7 @@ void Report::appendRows(const std::string& sceneName, std::size_t cameraIndex, g
     if (v.gaze >= 0 && v.gaze != gazeIndex) continue;
     methods.push_back(&v);
     if (v.gaze < 0 && v.samples == kReferenceSamples) full32 = &v;
-    if (v.gaze >= 0 && v.scale == 1.0) paper = &v;
+    if (v.isPaperGaze()) paper = &v;
     if (v.gaze >= 0)
       (void)writeGray(o_.out / "images" / (tag + "_" + v.label() + ".png"), v.ao, size);
   }
@@ -112,8 +112,13 @@ void Report::appendRows(const std::string& sceneName, std::size_t cameraIndex, g
     row.frameCpuRatio = row.frameCpuMs > 0.0 ? fullCpu / row.frameCpuMs : 0.0;
     row.frames = static_cast<int>(v.frameMs.size());
     row.timingMode = meta_.timingMode;
-    row.whiteSpotRawRmse =
-        image::rmse({size.x, size.y, v.aoRaw}, {size.x, size.y, full32->aoRaw}, mask);
+    // Inside its white spot GD-SSAO with Nmax = n takes full-n's samples.
+    const Variant* sameSamples = v.gaze < 0 ? full32 : fullFrameMethod(methods, v.samples);
+    row.whiteSpotRawRmse = sameSamples ? image::rmse({size.x, size.y, v.aoRaw},
+                                                     {size.x, size.y, sameSamples->aoRaw}, mask)
+                                       : std::numeric_limits<double>::quiet_NaN();
+    if (const auto slot = static_cast<std::size_t>(v.gaze < 0 ? gazeIndex : 0); slot < v.jnd.size())
+      row.jnd = v.jnd[slot];
     const image::GrayView mine{size.x, size.y, v.ao};
     for (std::size_t r = 0; r < refs.size(); ++r) {
       const image::GrayView ref{size.x, size.y, *refs[r]};
@@ -136,10 +141,11 @@ void Report::appendRows(const std::string& sceneName, std::size_t cameraIndex, g
   std::printf(
       "  %s: full-32 AO %.2f ms, frame %.2f ms; GD-SSAO s=1: mean N %.2f, AO ratio %.2f, frame "
       "ratio %.2f, frame CPU ratio %.2f; RMSE vs full-32 %.4f (white spot %.2g, raw %.2g), vs "
-      "ray-traced %.4f (full-32: %.4f)\n",
+      "ray-traced %.4f (full-32: %.4f); JND p99 vs SSAO-512 %.3g (full-32: %.3g)\n",
       gaze.name.c_str(), fullAo, fullFrame, p.meanSamples, p.aoRatio, p.frameRatio, p.frameCpuRatio,
       p.errors[0].global.rmse, p.errors[0].foveated.whiteSpotRmse, p.whiteSpotRawRmse,
-      p.errors[2].global.rmse, f.errors[2].global.rmse);
+      p.errors[2].global.rmse, f.errors[2].global.rmse, p.jnd.lit[kSsao512].all.p99,
+      f.jnd.lit[kSsao512].all.p99);
   for (auto& row : rows) rows_.push_back(std::move(row));
 }
 

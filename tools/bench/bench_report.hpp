@@ -1,17 +1,16 @@
 #pragma once
 // The rows of one view: one per method and gaze, with the medians of the
 // method's times and their ratios to full-32's, and its AO's errors against
-// each reference, over the whole image and foveated; the AO images are
-// written beside them. bench_results.hpp turns the rows into files.
+// each reference, over the whole image and foveated, and its JND
+// (bench_jnd.hpp); the AO images are written beside them. bench_results.hpp
+// turns the rows into files.
 #include <array>
 #include <cstddef>
-#include <span>
 #include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
 
-#include "engine/core/result.hpp"
 #include "engine/foveation/display_geometry.hpp"
 #include "tools/bench/bench_gazes.hpp"
 #include "tools/bench/bench_options.hpp"
@@ -22,9 +21,6 @@ namespace fovea::tools::bench {
 
 // A view's reference AO images, in kReferenceNames' order, top row first.
 using References = std::array<const std::vector<float>*, kReferenceNames.size()>;
-
-// Values in [0, 1], top row first, as an 8-bit gray PNG.
-core::Result<void> writeGray(const fs::path& file, std::span<const float> values, glm::ivec2 size);
 
 // Whole-image errors of the full-frame methods, on all cores.
 void fullFrameErrors(std::vector<Variant>& variants, const References& refs, glm::ivec2 size);
