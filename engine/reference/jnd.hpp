@@ -15,8 +15,10 @@
 //    holds everything below its centre, the mean included; the finest
 //    everything above its centre.
 // 2. Each band's value is a Weber contrast against the reference's local
-//    mean: the reference low-passed below that band (Peli's band-limited
-//    contrast), floored at the display's black level.
+//    mean: the reference under a Gaussian whose gain at the band's centre is
+//    1 % (Peli's band-limited contrast, with a kernel that cannot ring below
+//    0 at an edge), floored at the display's black level and at a tenth of
+//    the coarsest band's mean there (veiling glare in the eye).
 // 3. Each band's contrast is divided by C_t(E, f) at the pixel's
 //    eccentricity E from the gaze and the band's frequency there,
 //    f = f_b · pixels per degree (the pixel's own, which shrinks off-axis).

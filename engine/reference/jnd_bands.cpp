@@ -13,10 +13,21 @@
 
 namespace fovea::reference {
 
-// Images are padded by at least kPadPx (half on each side, by reflection)
-// so the coarsest band's filter, some 128 px wide, sees mirrored content at
-// the borders and not the opposite edge wrapped round.
-constexpr std::size_t kPadPx = 256;
+// Images are padded to twice their size by reflection (the even extension:
+// I, then I mirrored), so the transform's periodic image is continuous
+// everywhere and every filter sees reflecting borders. A shorter pad joins
+// the two mirrored edges somewhere in the padding, and where the image's
+// left and right edges differ that join is a false edge the coarse bands
+// carry back into the picture. 2·n is a valid size for every size the
+// project uses (1280, 720, 1920, 1080, … double to 2ᵃ3ᵇ5ᶜ); where it is not,
+// the next valid size keeps the join half a width away.
+std::size_t paddedSize(int n) { return nextFftSize(2 * static_cast<std::size_t>(n)); }
+
+// The local mean's floor as a share of the reference's luminance under the
+// coarsest band's Gaussian (σ ≈ 62 px, some 2° at 720p): the veil that the
+// eye's straylight lays over every point from its surround (docs/metrics.md,
+// "Limits": a round figure for a young eye, a modelling choice).
+constexpr double kGlareShare = 0.1;
 
 // Per spectrum entry (transposed layout) the frequency lies between band
 // `first` and band first + 1: g_first = weight, g_first+1 = 1 − weight,
@@ -28,6 +39,7 @@ struct JndBandPlan {
   Fft2d fft;
   std::vector<std::uint8_t> first;
   std::vector<float> weight;
+  std::vector<float> frequencySq;  // |f|², cycles per pixel squared
 
   explicit JndBandPlan(glm::ivec2 imageSize);
 
@@ -37,11 +49,17 @@ struct JndBandPlan {
     if (first[i] + 1 == b) return 1.0f - weight[i];
     return 0.0f;
   }
-  // Σ_{j > b} g_j at entry i: everything coarser than band b (the local mean
-  // under band b's contrast); the coarsest band divides by itself.
-  float below(std::size_t i, int b) const {
-    if (b == kJndBands - 1) return band(i, b);
-    return (first[i] > b ? weight[i] : 0.0f) + (first[i] + 1 > b ? 1.0f - weight[i] : 0.0f);
+  // The local mean under band b's contrast: a Gaussian low-pass whose gain
+  // at the band's centre is 1 %, σ_b = √(ln 100 / 2π²) / f_b. A Gaussian
+  // because its kernel is positive: a sharp spectral low-pass rings below 0
+  // on the dark side of an edge, and a contrast divided by that is
+  // meaningless (thousands of JND at black pixels beside bright ones).
+  float mean(std::size_t i, int b) const {
+    const double fb = jndBandCentreCyclesPerPx(b);
+    const double sigmaSq =
+        std::log(100.0) / (2.0 * std::numbers::pi * std::numbers::pi) / (fb * fb);
+    return static_cast<float>(
+        std::exp(-2.0 * std::numbers::pi * std::numbers::pi * sigmaSq * frequencySq[i]));
   }
 };
 
@@ -140,17 +158,19 @@ core::Result<void> checkLuminance(const image::GrayView& image, const char* what
 
 JndBandPlan::JndBandPlan(glm::ivec2 imageSize)
     : size(imageSize),
-      paddedW(nextFftSize(static_cast<std::size_t>(imageSize.x) + kPadPx)),
-      paddedH(nextFftSize(static_cast<std::size_t>(imageSize.y) + kPadPx)),
+      paddedW(paddedSize(imageSize.x)),
+      paddedH(paddedSize(imageSize.y)),
       fft(paddedW, paddedH) {
   first.resize(paddedW * paddedH);
   weight.resize(paddedW * paddedH);
+  frequencySq.resize(paddedW * paddedH);
   const double finest = jndBandCentreCyclesPerPx(0);
   core::parallelFor(paddedW, core::hardwareThreads(), [&](std::size_t kx) {
     const double fx = frequency(kx, paddedW);
     for (std::size_t ky = 0; ky < paddedH; ++ky) {
       const double fy = frequency(ky, paddedH);
       const double f = std::hypot(fx, fy);
+      frequencySq[kx * paddedH + ky] = static_cast<float>(fx * fx + fy * fy);
       // t: octaves below the finest band's centre; band b is centred at t = b.
       const double t = f > 0.0 ? std::log2(finest / f) : kJndBands;
       const std::size_t i = kx * paddedH + ky;
@@ -192,15 +212,19 @@ core::Result<JndReference> JndReference::make(const image::GrayView& luminance,
   JndReference r;
   r.spectrum_ = std::move(*spectrum);
   const JndBandPlan& plan = *r.spectrum_.plan_;
-  const auto below = [&](std::size_t i, int b) { return plan.below(i, b); };
-  // Bands 5 and 6 divide by the same low-pass (everything below band 5).
-  for (int b = 0; b + 1 < kJndBands - 1; b += 2)
-    filterPair(plan, r.spectrum_.spectrum_, {}, b, b + 1, below, &r.localMean_[b],
-               &r.localMean_[b + 1]);
-  r.localMean_[kJndBands - 1] = r.localMean_[kJndBands - 2];
-  const auto floor = static_cast<float>(settings.blackCdM2);
-  for (auto& mean : r.localMean_)
-    for (float& v : mean) v = std::max(v, floor);
+  const auto gaussian = [&](std::size_t i, int b) { return plan.mean(i, b); };
+  for (int b = 0; b < kJndBands; b += 2)
+    filterPair(plan, r.spectrum_.spectrum_, {}, b, b + 1, gaussian, &r.localMean_[b],
+               b + 1 < kJndBands ? &r.localMean_[b + 1] : nullptr);
+  // Veiling glare: the eye's straylight spreads the surround's light over
+  // every point of the retinal image, so no local mean is darker than a
+  // share of its surround's (kGlareShare), nor than the panel's black.
+  const std::vector<float> surround = r.localMean_[kJndBands - 1];
+  const auto black = static_cast<float>(settings.blackCdM2);
+  const auto glare = static_cast<float>(kGlareShare);
+  for (auto& localMean : r.localMean_)
+    for (std::size_t i = 0; i < localMean.size(); ++i)
+      localMean[i] = std::max({localMean[i], black, glare * surround[i]});
   return r;
 }
 

@@ -155,6 +155,41 @@ TEST(Jnd, ABroadStepIsItsWeberContrastOverTheCoarsestBandsThreshold) {
   }
 }
 
+TEST(Jnd, AChangeBesideABlackRegionStaysOnTheBrightSide) {
+  // Black (the panel's 0.2 cd/m²) on the left, 100 cd/m² on the right; the
+  // test brightens the right half by 0.8 %, about one 8-bit code. Nothing
+  // changed in the black half, but the bands ring across the edge (their
+  // sum does not), and a Weber contrast magnifies that where the mean is
+  // dark: the local means' Gaussians (which cannot ring below 0) and the
+  // glare floor keep it within a few times the change's own JND, where a
+  // sharp spectral low-pass as the mean made it thousands. Known and
+  // documented (docs/metrics.md, Limits): no contrast masking at the edge.
+  Images im;
+  im.reference.assign(kW * kH, 0.2f);
+  im.test = im.reference;
+  for (int y = 0; y < kH; ++y)
+    for (int x = kW / 2; x < kW; ++x) {
+      im.reference[y * kW + x] = 100.0f;
+      im.test[y * kW + x] = 100.8f;
+    }
+  auto result = jnd(im.testView(), im.referenceView(), display(), display().centrePx());
+  ASSERT_TRUE(result) << result.error().message;
+  float dark = 0.0f, nearEdge = 0.0f, bright = 0.0f;
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) {
+      const float v = result->map[y * kW + x];
+      (x < kW / 2 - 64 ? dark
+       : x < kW / 2    ? nearEdge
+                       : bright) = std::max(x < kW / 2 - 64 ? dark
+                                         : x < kW / 2    ? nearEdge
+                                                         : bright,
+                                         v);
+    }
+  EXPECT_GT(bright, 1.0f) << "the change itself is visible";
+  EXPECT_LT(dark, 3.0f * bright) << "dark side " << dark << " JND, bright side " << bright;
+  EXPECT_LT(nearEdge, 6.0f * bright) << "beside the edge " << nearEdge << " JND";
+}
+
 TEST(Jnd, IdenticalImagesAreExactlyZeroEverywhere) {
   const Images im = grating(0.3);
   auto result = jnd(im.testView(), im.testView(), display(), display().centrePx());
