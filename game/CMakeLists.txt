@@ -13,6 +13,7 @@ add_library(fovea_game STATIC
   player_start.cpp
   screenshot.cpp
   tour_report.cpp
+  tour_stage.cpp
   walk_input.cpp
   walk_options.cpp
   walk_scene.cpp

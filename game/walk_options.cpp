@@ -31,6 +31,7 @@ core::Result<WalkCommandLine> parseWalkCommandLine(int argc, char** argv) {
   // Defaults that depend on --headless are filled in after parsing.
   std::optional<std::string> gaze;
   std::optional<int> frames;
+  std::optional<double> fps;
   std::string ao = "gaze";
   bool noVsync = false;
   options.scene = gpu::shaderRoot().parent_path() / "assets/scenes/cathedral.json";
@@ -69,6 +70,11 @@ core::Result<WalkCommandLine> parseWalkCommandLine(int argc, char** argv) {
   app.add_option("--every", options.every, "headless: write every K-th frame as PNG")
       ->type_name("K")
       ->check(CLI::Range(1, 1000000));
+  app.add_flag("--still", options.stillCamera,
+               "headless: the camera and the scene hold still at the path's start, the gaze moves");
+  app.add_option("--fps", fps, "headless --still: frames per second of gaze time (default 30)")
+      ->type_name("HZ")
+      ->check(CLI::Range(1.0, 1000.0));
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -82,6 +88,13 @@ core::Result<WalkCommandLine> parseWalkCommandLine(int argc, char** argv) {
   options.gaze = gaze.value_or(options.headless ? "synthetic" : "mouse");
   options.frames = frames.value_or(options.headless ? 120 : 0);
   options.ao = *passes::parseAoMode(ao);
+  if (fps && !options.stillCamera)
+    return core::fail(
+        "--fps sets the still camera's frame rate (add --still); the moving tour "
+        "spreads --frames over the path");
+  options.stillFps = fps.value_or(options.stillFps);
+  if (!options.headless && options.stillCamera)
+    return core::fail("--still belongs to the headless tour; add --headless");
   if (options.headless)
     if (auto ok = checkHeadless(options); !ok) return std::unexpected(ok.error());
   return parsed;

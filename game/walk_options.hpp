@@ -24,6 +24,10 @@ struct WalkOptions {
   int frames = 0;  // 0: until closed (window); the tour needs one or more
   std::filesystem::path out;
   int every = 10;  // headless: write every k-th frame as PNG
+  // Headless: the camera at the path's first pose and the scene held still,
+  // the gaze moving at stillFps frames a second (game/tour_stage.hpp).
+  bool stillCamera = false;
+  double stillFps = 30.0;
   // Window: a scripted input file for tests and demos (see docs/game.md).
   std::optional<std::filesystem::path> script;
 };

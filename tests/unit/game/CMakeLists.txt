@@ -4,5 +4,6 @@ fovea_add_gtest(game_tests LABEL unit SOURCES
   dwell_objective_test.cpp
   input_script_test.cpp
   tour_report_test.cpp
+  walk_options_test.cpp
   walker_test.cpp
   LIBS fovea_game)
