@@ -11,6 +11,7 @@ add_library(fovea_game STATIC
   headless_tour.cpp
   input_script.cpp
   player_start.cpp
+  pooled_percentile.cpp
   screenshot.cpp
   tour_report.cpp
   tour_stage.cpp

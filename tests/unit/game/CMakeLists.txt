@@ -3,6 +3,7 @@ fovea_add_gtest(game_tests LABEL unit SOURCES
   collision_mesh_test.cpp
   dwell_objective_test.cpp
   input_script_test.cpp
+  pooled_percentile_test.cpp
   tour_report_test.cpp
   walk_options_test.cpp
   walker_test.cpp
