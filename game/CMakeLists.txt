@@ -5,6 +5,9 @@ add_library(fovea_game STATIC
   cathedral_props.cpp
   collision_mesh.cpp
   dwell_objective.cpp
+  flicker_meter.cpp
+  flicker_report.cpp
+  flicker_tour.cpp
   frame_renderer.cpp
   gaze_input.cpp
   hud.cpp

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "engine/core/file.hpp"
+#include "game/flicker_tour.hpp"
 #include "game/screenshot.hpp"
 #include "game/tour_report.hpp"
 #include "game/tour_stage.hpp"
@@ -13,6 +14,7 @@ namespace fovea::game {
 namespace fs = std::filesystem;
 
 core::Result<void> runHeadlessTour(const WalkOptions& options) {
+  if (options.flicker) return runFlickerTour(options);
   auto stage = TourStage::open(options);
   if (!stage) return std::unexpected(stage.error());
   TourStage& tour = **stage;

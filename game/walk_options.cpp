@@ -16,6 +16,13 @@ core::Result<void> checkHeadless(const WalkOptions& options) {
   if (options.gaze == "mouse")
     return core::fail("--gaze mouse needs a window; headless takes synthetic or trace:FILE");
   if (options.script) return core::fail("--script drives the window; not with --headless");
+  // Flicker is what changes between frames where nothing but the gaze moved:
+  // on a moving camera every pixel changes and the figure would mean nothing.
+  if (options.flicker && !options.stillCamera)
+    return core::fail(
+        "--flicker measures frame-to-frame change with the camera still; add --still");
+  if (options.flicker && options.frames < 2)
+    return core::fail("--flicker needs --frames N with N ≥ 2 (frame t is compared with t − 1)");
   return {};
 }
 
@@ -75,6 +82,9 @@ core::Result<WalkCommandLine> parseWalkCommandLine(int argc, char** argv) {
   app.add_option("--fps", fps, "headless --still: frames per second of gaze time (default 30)")
       ->type_name("HZ")
       ->check(CLI::Range(1.0, 1000.0));
+  app.add_flag("--flicker", options.flicker,
+               "headless --still: the JND of each frame against the one before, for full-32 and "
+               "GD-SSAO at s = 1, 1.5, 2 (flicker.csv, flicker.txt)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -93,8 +103,8 @@ core::Result<WalkCommandLine> parseWalkCommandLine(int argc, char** argv) {
         "--fps sets the still camera's frame rate (add --still); the moving tour "
         "spreads --frames over the path");
   options.stillFps = fps.value_or(options.stillFps);
-  if (!options.headless && options.stillCamera)
-    return core::fail("--still belongs to the headless tour; add --headless");
+  if (!options.headless && (options.stillCamera || options.flicker))
+    return core::fail("--still and --flicker belong to the headless tour; add --headless");
   if (options.headless)
     if (auto ok = checkHeadless(options); !ok) return std::unexpected(ok.error());
   return parsed;

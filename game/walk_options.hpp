@@ -28,6 +28,8 @@ struct WalkOptions {
   // the gaze moving at stillFps frames a second (game/tour_stage.hpp).
   bool stillCamera = false;
   double stillFps = 30.0;
+  // Headless, still: measure flicker (game/flicker_tour.hpp) instead of timing full vs gaze.
+  bool flicker = false;
   // Window: a scripted input file for tests and demos (see docs/game.md).
   std::optional<std::filesystem::path> script;
 };

@@ -25,3 +25,18 @@ add_test(NAME fovea_walk_headless_tour
                  --build-dir ${CMAKE_BINARY_DIR})
 set_tests_properties(fovea_walk_headless_tour PROPERTIES LABELS gpu TIMEOUT 120
   PASS_REGULAR_EXPRESSION "AO pass: +full [0-9.]+ ms, gaze [0-9.]+ ms, ratio gaze/full [0-9.]+.*wrote 6 PNG frames")
+
+# The still-camera flicker tour (docs/game.md): 8 frames at 128x72 with full-32
+# and GD-SSAO at s = 1, 1.5, 2. Full-32 must not flicker at all, GD-SSAO's
+# JND figures must be finite and ≥ 0; the script's exit code decides (no
+# PASS_REGULAR_EXPRESSION, which would ignore it). At 128x72 every pixel is
+# inside the white spot, so GD-SSAO is still too; the real figures come from
+# 640x360 and 1280x720 runs.
+add_test(NAME fovea_walk_flicker_still_camera
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_flicker.sh
+                 ${CMAKE_CURRENT_BINARY_DIR}/flicker 8
+                 $<TARGET_FILE:fovea-walk> --headless --still --flicker --camera tour
+                 --gaze synthetic --width 128 --height 72 --every 4
+                 --scene ${PROJECT_SOURCE_DIR}/assets/scenes/cathedral.json
+                 --build-dir ${CMAKE_BINARY_DIR})
+set_tests_properties(fovea_walk_flicker_still_camera PROPERTIES LABELS gpu TIMEOUT 120)

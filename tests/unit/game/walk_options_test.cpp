@@ -32,20 +32,30 @@ std::vector<std::string> headlessWith(std::vector<std::string> more) {
 
 }  // namespace
 
-TEST(WalkOptions, StillTourParses) {
-  auto parsed = parse(headlessWith({"--still", "--fps", "60", "--frames", "8"}));
+TEST(WalkOptions, StillFlickerTourParses) {
+  auto parsed = parse(headlessWith({"--still", "--flicker", "--fps", "60", "--frames", "8"}));
   ASSERT_TRUE(parsed) << parsed.error().message;
   EXPECT_TRUE(parsed->options.stillCamera);
+  EXPECT_TRUE(parsed->options.flicker);
   EXPECT_EQ(parsed->options.stillFps, 60.0);
   EXPECT_EQ(parsed->options.frames, 8);
   auto still = parse(headlessWith({"--still"}));
   ASSERT_TRUE(still) << still.error().message;
   EXPECT_EQ(still->options.stillFps, 30.0);
+  EXPECT_FALSE(still->options.flicker);
 }
 
-TEST(WalkOptions, StillRulesNameWhatIsMissing) {
+TEST(WalkOptions, FlickerAndStillRulesNameWhatIsMissing) {
+  EXPECT_NE(errorOf(headlessWith({"--flicker"}))
+                .find("--flicker measures frame-to-frame change "
+                      "with the camera still; add --still"),
+            std::string::npos);
+  EXPECT_NE(errorOf(headlessWith({"--still", "--flicker", "--frames", "1"}))
+                .find("--flicker needs --frames N with N ≥ 2"),
+            std::string::npos);
   EXPECT_NE(errorOf(headlessWith({"--fps", "60"})).find("--fps sets the still camera's frame rate"),
             std::string::npos);
-  EXPECT_NE(errorOf({"--still"}).find("--still belongs to the headless tour"), std::string::npos);
+  EXPECT_NE(errorOf({"--still"}).find("--still and --flicker belong to the headless tour"),
+            std::string::npos);
   EXPECT_NE(errorOf(headlessWith({"--still", "--fps", "0"})).find("--fps"), std::string::npos);
 }
