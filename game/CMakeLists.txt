@@ -5,14 +5,19 @@ add_library(fovea_game STATIC
   cathedral_props.cpp
   collision_mesh.cpp
   dwell_objective.cpp
+  flicker_meter.cpp
+  flicker_report.cpp
+  flicker_tour.cpp
   frame_renderer.cpp
   gaze_input.cpp
   hud.cpp
   headless_tour.cpp
   input_script.cpp
   player_start.cpp
+  pooled_percentile.cpp
   screenshot.cpp
   tour_report.cpp
+  tour_stage.cpp
   walk_input.cpp
   walk_options.cpp
   walk_scene.cpp
