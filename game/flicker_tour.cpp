@@ -70,11 +70,10 @@ core::Result<void> runFlickerTour(const WalkOptions& options) {
   int written = 0;
 
   for (int i = 0; i < options.frames; ++i) {
-    const TourFrameTimes times = tour.timesOf(i);
-    passes::DeferredFrameSettings settings;
-    settings.display = tour.display();
-    settings.gaze = tour.advance(times);
-    const FrameView view = tour.viewAt(times);
+    TourFrame started = tour.startFrame(i);
+    const TourFrameTimes& times = started.times;
+    const FrameView& view = started.view;
+    passes::DeferredFrameSettings& settings = started.settings;
     std::vector<std::vector<float>> luminance;
     std::vector<std::size_t> changed;
     for (FlickerVariant& v : variants) {

@@ -35,11 +35,10 @@ core::Result<void> runHeadlessTour(const WalkOptions& options) {
 
   int written = 0;
   for (int i = 0; i < options.frames; ++i) {
-    const TourFrameTimes times = tour.timesOf(i);
-    passes::DeferredFrameSettings settings;
-    settings.display = tour.display();
-    settings.gaze = tour.advance(times);
-    const FrameView view = tour.viewAt(times);
+    TourFrame started = tour.startFrame(i);
+    const TourFrameTimes& times = started.times;
+    const FrameView& view = started.view;
+    passes::DeferredFrameSettings& settings = started.settings;
     const passes::AoMode order[2][2] = {{passes::AoMode::full, passes::AoMode::gaze},
                                         {passes::AoMode::gaze, passes::AoMode::full}};
     for (passes::AoMode mode : order[i % 2]) {

@@ -72,6 +72,15 @@ const foveation::FoveaGaze& TourStage::advance(const TourFrameTimes& times) {
   return gaze_->update(times.gazeSec);
 }
 
+TourFrame TourStage::startFrame(int frame) {
+  TourFrame out;
+  out.times = timesOf(frame);
+  out.settings.display = display_;
+  out.settings.gaze = advance(out.times);
+  out.view = viewAt(out.times);
+  return out;
+}
+
 FrameView TourStage::viewAt(const TourFrameTimes& times) const {
   FrameView view;
   view.pose = path_->at(times.cameraSec);

@@ -33,6 +33,14 @@ struct TourFrameTimes {
   double sceneSec = 0.0;   // the props' animation
 };
 
+// One frame as both runs start it: its times, its view, and the frame
+// settings with the display and the frame's gaze (the caller sets the AO).
+struct TourFrame {
+  TourFrameTimes times;
+  FrameView view;
+  passes::DeferredFrameSettings settings;
+};
+
 class TourStage {
  public:
   // Built on the heap and never moved: the gaze device's clock reads gazeClockSec_.
@@ -45,6 +53,8 @@ class TourStage {
   // times.gazeSec: the frame's gaze, through the game's filter and widening.
   const foveation::FoveaGaze& advance(const TourFrameTimes& times);
   FrameView viewAt(const TourFrameTimes& times) const;
+  // timesOf(i), then advance() and viewAt() at those times.
+  TourFrame startFrame(int frame);
   // "scene "…", camera path "…" (… m, … s), N frames at WxH, gaze …" or, still,
   // "camera still at the start of path "…", N frames at F Hz, …".
   std::string describe() const;
