@@ -1,6 +1,7 @@
 include(${CMAKE_CURRENT_LIST_DIR}/shader_sources.cmake)
 target_sources(fovea_engine PRIVATE
   buffer.cpp
+  compute.cpp
   context.cpp
   debug.cpp
   format.cpp
