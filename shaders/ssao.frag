@@ -3,20 +3,21 @@
 // buffer; a sample hidden behind the stored surface occludes. The CPU twin,
 // in double precision, is engine/reference/ssao_reference.cpp; docs/ssao.md
 // explains the kernel, noise, bias and rejection.
+//
+// One program for full-frame and gaze-dependent SSAO: the per-pixel count
+// comes from the frame's sample budget (foveation.glsl), uniform in full mode.
+// Each sample costs one fetch of the decoded AO input (ao_input.glsl).
 #version 450 core
-#include "octahedral.glsl"
-#include "view_position.glsl"
-#include "ssao_sample_count.glsl"
+#include "ao_input.glsl"
+#include "foveation.glsl"
 
-layout(binding = 0) uniform sampler2D gDepth;    // DEPTH32F, reversed-Z, infinite far
-layout(binding = 1) uniform sampler2D gNormals;  // RG16F, octahedral view-space normals
+layout(binding = 0) uniform sampler2D aoInput;  // RGBA32F: view normal, view z (0: sky)
 layout(location = 0) out float ambientOcclusion;
 
 const int SSAO_MAX_KERNEL_SIZE = 64;
 uniform vec3 ssaoKernel[SSAO_MAX_KERNEL_SIZE];  // tangent frame, z along the normal
 uniform vec2 ssaoNoise[16];                     // (cos, sin) per pixel of the 4×4 tile
 uniform int ssaoKernelSize;
-uniform mat4 projection;
 uniform float radiusM;
 uniform float biasM;
 uniform float biasDepthFactor;
@@ -34,14 +35,14 @@ void tangentFrame(vec3 n, out vec3 t, out vec3 b) {
 
 void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
-  vec2 size = vec2(textureSize(gDepth, 0));
-  float depth = texelFetch(gDepth, pixel, 0).r;
-  if (isSkyDepth(depth)) {
+  vec2 size = vec2(textureSize(aoInput, 0));
+  vec4 centre = texelFetch(aoInput, pixel, 0);
+  if (isSkyTexel(centre)) {
     ambientOcclusion = 1.0;
     return;
   }
-  vec3 position = viewPositionFromDepth(pixel, size, depth, projection);
-  vec3 normal = octahedralDecode(texelFetch(gNormals, pixel, 0).rg);
+  vec3 position = aoViewPosition(pixel, centre.w);
+  vec3 normal = centre.xyz;
   // A normal facing away from the eye (back face, interpolation) would put
   // the hemisphere inside the surface; turn it towards the viewer.
   if (dot(normal, position) > 0.0) normal = -normal;
@@ -54,28 +55,29 @@ void main() {
 
   // Bias grows with distance: depth quantisation and the texel snap grow with it.
   float bias = biasM + biasDepthFactor * -position.z;
-  int count = clamp(ssaoSampleCount(pixel), 1, ssaoKernelSize);
+  // gl_FragCoord rows count from the bottom; the budget's from the top.
+  int count = clamp(foveatedSampleCount(ivec2(pixel.x, int(size.y) - 1 - pixel.y)), 1,
+                    ssaoKernelSize);
   float occlusion = 0.0;
   int used = 0;
   for (int i = 0; i < count; ++i) {
     vec3 k = ssaoKernel[i];
     vec3 samplePosition = position + radiusM * (k.x * t + k.y * b + k.z * normal);
-    vec4 clip = projection * vec4(samplePosition, 1.0);
-    if (!(clip.w > 0.0)) continue;  // behind the eye: no depth to compare with
-    vec2 screen = (clip.xy / clip.w * 0.5 + 0.5) * size;
+    if (!(samplePosition.z < 0.0)) continue;  // behind the eye: no depth to compare with
+    vec2 screen = aoScreenPosition(samplePosition);
     // Off-screen samples are not counted (no dark border).
     if (!(all(greaterThanEqual(screen, vec2(0.0))) && all(lessThan(screen, size)))) continue;
     ++used;
     ivec2 texel = ivec2(screen);
-    float sceneDepth = texelFetch(gDepth, texel, 0).r;
-    if (isSkyDepth(sceneDepth)) continue;  // counted, unoccluded
+    vec4 scene = texelFetch(aoInput, texel, 0);
+    if (isSkyTexel(scene)) continue;  // counted, unoccluded
     // The stored surface under the sample is the texel's tangent plane met by
     // the eye ray through the sample, not the texel centre's depth: at
     // grazing angles a texel spans metres of depth, and its centre would
     // self-occlude a flat floor.
-    vec3 texelPosition = viewPositionFromDepth(texel, size, sceneDepth, projection);
-    vec3 texelNormal = octahedralDecode(texelFetch(gNormals, texel, 0).rg);
-    float sceneZ = texelPosition.z;
+    vec3 texelPosition = aoViewPosition(texel, scene.w);
+    vec3 texelNormal = scene.xyz;
+    float sceneZ = scene.w;
     float facing = dot(samplePosition, texelNormal);
     if (abs(facing) > 1e-6 * length(samplePosition)) {
       float along = dot(texelPosition, texelNormal) / facing;  // eye ray: along × samplePosition

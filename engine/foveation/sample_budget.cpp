@@ -37,10 +37,19 @@ SampleBudget makeSampleBudget(const DisplayGeometry& display, glm::dvec2 gazePx,
   return budget;
 }
 
+SampleBudget uniformSampleBudget(int samples) {
+  SampleBudget budget;
+  budget.minSamples = samples;
+  budget.maxSamples = samples;
+  budget.tan2Thresholds.fill(-1.0f);
+  return budget;
+}
+
 int sampleCountAt(const SampleBudget& b, int x, int y) {
   // Keep this in step with foveatedSampleCount() in shaders/include/foveation.glsl:
   // the same operations in the same order (it binary-searches the same
   // monotone predicate that this counts).
+  if (b.minSamples == b.maxSamples) return b.minSamples;  // uniform: what counting gives too
   const float px = ((static_cast<float>(x) + 0.5f) - b.halfSizePx.x) * b.cmPerPx.x;
   const float py = (b.halfSizePx.y - (static_cast<float>(y) + 0.5f)) * b.cmPerPx.y;
   const float pz = -b.distanceCm;

@@ -45,6 +45,10 @@ struct SampleBudget {
 SampleBudget makeSampleBudget(const DisplayGeometry& display, glm::dvec2 gazePx,
                               const FoveationSettings& settings);
 
+// Every pixel `samples` (full-frame SSAO): the budget that makes the one
+// SSAO program run uniformly.
+SampleBudget uniformSampleBudget(int samples);
+
 // The count for pixel (x, y), origin top-left: equal to the GPU's.
 int sampleCountAt(const SampleBudget& budget, int x, int y);
 // The pixel's eccentricity in single precision, as the GPU's ROI view

@@ -1,4 +1,5 @@
 target_sources(fovea_engine PRIVATE
+  ao_input.cpp
   bilateral_blur.cpp
   demo_frame.cpp
   ssao.cpp

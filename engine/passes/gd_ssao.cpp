@@ -1,16 +1,11 @@
 #include "engine/passes/gd_ssao.hpp"
 
 #include <cmath>
-#include <span>
 
+#include "engine/passes/ao_input.hpp"
 #include "engine/passes/foveation_views.hpp"
 
 namespace fovea::passes {
-namespace {
-
-const std::vector<gpu::ShaderDefine> gazeDefines = {{"GAZE_DEPENDENT", ""}};
-
-}  // namespace
 
 const char* aoModeName(AoMode mode) {
   switch (mode) {
@@ -25,20 +20,6 @@ std::optional<AoMode> parseAoMode(std::string_view name) {
   for (AoMode mode : {AoMode::off, AoMode::full, AoMode::gaze})
     if (name == aoModeName(mode)) return mode;
   return std::nullopt;
-}
-
-std::vector<gpu::ShaderProgramDesc> gdSsaoShaderPrograms() { return {ssaoProgram(gazeDefines)}; }
-
-void setFoveationUniforms(const gpu::Program& program, const foveation::SampleBudget& budget) {
-  program.set("foveaCmPerPx", budget.cmPerPx);
-  program.set("foveaHalfSizePx", budget.halfSizePx);
-  program.set("foveaDistanceCm", budget.distanceCm);
-  program.set("foveaGazeCm", budget.gazeCm);
-  program.set("foveaMinSamples", budget.minSamples);
-  program.set("foveaMaxSamples", budget.maxSamples);
-  program.set("foveaScale", static_cast<float>(budget.scale));
-  program.set("foveaDisplayLimitCpd", static_cast<float>(budget.displayLimitCpd));
-  program.set("foveaTan2Thresholds[0]", std::span<const float>(budget.tan2Thresholds));
 }
 
 core::Result<GdSsaoOutputs> addGdSsaoPass(graph::RenderGraph& graph, gpu::ShaderLibrary& shaders,
@@ -68,21 +49,19 @@ core::Result<GdSsaoOutputs> addGdSsaoPass(graph::RenderGraph& graph, gpu::Shader
     foveation.scale *= adjustment.scaleMultiplier;
     const glm::dvec2 centre = adjustment.atScreenCentre ? display.centrePx() : gaze.positionPx;
     outputs.budget = foveation::makeSampleBudget(display, centre, foveation);
-    ssao.extraDefines.insert(ssao.extraDefines.end(), gazeDefines.begin(), gazeDefines.end());
-    const auto budget = outputs.budget;
-    auto chained = ssao.setExtraUniforms;
-    ssao.setExtraUniforms = [budget, chained](const gpu::Program& program) {
-      setFoveationUniforms(program, budget);
-      if (chained) chained(program);
-    };
+    ssao.budget = outputs.budget;
     auto samples = addSampleCountMapPass(graph, shaders, outputs.budget);
     if (!samples) return std::unexpected(samples.error());
     outputs.samples = *samples;
   }
 
-  auto raw = addSsaoPass(
+  auto aoInput = addAoInputPass(
       graph, shaders,
-      {.depth = inputs.depth, .normals = inputs.normals, .projection = inputs.projection}, ssao);
+      {.depth = inputs.depth, .normals = inputs.normals, .projection = inputs.projection});
+  if (!aoInput) return std::unexpected(aoInput.error());
+  outputs.aoInput = *aoInput;
+  auto raw = addSsaoPass(graph, shaders, {.aoInput = *aoInput, .projection = inputs.projection},
+                         ssao);
   if (!raw) return std::unexpected(raw.error());
   outputs.aoRaw = raw->ao;
   outputs.ao = raw->ao;

@@ -7,9 +7,10 @@
 //                 {depth, normals, projection, tracker.update(now), display}, settings);
 //
 // Inside the region where N(E) = Nmax the raw AO equals full-frame SSAO
-// with Nmax samples bit for bit: same program (plus the per-pixel count), same
-// kernel (kernelSize = Nmax), same noise. An engine that has its own depth
-// and normals imports them into the graph and calls this.
+// with Nmax samples bit for bit: the same program (full mode's budget is
+// uniform), the same kernel (kernelSize = Nmax), the same noise. An engine
+// that has its own depth and normals imports them into the graph and calls
+// this; the node decodes them once (addAoInputPass) for SSAO and the blur.
 #include <optional>
 #include <string_view>
 
@@ -50,6 +51,7 @@ struct GdSsaoSettings {
 struct GdSsaoOutputs {
   graph::Texture ao;       // blurred (or raw when blur is off); invalid when mode is off
   graph::Texture aoRaw;    // before the blur
+  graph::Texture aoInput;  // the decoded AO input both read (addAoInputPass)
   graph::Texture samples;  // R32UI N(E) per pixel; gaze mode only (culled unless used)
   AoMode effectiveMode = AoMode::off;  // after the gaze's full-quality fallback
   foveation::SampleBudget budget;      // gaze mode: what the frame used
@@ -59,10 +61,5 @@ core::Result<GdSsaoOutputs> addGdSsaoPass(graph::RenderGraph& graph, gpu::Shader
                                           const GdSsaoInputs& inputs,
                                           const GdSsaoSettings& settings);
 
-std::vector<gpu::ShaderProgramDesc> gdSsaoShaderPrograms();
-
-// Hands a frame's SampleBudget to a program that includes
-// shaders/include/foveation.glsl (the SSAO pass, and the foveation views).
-void setFoveationUniforms(const gpu::Program& program, const foveation::SampleBudget& budget);
 
 }  // namespace fovea::passes

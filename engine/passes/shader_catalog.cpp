@@ -16,10 +16,9 @@ std::vector<gpu::ShaderProgramDesc> declaredShaderPrograms() {
     programs.insert(programs.end(), more.begin(), more.end());
   };
   append(demoFrameShaderPrograms());
-  append(ssaoShaderPrograms());      // ssao and its bilateral blur
+  append(ssaoShaderPrograms());      // the AO input, ssao and its bilateral blur
   append(deferredShaderPrograms());  // gbuffer, lighting, composite
   append(foveationViewShaderPrograms());
-  append(gdSsaoShaderPrograms());
   append(hostGBufferShaderPrograms());
   // The render-graph gpu tests' pattern passes (tests/gpu/graph).
   append({gpu::fullscreenProgram("test_fill", "test/fill_pattern.frag"),

@@ -2,12 +2,14 @@
 
 #include <cmath>
 #include <memory>
+#include <span>
 
 #include "engine/ao/ssao_kernel.hpp"
 #include "engine/ao/view_position.hpp"
 #include "engine/core/log.hpp"
 #include "engine/gpu/framebuffer.hpp"
 #include "engine/gpu/texture.hpp"
+#include "engine/passes/ao_input.hpp"
 #include "engine/passes/bilateral_blur.hpp"
 
 namespace fovea::passes {
@@ -26,10 +28,10 @@ core::Result<void> checkSettings(const SsaoSettings& s) {
   if (s.sampleCount < 1 || s.sampleCount > s.kernelSize)
     return core::fail("SSAO sample count ", s.sampleCount, " is outside [1, kernel size ",
                       s.kernelSize, "]");
-  for (const SsaoExtraTexture& extra : s.extraTextures)
-    if (!extra.texture.valid() || extra.unit < 2)
-      return core::fail("SSAO extra texture at unit ", extra.unit,
-                        " is empty or uses unit 0 or 1 (depth and normals)");
+  if (s.budget && (s.budget->minSamples < 1 || s.budget->minSamples > s.budget->maxSamples ||
+                   s.budget->maxSamples > foveation::kMaxThresholds))
+    return core::fail("SSAO sample budget [", s.budget->minSamples, ", ", s.budget->maxSamples,
+                      "] is not a range within [1, ", foveation::kMaxThresholds, "]");
   return {};
 }
 
@@ -39,7 +41,9 @@ struct SsaoState {
   std::vector<glm::vec3> kernel;
   ao::SsaoNoise noise{};
   glm::mat4 projection{1.0f};
+  glm::ivec2 size{0};
   SsaoSettings settings;
+  foveation::SampleBudget budget;
 };
 
 void uploadUniforms(const SsaoState& s) {
@@ -48,8 +52,8 @@ void uploadUniforms(const SsaoState& s) {
                       static_cast<GLsizei>(s.kernel.size()), &s.kernel[0].x);
   glProgramUniform2fv(p.id(), p.uniformLocation("ssaoNoise"), 16, &s.noise[0].x);
   p.set("ssaoKernelSize", s.settings.kernelSize);
-  p.set("ssaoUniformSampleCount", s.settings.sampleCount);
-  p.set("projection", s.projection);
+  setAoInputUniforms(p, s.projection, s.size);
+  setFoveationUniforms(p, s.budget);
   p.set("radiusM", s.settings.radiusM);
   p.set("biasM", s.settings.biasM);
   p.set("biasDepthFactor", s.settings.biasDepthFactor);
@@ -57,24 +61,34 @@ void uploadUniforms(const SsaoState& s) {
 
 }  // namespace
 
-gpu::ShaderProgramDesc ssaoProgram(const std::vector<gpu::ShaderDefine>& extraDefines) {
-  return gpu::fullscreenProgram("ssao", "ssao.frag", extraDefines);
-}
+gpu::ShaderProgramDesc ssaoProgram() { return gpu::fullscreenProgram("ssao", "ssao.frag"); }
 
 std::vector<gpu::ShaderProgramDesc> ssaoShaderPrograms() {
-  std::vector<gpu::ShaderProgramDesc> programs{ssaoProgram()};
+  std::vector<gpu::ShaderProgramDesc> programs = aoInputShaderPrograms();
+  programs.push_back(ssaoProgram());
   for (const auto& blur : bilateralBlurShaderPrograms()) programs.push_back(blur);
   return programs;
 }
 
+void setFoveationUniforms(const gpu::Program& program, const foveation::SampleBudget& budget) {
+  program.set("foveaCmPerPx", budget.cmPerPx);
+  program.set("foveaHalfSizePx", budget.halfSizePx);
+  program.set("foveaDistanceCm", budget.distanceCm);
+  program.set("foveaGazeCm", budget.gazeCm);
+  program.set("foveaMinSamples", budget.minSamples);
+  program.set("foveaMaxSamples", budget.maxSamples);
+  program.set("foveaScale", static_cast<float>(budget.scale));
+  program.set("foveaDisplayLimitCpd", static_cast<float>(budget.displayLimitCpd));
+  program.set("foveaTan2Thresholds[0]", std::span<const float>(budget.tan2Thresholds));
+}
+
 core::Result<SsaoOutputs> addSsaoPass(graph::RenderGraph& graph, gpu::ShaderLibrary& shaders,
                                       const SsaoInputs& inputs, const SsaoSettings& settings) {
-  if (!inputs.depth.valid() || !inputs.normals.valid())
-    return core::fail("SSAO needs depth and normal textures");
+  if (!inputs.aoInput.valid()) return core::fail("SSAO needs the decoded AO input texture");
   if (auto ok = checkSettings(settings); !ok) return core::prefixed(ok.error(), "");
   if (auto p = ao::reversedZProjection(inputs.projection); !p)
     return core::prefixed(p.error(), "SSAO: ");
-  auto program = shaders.program(ssaoProgram(settings.extraDefines));
+  auto program = shaders.program(ssaoProgram());
   if (!program) return std::unexpected(program.error());
 
   auto state = std::make_shared<SsaoState>();
@@ -82,34 +96,28 @@ core::Result<SsaoOutputs> addSsaoPass(graph::RenderGraph& graph, gpu::ShaderLibr
   state->kernel = *ao::ssaoKernel(settings.kernelSize);  // size checked above
   state->noise = ao::ssaoRotationNoise();
   state->projection = inputs.projection;
+  state->size = graph.outputSize();
   state->settings = settings;
+  state->budget = settings.budget ? *settings.budget
+                                  : foveation::uniformSampleBudget(settings.sampleCount);
 
   struct SsaoData {
-    graph::Texture depth, normals, ao;
-    std::vector<SsaoExtraTexture> extras;
+    graph::Texture aoInput, ao;
   };
   const auto& data = graph.addPass<SsaoData>(
       "ssao",
       [&](graph::PassBuilder& b, SsaoData& d) {
-        // The AO is sized as the output and samples depth and normals texel for texel.
-        d.depth =
-            b.read(inputs.depth, {.format = gpu::TextureFormat::depth32f, .outputSize = true});
-        d.normals =
-            b.read(inputs.normals, {.format = gpu::TextureFormat::rg16f, .outputSize = true});
-        for (const SsaoExtraTexture& extra : settings.extraTextures)
-          d.extras.push_back({b.read(extra.texture), extra.unit});
+        // The AO is sized as the output and samples its input texel for texel.
+        d.aoInput =
+            b.read(inputs.aoInput, {.format = gpu::TextureFormat::rgba32f, .outputSize = true});
         d.ao =
             b.write(b.create("ao raw", graph::TextureDesc::sameAsOutput(gpu::TextureFormat::r16f)));
       },
       [state](const SsaoData& d, graph::PassResources& r) {
         r.framebuffer({d.ao}).bind();
-        glBindTextureUnit(0, r.texture(d.depth).id());
-        glBindTextureUnit(1, r.texture(d.normals).id());
-        for (const SsaoExtraTexture& extra : d.extras)
-          glBindTextureUnit(static_cast<GLuint>(extra.unit), r.texture(extra.texture).id());
+        glBindTextureUnit(0, r.texture(d.aoInput).id());
         uploadUniforms(*state);
         state->program->use();
-        if (state->settings.setExtraUniforms) state->settings.setExtraUniforms(*state->program);
         r.drawFullscreenTriangle();
       });
   return SsaoOutputs{data.ao};

@@ -1,32 +1,28 @@
 #pragma once
 // Normal-oriented hemisphere SSAO as a render-graph pass (shaders/ssao.frag,
-// docs/ssao.md). Reads the G-buffer's depth (DEPTH32F, reversed-Z, infinite
-// far plane) and octahedral view-space normals (RG16F); writes raw AO in
-// R16F (1 = unoccluded), still carrying the 4 × 4 noise pattern that
-// addBilateralBlurPass removes. Depth, normals and the graph output must have
-// the same size.
-#include <functional>
+// docs/ssao.md). Reads the decoded AO input (addAoInputPass: view normal and
+// view z, one fetch per sample); writes raw AO in R16F (1 = unoccluded),
+// still carrying the 4 × 4 noise pattern that addBilateralBlurPass removes.
+// The input and the graph output must have the same size.
+//
+// Full-frame and gaze-dependent SSAO are one program: each pixel's count
+// comes from a foveation::SampleBudget, uniform unless the settings carry a
+// gaze budget, so the fovea equals full-frame SSAO on any driver.
+#include <optional>
 #include <vector>
 
 #include <glm/glm.hpp>
 
 #include "engine/core/result.hpp"
+#include "engine/foveation/sample_budget.hpp"
 #include "engine/gpu/program.hpp"
 #include "engine/graph/render_graph.hpp"
 
 namespace fovea::passes {
 
 struct SsaoInputs {
-  graph::Texture depth;
-  graph::Texture normals;
+  graph::Texture aoInput;      // addAoInputPass
   glm::mat4 projection{1.0f};  // scene::reversedZInfinitePerspective
-};
-
-// A texture the gaze-dependent variant reads, bound at `unit` (≥ 2; 0 and 1
-// are depth and normals).
-struct SsaoExtraTexture {
-  graph::Texture texture;
-  int unit = 2;
 };
 
 struct SsaoSettings {
@@ -35,26 +31,26 @@ struct SsaoSettings {
   float biasDepthFactor = 0.005f;  // plus this × view depth (m per m)
   int kernelSize = 32;             // ≤ 64; the first kernelSize Halton samples
   int sampleCount = 32;            // uniform per-pixel count, 1 ≤ sampleCount ≤ kernelSize
-  // Hook for GD-SSAO: defines select the program variant (e.g. GAZE_DEPENDENT
-  // switches shaders/include/ssao_sample_count.glsl to a per-pixel count);
-  // extra textures are read by the pass and bound; setExtraUniforms runs with
-  // the program in use, before the draw.
-  std::vector<gpu::ShaderDefine> extraDefines;
-  std::vector<SsaoExtraTexture> extraTextures;
-  std::function<void(const gpu::Program&)> setExtraUniforms;
+  // GD-SSAO's per-pixel budget N(E) (foveation::makeSampleBudget); none:
+  // every pixel sampleCount. Counts are clamped to [1, kernelSize].
+  std::optional<foveation::SampleBudget> budget;
 };
 
 struct SsaoOutputs {
   graph::Texture ao;  // R16F, raw (noisy)
 };
 
-// The program variant the settings select (base: no defines).
-gpu::ShaderProgramDesc ssaoProgram(const std::vector<gpu::ShaderDefine>& extraDefines = {});
-// The SSAO base variant and the bilateral blur (for the shader catalogue).
+// The one SSAO program, the AO input's and the bilateral blur's (for the
+// shader catalogue).
+gpu::ShaderProgramDesc ssaoProgram();
 std::vector<gpu::ShaderProgramDesc> ssaoShaderPrograms();
 
+// Hands a frame's SampleBudget to a program that includes
+// shaders/include/foveation.glsl (the SSAO pass, and the foveation views).
+void setFoveationUniforms(const gpu::Program& program, const foveation::SampleBudget& budget);
+
 // Fails on invalid settings, a projection that is not reversed-Z infinite,
-// empty input handles, or a shader that does not compile.
+// an empty input handle, or a shader that does not compile.
 core::Result<SsaoOutputs> addSsaoPass(graph::RenderGraph& graph, gpu::ShaderLibrary& shaders,
                                       const SsaoInputs& inputs, const SsaoSettings& settings);
 

@@ -20,6 +20,9 @@ uniform float foveaTan2Thresholds[FOVEA_MAX_THRESHOLDS];
 
 // pixel: integer pixel, origin top-left (+y down), as the CPU side counts.
 int foveatedSampleCount(ivec2 pixel) {
+  // A uniform budget (full-frame mode, foveation::uniformSampleBudget): the
+  // same count as the search below would give, without computing it.
+  if (foveaMinSamples == foveaMaxSamples) return foveaMinSamples;
   precise float px = ((float(pixel.x) + 0.5) - foveaHalfSizePx.x) * foveaCmPerPx.x;
   precise float py = (foveaHalfSizePx.y - (float(pixel.y) + 0.5)) * foveaCmPerPx.y;
   precise float pz = -foveaDistanceCm;

@@ -141,7 +141,7 @@ TEST_F(Composite, NormalsViewCullsAoAndLighting) {
   std::vector<std::string> culled;
   for (const auto& c : frame.graph->compiled().culled) culled.push_back(c.name);
   std::sort(culled.begin(), culled.end());
-  EXPECT_EQ(culled, (std::vector<std::string>{"ao blur", "lighting", "ssao"}));
+  EXPECT_EQ(culled, (std::vector<std::string>{"ao blur", "ao input", "lighting", "ssao"}));
   const auto created = gpu::textureStats().created;
   ASSERT_TRUE(frame.graph->execute(executor));
   EXPECT_EQ(executedPasses(), (std::vector<std::string>{"gbuffer", "composite"}));

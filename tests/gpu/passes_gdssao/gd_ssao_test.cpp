@@ -180,9 +180,9 @@ TEST_F(GdSsao, ModesFallbacksAndCulling) {
   ASSERT_TRUE(graph.compile(executor.limits()));
   std::vector<std::string> culled;
   for (const auto& c : graph.compiled().culled) culled.push_back(c.name);
-  // The forced-full node's ssao and blur, and the wide node's sample map.
-  EXPECT_EQ(culled.size(), 3u) << graph.dump();
-  EXPECT_EQ(graph.compiled().order.size(), 2u);  // wide's ssao + blur
+  // The forced-full node's AO input, ssao and blur, and the wide node's sample map.
+  EXPECT_EQ(culled.size(), 4u) << graph.dump();
+  EXPECT_EQ(graph.compiled().order.size(), 3u);  // wide's AO input, ssao and blur
 
   GdSsaoInputs notANumber{.depth = d,
                           .normals = n,

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "engine/passes/ao_input.hpp"
 #include "tests/gpu/passes_ssao/ssao_scenes.hpp"
 #include "tests/gpu/passes_ssao/ssao_test_harness.hpp"
 
@@ -197,9 +198,13 @@ TEST(SsaoSettingsCheck, BadSettingsAndInputsAreClearErrors) {
   auto depth = gpu::Texture2D::create("d", {8, 8, gpu::TextureFormat::depth32f});
   auto normals = gpu::Texture2D::create("n", {8, 8, gpu::TextureFormat::rg16f});
   ASSERT_TRUE(depth && normals);
-  const passes::SsaoInputs inputs{graph.importTexture("depth", *depth),
-                                  graph.importTexture("normals", *normals),
-                                  rayCast(facingWallScene(1), {8, 8}).projection};
+  const glm::mat4 projection = rayCast(facingWallScene(1), {8, 8}).projection;
+  const graph::Texture depthHandle = graph.importTexture("depth", *depth);
+  const graph::Texture normalHandle = graph.importTexture("normals", *normals);
+  auto aoInput =
+      passes::addAoInputPass(graph, harness.shaders(), {depthHandle, normalHandle, projection});
+  ASSERT_TRUE(aoInput) << aoInput.error().message;
+  const passes::SsaoInputs inputs{*aoInput, projection};
   auto errorOf = [&](passes::SsaoSettings s, passes::SsaoInputs in) {
     auto r = passes::addSsaoPass(graph, harness.shaders(), in, s);
     return r ? std::string() : r.error().message;
@@ -218,30 +223,44 @@ TEST(SsaoSettingsCheck, BadSettingsAndInputsAreClearErrors) {
   s = {};
   s.biasM = -1;
   EXPECT_NE(errorOf(s, inputs).find("bias"), std::string::npos);
+  s = {};
+  s.budget = foveation::uniformSampleBudget(8);
+  s.budget->minSamples = 9;
+  EXPECT_NE(errorOf(s, inputs).find("sample budget [9, 8]"), std::string::npos);
   passes::SsaoInputs conventional = inputs;
   conventional.projection[2][2] = -1.0f;
   EXPECT_NE(errorOf({}, conventional).find("reversed-Z"), std::string::npos);
-  EXPECT_NE(errorOf({}, {}).find("needs depth"), std::string::npos);
+  EXPECT_NE(errorOf({}, {}).find("needs the decoded AO input"), std::string::npos);
+  auto badInput = passes::addAoInputPass(graph, harness.shaders(), {});
+  ASSERT_FALSE(badInput);
+  EXPECT_NE(badInput.error().message.find("needs depth and normal"), std::string::npos);
   auto blur = passes::addBilateralBlurPass(
-      graph, harness.shaders(), {inputs.depth, inputs.depth, inputs.normals, inputs.projection},
+      graph, harness.shaders(), {depthHandle, depthHandle, normalHandle, projection},
       {0.0f, 30.0f});
   ASSERT_FALSE(blur);
   EXPECT_NE(blur.error().message.find("depth threshold"), std::string::npos);
 }
 
-TEST(SsaoSettingsCheck, ExtraDefinesSelectTheProgramVariant) {
+// Full-frame and gaze-dependent SSAO must be one compiled program, so the
+// fovea's equality with full-frame SSAO cannot depend on a driver compiling
+// two variants alike. A budget whose every pixel gets 12 samples gives what
+// the uniform count 12 gives, exactly.
+TEST(SsaoSettingsCheck, UniformAndBudgetedCountsRunOneProgram) {
   SsaoHarness harness;
-  passes::SsaoSettings s;
-  s.extraDefines = {{"FOVEA_TEST_VARIANT", "1"}};
-  int calls = 0;
-  s.setExtraUniforms = [&](const gpu::Program&) { ++calls; };
-  const SyntheticGBuffer g = rayCast(facingWallScene(2), {16, 16});
-  harness.run(g, s);
-  EXPECT_EQ(calls, 1);
-  bool found = false;
+  const SyntheticGBuffer g = rayCast(concaveEdgeScene(), {48, 32});
+  passes::SsaoSettings uniform;
+  uniform.sampleCount = 12;
+  passes::SsaoSettings budgeted;
+  budgeted.budget = foveation::uniformSampleBudget(12);
+  budgeted.sampleCount = 32;  // ignored when a budget is given
+  const AoImages a = harness.run(g, uniform);
+  const AoImages b = harness.run(g, budgeted);
+  ASSERT_EQ(a.raw.size(), b.raw.size());
+  EXPECT_EQ(a.raw, b.raw);
+  int ssaoPrograms = 0;
   for (const std::string& key : harness.shaders().compiledVariants())
-    found |= key.find("ssao.frag|FOVEA_TEST_VARIANT=1") != std::string::npos;
-  EXPECT_TRUE(found);
+    ssaoPrograms += key.find("ssao.frag") != std::string::npos;
+  EXPECT_EQ(ssaoPrograms, 1);
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "tests/gpu/passes_ssao/ssao_test_harness.hpp"
 
+#include "engine/passes/ao_input.hpp"
+
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -34,8 +36,13 @@ AoImages SsaoHarness::run(const SyntheticGBuffer& g, const passes::SsaoSettings&
   if (rawOverride) {
     rawHandle = graph.importTexture("raw ao", *raw);
   } else {
-    auto ssao =
-        passes::addSsaoPass(graph, shaders_, {depthHandle, normalHandle, g.projection}, settings);
+    auto aoInput =
+        passes::addAoInputPass(graph, shaders_, {depthHandle, normalHandle, g.projection});
+    if (!aoInput) {
+      ADD_FAILURE() << aoInput.error().message;
+      return {};
+    }
+    auto ssao = passes::addSsaoPass(graph, shaders_, {*aoInput, g.projection}, settings);
     if (!ssao) {
       ADD_FAILURE() << ssao.error().message;
       return {};
