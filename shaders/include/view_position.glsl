@@ -18,13 +18,17 @@ float viewZFromDepth(float depth, mat4 projection) {
   return -projection[3][2] / min(depth, 1.0);
 }
 
+// The view position on the eye ray through `pixel`'s centre at view z `z`.
 // `pixel` is the integer pixel index (gl_FragCoord.xy rounded down, y from the bottom).
-vec3 viewPositionFromDepth(ivec2 pixel, vec2 size, float depth, mat4 projection) {
-  float z = viewZFromDepth(depth, projection);
+vec3 viewPositionFromViewZ(ivec2 pixel, vec2 size, float z, mat4 projection) {
   vec2 ndc = (vec2(pixel) + 0.5) / size * 2.0 - 1.0;
   vec2 xy = -z * (ndc + vec2(projection[2][0], projection[2][1])) /
             vec2(projection[0][0], projection[1][1]);
   return vec3(xy, z);
+}
+
+vec3 viewPositionFromDepth(ivec2 pixel, vec2 size, float depth, mat4 projection) {
+  return viewPositionFromViewZ(pixel, size, viewZFromDepth(depth, projection), projection);
 }
 
 #endif  // FOVEA_VIEW_POSITION_GLSL
