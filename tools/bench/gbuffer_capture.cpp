@@ -42,9 +42,12 @@ core::Result<CapturedGBuffer> captureGBuffer(LoadedScene& loaded, const ViewSetu
   out.size = setup.size;
   out.depth = frame.outputTexture(gbuffer->depth).readFloats();
   const auto encoded = frame.outputTexture(gbuffer->normals).readFloats();
+  out.encodedNormals.resize(out.depth.size());
   out.normals.resize(out.depth.size());
-  for (std::size_t i = 0; i < out.normals.size(); ++i)
-    out.normals[i] = reference::octahedralDecode({encoded[2 * i], encoded[2 * i + 1]});
+  for (std::size_t i = 0; i < out.normals.size(); ++i) {
+    out.encodedNormals[i] = {encoded[2 * i], encoded[2 * i + 1]};
+    out.normals[i] = reference::octahedralDecode(out.encodedNormals[i]);
+  }
   return out;
 }
 

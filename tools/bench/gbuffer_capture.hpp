@@ -26,7 +26,8 @@ ViewSetup makeViewSetup(const ChosenCamera& camera, glm::ivec2 size);
 struct CapturedGBuffer {
   glm::ivec2 size{0};
   std::vector<float> depth;
-  std::vector<glm::vec3> normals;
+  std::vector<glm::vec2> encodedNormals;  // octahedral, as the RG16F target holds them
+  std::vector<glm::vec3> normals;         // decoded from encodedNormals
   reference::GBufferView view() const { return {size, depth, normals}; }
 };
 
