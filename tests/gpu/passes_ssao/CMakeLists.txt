@@ -5,7 +5,7 @@ fovea_add_gtest(ssao_gpu_tests LABEL gpu SOURCES
   ssao_analytic_test.cpp
   bilateral_blur_test.cpp)
 
-# The compute blur against the CPU reference on the cathedral and the dragon
+# The blur against the CPU reference on the cathedral and the dragon
 # box, captured as the bench captures them (tools/bench), and on small images.
 fovea_add_gtest(blur_reference_gpu_tests LABEL gpu SOURCES
   bilateral_blur_reference_test.cpp

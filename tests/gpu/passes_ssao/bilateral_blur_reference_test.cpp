@@ -4,7 +4,7 @@
 // cathedral and dragon-box G-buffers as the bench captures them, and on
 // small synthetic images that end inside a work group (1 × 1, 3 × 5, …),
 // with sky pixels and borders where neighbours outside the image are
-// skipped. Within 1/255 everywhere; the rest is R16F rounding of the output.
+// skipped (a scene asset that is not built is a failure). Within 1/255 everywhere; the rest is R16F rounding of the output.
 #include <cstdio>
 #include <filesystem>
 #include <random>
@@ -53,7 +53,7 @@ TEST_P(BlurOnScene, MatchesTheReferenceBlur) {
   const SceneCase& c = GetParam();
   const std::filesystem::path build = FOVEA_BINARY_DIR;
   if (!std::filesystem::exists(build / "assets" / c.glb))
-    GTEST_SKIP() << "assets/" << c.glb << " is not built (the dragon needs tools/setup.sh)";
+    FAIL() << "assets/" << c.glb << " is not built (the dragon needs tools/setup.sh)";
   scene::LoadedScene loaded;
   auto ok = scene::loadScene(std::filesystem::path(FOVEA_SOURCE_DIR) / "assets/scenes" / c.file,
                              build, loaded);
