@@ -1,8 +1,10 @@
 #include "engine/gpu/timer.hpp"
 
 #include <cassert>
+#include <map>
 
 #include "engine/core/clock.hpp"
+#include "engine/core/median.hpp"
 #include "engine/core/result.hpp"
 #include "engine/gpu/debug.hpp"
 
@@ -82,7 +84,7 @@ void PassTimer::endPass() {
 
 void PassTimer::endFrame() {
   if (mode_ == TimingMode::fenced) {
-    latest_ = recording_;
+    publish(recording_);
     return;
   }
   ring_[frame_ % ringSize].pending = true;
@@ -107,7 +109,58 @@ void PassTimer::collect(QueryFrame& slot, bool wait) {
     timings.passes.push_back({slot.names[i], static_cast<double>(nanoseconds) * 1e-6});
   }
   slot.pending = false;
+  publish(std::move(timings));
+}
+
+void PassTimer::publish(FrameTimings timings) {
+  finished_.push_back(timings);
+  if (finished_.size() > finishedKept) finished_.pop_front();
   if (timings.frame >= latest_.frame) latest_ = std::move(timings);
+}
+
+std::vector<FrameTimings> PassTimer::takeFinished() {
+  std::vector<FrameTimings> taken(finished_.begin(), finished_.end());
+  finished_.clear();
+  return taken;
+}
+
+void PassTimer::finish() {
+  if (mode_ == TimingMode::fenced) return;
+  // Oldest first, so that frames are published in order.
+  for (std::uint64_t age = ringSize - 1;; --age) {
+    if (frame_ >= age) {
+      QueryFrame& slot = ring_[(frame_ - age) % ringSize];
+      if (slot.pending) collect(slot, /*wait=*/true);
+    }
+    if (age == 0) break;
+  }
+}
+
+std::string describeTimedFrames(const std::vector<std::uint64_t>& frames, std::uint64_t warmup) {
+  if (frames.empty()) return "no frame timed";
+  const std::string after = core::concat(" (after ", warmup, " warm-up)");
+  if (frames.size() == 1) return core::concat("frame ", frames[0], after);
+  bool consecutive = true;
+  for (std::size_t i = 1; i < frames.size(); ++i) consecutive &= frames[i] == frames[i - 1] + 1;
+  if (consecutive)
+    return core::concat("median of frames ", frames.front(), "–", frames.back(), after);
+  std::string list;
+  for (std::size_t i = 0; i < frames.size(); ++i) list += core::concat(i ? ", " : "", frames[i]);
+  return core::concat("median of frames ", list, after);
+}
+
+FrameTimings medianTimings(const std::vector<FrameTimings>& frames) {
+  FrameTimings result;
+  if (frames.empty()) return result;
+  result.mode = frames.back().mode;
+  result.frame = frames.back().frame;
+  for (const PassTiming& pass : frames.front().passes) {
+    std::vector<double> values;
+    for (const FrameTimings& f : frames)
+      if (auto ms = f.passMs(pass.name)) values.push_back(*ms);
+    result.passes.push_back({pass.name, core::median(std::move(values))});
+  }
+  return result;
 }
 
 }  // namespace fovea::gpu

@@ -10,6 +10,7 @@
 // Every reported figure carries the mode that produced it.
 #include <array>
 #include <cstdint>
+#include <deque>
 #include <optional>
 #include <string>
 #include <vector>
@@ -51,9 +52,17 @@ class PassTimer {
   void endFrame();
   // The most recent frame whose times are complete (empty until one is).
   const FrameTimings& latest() const { return latest_; }
+  // Every frame completed since the last call, oldest first (latest() alone
+  // skips frames when two complete at once). At most `finishedKept` are
+  // kept for a caller that never takes them.
+  std::vector<FrameTimings> takeFinished();
+  // Waits for the frames still in flight (GPU queries) and completes them,
+  // so that a run's last frames are timed too; fenced mode has none.
+  void finish();
 
  private:
   static constexpr int ringSize = 3;
+  static constexpr std::size_t finishedKept = 64;
   struct QueryFrame {
     std::uint64_t frame = 0;
     std::vector<std::string> names;
@@ -61,6 +70,7 @@ class PassTimer {
     bool pending = false;
   };
   void collect(QueryFrame& slot, bool wait);
+  void publish(FrameTimings timings);
 
   TimingMode mode_;
   std::uint64_t frame_ = 0;
@@ -68,6 +78,17 @@ class PassTimer {
   FrameTimings recording_;  // fenced mode: the frame being measured
   double passStartSec_ = 0.0;
   FrameTimings latest_;
+  std::deque<FrameTimings> finished_;
 };
+
+// Which frames a figure comes from, 1 being the first frame an executor ran:
+// "frame 3 (after 2 warm-up)", "median of frames 3–7 (after 2 warm-up)",
+// "median of frames 3, 5, 6 (after 2 warm-up)"; "no frame timed" for none.
+std::string describeTimedFrames(const std::vector<std::uint64_t>& frames, std::uint64_t warmup);
+
+// Per pass, the median of its times over `frames` (passes in the first
+// frame's order; a pass missing from a frame is left out of that median);
+// `frame` is the last one's.
+FrameTimings medianTimings(const std::vector<FrameTimings>& frames);
 
 }  // namespace fovea::gpu

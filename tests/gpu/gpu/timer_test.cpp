@@ -72,5 +72,64 @@ TEST(PassTimer, QueryModeDeliversFramesLaterWithoutStalling) {
   EXPECT_GE(t.passes[0].milliseconds, 0.0);
 }
 
+// finish() waits for the frames in flight, and takeFinished() hands over
+// every completed frame once, in order: none is skipped, as latest() alone
+// would skip frames that complete together.
+TEST(PassTimer, QueryModeFinishHandsOverEveryFrameOnce) {
+  auto target = Texture2D::create("timed", {64, 64, TextureFormat::rgba8});
+  ASSERT_TRUE(target);
+  PassTimer timer(TimingMode::gpuQueries);
+  std::vector<std::uint64_t> frames;
+  for (int frame = 0; frame < 5; ++frame) {
+    timer.beginFrame();
+    timer.beginPass("clear");
+    work(*target);
+    timer.endPass();
+    timer.endFrame();
+    for (const auto& t : timer.takeFinished()) frames.push_back(t.frame);
+  }
+  timer.finish();
+  for (const auto& t : timer.takeFinished()) frames.push_back(t.frame);
+  EXPECT_EQ(frames, (std::vector<std::uint64_t>{1, 2, 3, 4, 5}));
+  EXPECT_EQ(timer.latest().frame, 5u);
+  EXPECT_TRUE(timer.takeFinished().empty());
+}
+
+TEST(PassTimer, FencedModeHandsOverEachFrameAsItEnds) {
+  PassTimer timer(TimingMode::fenced);
+  for (int frame = 0; frame < 3; ++frame) {
+    timer.beginFrame();
+    timer.beginPass("p");
+    timer.endPass();
+    timer.endFrame();
+  }
+  timer.finish();
+  const auto taken = timer.takeFinished();
+  ASSERT_EQ(taken.size(), 3u);
+  EXPECT_EQ(taken.front().frame, 1u);
+  EXPECT_EQ(taken.back().frame, 3u);
+}
+
+TEST(TimedFrames, NameTheFramesAndTheWarmup) {
+  EXPECT_EQ(describeTimedFrames({}, 2), "no frame timed");
+  EXPECT_EQ(describeTimedFrames({3}, 2), "frame 3 (after 2 warm-up)");
+  EXPECT_EQ(describeTimedFrames({3, 4, 5, 6, 7}, 2), "median of frames 3\u20137 (after 2 warm-up)");
+  EXPECT_EQ(describeTimedFrames({3, 5, 6}, 2), "median of frames 3, 5, 6 (after 2 warm-up)");
+}
+
+TEST(TimedFrames, MedianPerPass) {
+  const auto frame = [](std::uint64_t n, double a, double b) {
+    return FrameTimings{TimingMode::fenced, n, {{"a", a}, {"b", b}}};
+  };
+  const FrameTimings m =
+      medianTimings({frame(3, 1.0, 10.0), frame(4, 5.0, 30.0), frame(5, 2.0, 20.0)});
+  EXPECT_EQ(m.frame, 5u);
+  ASSERT_EQ(m.passes.size(), 2u);
+  EXPECT_EQ(m.passes[0].name, "a");
+  EXPECT_DOUBLE_EQ(m.passes[0].milliseconds, 2.0);
+  EXPECT_DOUBLE_EQ(m.passes[1].milliseconds, 20.0);
+  EXPECT_TRUE(medianTimings({}).passes.empty());
+}
+
 }  // namespace
 }  // namespace fovea::gpu
