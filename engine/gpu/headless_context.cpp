@@ -1,5 +1,6 @@
 #include "engine/gpu/headless_context.hpp"
 
+#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -28,29 +29,99 @@ struct DisplayChoice {
   std::string platform;
 };
 
-// Surfaceless Mesa first (what CI has), then each EGL device.
+DisplayChoice openSurfaceless(const char* clientExtensions, std::string& tried) {
+  if (!hasExtension(clientExtensions, "EGL_MESA_platform_surfaceless")) {
+    tried += " surfaceless(not offered)";
+    return {};
+  }
+  EGLDisplay display =
+      eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+  if (display != EGL_NO_DISPLAY && eglInitialize(display, nullptr, nullptr))
+    return {display, "EGL surfaceless (Mesa)"};
+  tried += " surfaceless(failed)";
+  return {};
+}
+
+struct Device {
+  EGLDeviceEXT handle = nullptr;
+  int index = 0;
+  bool software = false;  // Mesa's llvmpipe device
+  std::string name;       // "EGL device 1 of 2 (/dev/dri/renderD128; EGL_NV_device_cuda)"
+};
+
+// eglQueryDevicesEXT's devices, each with what it says of itself.
+std::vector<Device> listDevices(const char* clientExtensions) {
+  std::vector<Device> devices;
+  if (!hasExtension(clientExtensions, "EGL_EXT_platform_device") ||
+      !hasExtension(clientExtensions, "EGL_EXT_device_enumeration"))
+    return devices;
+  EGLDeviceEXT handles[16];
+  EGLint count = 0;
+  if (!eglQueryDevicesEXT(16, handles, &count)) return devices;
+  const bool canQuery = hasExtension(clientExtensions, "EGL_EXT_device_query");
+  for (EGLint i = 0; i < count; ++i) {
+    Device device{handles[i], static_cast<int>(i), false, ""};
+    std::string details;
+    if (canQuery) {
+      const char* extensions = eglQueryDeviceStringEXT(handles[i], EGL_EXTENSIONS);
+      device.software = hasExtension(extensions, "EGL_MESA_device_software");
+      if (hasExtension(extensions, "EGL_EXT_device_drm"))
+        if (const char* file = eglQueryDeviceStringEXT(handles[i], EGL_DRM_DEVICE_FILE_EXT))
+          details = file;
+      for (const char* which : {"EGL_NV_device_cuda", "EGL_MESA_device_software"})
+        if (hasExtension(extensions, which))
+          details += (details.empty() ? "" : "; ") + std::string(which);
+    }
+    device.name =
+        core::concat("EGL device ", i, " of ", count, details.empty() ? "" : " (" + details + ")");
+    devices.push_back(std::move(device));
+  }
+  return devices;
+}
+
+DisplayChoice openDevice(const Device& device, std::string& tried) {
+  EGLDisplay display = eglGetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT, device.handle, nullptr);
+  if (display != EGL_NO_DISPLAY && eglInitialize(display, nullptr, nullptr))
+    return {display, device.name};
+  tried += core::concat(" device", device.index, "(failed)");
+  return {};
+}
+
+// FOVEA_EGL_DEVICE=N: device N only. FOVEA_EGL_PLATFORM=device: the EGL
+// devices only, hardware first; =surfaceless: Mesa's surfaceless platform
+// only. Otherwise a hardware EGL device (an NVIDIA GPU through glvnd, a Mesa
+// DRM device) first, then surfaceless Mesa (what CI has: llvmpipe), then a
+// software device.
 DisplayChoice openDisplay(std::string& tried) {
   const char* clientExtensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
-  if (hasExtension(clientExtensions, "EGL_MESA_platform_surfaceless")) {
-    EGLDisplay display =
-        eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
-    if (display != EGL_NO_DISPLAY && eglInitialize(display, nullptr, nullptr))
-      return {display, "EGL surfaceless (Mesa)"};
-    tried += " surfaceless(failed)";
+  const std::vector<Device> devices = listDevices(clientExtensions);
+  if (const char* wanted = std::getenv("FOVEA_EGL_DEVICE"); wanted && *wanted) {
+    for (const Device& device : devices)
+      if (std::to_string(device.index) == wanted) return openDevice(device, tried);
+    tried += core::concat(" FOVEA_EGL_DEVICE=", wanted, "(no such device: ", devices.size(),
+                          " EGL devices)");
+    return {};
   }
-  if (hasExtension(clientExtensions, "EGL_EXT_platform_device") &&
-      hasExtension(clientExtensions, "EGL_EXT_device_enumeration")) {
-    EGLDeviceEXT devices[16];
-    EGLint count = 0;
-    if (eglQueryDevicesEXT(16, devices, &count)) {
-      for (EGLint i = 0; i < count; ++i) {
-        EGLDisplay display = eglGetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr);
-        if (display != EGL_NO_DISPLAY && eglInitialize(display, nullptr, nullptr))
-          return {display, core::concat("EGL device ", i)};
-      }
-    }
-    tried += " device(failed)";
+  const char* platformText = std::getenv("FOVEA_EGL_PLATFORM");
+  const std::string platform = platformText ? platformText : "";
+  if (!platform.empty() && platform != "device" && platform != "surfaceless") {
+    tried += " FOVEA_EGL_PLATFORM=" + platform + "(expected device or surfaceless)";
+    return {};
   }
+  if (platform != "surfaceless")
+    for (const Device& device : devices)
+      if (!device.software)
+        if (auto chosen = openDevice(device, tried); chosen.display != EGL_NO_DISPLAY)
+          return chosen;
+  if (platform != "device")
+    if (auto chosen = openSurfaceless(clientExtensions, tried); chosen.display != EGL_NO_DISPLAY)
+      return chosen;
+  if (platform != "surfaceless")
+    for (const Device& device : devices)
+      if (device.software)
+        if (auto chosen = openDevice(device, tried); chosen.display != EGL_NO_DISPLAY)
+          return chosen;
+  if (devices.empty() && platform != "surfaceless") tried += " device(none listed)";
   return {};
 }
 
@@ -111,7 +182,10 @@ core::Result<std::unique_ptr<Context>> createHeadlessContext(const HeadlessOptio
     return giveUp("EGL_KHR_surfaceless_context is missing");
   if (!eglBindAPI(EGL_OPENGL_API)) return giveUp("desktop OpenGL is not offered (eglBindAPI)");
 
-  const EGLint configAttributes[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+  // No surface is ever made, so any surface type will do (the device
+  // platform has no window configs, eglChooseConfig's default).
+  const EGLint configAttributes[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE,
+                                     EGL_DONT_CARE, EGL_NONE};
   EGLConfig config = nullptr;
   EGLint configCount = 0;
   const bool noConfig = hasExtension(displayExtensions, "EGL_KHR_no_config_context");
