@@ -47,9 +47,14 @@ core::Result<void> renderDemoFrame(const Options& o) {
   if (auto written = image::writeImage(o.out, picture); !written) return written;
 
   std::printf("%s", frame.dump().c_str());
-  for (const auto& pass : executor.timings().passes)
-    std::printf("pass %-12s %8.2f ms\n", pass.name.c_str(), pass.milliseconds);
-  std::printf("timing mode: %s\n", gpu::timingModeName(executor.timings().mode));
+  executor.timer().finish();  // GPU queries: wait for the one frame's results
+  // The only frame, so its times include compiling the shaders on first use.
+  const gpu::FrameTimings& timings = executor.timings();
+  const std::string which =
+      gpu::describeTimedFrames({timings.frame}, 0) + ", shader compilation included";
+  for (const auto& pass : timings.passes)
+    std::printf("pass %-12s %8.2f ms  %s\n", pass.name.c_str(), pass.milliseconds, which.c_str());
+  std::printf("timing mode: %s\n", gpu::timingModeName(timings.mode));
   if (o.graphFile) {
     if (auto written = core::writeFileAtomic(*o.graphFile, frame.dumpGraphviz()); !written)
       return written;

@@ -2,14 +2,18 @@
 //  [--gaze X,Y] [--display paper|W_CM,H_CM,D_CM] [--scale S] [--nmin N] [--nmax N]
 //  [--view final|ao|ao-raw|normals|depth|albedo|roi|samples] [--show-gaze]
 //  [--samples N] [--ao-all-terms]
-//  [--exposure E] [--eye X,Y,Z --look-at X,Y,Z] [--fov DEG] [--frames N]
+//  [--exposure E] [--eye X,Y,Z --look-at X,Y,Z] [--fov DEG] [--warmup N] [--frames N]
 //  [--build-dir DIR] [--graph F.dot]`:
-// renders one frame of a scene headless through the render graph (G-buffer,
-// SSAO + blur, lighting, composite), writes it, and prints the graph and the
-// per-pass times with their timing mode. --scene takes a scene description
+// renders a scene headless through the render graph (G-buffer, SSAO + blur,
+// lighting, composite): --warmup frames (shader compilation happens on the
+// first draw, so the first frame's times are not the pass's), then --frames
+// timed ones; writes the last, and prints the graph and the per-pass times
+// (one frame's, or the median of the timed frames'), each naming its frames
+// and the timing mode. --scene takes a scene description
 // (.json) or a bare .gltf/.glb (then a default light and, without --eye, a
 // camera framing the scene's bounds).
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -20,6 +24,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "engine/core/file.hpp"
+#include "engine/core/median.hpp"
 #include "engine/ecs/world.hpp"
 #include "engine/foveation/display_geometry.hpp"
 #include "engine/gpu/debug.hpp"
@@ -57,7 +62,7 @@ struct Options {
   std::optional<int> samples, nmax, nmin;
   std::optional<double> scale, exposure;
   bool showGaze = false, aoAllTerms = false;
-  int frames = 1;
+  int warmup = 2, frames = 1;
   std::optional<std::string> display;
   std::optional<glm::dvec2> gaze;
   CameraChoice camera;
@@ -92,7 +97,8 @@ core::Result<void> render(const Options& o) {
   const bool showGaze = o.showGaze;
   if (o.exposure) settings.composite.exposure = static_cast<float>(*o.exposure);
   settings.lighting.aoOnAllTerms = o.aoAllTerms;
-  const int frames = o.frames;
+  const int warmup = o.warmup;
+  const int frames = o.warmup + o.frames;
   const fs::path buildDir = fs::absolute(o.buildDir);
   const auto& graphFile = o.graphFile;
 
@@ -140,6 +146,12 @@ core::Result<void> render(const Options& o) {
   graph::Executor executor((*context)->info());
   std::unique_ptr<graph::RenderGraph> frame;
   passes::DeferredFrameOutputs outputs;
+  // The executor numbers its frames from 1: frames 1..warmup are not timed.
+  std::vector<gpu::FrameTimings> timed;
+  const auto keepTimed = [&] {
+    for (auto& t : executor.timer().takeFinished())
+      if (t.frame > static_cast<std::uint64_t>(warmup)) timed.push_back(std::move(t));
+  };
   for (int i = 0; i < frames; ++i) {
     frame = std::make_unique<graph::RenderGraph>(renderSize);
     auto added = passes::addDeferredFrame(*frame, shaders, {lists->draws, viewMatrix, projection},
@@ -166,7 +178,10 @@ core::Result<void> render(const Options& o) {
     frame->markOutput(outputs.display);
     if (auto compiled = frame->compile(executor.limits()); !compiled) return compiled;
     if (auto executed = frame->execute(executor); !executed) return executed;
+    keepTimed();
   }
+  executor.timer().finish();  // GPU queries: the last frames' results
+  keepTimed();
 
   const gpu::Texture2D& display = frame->outputTexture(outputs.display);
   const image::Image8 picture{display.width(), display.height(), 4,
@@ -190,15 +205,21 @@ core::Result<void> render(const Options& o) {
   std::printf("%s", frame->dump().c_str());
   for (const auto& variant : shaders.compiledVariants())
     std::printf("compiled: %s\n", variant.c_str());
-  const gpu::FrameTimings& timings = executor.timings();
-  if (timings.passes.empty()) {
-    std::printf("timing mode: %s (no frame finished yet: try --frames 4)\n",
-                gpu::timingModeName(timings.mode));
+  std::printf("timing mode: %s; %d warm-up frame(s) rendered and not timed\n",
+              gpu::timingModeName(executor.timer().mode()), warmup);
+  if (timed.empty()) {
+    std::printf("no frame timed\n");
   } else {
-    for (const auto& pass : timings.passes)
-      std::printf("pass %-14s %9.2f ms\n", pass.name.c_str(), pass.milliseconds);
-    std::printf("total %-13s %9.2f ms (frame %llu, timing mode: %s)\n", "", timings.totalMs(),
-                static_cast<unsigned long long>(timings.frame), gpu::timingModeName(timings.mode));
+    std::vector<std::uint64_t> numbers;
+    std::vector<double> totals;
+    for (const auto& t : timed) {
+      numbers.push_back(t.frame);
+      totals.push_back(t.totalMs());
+    }
+    const std::string which = gpu::describeTimedFrames(numbers, static_cast<std::uint64_t>(warmup));
+    for (const auto& pass : gpu::medianTimings(timed).passes)
+      std::printf("pass %-14s %9.2f ms  %s\n", pass.name.c_str(), pass.milliseconds, which.c_str());
+    std::printf("total %-13s %9.2f ms  %s\n", "", core::median(totals), which.c_str());
   }
   if (graphFile) {
     if (auto written = core::writeFileAtomic(*graphFile, frame->dumpGraphviz()); !written)
@@ -247,8 +268,10 @@ cli::Run declareRender(CLI::App& app) {
   app.add_flag("--ao-all-terms", o->aoAllTerms, "AO darkens direct light too, not only ambient");
   cli::addPositiveNumber(app, "--exposure", o->exposure, 1e6, "the tone mapper's exposure", "E")
       ->default_str(cli::defaultText(defaults.composite.exposure));
+  cli::addWholeNumber(app, "--warmup", o->warmup, 0, 1000,
+                      "frames rendered first and not timed (shaders compile on the first)");
   cli::addWholeNumber(app, "--frames", o->frames, 1, 1000,
-                      "frames rendered; GPU timer results arrive frames later");
+                      "frames timed after the warm-up; with more than one, the median");
   app.add_option("--graph", o->graphFile, "also write the render graph as Graphviz")
       ->type_name("F.dot");
   addCameraOptions(app, o->camera);

@@ -23,3 +23,13 @@ add_test(NAME cli_demo_frame_writes_png
          COMMAND ${fovea} demo-frame --size 96x54 --out ${CMAKE_CURRENT_BINARY_DIR}/demo.png)
 set_tests_properties(cli_demo_frame_writes_png PROPERTIES LABELS gpu TIMEOUT 60
                      PASS_REGULAR_EXPRESSION "wrote .*demo.png \\(96x54\\)")
+
+# `fovea render` times frames after its warm-up, and every printed time names
+# the frames it is from (check_render_timing.sh builds the expected text from
+# the --warmup and --frames it passes).
+add_test(NAME cli_render_times_name_their_frames
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/gpu/bench/expect.sh 0 "^render times name their frames$"
+                 ${CMAKE_CURRENT_SOURCE_DIR}/check_render_timing.sh ${fovea}
+                 ${PROJECT_SOURCE_DIR}/assets/scenes/cathedral.json ${CMAKE_BINARY_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/render_timing)
+set_tests_properties(cli_render_times_name_their_frames PROPERTIES LABELS gpu TIMEOUT 120)
