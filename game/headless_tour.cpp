@@ -25,12 +25,13 @@ core::Result<void> runHeadlessTour(const WalkOptions& options) {
 
   std::vector<TourRow> rows;
   std::vector<std::size_t> rowOfExecutedFrame[2];  // [mode] executor frame − 1 → row
-  auto collectTimings = [&](int slot, const graph::Executor& executor) {
-    const gpu::FrameTimings& timings = executor.timings();
-    if (timings.passes.empty() || timings.frame == 0) return;
-    const std::size_t index = static_cast<std::size_t>(timings.frame - 1);
-    if (index < rowOfExecutedFrame[slot].size())
-      rows[rowOfExecutedFrame[slot][index]].timings = timings;
+  auto collectTimings = [&](int slot, graph::Executor& executor) {
+    for (auto& timings : executor.timer().takeFinished()) {
+      if (timings.passes.empty() || timings.frame == 0) continue;
+      const std::size_t index = static_cast<std::size_t>(timings.frame - 1);
+      if (index < rowOfExecutedFrame[slot].size())
+        rows[rowOfExecutedFrame[slot][index]].timings = std::move(timings);
+    }
   };
 
   int written = 0;
@@ -65,6 +66,12 @@ core::Result<void> runHeadlessTour(const WalkOptions& options) {
       }
     }
   }
+
+  // GPU queries: the last frames' results are still in flight.
+  fullExecutor.timer().finish();
+  collectTimings(0, fullExecutor);
+  gazeExecutor.timer().finish();
+  collectTimings(1, gazeExecutor);
 
   const fs::path csv = options.out / "frames.csv";
   if (auto ok = core::writeFileAtomic(csv, tourCsv(rows)); !ok) return ok;

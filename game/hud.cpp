@@ -62,6 +62,8 @@ void Hud::draw(HudModel& m) {
                      std::max(33.0f, *std::max_element(frameMs_.begin(), frameMs_.end())),
                      ImVec2(260, 50));
     if (m.timings && ImGui::CollapsingHeader("GPU passes", ImGuiTreeNodeFlags_DefaultOpen)) {
+      ImGui::Text("frame %llu (the latest timed)",
+                  static_cast<unsigned long long>(m.timings->frame));
       for (const auto& pass : m.timings->passes)
         ImGui::Text("%-12s %7.2f ms", pass.name.c_str(), pass.milliseconds);
       ImGui::Text("total        %7.2f ms (%s)", m.timings->totalMs(),

@@ -59,6 +59,7 @@ TourSummary summariseTour(const std::vector<TourRow>& rows) {
   summary.meanSamplesGaze = gazeRows ? samplesSum / gazeRows : 0.0;
   std::vector<double> aoFull, aoGaze, frameFull, frameGaze;
   for (const auto& [frame, g] : gaze) {
+    if (frame < kTourWarmupFrames) continue;
     const auto f = full.find(frame);
     if (f == full.end()) continue;
     const auto aoG = aoPassMs(*g->timings), aoF = aoPassMs(*f->second->timings);
@@ -67,6 +68,8 @@ TourSummary summariseTour(const std::vector<TourRow>& rows) {
     aoFull.push_back(*aoF);
     frameGaze.push_back(g->timings->totalMs());
     frameFull.push_back(f->second->timings->totalMs());
+    if (summary.firstTimedFrame < 0) summary.firstTimedFrame = frame;
+    summary.lastTimedFrame = frame;
   }
   summary.timedPairs = static_cast<int>(aoGaze.size());
   summary.aoMsFull = core::median(aoFull);
@@ -77,16 +80,29 @@ TourSummary summariseTour(const std::vector<TourRow>& rows) {
 }
 
 std::string describeSummary(const TourSummary& s, const std::string& header) {
+  // frames.csv numbers the path's frames from 0; the medians are of frames
+  // first..last (those with both modes timed) after the warm-up.
+  const std::string which =
+      s.timedPairs == 0 ? std::string("no frame timed")
+      : s.timedPairs == 1
+          ? "frame " + std::to_string(s.firstTimedFrame)
+          : "median of frames " + std::to_string(s.firstTimedFrame) + "–" +
+                std::to_string(s.lastTimedFrame) +
+                (s.lastTimedFrame - s.firstTimedFrame + 1 == s.timedPairs
+                     ? std::string()
+                     : " (" + std::to_string(s.timedPairs) + " of them timed in both modes)");
   char text[1024];
   std::snprintf(text, sizeof text,
                 "%s\n"
-                "timed frame pairs: %d (timing mode: %s; medians)\n"
+                "timed frame pairs: %d; times: %s of frames.csv, after %d warm-up frame(s) "
+                "not timed (timing mode: %s)\n"
                 "AO pass:  full %.3f ms, gaze %.3f ms, ratio gaze/full %.3f\n"
                 "frame:    full %.3f ms, gaze %.3f ms, ratio gaze/full %.3f\n"
                 "samples per pixel: full %.2f, gaze %.2f (mean)\n",
-                header.c_str(), s.timedPairs, s.timingMode.empty() ? "-" : s.timingMode.c_str(),
-                s.aoMsFull, s.aoMsGaze, s.aoRatio(), s.frameMsFull, s.frameMsGaze, s.frameRatio(),
-                s.samplesFull, s.meanSamplesGaze);
+                header.c_str(), s.timedPairs, which.c_str(), kTourWarmupFrames,
+                s.timingMode.empty() ? "-" : s.timingMode.c_str(), s.aoMsFull, s.aoMsGaze,
+                s.aoRatio(), s.frameMsFull, s.frameMsGaze, s.frameRatio(), s.samplesFull,
+                s.meanSamplesGaze);
   return text;
 }
 

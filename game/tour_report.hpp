@@ -31,17 +31,23 @@ std::optional<double> aoPassMs(const gpu::FrameTimings& timings);
 // (passes: name=ms;name=ms...; timing columns empty where a frame was not timed).
 std::string tourCsv(const std::vector<TourRow>& rows);
 
+// Path frames before this one (frame 0, where the shaders compile on first
+// use) are left out of the summary's medians.
+inline constexpr int kTourWarmupFrames = 1;
+
 struct TourSummary {
-  int timedPairs = 0;                           // frames with both modes timed
-  double aoMsFull = 0.0, aoMsGaze = 0.0;        // medians
-  double frameMsFull = 0.0, frameMsGaze = 0.0;  // medians
+  int timedPairs = 0;                             // frames with both modes timed
+  int firstTimedFrame = -1, lastTimedFrame = -1;  // path frames (frames.csv's column)
+  double aoMsFull = 0.0, aoMsGaze = 0.0;          // medians
+  double frameMsFull = 0.0, frameMsGaze = 0.0;    // medians
   double meanSamplesGaze = 0.0, samplesFull = 0.0;
   std::string timingMode;
   double aoRatio() const { return aoMsFull > 0.0 ? aoMsGaze / aoMsFull : 0.0; }
   double frameRatio() const { return frameMsFull > 0.0 ? frameMsGaze / frameMsFull : 0.0; }
 };
 
-// Medians over the frames where both modes have times, so the ratios compare like with like.
+// Medians over the frames after the warm-up where both modes have times, so
+// the ratios compare like with like.
 TourSummary summariseTour(const std::vector<TourRow>& rows);
 std::string describeSummary(const TourSummary& summary, const std::string& header);
 

@@ -33,12 +33,28 @@ core::Result<bool> Measurement::renderVariants(LoadedScene& loaded, const ViewSe
       // Rotate the order each frame so no variant always runs first.
       Variant& v = variants[(k + static_cast<std::size_t>(f)) % variants.size()];
       if (v.path) v.settings.gaze = (*v.path)[static_cast<std::size_t>(f)];
-      auto ran = renderFrame(setup, *lists, v, f == total - 1, f >= o_.warmup);
+      auto ran = renderFrame(setup, *lists, v, f == total - 1 && !o_.timingOnly, f >= o_.warmup);
       if (!ran) return std::unexpected(ran.error());
       bar.update(static_cast<double>(f * variants.size() + k + 1));
     }
   bar.finish();
+  // GPU queries: the last frames' results are still in flight.
+  for (Variant& v : variants) {
+    v.executor->timer().finish();
+    recordTimings(v);
+  }
   return true;
+}
+
+void Measurement::recordTimings(Variant& v) const {
+  // Each variant's executor runs only its frames: 1..warmup are the warm-up.
+  for (auto& t : v.executor->timer().takeFinished()) {
+    if (t.frame <= static_cast<std::uint64_t>(o_.warmup) || t.passes.empty()) continue;
+    v.ssaoMs.push_back(t.passMs("ssao").value_or(0.0));
+    v.blurMs.push_back(t.passMs("ao blur").value_or(0.0));
+    v.frameMs.push_back(t.totalMs());
+    v.timed.push_back(std::move(t));
+  }
 }
 
 core::Result<void> Measurement::renderFrame(const ViewSetup& setup, const render::FrameLists& lists,
@@ -59,18 +75,12 @@ core::Result<void> Measurement::renderFrame(const ViewSetup& setup, const render
   if (auto ok = frame.execute(*v.executor); !ok) return ok;
   const double cpuMs = processCpuMs() - cpuBefore;
   if (record) v.frameCpuMs.push_back(cpuMs);
-  const gpu::FrameTimings& t = v.executor->timings();
-  if (record && !t.passes.empty() && t.frame != v.lastFrame) {
-    v.lastFrame = t.frame;
-    v.ssaoMs.push_back(t.passMs("ssao").value_or(0.0));
-    v.blurMs.push_back(t.passMs("ao blur").value_or(0.0));
-    v.frameMs.push_back(t.totalMs());
-  }
+  recordTimings(v);
   if (readBack) {
     v.ao = frame.outputTexture(outputs->ao).readFloats(gpu::RowOrder::topFirst);
     v.aoRaw = frame.outputTexture(outputs->aoRaw).readFloats(gpu::RowOrder::topFirst);
-    v.budget = outputs->budget;
   }
+  v.budget = outputs->budget;
   return {};
 }
 

@@ -1,7 +1,9 @@
 #pragma once
 // The frame loop of one view: every variant's frames rendered interleaved
 // (warm-up first, the order rotated each frame), each frame's passes timed
-// by its variant's executor and the whole frame by the process's CPU clock;
+// by its variant's executor (warm-up frames never enter the times; GPU query
+// results still in flight at the end are waited for) and the whole frame by
+// the process's CPU clock;
 // the last frame's AO and sample budget are read back into the variant.
 #include <vector>
 
@@ -30,6 +32,8 @@ class Measurement {
  private:
   core::Result<void> renderFrame(const ViewSetup& setup, const render::FrameLists& lists,
                                  Variant& v, bool readBack, bool record);
+  // Moves the variant's finished frames after the warm-up into its times.
+  void recordTimings(Variant& v) const;
 
   const Options& o_;
   gpu::ShaderLibrary& shaders_;

@@ -22,6 +22,9 @@ struct Options {
   fs::path out = "out/bench";
   fs::path buildDir;
   bool plots = true;
+  // Only the methods' times (bench_timing.hpp): no references, metrics,
+  // JND or images.
+  bool timingOnly = false;
   std::string command;
 };
 

@@ -111,6 +111,13 @@ void Report::appendRows(const std::string& sceneName, std::size_t cameraIndex, g
     row.frameCpuMs = core::median(v.frameCpuMs);
     row.frameCpuRatio = row.frameCpuMs > 0.0 ? fullCpu / row.frameCpuMs : 0.0;
     row.frames = static_cast<int>(v.frameMs.size());
+    const auto timedFrames = v.timedFrames();
+    if (!timedFrames.empty()) {
+      row.firstTimedFrame = static_cast<int>(timedFrames.front());
+      row.lastTimedFrame = static_cast<int>(timedFrames.back());
+    }
+    row.timedFrames =
+        gpu::describeTimedFrames(timedFrames, static_cast<std::uint64_t>(meta_.warmup));
     row.timingMode = meta_.timingMode;
     // Inside its white spot GD-SSAO with Nmax = n takes full-n's samples.
     const Variant* sameSamples = v.gaze < 0 ? full32 : fullFrameMethod(methods, v.samples);
@@ -138,6 +145,8 @@ void Report::appendRows(const std::string& sceneName, std::size_t cameraIndex, g
   };
   const BenchRow p = find("gaze-s1");
   const BenchRow f = find("full-32");
+  std::printf("  %s: times are the %s, timing mode: %s\n", gaze.name.c_str(), f.timedFrames.c_str(),
+              meta_.timingMode.c_str());
   std::printf(
       "  %s: full-32 AO %.2f ms, frame %.2f ms; GD-SSAO s=1: mean N %.2f, AO ratio %.2f, frame "
       "ratio %.2f, frame CPU ratio %.2f; RMSE vs full-32 %.4f (white spot %.2g, raw %.2g), vs "

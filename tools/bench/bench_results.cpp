@@ -66,7 +66,7 @@ std::string csv(const std::vector<BenchRow>& rows) {
   for (std::size_t b = 0; b < reference::kJndEccentricityBands; ++b)
     out << ",ssao512_jnd_band_" << bandName(b) << "_p99,ssao512_jnd_band_" << bandName(b)
         << "_above1";
-  out << '\n';
+  out << ",first_timed_frame,last_timed_frame\n";
   for (const auto& r : rows) {
     out << r.scene << ',' << r.camera << ',' << r.width << ',' << r.height << ',' << r.gaze << ','
         << number(r.gazeX) << ',' << number(r.gazeY) << ',' << r.method << ',' << r.label() << ','
@@ -90,7 +90,7 @@ std::string csv(const std::vector<BenchRow>& rows) {
     out << ',' << number(ao.p99) << ',' << number(ao.shareAbove1) << ',' << number(ao.pooled);
     for (const auto& band : r.jnd.lit[kSsao512].byEccentricity)
       out << ',' << number(band.p99) << ',' << number(band.shareAbove1);
-    out << '\n';
+    out << ',' << r.firstTimedFrame << ',' << r.lastTimedFrame << '\n';
   }
   return out.str();
 }
@@ -124,6 +124,8 @@ nlohmann::json json(const std::vector<BenchRow>& rows, const BenchMeta& meta) {
                        {"ao_ratio", r.aoRatio},
                        {"frame_ratio", r.frameRatio},
                        {"frames", r.frames},
+                       {"first_timed_frame", r.firstTimedFrame},
+                       {"last_timed_frame", r.lastTimedFrame},
                        {"timing", r.timingMode}};
     row["whitespot_raw_rmse_vs_full32"] = jsonNumber(r.whiteSpotRawRmse);
     row["frame_cpu_ms"] = r.frameCpuMs;
@@ -167,7 +169,8 @@ std::string report(const std::vector<BenchRow>& rows, const BenchMeta& meta) {
   out << "# fovea bench report\n\n"
       << "- context: " << meta.context << "\n- timing: " << meta.timingMode << " (median of "
       << meta.frames << " frames after " << meta.warmup
-      << " warm-up frames, all methods interleaved in one process)\n"
+      << " warm-up frames, all methods interleaved in one process; each table names the "
+         "frames its times are from, 1 being a method's first warm-up frame)\n"
       << "- ground truth: ray-traced AO, " << meta.rays << " rays per pixel (Embree)\n"
       << "- command: `" << meta.command << "`\n";
   if (!meta.complete) out << "- **interrupted**: only the finished configurations are here\n";
@@ -191,7 +194,7 @@ std::string report(const std::vector<BenchRow>& rows, const BenchMeta& meta) {
     groups[key.str()].push_back(&r);
   }
   for (const auto& key : order) {
-    out << "\n## " << key << "\n\n"
+    out << "\n## " << key << "\n\ntimes: " << groups[key].front()->timedFrames << "\n\n"
         << "| method | mean N | AO ms | frame ms | AO ratio | frame ratio | frame CPU ratio | "
            "paper | "
            "err vs full32 | white spot vs full32 (raw / blurred) | visible vs full32 | err vs "

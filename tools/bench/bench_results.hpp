@@ -58,6 +58,10 @@ struct BenchRow {
   // software rasteriser, the work, which the machine's load does not distort.
   double frameCpuMs = 0.0, frameCpuRatio = 0.0;
   int frames = 0;
+  // The timed frames' numbers (1 = the method's first warm-up frame): the
+  // times above are their medians.
+  int firstTimedFrame = 0, lastTimedFrame = 0;
+  std::string timedFrames;  // "median of frames 3–7 (after 2 warm-up)"
   std::string timingMode;
   // RMSE against full-32 inside the white spot before the blur (exactly 0:
   // the same samples); after the blur, neighbours from outside leak in.

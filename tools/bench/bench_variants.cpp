@@ -13,6 +13,12 @@ const std::vector<int> kGazeBudgets{8, 12, 16, 24};
 
 }  // namespace
 
+std::vector<std::uint64_t> Variant::timedFrames() const {
+  std::vector<std::uint64_t> frames;
+  for (const auto& t : timed) frames.push_back(t.frame);
+  return frames;
+}
+
 std::vector<Variant> makeVariants(const passes::DeferredFrameSettings& base,
                                   const std::vector<BenchGaze>& gazes,
                                   const gpu::ContextInfo& info) {

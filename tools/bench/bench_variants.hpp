@@ -35,11 +35,13 @@ struct Variant {
   // One executor per variant: with GPU queries, times arrive frames later,
   // and a shared executor would mix variants.
   std::unique_ptr<graph::Executor> executor;
+  // Each timed frame's passes (the executor's frame numbers: 1 is the first
+  // warm-up frame), and from them the AO pass, the blur and the frame.
+  std::vector<gpu::FrameTimings> timed;
   std::vector<double> ssaoMs, blurMs, frameMs;
   std::vector<double> frameCpuMs;  // process CPU time of the frame (llvmpipe's threads included)
-  std::uint64_t lastFrame = 0;
-  std::vector<float> ao;     // blurred, top row first
-  std::vector<float> aoRaw;  // before the blur: bit-identical to full-32 in the white spot
+  std::vector<float> ao;           // blurred, top row first
+  std::vector<float> aoRaw;        // before the blur: bit-identical to full-32 in the white spot
   foveation::SampleBudget budget;
   // Full-frame methods: the whole-image errors against each reference, which
   // no gaze changes, computed once per view.
@@ -49,6 +51,8 @@ struct Variant {
   std::vector<JndColumns> jnd;
 
   std::string label() const { return methodLabel(method, samples, scale); }
+  // The executor frame numbers of `timed`, in order.
+  std::vector<std::uint64_t> timedFrames() const;
   // GD-SSAO as the paper runs it (Nmax = 32, s = 1): the white spot the
   // full-frame rows' foveated errors are measured in.
   bool isPaperGaze() const { return gaze >= 0 && samples == kReferenceSamples && scale == 1.0; }

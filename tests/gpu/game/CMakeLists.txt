@@ -24,7 +24,7 @@ add_test(NAME fovea_walk_headless_tour
                  --scene ${PROJECT_SOURCE_DIR}/assets/scenes/cathedral.json
                  --build-dir ${CMAKE_BINARY_DIR})
 set_tests_properties(fovea_walk_headless_tour PROPERTIES LABELS gpu TIMEOUT 120
-  PASS_REGULAR_EXPRESSION "AO pass: +full [0-9.]+ ms, gaze [0-9.]+ ms, ratio gaze/full [0-9.]+.*wrote 6 PNG frames")
+  PASS_REGULAR_EXPRESSION "times: median of frames 1.+3 of frames.csv, after 1 warm-up frame.*AO pass: +full [0-9.]+ ms, gaze [0-9.]+ ms, ratio gaze/full [0-9.]+.*wrote 6 PNG frames")
 
 # The still-camera flicker tour (docs/game.md): 8 frames at 128x72 with full-32
 # and GD-SSAO at s = 1, 1.5, 2. Full-32 must not flicker at all, GD-SSAO's

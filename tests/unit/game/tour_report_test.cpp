@@ -17,26 +17,37 @@ gpu::FrameTimings timings(double ssao, double rest) {
 
 }  // namespace
 
-TEST(TourReport, RatiosAreMediansOverTimedPairs) {
+TEST(TourReport, RatiosAreMediansOverTimedPairsAfterTheWarmup) {
   std::vector<TourRow> rows;
-  // Frame 0: full 10 + 2, gaze 5 + 2; frame 1: full 12 + 2, gaze 6 + 2;
-  // frame 2: full 100 + 2 (an outlier), gaze 7 + 2; frame 3: gaze untimed.
-  const double full[] = {10, 12, 100}, gaze[] = {5, 6, 7};
-  for (int f = 0; f < 3; ++f) {
-    rows.push_back({f, f * 0.5, passes::AoMode::full, {1, 2}, true, 32.0, timings(full[f], 2)});
-    rows.push_back({f, f * 0.5, passes::AoMode::gaze, {1, 2}, true, 20.0, timings(gaze[f], 2)});
+  // Frame 0 (the warm-up, shaders compiling): full 500 + 90, gaze 400 + 90;
+  // frame 1: full 10 + 2, gaze 5 + 2; frame 2: full 12 + 2, gaze 6 + 2;
+  // frame 3: full 100 + 2 (an outlier), gaze 7 + 2; frame 4: gaze untimed.
+  const double full[] = {500, 10, 12, 100}, gaze[] = {400, 5, 6, 7}, rest[] = {90, 2, 2, 2};
+  for (int f = 0; f < 4; ++f) {
+    rows.push_back(
+        {f, f * 0.5, passes::AoMode::full, {1, 2}, true, 32.0, timings(full[f], rest[f])});
+    rows.push_back(
+        {f, f * 0.5, passes::AoMode::gaze, {1, 2}, true, 20.0, timings(gaze[f], rest[f])});
   }
-  rows.push_back({3, 1.5, passes::AoMode::gaze, {1, 2}, true, 18.0, std::nullopt});
+  rows.push_back({4, 2.0, passes::AoMode::gaze, {1, 2}, true, 18.0, std::nullopt});
   const TourSummary s = summariseTour(rows);
   EXPECT_EQ(s.timedPairs, 3);
+  EXPECT_EQ(s.firstTimedFrame, 1);
+  EXPECT_EQ(s.lastTimedFrame, 3);
   EXPECT_DOUBLE_EQ(s.aoMsFull, 12.0);
   EXPECT_DOUBLE_EQ(s.aoMsGaze, 6.0);
   EXPECT_DOUBLE_EQ(s.aoRatio(), 0.5);
   EXPECT_DOUBLE_EQ(s.frameMsFull, 14.0);
   EXPECT_DOUBLE_EQ(s.frameMsGaze, 8.0);
   EXPECT_DOUBLE_EQ(s.frameRatio(), 8.0 / 14.0);
-  EXPECT_DOUBLE_EQ(s.meanSamplesGaze, (20.0 * 3 + 18.0) / 4);
+  EXPECT_DOUBLE_EQ(s.meanSamplesGaze, (20.0 * 4 + 18.0) / 5);
   EXPECT_EQ(s.samplesFull, 32.0);
+  // The summary names the frames its medians are of (frames.csv's numbering).
+  EXPECT_NE(
+      describeSummary(s, "h").find(
+          "times: median of frames 1\u20133 of frames.csv, after 1 warm-up frame(s) not timed"),
+      std::string::npos)
+      << describeSummary(s, "h");
 }
 
 TEST(TourReport, CsvRowsAndEmptyTimings) {
