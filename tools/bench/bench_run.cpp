@@ -25,8 +25,9 @@ constexpr int kConvergedSamples = 512;
 
 core::Result<bool> Bench::run() {  // false: interrupted
   std::error_code error;
-  fs::create_directories(o_.out / "images", error);
-  if (error) return core::fail("--out: cannot create ", (o_.out / "images").string());
+  const fs::path folder = o_.timingOnly ? o_.out : o_.out / "images";
+  fs::create_directories(folder, error);
+  if (error) return core::fail("--out: cannot create ", folder.string());
   meta_.context = gpu::describe(context_.info());
   meta_.timingMode = gpu::timingModeName(gpu::chooseTimingMode(context_.info()));
   meta_.frames = o_.frames;
@@ -76,6 +77,7 @@ core::Result<bool> Bench::runScene(LoadedScene& loaded) {
 // References and full-frame SSAO depend on the view only: made once for all
 // gazes; GD-SSAO for every gaze is rendered interleaved with them.
 core::Result<bool> Bench::runView(LoadedScene& loaded, std::size_t cameraIndex, glm::ivec2 size) {
+  if (o_.timingOnly) return runTimingView(loaded, cameraIndex, size);
   const ChosenCamera camera = sceneCamera(loaded, cameraIndex);
   const ViewSetup setup = makeViewSetup(camera, size);
   const std::string tag = loaded.name + "_cam" + std::to_string(cameraIndex) + "_" +
@@ -171,6 +173,33 @@ core::Result<bool> Bench::runView(LoadedScene& loaded, std::size_t cameraIndex, 
       tag.c_str(), total, seconds[0], seconds[1], kConvergedSamples, seconds[2],
       variants.size() * (o_.warmup + o_.frames), seconds[3], seconds[4], seconds[5]);
   if (auto ok = writeBenchResults(o_.out, rows_, meta_); !ok)
+    std::fprintf(stderr, "fovea bench: %s\n", ok.error().message.c_str());
+  return true;
+}
+
+// --timing-only: the same variants and frame loop, then only their times.
+core::Result<bool> Bench::runTimingView(LoadedScene& loaded, std::size_t cameraIndex,
+                                        glm::ivec2 size) {
+  const ViewSetup setup = makeViewSetup(sceneCamera(loaded, cameraIndex), size);
+  passes::DeferredFrameSettings base;
+  base.ao.mode = passes::AoMode::full;
+  base.lighting.specular = loaded.specular;
+  auto display = foveation::DisplayGeometry::make(
+      loaded.display.widthCm, loaded.display.heightCm, loaded.display.distanceCm,
+      loaded.display.resolutionPx, size, "the scene's display");
+  if (!display) return std::unexpected(display.error());
+  base.display = display->withRenderSize(size);
+  const std::vector<BenchGaze> gazes = placeGazes(o_.gazes, base.display, o_.warmup + o_.frames);
+  std::vector<Variant> variants = makeVariants(base, gazes, context_.info());
+  auto rendered = measurement_.renderVariants(loaded, setup, variants);
+  if (!rendered || !*rendered) return rendered;
+  for (std::size_t g = 0; g < gazes.size(); ++g) {
+    auto rows =
+        bench::timingRows(loaded.name, cameraIndex, size, gazes[g], static_cast<int>(g), variants);
+    std::printf("%s", timingTable(rows, o_.warmup, meta_.timingMode).c_str());
+    for (auto& row : rows) timingRows_.push_back(std::move(row));
+  }
+  if (auto ok = writeTimingResults(o_.out, timingRows_, meta_); !ok)
     std::fprintf(stderr, "fovea bench: %s\n", ok.error().message.c_str());
   return true;
 }

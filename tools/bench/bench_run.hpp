@@ -2,7 +2,8 @@
 // One `fovea bench` run (docs/bench.md): for each scene, camera and
 // resolution, the G-buffer and the references (ray-traced AO, converged
 // 512-sample SSAO), then every variant's frames (bench_measurement) and
-// their rows (bench_report). The result files are rewritten after each view,
+// their rows (bench_report); with --timing-only, the frames alone and their
+// times (bench_timing). The result files are rewritten after each view,
 // so an interrupted run keeps the finished rows.
 #include <cstddef>
 #include <vector>
@@ -17,6 +18,7 @@
 #include "tools/bench/bench_options.hpp"
 #include "tools/bench/bench_report.hpp"
 #include "tools/bench/bench_results.hpp"
+#include "tools/bench/bench_timing.hpp"
 #include "tools/bench/camera_choice.hpp"
 
 namespace fovea::tools::bench {
@@ -31,18 +33,21 @@ class Bench {
   core::Result<bool> run();  // false: interrupted
 
   const std::vector<BenchRow>& rows() const { return rows_; }
+  const std::vector<TimingRow>& timingRows() const { return timingRows_; }
   BenchMeta& meta() { return meta_; }
 
  private:
   core::Result<std::vector<std::size_t>> cameraIndices(const LoadedScene& loaded) const;
   core::Result<bool> runScene(LoadedScene& loaded);
   core::Result<bool> runView(LoadedScene& loaded, std::size_t cameraIndex, glm::ivec2 size);
+  core::Result<bool> runTimingView(LoadedScene& loaded, std::size_t cameraIndex, glm::ivec2 size);
 
   Options o_;
   gpu::Context& context_;
   gpu::ShaderLibrary shaders_;
   render::GpuSceneCache gpuScene_;
   std::vector<BenchRow> rows_;
+  std::vector<TimingRow> timingRows_;
   BenchMeta meta_;
   Measurement measurement_{o_, shaders_, gpuScene_};
   Report report_{o_, meta_, rows_};

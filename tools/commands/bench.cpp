@@ -1,6 +1,6 @@
 // `fovea bench [--scene S|all] [--cameras all|0,1,..] [--res 1280x720,1920x1080]
 //  [--gaze center,corners,trace:F] [--frames N] [--warmup N] [--rays R] [--out DIR]
-//  [--no-plots] [--build-dir DIR]`:
+//  [--no-plots] [--timing-only] [--build-dir DIR]`:
 // error against run time (docs/bench.md). For each scene, camera, resolution
 // and gaze it renders the deferred frame with full-frame SSAO at n = 2 … 64
 // samples and GD-SSAO at s = 1, 1.5, 2 (and at s = 1 with Nmax = 8 … 24),
@@ -10,6 +10,8 @@
 // SSAO and ray-traced AO, as AO and in JND of the displayed frame. Writes
 // results.csv/json and report.md after every configuration (atomically), AO
 // images, and plots through tools/plot_bench.py. Ctrl-C keeps finished rows.
+// --timing-only times the same methods the same way and stops there: ms per
+// pass and the ratios to full-32, printed and in timing.csv/timing.md.
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -21,6 +23,7 @@
 #include "tools/bench/bench_options.hpp"
 #include "tools/bench/bench_results.hpp"
 #include "tools/bench/bench_run.hpp"
+#include "tools/bench/bench_timing.hpp"
 #include "tools/bench/progress.hpp"
 #include "tools/bench/scene_options.hpp"
 #include "tools/cli.hpp"
@@ -98,6 +101,14 @@ core::Result<int> runBench(const CommandLine& given, const std::string& commandL
   auto finished = run.run();
   if (!finished) return std::unexpected(finished.error());
   run.meta().complete = *finished;
+  if (options->timingOnly) {
+    if (auto ok = writeTimingResults(options->out, run.timingRows(), run.meta()); !ok)
+      return std::unexpected(ok.error());
+    std::printf("wrote %zu rows to %s (timing.csv, timing.md)%s\n", run.timingRows().size(),
+                options->out.string().c_str(),
+                *finished ? "" : " — interrupted, finished rows kept");
+    return *finished ? 0 : 130;
+  }
   if (auto ok = writeBenchResults(options->out, run.rows(), run.meta()); !ok)
     return std::unexpected(ok.error());
   std::printf("wrote %zu rows to %s (results.csv, results.json, report.md)%s\n", run.rows().size(),
@@ -129,6 +140,9 @@ cli::Run declareBench(CLI::App& app) {
                       "R");
   app.add_option("--out", o.out, "the folder for results, report and images")->type_name("DIR");
   app.add_flag("--no-plots", given->noPlots, "skip tools/plot_bench.py");
+  app.add_flag("--timing-only", o.timingOnly,
+               "only time the methods (ms per pass, ratios to full-32): no references, error "
+               "metrics, JND or images; writes timing.csv and timing.md");
   addBuildDirOption(app, o.buildDir);
   return [given](const std::string& commandLine) {
     auto code = runBench(*given, commandLine);

@@ -34,6 +34,12 @@ bench_test(bench_values_hold TIMEOUT 300 EXIT 0 PASS "^bench values hold: [0-9]+
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_values.sh ${CMAKE_CURRENT_BINARY_DIR}/values
           $<TARGET_FILE:fovea> bench --scene ${cathedral} --cameras 0 --res 320x180
           --gaze center,corners --frames 1 --warmup 0 --rays 4 --no-plots)
+# --timing-only at 320x180 (as gpu_check.sh runs it, smaller): the times and
+# ratios only, every row timed on the frames after the warm-up.
+bench_test(bench_timing_only TIMEOUT 180 EXIT 0 PASS "^timing-only output complete"
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_timing.sh ${CMAKE_CURRENT_BINARY_DIR}/timing 1 2
+          $<TARGET_FILE:fovea> bench --scene ${cathedral} --cameras 0 --res 320x180
+          --gaze center --build-dir ${CMAKE_BINARY_DIR})
 bench_test(bench_rejects_unknown_gaze TIMEOUT 60 EXIT 1
   PASS "--gaze: expected center, corners or trace:FILE"
   COMMAND $<TARGET_FILE:fovea> bench --gaze nowhere --out ${CMAKE_CURRENT_BINARY_DIR}/never)

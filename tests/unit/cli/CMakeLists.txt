@@ -20,7 +20,7 @@ cli_help(aoref ${fovea} aoref -- "Usage: fovea aoref" --scene --out --res --rays
   --threads --camera --eye --look-at --fov --build-dir)
 cli_help(bake ${fovea} bake -- "Usage: fovea bake" input --out --target-triangles --up --scale)
 cli_help(bench ${fovea} bench -- "Usage: fovea bench" --scene --cameras --res --gaze --frames
-  --warmup --rays --out --no-plots --build-dir)
+  --warmup --rays --out --no-plots --timing-only --build-dir)
 cli_help(box ${fovea} box -- "Usage: fovea box" --out --width --height --depth)
 cli_help(cathedral ${fovea} cathedral -- "Usage: fovea cathedral" --out --seed --detail)
 cli_help(demo_frame ${fovea} demo-frame -- "Usage: fovea demo-frame" --out --size --exposure
@@ -33,7 +33,7 @@ cli_help(gaze ${fovea} gaze -- "Usage: fovea gaze" --device --seconds --width --
   --rate --record --one-euro)
 cli_help(render ${fovea} render -- "Usage: fovea render" --scene --out --res --width --height --ao
   --gaze --display --scale --nmin --nmax --view --show-gaze --samples --ao-all-terms --exposure
-  --frames --graph --camera --eye --look-at --fov --build-dir)
+  --warmup --frames --graph --camera --eye --look-at --fov --build-dir)
 cli_help(shaders ${fovea} shaders -- "Usage: fovea shaders" --list --emit --root --map-log
   --sources)
 cli_help(version ${fovea} version -- "Usage: fovea version")

@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# check_bench_timing.sh OUT WARMUP FRAMES FOVEA bench ...: runs
+# `fovea bench --timing-only --warmup WARMUP --frames FRAMES` and checks what
+# it promises: timing.csv and timing.md and nothing of a full run (no
+# results.csv, no images); one row per method (15) with a median for every
+# pass the frame runs and the three ratios, full-32's being exactly 1; every
+# row timed on frames WARMUP+1..WARMUP+FRAMES, never a warm-up frame; and the
+# printed table headed by those frames. The expected frames come from the
+# options given here. Times themselves are not checked: they vary.
+set -u
+out=$1 warmup=$2 frames=$3
+shift 3
+rm -rf "$out"
+output=$("$@" --timing-only --warmup "$warmup" --frames "$frames" --out "$out" 2>&1)
+rc=$?
+echo "$output"
+[ "$rc" -eq 0 ] || { echo "FAIL: exit $rc"; exit 1; }
+for f in timing.csv timing.md; do test -s "$out/$f" || { echo "FAIL: missing $out/$f"; exit 1; }; done
+for f in results.csv results.json report.md images; do
+  test -e "$out/$f" && { echo "FAIL: --timing-only wrote $out/$f"; exit 1; }
+done
+first=$((warmup + 1)) last=$((warmup + frames))
+en=$(printf '\xe2\x80\x93')
+if [ "$frames" -eq 1 ]; then want="frame $first (after $warmup warm-up)"
+else want="median of frames $first$en$last (after $warmup warm-up)"; fi
+grep -q "^cathedral, camera 0, .*: ms per pass, $want; timing mode: " <<<"$output" ||
+  { echo "FAIL: the printed table is not headed by \"$want\""; exit 1; }
+grep -q "^## .*: $want\$" "$out/timing.md" || { echo "FAIL: timing.md does not name \"$want\""; exit 1; }
+/usr/bin/python3 - "$out/timing.csv" "$warmup" "$frames" <<'PY' || exit 1
+import csv, sys
+path, warmup, frames = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
+rows = list(csv.DictReader(open(path)))
+fail = []
+if len(rows) != 15:
+    fail.append(f"{len(rows)} rows, expected 15 methods")
+passes = ["gbuffer_ms", "ssao_ms", "ao_blur_ms", "lighting_ms", "composite_ms"]
+for r in rows:
+    m = r["method"]
+    for p in passes + ["ao_chain_ms", "frame_ms", "ssao_ratio", "ao_chain_ratio", "frame_ratio"]:
+        if p not in r or r[p] == "" or not float(r[p]) > 0:
+            fail.append(f"{m}: {p} = {r.get(p)!r}, expected a positive number")
+    if (int(r["frames"]), int(r["first_timed_frame"]), int(r["last_timed_frame"]), int(r["warmup"])) != \
+            (frames, warmup + 1, warmup + frames, warmup):
+        fail.append(f"{m}: timed {r['frames']} frames {r['first_timed_frame']}..{r['last_timed_frame']}"
+                    f" after {r['warmup']} warm-up, expected {frames} frames {warmup + 1}..{warmup + frames}")
+full = [r for r in rows if r["method"] == "full-32"]
+if len(full) != 1:
+    fail.append("no full-32 row")
+else:
+    for k in ["ssao_ratio", "ao_chain_ratio", "frame_ratio"]:
+        if float(full[0][k]) != 1.0:
+            fail.append(f"full-32: {k} = {full[0][k]}, expected exactly 1")
+    chain = float(full[0]["ssao_ms"]) + float(full[0]["ao_blur_ms"])
+    if abs(chain - float(full[0]["ao_chain_ms"])) > 1e-5:
+        fail.append(f"full-32: ao_chain_ms {full[0]['ao_chain_ms']} is not ssao + blur = {chain}")
+for f in fail:
+    print("FAIL:", f)
+sys.exit(1 if fail else 0)
+PY
+echo "timing-only output complete"
