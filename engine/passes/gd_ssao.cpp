@@ -22,6 +22,13 @@ std::optional<AoMode> parseAoMode(std::string_view name) {
   return std::nullopt;
 }
 
+std::optional<double> aoChainMs(const gpu::FrameTimings& timings) {
+  std::optional<double> sum;
+  for (const char* pass : {"ao input", "ssao", "ao blur"})
+    if (auto ms = timings.passMs(pass)) sum = sum.value_or(0.0) + *ms;
+  return sum;
+}
+
 core::Result<GdSsaoOutputs> addGdSsaoPass(graph::RenderGraph& graph, gpu::ShaderLibrary& shaders,
                                           const GdSsaoInputs& inputs,
                                           const GdSsaoSettings& settings) {

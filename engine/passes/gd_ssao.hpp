@@ -18,6 +18,7 @@
 #include "engine/foveation/fovea_gaze.hpp"
 #include "engine/foveation/gd_csf.hpp"
 #include "engine/foveation/sample_budget.hpp"
+#include "engine/gpu/timer.hpp"
 #include "engine/passes/bilateral_blur.hpp"
 #include "engine/passes/ssao.hpp"
 
@@ -56,6 +57,10 @@ struct GdSsaoOutputs {
   AoMode effectiveMode = AoMode::off;  // after the gaze's full-quality fallback
   foveation::SampleBudget budget;      // gaze mode: what the frame used
 };
+
+// The AO chain's time in a frame: the passes addGdSsaoPass adds (the AO
+// input, SSAO and the blur), summed; none when the frame ran none of them.
+std::optional<double> aoChainMs(const gpu::FrameTimings& timings);
 
 core::Result<GdSsaoOutputs> addGdSsaoPass(graph::RenderGraph& graph, gpu::ShaderLibrary& shaders,
                                           const GdSsaoInputs& inputs,

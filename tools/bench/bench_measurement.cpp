@@ -1,5 +1,7 @@
 #include "tools/bench/bench_measurement.hpp"
 
+#include "engine/passes/gd_ssao.hpp"
+
 #include <time.h>
 
 #include "engine/gpu/readback.hpp"
@@ -52,6 +54,7 @@ void Measurement::recordTimings(Variant& v) const {
     if (t.frame <= static_cast<std::uint64_t>(o_.warmup) || t.passes.empty()) continue;
     v.ssaoMs.push_back(t.passMs("ssao").value_or(0.0));
     v.blurMs.push_back(t.passMs("ao blur").value_or(0.0));
+    v.aoChainMs.push_back(passes::aoChainMs(t).value_or(0.0));
     v.frameMs.push_back(t.totalMs());
     v.timed.push_back(std::move(t));
   }

@@ -75,7 +75,7 @@ void Report::appendRows(const std::string& sceneName, std::size_t cameraIndex, g
     lowPassed[i] = field.lowPass(image::GrayView{size.x, size.y, *images[i]});
   });
 
-  const double fullAo = core::median(full32->ssaoMs) + core::median(full32->blurMs);
+  const double fullAo = core::median(full32->aoChainMs);
   const double fullFrame = core::median(full32->frameMs);
   const double fullCpu = core::median(full32->frameCpuMs);
   std::vector<BenchRow> rows(methods.size());
@@ -103,8 +103,8 @@ void Report::appendRows(const std::string& sceneName, std::size_t cameraIndex, g
       row.meanSamples = v.samples;
     }
     row.ssaoMs = core::median(v.ssaoMs);
+    row.aoMs = core::median(v.aoChainMs);
     row.blurMs = core::median(v.blurMs);
-    row.aoMs = row.ssaoMs + row.blurMs;
     row.frameMs = core::median(v.frameMs);
     row.aoRatio = row.aoMs > 0.0 ? fullAo / row.aoMs : 0.0;
     row.frameRatio = row.frameMs > 0.0 ? fullFrame / row.frameMs : 0.0;

@@ -95,7 +95,7 @@ std::string markdown(const std::vector<TimingRow>& rows, const BenchMeta& meta) 
   if (!meta.complete) out << "- **interrupted**: only the finished configurations are here\n";
   out << "\nMilliseconds per pass are medians over the frames named in each heading (frame 1 is "
          "a method's first warm-up frame). Ratios are full-32's median divided by the method's "
-         "(> 1: faster); the AO chain is the SSAO pass plus the blur.\n";
+         "(> 1: faster); the AO chain is the AO input, the SSAO pass and the blur.\n";
   const auto names = passNames(rows);
   std::map<std::string, std::vector<const TimingRow*>> groups;
   std::vector<std::string> order;
@@ -143,7 +143,7 @@ std::vector<TimingRow> timingRows(const std::string& sceneName, std::size_t came
         v.gaze >= 0 ? foveation::meanSampleCount(v.budget, size.x, size.y) : v.samples;
     row.passes = gpu::medianTimings(v.timed);
     row.ssaoMs = core::median(v.ssaoMs);
-    row.aoChainMs = row.ssaoMs + core::median(v.blurMs);
+    row.aoChainMs = core::median(v.aoChainMs);
     row.frameMs = core::median(v.frameMs);
     row.frames = v.timedFrames();
     rows.push_back(std::move(row));

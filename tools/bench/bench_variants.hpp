@@ -38,7 +38,9 @@ struct Variant {
   // Each timed frame's passes (the executor's frame numbers: 1 is the first
   // warm-up frame), and from them the AO pass, the blur and the frame.
   std::vector<gpu::FrameTimings> timed;
-  std::vector<double> ssaoMs, blurMs, frameMs;
+  // Per timed frame: the SSAO pass, the blur, the AO chain (passes::aoChainMs:
+  // AO input + SSAO + blur) and the whole frame.
+  std::vector<double> ssaoMs, blurMs, aoChainMs, frameMs;
   std::vector<double> frameCpuMs;  // process CPU time of the frame (llvmpipe's threads included)
   std::vector<float> ao;           // blurred, top row first
   std::vector<float> aoRaw;        // before the blur: bit-identical to full-32 in the white spot

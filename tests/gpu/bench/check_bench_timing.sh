@@ -33,7 +33,7 @@ rows = list(csv.DictReader(open(path)))
 fail = []
 if len(rows) != 15:
     fail.append(f"{len(rows)} rows, expected 15 methods")
-passes = ["gbuffer_ms", "ssao_ms", "ao_blur_ms", "lighting_ms", "composite_ms"]
+passes = ["gbuffer_ms", "ao_input_ms", "ssao_ms", "ao_blur_ms", "lighting_ms", "composite_ms"]
 for r in rows:
     m = r["method"]
     for p in passes + ["ao_chain_ms", "frame_ms", "ssao_ratio", "ao_chain_ratio", "frame_ratio"]:
@@ -50,9 +50,10 @@ else:
     for k in ["ssao_ratio", "ao_chain_ratio", "frame_ratio"]:
         if float(full[0][k]) != 1.0:
             fail.append(f"full-32: {k} = {full[0][k]}, expected exactly 1")
-    chain = float(full[0]["ssao_ms"]) + float(full[0]["ao_blur_ms"])
+    # Two timed frames: a median is their mean, so the chain's median is the sum of its passes'.
+    chain = float(full[0]["ao_input_ms"]) + float(full[0]["ssao_ms"]) + float(full[0]["ao_blur_ms"])
     if abs(chain - float(full[0]["ao_chain_ms"])) > 1e-5:
-        fail.append(f"full-32: ao_chain_ms {full[0]['ao_chain_ms']} is not ssao + blur = {chain}")
+        fail.append(f"full-32: ao_chain_ms {full[0]['ao_chain_ms']} is not AO input + ssao + blur = {chain}")
 for f in fail:
     print("FAIL:", f)
 sys.exit(1 if fail else 0)
