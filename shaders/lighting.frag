@@ -1,6 +1,8 @@
 // Deferred Blinn-Phong lighting; the model is written out in
 // engine/passes/lighting.hpp and its CPU twin is engine/reference/lighting.cpp.
-// Variants: AO, AO_ALL_TERMS, POINT_LIGHTS, SPECULAR; MAX_DIRECTIONAL_LIGHTS.
+// Variants: AO, AO_ALL_TERMS, POINT_LIGHTS, TILED_LIGHTS (with POINT_LIGHTS:
+// each pixel shades with its tile's list from light_culling.comp),
+// SPECULAR; MAX_DIRECTIONAL_LIGHTS.
 #version 450 core
 
 #include "common.glsl"
@@ -29,13 +31,13 @@ uniform vec3 directionalDirection[MAX_DIRECTIONAL_LIGHTS];
 uniform vec3 directionalRadiance[MAX_DIRECTIONAL_LIGHTS];
 
 #ifdef POINT_LIGHTS
-struct PointLight {
-  vec4 positionRange;          // view-space position, range (0: unlimited)
-  vec4 radianceCosInner;       // colour × intensity, spot inner cone cosine
-  vec4 spotDirectionCosOuter;  // spot direction (view), outer cosine (< −1: point light)
-};
-layout(std430, binding = 0) readonly buffer PointLights { PointLight pointLights[]; };
-uniform int pointLightCount;
+#include "point_lights.glsl"
+#ifdef TILED_LIGHTS
+layout(binding = 5) uniform usampler2D tileLightCounts;  // lights listed, or tileLightsOverflow
+layout(std430, binding = 1) readonly buffer TileLights { uint tileLights[]; };
+uniform uint tileCapacity;
+uniform int tileSizePx;
+#endif
 #endif
 
 layout(location = 0) out vec4 outColor;
@@ -126,7 +128,19 @@ void main() {
   for (int i = 0; i < directionalCount; ++i)
     direct += directionalRadiance[i] * phong(s, -directionalDirection[i]);
 #ifdef POINT_LIGHTS
+#ifdef TILED_LIGHTS
+  // The tile's lights in ascending order: the unculled sum less terms that are exactly 0.
+  ivec2 tile = pixel / tileSizePx;
+  uint listed = texelFetch(tileLightCounts, tile, 0).r;
+  if (listed == tileLightsOverflow) {
+    for (int i = 0; i < pointLightCount; ++i) direct += pointLight(s, pointLights[i]);
+  } else {
+    uint first = uint(tile.y * textureSize(tileLightCounts, 0).x + tile.x) * tileCapacity;
+    for (uint k = 0u; k < listed; ++k) direct += pointLight(s, pointLights[tileLights[first + k]]);
+  }
+#else
   for (int i = 0; i < pointLightCount; ++i) direct += pointLight(s, pointLights[i]);
+#endif
 #endif
 
   vec3 color = ambient * s.albedo * ao;

@@ -11,4 +11,5 @@ target_sources(fovea_engine PRIVATE
   composite.cpp
   deferred_frame.cpp
   gbuffer.cpp
+  light_culling.cpp
   lighting.cpp)

@@ -11,20 +11,15 @@
 namespace fovea::passes {
 namespace {
 
-// std430 layout of `PointLight` in shaders/lighting.frag.
-struct GpuPointLight {
-  glm::vec4 positionRange;
-  glm::vec4 radianceCosInner;
-  glm::vec4 spotDirectionCosOuter;
-};
-static_assert(sizeof(GpuPointLight) == 48);
-
-constexpr GLuint pointLightBinding = 0;
+constexpr GLuint pointLightBinding = 0;  // point_lights.glsl
+constexpr GLuint tileListBinding = 1;    // lighting.frag's TileLights
 
 struct LightingState {
   const gpu::Program* program = nullptr;
-  std::unique_ptr<gpu::Buffer> pointLights;
-  int pointLightCount = 0;
+  PointLightBuffer pointLights;
+  std::shared_ptr<TileLightLists> tileLists;
+  int tileCapacity = 0;
+  int tileSizePx = 0;
   std::vector<render::DirectionalLight> directional;
   glm::mat4 projection{1.0f};
   LightingSettings settings;
@@ -38,20 +33,24 @@ gpu::ShaderProgramDesc lightingProgram(const LightingVariant& variant) {
   if (variant.ao && variant.aoOnAllTerms) desc.defines.push_back({"AO_ALL_TERMS", ""});
   if (variant.pointLights) desc.defines.push_back({"POINT_LIGHTS", ""});
   if (variant.specular) desc.defines.push_back({"SPECULAR", ""});
+  if (variant.pointLights && variant.tiledLights) desc.defines.push_back({"TILED_LIGHTS", ""});
   desc.defines.push_back({"MAX_DIRECTIONAL_LIGHTS", std::to_string(maxDirectionalLights)});
   return desc;
 }
 
 std::vector<gpu::ShaderProgramDesc> lightingShaderPrograms() {
   std::vector<gpu::ShaderProgramDesc> programs;
-  for (int bits = 0; bits < 16; ++bits) {
+  for (int bits = 0; bits < 32; ++bits) {
     const LightingVariant variant{.ao = (bits & 1) != 0,
                                   .aoOnAllTerms = (bits & 2) != 0,
                                   .pointLights = (bits & 4) != 0,
-                                  .specular = (bits & 8) != 0};
+                                  .specular = (bits & 8) != 0,
+                                  .tiledLights = (bits & 16) != 0};
     if (variant.aoOnAllTerms && !variant.ao) continue;  // the same program as without
+    if (variant.tiledLights && !variant.pointLights) continue;
     programs.push_back(lightingProgram(variant));
   }
+  for (auto& culling : lightCullingShaderPrograms()) programs.push_back(std::move(culling));
   return programs;
 }
 
@@ -65,7 +64,8 @@ core::Result<LightingOutputs> addLightingPass(graph::RenderGraph& graph,
   const LightingVariant variant{.ao = inputs.ao.valid(),
                                 .aoOnAllTerms = settings.aoOnAllTerms,
                                 .pointLights = !inputs.lights.points.empty(),
-                                .specular = settings.specular};
+                                .specular = settings.specular,
+                                .tiledLights = settings.lightCulling == LightCulling::tiled};
   auto program = shaders.program(lightingProgram(variant));
   if (!program) return std::unexpected(program.error());
 
@@ -74,20 +74,24 @@ core::Result<LightingOutputs> addLightingPass(graph::RenderGraph& graph,
   state->directional = inputs.lights.directional;
   state->projection = inputs.projection;
   state->settings = settings;
-  if (!inputs.lights.points.empty()) {
-    std::vector<GpuPointLight> packed;
-    packed.reserve(inputs.lights.points.size());
-    for (const render::PointLight& light : inputs.lights.points)
-      packed.push_back({glm::vec4(light.positionView, std::max(light.rangeM, 0.0f)),
-                        glm::vec4(light.radiance, light.cosInner),
-                        glm::vec4(light.spotDirectionView, light.cosOuter)});
-    state->pointLights = std::make_unique<gpu::Buffer>(
-        gpu::Buffer::fromSpan("point lights", std::span<const GpuPointLight>(packed)));
-    state->pointLightCount = static_cast<int>(packed.size());
+  LightTiles tiles;
+  if (variant.pointLights) {
+    state->pointLights = uploadPointLights(inputs.lights.points);
+    if (variant.tiledLights) {
+      auto culled = addLightCullingPass(
+          graph, shaders,
+          {.depth = inputs.depth, .projection = inputs.projection, .lights = state->pointLights},
+          settings.culling);
+      if (!culled) return std::unexpected(culled.error());
+      tiles = *culled;
+      state->tileLists = tiles.lists;
+      state->tileCapacity = tiles.capacity;
+      state->tileSizePx = tiles.tileSizePx;
+    }
   }
 
   struct Data {
-    graph::Texture depth, normals, albedo, specular, ao, lit;
+    graph::Texture depth, normals, albedo, specular, ao, tileCounts, lit;
   };
   const auto& data = graph.addPass<Data>(
       "lighting",
@@ -100,6 +104,9 @@ core::Result<LightingOutputs> addLightingPass(graph::RenderGraph& graph,
         // Without the specular term the specular target is not read at all.
         if (settings.specular) d.specular = b.read(inputs.specular, {.outputSize = true});
         if (inputs.ao.valid()) d.ao = b.read(inputs.ao, {.outputSize = true});
+        // Reading the counts is what keeps the cull pass alive (and culls it with this one).
+        if (tiles.counts.valid())
+          d.tileCounts = b.read(tiles.counts, {.format = gpu::TextureFormat::r32ui});
         d.lit =
             b.write(b.create("lit", graph::TextureDesc::sameAsOutput(gpu::TextureFormat::rgba16f)));
       },
@@ -112,8 +119,16 @@ core::Result<LightingOutputs> addLightingPass(graph::RenderGraph& graph,
         glBindTextureUnit(2, r.texture(d.albedo).id());
         if (d.specular.valid()) glBindTextureUnit(3, r.texture(d.specular).id());
         if (d.ao.valid()) glBindTextureUnit(4, r.texture(d.ao).id());
-        if (state->pointLights)
-          glBindBufferBase(GL_SHADER_STORAGE_BUFFER, pointLightBinding, state->pointLights->id());
+        if (state->pointLights.buffer)
+          glBindBufferBase(GL_SHADER_STORAGE_BUFFER, pointLightBinding,
+                           state->pointLights.buffer->id());
+        if (d.tileCounts.valid()) {
+          glBindTextureUnit(5, r.texture(d.tileCounts).id());
+          glBindBufferBase(GL_SHADER_STORAGE_BUFFER, tileListBinding,
+                           state->tileLists->indices->id());
+          shader.set("tileCapacity", static_cast<unsigned>(state->tileCapacity));
+          shader.set("tileSizePx", state->tileSizePx);
+        }
 
         const glm::mat4& p = state->projection;
         // View position from depth (engine convention: depth = near / −z):
@@ -125,7 +140,7 @@ core::Result<LightingOutputs> addLightingPass(graph::RenderGraph& graph,
         shader.set("ambient", state->settings.ambient);
         shader.set("skyColor", state->settings.skyColor);
         shader.set("minLightDistance", state->settings.minLightDistanceM);
-        shader.set("pointLightCount", state->pointLightCount);
+        shader.set("pointLightCount", state->pointLights.count);
         shader.set("directionalCount", static_cast<int>(state->directional.size()));
         for (std::size_t i = 0; i < state->directional.size(); ++i) {
           shader.set(core::concat("directionalDirection[", i, "]"),
@@ -134,8 +149,9 @@ core::Result<LightingOutputs> addLightingPass(graph::RenderGraph& graph,
         }
         r.drawFullscreenTriangle();
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, pointLightBinding, 0);
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, tileListBinding, 0);
       });
-  return LightingOutputs{data.lit};
+  return LightingOutputs{.lit = data.lit, .tiles = tiles};
 }
 
 }  // namespace fovea::passes

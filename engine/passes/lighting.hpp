@@ -17,9 +17,21 @@
 // whole Phong image; `aoOnAllTerms` gives that look for viewing. AO is
 // applied here and nowhere else (composite does not touch it).
 //
+// Point and spot lights: by default the pass adds the tiled light-culling
+// compute pass before itself (light_culling.hpp) and each pixel loops over
+// its 16 × 16 tile's list only: the same sum as over every light, less
+// terms that are exactly 0 (the window is 0 beyond the range; lights of
+// range 0 are in every list). A tile whose list overflowed is shaded with
+// every light. `lightCulling = none` loops over every light at every pixel:
+// kept for scenes with a handful of lights, where the cull dispatch costs
+// more than it saves, and as the baseline the bench measures against
+// (tools/bench/lighting_cost). Both loops call the one pointLight() of
+// shaders/lighting.frag.
+//
 // Variants: AO (an ao texture is read: with AO off the lighting pass does
 // not read it, so the graph culls the SSAO and blur passes), AO_ALL_TERMS,
-// POINT_LIGHTS (the SSBO loop; left out when the scene has none), SPECULAR.
+// POINT_LIGHTS (the SSBO loop; left out when the scene has none, and with it
+// the cull pass), TILED_LIGHTS (the tile lists), SPECULAR.
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -27,6 +39,7 @@
 #include "engine/core/result.hpp"
 #include "engine/gpu/program.hpp"
 #include "engine/graph/render_graph.hpp"
+#include "engine/passes/light_culling.hpp"
 #include "engine/render/light_list.hpp"
 
 namespace fovea::passes {
@@ -40,16 +53,24 @@ struct LightingInputs {
   render::SceneLights lights;
 };
 
+enum class LightCulling {
+  tiled,  // light_culling.hpp's per-tile lists
+  none,   // every light at every pixel
+};
+
 struct LightingSettings {
   glm::vec3 ambient{0.15f};  // ambient radiance
   glm::vec3 skyColor{0.0f};
   bool aoOnAllTerms = false;
   bool specular = true;             // scene feature "specular"
   float minLightDistanceM = 0.01f;  // inverse-square clamp next to a light
+  LightCulling lightCulling = LightCulling::tiled;
+  LightCullingSettings culling;  // with LightCulling::tiled
 };
 
 struct LightingOutputs {
   graph::Texture lit;  // RGBA16F, linear
+  LightTiles tiles;    // the cull pass's lists (counts invalid without it)
 };
 
 struct LightingVariant {
@@ -57,11 +78,13 @@ struct LightingVariant {
   bool aoOnAllTerms = false;
   bool pointLights = false;
   bool specular = false;
+  bool tiledLights = false;  // with pointLights
 };
 gpu::ShaderProgramDesc lightingProgram(const LightingVariant& variant);
 std::vector<gpu::ShaderProgramDesc> lightingShaderPrograms();
 
-// Compiles the one variant these inputs need and uploads the point lights.
+// Compiles the one variant these inputs need, uploads the point lights and,
+// with LightCulling::tiled and point lights, adds the light-culling pass.
 // More than maxDirectionalLights directional lights is an error.
 core::Result<LightingOutputs> addLightingPass(graph::RenderGraph& graph,
                                               gpu::ShaderLibrary& shaders,

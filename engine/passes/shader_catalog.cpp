@@ -17,7 +17,7 @@ std::vector<gpu::ShaderProgramDesc> declaredShaderPrograms() {
   };
   append(demoFrameShaderPrograms());
   append(ssaoShaderPrograms());      // ssao and its bilateral blur
-  append(deferredShaderPrograms());  // gbuffer, lighting, composite
+  append(deferredShaderPrograms());  // gbuffer (by targets), lighting, light culling, composite
   append(foveationViewShaderPrograms());
   append(gdSsaoShaderPrograms());
   append(hostGBufferShaderPrograms());

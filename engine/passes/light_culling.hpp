@@ -1,0 +1,99 @@
+#pragma once
+// Tiled light culling (Andersson 2011; Olsson et al. 2012), a compute pass
+// the lighting pass adds before itself when the scene has point or spot
+// lights (lighting.hpp). Per 16 × 16 screen tile (by default)
+// it finds the nearest and farthest geometry in the depth texture and lists
+// the lights whose range sphere reaches the tile's view-space volume; the
+// lighting pass then shades each pixel with its tile's list only.
+//
+// Exact, not approximate: lighting's window saturate(1 − (d/r)⁴)² is 0 at and
+// beyond the range, so a light that no pixel of a tile is within range of
+// adds exactly 0 there, and leaving it out changes nothing. The test is
+// conservative (the sphere against the tile's side planes and depth slab,
+// and against its bounding box), with the range grown by
+// `rangeMargin` × (range + the light's distance to the eye) against float
+// rounding. A light with range 0 (unlimited) is listed in every tile that
+// has geometry; spot lights are tested by their sphere (the cone is not
+// used: conservative). Tiles of sky only list nothing.
+//
+// Lists: each tile has `capacity` = min(light count, maxLightsPerTile)
+// entries in one SSBO, in ascending light order (so a tile's sum is the
+// unculled sum less terms that are exactly 0). A tile whose lights do not fit
+// is never shortened: its count is the overflow marker and lighting shades it
+// with every light.
+//
+// The graph tracks textures only, so the per-tile counts are a graph texture
+// (R32UI, one texel per tile) that the lighting pass reads: when lighting is
+// culled, nothing reads the counts and the graph culls this pass too. The
+// index SSBO is made when the pass runs and is shared with the lighting pass
+// the way the light SSBO is.
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "engine/core/result.hpp"
+#include "engine/gpu/buffer.hpp"
+#include "engine/gpu/program.hpp"
+#include "engine/graph/render_graph.hpp"
+#include "engine/render/light_list.hpp"
+
+namespace fovea::passes {
+
+// Tile sizes the cull shader is built for (its work-group size). 16 × 16 is
+// the default, measured in the cathedral at 1280 × 720 (docs/deferred.md).
+inline constexpr int lightTileSizesPx[] = {8, 16, 32};
+// The count a tile has in LightTiles::counts when its lights overflowed its list.
+inline constexpr std::uint32_t tileLightsOverflow = 0xFFFFFFFFu;
+
+// The frame's point and spot lights on the GPU (std430, shaders/include/point_lights.glsl).
+struct PointLightBuffer {
+  std::shared_ptr<const gpu::Buffer> buffer;
+  int count = 0;
+};
+PointLightBuffer uploadPointLights(std::span<const render::PointLight> lights);
+
+struct LightCullingInputs {
+  graph::Texture depth;  // DEPTH32F, reversed Z, at the output's size
+  glm::mat4 projection{1.0f};
+  PointLightBuffer lights;
+};
+
+struct LightCullingSettings {
+  int tileSizePx = 16;  // one of lightTileSizesPx
+  int maxLightsPerTile = 256;
+  float rangeMargin = 1e-3f;  // the sphere grows by this × (range + distance to the eye)
+};
+
+// The index SSBO, filled when the pass runs: tile t's lights are entries
+// [t·capacity, t·capacity + count) with t = y · tiles.x + x.
+struct TileLightLists {
+  std::unique_ptr<gpu::Buffer> indices;
+};
+
+struct LightTiles {
+  graph::Texture counts;  // R32UI, tiles.x × tiles.y: lights listed, or tileLightsOverflow
+  std::shared_ptr<TileLightLists> lists;
+  glm::ivec2 tiles{0};
+  int tileSizePx = 0;
+  int capacity = 0;
+};
+
+glm::ivec2 lightTileCount(glm::ivec2 outputSize, int tileSizePx);
+gpu::ShaderProgramDesc lightCullingProgram(int tileSizePx);
+std::vector<gpu::ShaderProgramDesc> lightCullingShaderPrograms();
+
+// Needs at least one light (the lighting pass adds it only then).
+core::Result<LightTiles> addLightCullingPass(graph::RenderGraph& graph, gpu::ShaderLibrary& shaders,
+                                             const LightCullingInputs& inputs,
+                                             const LightCullingSettings& settings = {});
+
+// The list of one tile after the graph ran (tests, debugging): the light
+// indices, or every index when the tile overflowed.
+std::vector<std::uint32_t> readTileLights(const LightTiles& tiles,
+                                          std::span<const std::uint32_t> counts, glm::ivec2 tile,
+                                          int lightCount);
+
+}  // namespace fovea::passes

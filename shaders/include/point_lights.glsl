@@ -1,0 +1,19 @@
+// The frame's point and spot lights as the lighting and light-culling passes
+// read them (std430; engine/passes/light_culling.cpp packs it as
+// GpuPointLight). Binding 0.
+#ifndef FOVEA_POINT_LIGHTS_GLSL
+#define FOVEA_POINT_LIGHTS_GLSL
+
+struct PointLight {
+  vec4 positionRange;          // view-space position, range (0: unlimited)
+  vec4 radianceCosInner;       // colour × intensity, spot inner cone cosine
+  vec4 spotDirectionCosOuter;  // spot direction (view), outer cosine (< −1: point light)
+};
+layout(std430, binding = 0) readonly buffer PointLights { PointLight pointLights[]; };
+uniform int pointLightCount;
+
+// What a tile's count in the light-tile texture means when the tile had more
+// lights than its list holds: shade that tile with every light.
+const uint tileLightsOverflow = 0xFFFFFFFFu;
+
+#endif  // FOVEA_POINT_LIGHTS_GLSL
