@@ -32,10 +32,11 @@ core::Result<RenderedFrame> FrameRenderer::render(scene::LoadedScene& scene, con
                                          projection, scene.textured);
   if (!lists) return std::unexpected(lists.error());
   settings.lighting.specular = scene.specular;
-  // The foveation views show the gaze budget; outside gaze mode they show the AO.
+  // The foveation views show the gaze budget; outside gaze mode they show the
+  // AO. Either way the composite shows AO (or is not shown), so the G-buffer
+  // writes no albedo or specular for them.
   const bool gaze = settings.ao.mode == passes::AoMode::gaze;
-  if (view.view == WalkView::ao || (!gaze && view.view != WalkView::final))
-    settings.composite.view = passes::CompositeView::ao;
+  if (view.view != WalkView::final) settings.composite.view = passes::CompositeView::ao;
   if (settings.ao.mode == passes::AoMode::off)
     settings.composite.view = passes::CompositeView::final;
 

@@ -15,7 +15,18 @@ core::Result<DeferredFrameOutputs> addDeferredFrame(graph::RenderGraph& graph,
                                                     const render::SceneLights& lights,
                                                     const DeferredFrameSettings& settings) {
   DeferredFrameOutputs out;
-  auto gbuffer = addGBufferPass(graph, shaders, inputs, settings.gbuffer);
+  // Only the final view reads the lit image; the G-buffer writes what this
+  // frame's view reads (and the lighting pass is added only when it is shown).
+  const CompositeView view = settings.composite.view;
+  const bool lit = view == CompositeView::final;
+  GBufferSettings gbufferSettings = settings.gbuffer;
+  if (!lit) {
+    gbufferSettings.targets =
+        view == CompositeView::albedo ? GBufferTargets::noSpecular : GBufferTargets::geometry;
+  } else if (!settings.lighting.specular && gbufferSettings.targets == GBufferTargets::all) {
+    gbufferSettings.targets = GBufferTargets::noSpecular;
+  }
+  auto gbuffer = addGBufferPass(graph, shaders, inputs, gbufferSettings);
   if (!gbuffer) return std::unexpected(gbuffer.error());
   out.gbuffer = *gbuffer;
 
@@ -33,16 +44,19 @@ core::Result<DeferredFrameOutputs> addDeferredFrame(graph::RenderGraph& graph,
   out.effectiveAo = ao->effectiveMode;
   out.budget = ao->budget;
 
-  LightingInputs lighting{.depth = out.gbuffer.depth,
-                          .normals = out.gbuffer.normals,
-                          .albedo = out.gbuffer.albedo,
-                          .specular = out.gbuffer.specular,
-                          .ao = out.ao,
-                          .projection = inputs.projection,
-                          .lights = lights};
-  auto lit = addLightingPass(graph, shaders, lighting, settings.lighting);
-  if (!lit) return std::unexpected(lit.error());
-  out.lit = lit->lit;
+  if (lit) {
+    LightingInputs lighting{.depth = out.gbuffer.depth,
+                            .normals = out.gbuffer.normals,
+                            .albedo = out.gbuffer.albedo,
+                            .specular = out.gbuffer.specular,
+                            .ao = out.ao,
+                            .projection = inputs.projection,
+                            .lights = lights};
+    auto added = addLightingPass(graph, shaders, lighting, settings.lighting);
+    if (!added) return std::unexpected(added.error());
+    out.lit = added->lit;
+    out.lightTiles = added->tiles;
+  }
 
   CompositeInputs composite{.lit = out.lit,
                             .ao = out.ao,

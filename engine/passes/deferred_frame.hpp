@@ -6,8 +6,12 @@
 //
 // AO comes from addGdSsaoPass (gd_ssao.hpp) in any of its modes. With AO off
 // no AO pass is added and lighting uses its variant without AO.
-// The composite's debug view decides what the graph keeps: 'normals' needs
-// only the G-buffer, so compile() culls AO and lighting.
+// The composite's debug view decides what the frame holds: only 'final'
+// adds lighting (and, with point lights, its light-culling pass); the
+// G-buffer writes albedo and specular only for the views that read them
+// (GBufferTargets), and compile() culls the rest ('normals' culls AO).
+// Programs that show another picture (the foveation views) pick a view that
+// reads no material, e.g. 'ao'.
 #include <vector>
 
 #include "engine/core/result.hpp"
@@ -30,7 +34,7 @@ struct DeferredFrameSettings {
   GdSsaoSettings ao = offAo();         // mode, Nmin/Nmax/s, SSAO radius and bias, blur
   foveation::FoveaGaze gaze;           // for AoMode::gaze (see GdSsaoInputs)
   foveation::DisplayGeometry display;  // the viewer's display; render size from the graph
-  GBufferSettings gbuffer;
+  GBufferSettings gbuffer;  // targets: narrowed to what `composite.view` reads
   LightingSettings lighting;
   CompositeSettings composite;
 };
@@ -42,11 +46,12 @@ struct DeferredFrameOutputs {
   graph::Texture samples;  // N(E) per pixel, R32UI (gaze mode only)
   AoMode effectiveAo = AoMode::off;
   foveation::SampleBudget budget;  // gaze mode
-  graph::Texture lit;
+  graph::Texture lit;      // the final view only
+  LightTiles lightTiles;   // the light-culling pass's lists (counts invalid without it)
   graph::Texture display;  // RGBA8, sRGB-encoded: mark it as output and read it back
 };
 
-// Every shader variant of the G-buffer, lighting and composite passes.
+// Every shader variant of the G-buffer, lighting (with light culling) and composite passes.
 std::vector<gpu::ShaderProgramDesc> deferredShaderPrograms();
 
 // `inputs.projection` must be scene::reversedZInfinitePerspective.

@@ -12,11 +12,15 @@
 namespace fovea::passes {
 namespace {
 
-gpu::ShaderProgramDesc gbufferProgram(bool textured) {
+// The base colour texture only changes albedo: without the albedo target
+// every draw uses the untextured program.
+gpu::ShaderProgramDesc gbufferProgram(bool textured, GBufferTargets targets) {
   gpu::ShaderProgramDesc desc{.name = textured ? "gbuffer_textured" : "gbuffer",
                               .vertexPath = "gbuffer.vert",
                               .fragmentPath = "gbuffer.frag"};
   if (textured) desc.defines.push_back({"TEXTURED", ""});
+  if (targets != GBufferTargets::geometry) desc.defines.push_back({"ALBEDO", ""});
+  if (targets == GBufferTargets::all) desc.defines.push_back({"SPECULAR", ""});
   return desc;
 }
 
@@ -106,7 +110,11 @@ ResolvedDraw resolve(const render::GpuDraw& draw, const glm::mat4& view) {
 }  // namespace
 
 std::vector<gpu::ShaderProgramDesc> gbufferShaderPrograms() {
-  return {gbufferProgram(false), gbufferProgram(true)};
+  return {gbufferProgram(false, GBufferTargets::all),
+          gbufferProgram(true, GBufferTargets::all),
+          gbufferProgram(false, GBufferTargets::noSpecular),
+          gbufferProgram(true, GBufferTargets::noSpecular),
+          gbufferProgram(false, GBufferTargets::geometry)};
 }
 
 core::Result<GBufferOutputs> addGBufferPass(graph::RenderGraph& graph, gpu::ShaderLibrary& shaders,
@@ -115,11 +123,14 @@ core::Result<GBufferOutputs> addGBufferPass(graph::RenderGraph& graph, gpu::Shad
   auto state = std::make_shared<GBufferState>();
   state->projection = inputs.projection;
   state->cullBackFaces = settings.cullBackFaces;
+  const GBufferTargets targets = settings.targets;
+  const bool albedo = targets != GBufferTargets::geometry;
   for (const render::GpuDraw& draw : inputs.draws.draws)
-    (draw.baseColor ? state->textured : state->untextured).push_back(resolve(draw, inputs.view));
+    (draw.baseColor && albedo ? state->textured : state->untextured)
+        .push_back(resolve(draw, inputs.view));
   // Only the variants this frame draws with are compiled.
   if (!state->untextured.empty()) {
-    auto program = shaders.program(gbufferProgram(false));
+    auto program = shaders.program(gbufferProgram(false, targets));
     if (!program) return std::unexpected(program.error());
     state->untexturedProgram = *program;
   }
@@ -128,7 +139,7 @@ core::Result<GBufferOutputs> addGBufferPass(graph::RenderGraph& graph, gpu::Shad
       return core::fail("g-buffer: ", state->textured.size(),
                         " draws have a base-colour texture but the draw list has no sampler "
                         "(render::uploadDraws sets it)");
-    auto program = shaders.program(gbufferProgram(true));
+    auto program = shaders.program(gbufferProgram(true, targets));
     if (!program) return std::unexpected(program.error());
     state->texturedProgram = *program;
     state->sampler = inputs.draws.baseColorSampler;
@@ -140,22 +151,29 @@ core::Result<GBufferOutputs> addGBufferPass(graph::RenderGraph& graph, gpu::Shad
   using gpu::TextureFormat;
   const auto& data = graph.addPass<Data>(
       "gbuffer",
-      [](graph::PassBuilder& b, Data& d) {
+      [&](graph::PassBuilder& b, Data& d) {
         d.depth =
             b.write(b.create("depth", graph::TextureDesc::sameAsOutput(TextureFormat::depth32f)));
         d.normals =
             b.write(b.create("normals", graph::TextureDesc::sameAsOutput(TextureFormat::rg16f)));
-        d.albedo = b.write(
-            b.create("albedo", graph::TextureDesc::sameAsOutput(TextureFormat::rgba8_srgb)));
-        d.specular = b.write(
-            b.create("specular", graph::TextureDesc::sameAsOutput(TextureFormat::rgba8_srgb)));
+        if (albedo)
+          d.albedo = b.write(
+              b.create("albedo", graph::TextureDesc::sameAsOutput(TextureFormat::rgba8_srgb)));
+        if (targets == GBufferTargets::all)
+          d.specular = b.write(
+              b.create("specular", graph::TextureDesc::sameAsOutput(TextureFormat::rgba8_srgb)));
       },
       [state](const Data& d, graph::PassResources& r) {
-        const gpu::Framebuffer& target = r.framebuffer({d.normals, d.albedo, d.specular}, d.depth);
+        // Colour attachments in the fragment shader's location order.
+        std::vector<graph::Texture> colors{d.normals};
+        if (d.albedo.valid()) colors.push_back(d.albedo);
+        if (d.specular.valid()) colors.push_back(d.specular);
+        const gpu::Framebuffer& target = r.framebuffer(colors, d.depth);
         target.bind();
         GBufferStateScope scope(state->cullBackFaces);
         const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
-        for (GLint i = 0; i < 3; ++i) glClearNamedFramebufferfv(target.id(), GL_COLOR, i, zero);
+        for (GLint i = 0; i < GLint(colors.size()); ++i)
+          glClearNamedFramebufferfv(target.id(), GL_COLOR, i, zero);
         const float sky = 0.0f;  // reversed Z: infinity
         glClearNamedFramebufferfv(target.id(), GL_DEPTH, 0, &sky);
         if (state->untexturedProgram) drawAll(*state->untexturedProgram, state->untextured, *state);

@@ -40,15 +40,23 @@ struct GBufferInputs {
   glm::mat4 projection{1.0f};  // scene::reversedZInfinitePerspective
 };
 
+// Which colour targets besides depth and normals the pass writes.
+enum class GBufferTargets {
+  all,         // normals, albedo, specular
+  noSpecular,  // normals, albedo (lighting without its specular term, the albedo view)
+  geometry,    // normals only: depth and normals are all an AO-only frame reads
+};
+
 struct GBufferSettings {
   bool cullBackFaces = true;  // glTF's default (doubleSided false); off: two-sided, normals flipped
+  GBufferTargets targets = GBufferTargets::all;
 };
 
 struct GBufferOutputs {
   graph::Texture depth;
   graph::Texture normals;
-  graph::Texture albedo;
-  graph::Texture specular;
+  graph::Texture albedo;    // invalid with GBufferTargets::geometry
+  graph::Texture specular;  // invalid unless GBufferTargets::all
   std::size_t drawCount = 0;
   std::size_t culledCount = 0;
 };

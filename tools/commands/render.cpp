@@ -79,6 +79,10 @@ core::Result<void> render(const Options& o) {
     settings.composite.view = passes::parseCompositeView(viewText).value();
   } else if (settings.ao.mode != passes::AoMode::gaze) {
     return core::fail("--view ", viewText, " shows the gaze-dependent budget: it needs --ao gaze");
+  } else {
+    // The composite is not shown: a view that reads no material, so the
+    // G-buffer writes no albedo or specular.
+    settings.composite.view = passes::CompositeView::ao;
   }
   foveation::FoveationSettings& foveation = settings.ao.foveation;
   if (o.samples) {  // full-frame SSAO with N samples
