@@ -141,12 +141,14 @@ TEST_F(Composite, NormalsViewCullsAoAndLighting) {
   std::vector<std::string> culled;
   for (const auto& c : frame.graph->compiled().culled) culled.push_back(c.name);
   std::sort(culled.begin(), culled.end());
-  EXPECT_EQ(culled, (std::vector<std::string>{"ao blur", "lighting", "ssao"}));
+  // Lighting (and its light culling) is not even added: only the final view reads it.
+  EXPECT_EQ(culled, (std::vector<std::string>{"ao blur", "ssao"}));
   const auto created = gpu::textureStats().created;
   ASSERT_TRUE(frame.graph->execute(executor));
   EXPECT_EQ(executedPasses(), (std::vector<std::string>{"gbuffer", "composite"}));
-  // The G-buffer's four targets and the display; no AO or lit texture.
-  EXPECT_EQ(gpu::textureStats().created - created, 5u);
+  // Depth and normals (the G-buffer writes no material for this view) and
+  // the display; no AO or lit texture.
+  EXPECT_EQ(gpu::textureStats().created - created, 3u);
   std::printf("%s", frame.graph->dump().c_str());
 }
 
@@ -158,7 +160,8 @@ TEST_F(Composite, AoOffRunsNoAoPassAndAllocatesNoAoTexture) {
   for (const auto& t : frame.graph->compiled().transients)
     EXPECT_EQ(t.name.find("ao"), std::string::npos) << t.name;
   ASSERT_TRUE(frame.graph->execute(executor));
-  EXPECT_EQ(executedPasses(), (std::vector<std::string>{"gbuffer", "lighting", "composite"}));
+  EXPECT_EQ(executedPasses(),
+            (std::vector<std::string>{"gbuffer", "light culling", "lighting", "composite"}));
   for (const auto& key : shaders.compiledVariants()) {
     EXPECT_EQ(key.find("ssao"), std::string::npos) << key;
     EXPECT_EQ(key.find("|AO"), std::string::npos) << key;
