@@ -42,8 +42,9 @@
 
 namespace fovea::passes {
 
-// Tile sizes the cull shader is built for (its work-group size). 16 × 16 is
-// the default, measured in the cathedral at 1280 × 720 (docs/deferred.md).
+// Tile sizes the cull shader is built for. 16 × 16 is the default, measured
+// in the cathedral at 1280 × 720 (docs/deferred.md): 8 × 8 lists 4% fewer
+// lights for twice the cull cost, 32 × 32 lists 6% more.
 inline constexpr int lightTileSizesPx[] = {8, 16, 32};
 // The count a tile has in LightTiles::counts when its lights overflowed its list.
 inline constexpr std::uint32_t tileLightsOverflow = 0xFFFFFFFFu;

@@ -25,7 +25,7 @@
 // every light. `lightCulling = none` loops over every light at every pixel:
 // kept for scenes with a handful of lights, where the cull dispatch costs
 // more than it saves, and as the baseline the bench measures against
-// (tools/bench/lighting_cost). Both loops call the one pointLight() of
+// (tests/bench/lighting/lighting_cost). Both loops call the one pointLight() of
 // shaders/lighting.frag.
 //
 // Variants: AO (an ao texture is read: with AO off the lighting pass does
