@@ -17,7 +17,7 @@ std::vector<gpu::ShaderProgramDesc> declaredShaderPrograms() {
   };
   append(demoFrameShaderPrograms());
   append(ssaoShaderPrograms());      // the AO input, ssao and its bilateral blur
-  append(deferredShaderPrograms());  // gbuffer, lighting, composite
+  append(deferredShaderPrograms());  // gbuffer (by targets), lighting, light culling, composite
   append(foveationViewShaderPrograms());
   append(hostGBufferShaderPrograms());
   // The render-graph gpu tests' pattern passes (tests/gpu/graph).
