@@ -9,7 +9,7 @@
 # 1280x720 and 1920x1080 (camera 0, gaze at the centre) through the EGL
 # device platform, with GPU timer queries (GL_TIME_ELAPSED per pass), and
 # prints the GL renderer, the ms per pass of every method and the ratios
-# full-32 / method for the SSAO pass, the AO chain (SSAO + blur) and the
+# full-32 / method for the SSAO pass, the AO chain (AO input + SSAO + blur) and the
 # frame. Files: out/timing.csv, out/timing.md, out/bench.log.
 #
 # Overrides: GPU_CHECK_RES (e.g. 320x180 for a quick test), GPU_CHECK_FRAMES

@@ -3,7 +3,7 @@
 // bench_measurement as in a full run, with no references, metrics, JND or
 // images. One row per method and gaze: the median of every pass the graph's
 // timers name, the frame, and full-32's time over the method's for the SSAO
-// pass, the AO chain (SSAO + blur) and the frame. Printed as a table per view
+// pass, the AO chain (AO input + SSAO + blur) and the frame. Printed as a table per view
 // and written as timing.csv and timing.md.
 #include <cstdint>
 #include <filesystem>
