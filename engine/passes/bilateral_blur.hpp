@@ -1,6 +1,8 @@
 #pragma once
 // The depth- and normal-aware 4 × 4 blur that removes SSAO's noise pattern
-// without halos across depth edges (shaders/bilateral_blur.frag, docs/ssao.md).
+// without halos across depth edges (shaders/bilateral_blur.comp, docs/ssao.md).
+// It reads the decoded AO input (passes/ao_input.hpp): one RGBA32F texel per
+// neighbour instead of a depth and an octahedral normal to decode.
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -12,10 +14,9 @@
 namespace fovea::passes {
 
 struct BilateralBlurInputs {
-  graph::Texture ao;       // R16F raw AO (addSsaoPass)
-  graph::Texture depth;    // DEPTH32F, reversed-Z, infinite far
-  graph::Texture normals;  // RG16F, octahedral
-  glm::mat4 projection{1.0f};
+  graph::Texture ao;           // R16F raw AO (addSsaoPass)
+  graph::Texture aoInput;      // RGBA32F decoded AO input (addAoInputPass)
+  glm::mat4 projection{1.0f};  // the projection the AO input was decoded with
 };
 
 struct BilateralBlurSettings {

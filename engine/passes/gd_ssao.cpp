@@ -68,8 +68,7 @@ core::Result<GdSsaoOutputs> addGdSsaoPass(graph::RenderGraph& graph, gpu::Shader
   if (settings.blur) {
     auto blurred = addBilateralBlurPass(graph, shaders,
                                         {.ao = raw->ao,
-                                         .depth = inputs.depth,
-                                         .normals = inputs.normals,
+                                         .aoInput = *aoInput,
                                          .projection = inputs.projection},
                                         settings.blurSettings);
     if (!blurred) return std::unexpected(blurred.error());

@@ -2,9 +2,11 @@
 // (engine/reference/bilateral_blur_reference.cpp, independent code in
 // double precision), both blurring the GPU's own raw SSAO: on the real
 // cathedral and dragon-box G-buffers as the bench captures them, and on
-// small synthetic images that end inside a work group (1 × 1, 3 × 5, …),
+// small synthetic images that end inside a 4 × 4 block of an invocation and
+// inside a 32 × 32-pixel work group, in x and in y (1 × 1, 3 × 5, 35 × 17, …),
 // with sky pixels and borders where neighbours outside the image are
-// skipped (a scene asset that is not built is a failure). Within 1/255 everywhere; the rest is R16F rounding of the output.
+// skipped (a scene asset that is not built is a failure). Within 1/255
+// everywhere; the rest is R16F rounding of the output.
 #include <cstdio>
 #include <filesystem>
 #include <random>
@@ -84,7 +86,8 @@ INSTANTIATE_TEST_SUITE_P(Scenes, BlurOnScene,
 class BlurOnSmallImage : public ::testing::TestWithParam<glm::ivec2> {};
 
 // A box on an oblique floor with a band of sky, raw AO random in [0, 1]
-// (every neighbour's value matters), at sizes that end inside a work group.
+// (every neighbour's value matters), at sizes that end inside a block and a
+// work group.
 TEST_P(BlurOnSmallImage, MatchesTheReferenceBlurAtBordersAndSky) {
   const glm::ivec2 size = GetParam();
   SyntheticScene s = boxOnFloorScene();
@@ -109,8 +112,9 @@ TEST_P(BlurOnSmallImage, MatchesTheReferenceBlurAtBordersAndSky) {
 
 INSTANTIATE_TEST_SUITE_P(Sizes, BlurOnSmallImage,
                          ::testing::Values(glm::ivec2{1, 1}, glm::ivec2{3, 5}, glm::ivec2{2, 9},
-                                           glm::ivec2{17, 9}, glm::ivec2{33, 31},
-                                           glm::ivec2{97, 61}),
+                                           glm::ivec2{5, 3}, glm::ivec2{7, 9}, glm::ivec2{17, 9},
+                                           glm::ivec2{33, 31}, glm::ivec2{35, 17},
+                                           glm::ivec2{66, 38}, glm::ivec2{97, 61}),
                          [](const auto& param) {
                            return std::to_string(param.param.x) + "x" +
                                   std::to_string(param.param.y);

@@ -234,11 +234,14 @@ TEST(SsaoSettingsCheck, BadSettingsAndInputsAreClearErrors) {
   auto badInput = passes::addAoInputPass(graph, harness.shaders(), {});
   ASSERT_FALSE(badInput);
   EXPECT_NE(badInput.error().message.find("needs depth and normal"), std::string::npos);
-  auto blur = passes::addBilateralBlurPass(
-      graph, harness.shaders(), {depthHandle, depthHandle, normalHandle, projection},
-      {0.0f, 30.0f});
+  auto blur = passes::addBilateralBlurPass(graph, harness.shaders(),
+                                           {depthHandle, *aoInput, projection}, {0.0f, 30.0f});
   ASSERT_FALSE(blur);
   EXPECT_NE(blur.error().message.find("depth threshold"), std::string::npos);
+  auto noInput =
+      passes::addBilateralBlurPass(graph, harness.shaders(), {depthHandle, {}, projection});
+  ASSERT_FALSE(noInput);
+  EXPECT_NE(noInput.error().message.find("decoded AO input"), std::string::npos);
 }
 
 // Full-frame and gaze-dependent SSAO must be one compiled program, so the

@@ -32,16 +32,15 @@ AoImages SsaoHarness::run(const SyntheticGBuffer& g, const passes::SsaoSettings&
   graph::RenderGraph graph(g.size);
   const graph::Texture depthHandle = graph.importTexture("depth", *depth);
   const graph::Texture normalHandle = graph.importTexture("normals", *normals);
+  auto aoInput = passes::addAoInputPass(graph, shaders_, {depthHandle, normalHandle, g.projection});
+  if (!aoInput) {
+    ADD_FAILURE() << aoInput.error().message;
+    return {};
+  }
   graph::Texture rawHandle;
   if (rawOverride) {
     rawHandle = graph.importTexture("raw ao", *raw);
   } else {
-    auto aoInput =
-        passes::addAoInputPass(graph, shaders_, {depthHandle, normalHandle, g.projection});
-    if (!aoInput) {
-      ADD_FAILURE() << aoInput.error().message;
-      return {};
-    }
     auto ssao = passes::addSsaoPass(graph, shaders_, {*aoInput, g.projection}, settings);
     if (!ssao) {
       ADD_FAILURE() << ssao.error().message;
@@ -50,8 +49,8 @@ AoImages SsaoHarness::run(const SyntheticGBuffer& g, const passes::SsaoSettings&
     rawHandle = ssao->ao;
     graph.markOutput(rawHandle);
   }
-  auto blurred = passes::addBilateralBlurPass(
-      graph, shaders_, {rawHandle, depthHandle, normalHandle, g.projection}, blurSettings);
+  auto blurred = passes::addBilateralBlurPass(graph, shaders_, {rawHandle, *aoInput, g.projection},
+                                              blurSettings);
   if (!blurred) {
     ADD_FAILURE() << blurred.error().message;
     return {};
