@@ -24,8 +24,8 @@ for pair in "2 3" "1 1" "0 2"; do
   if [ "$rc" -ne 0 ]; then echo "$output"; echo "FAIL: --warmup $warmup --frames $frames: exit $rc"; failed=1; continue; fi
   timed=$(grep -E ' ms( |$)' <<<"$output")
   count=$(grep -cE '^(pass .*|total .*) ms' <<<"$timed")
-  # gbuffer, ssao, ao blur, lighting, composite and the total.
-  if [ "$count" -ne 6 ]; then echo "$output"; echo "FAIL: $count timed lines, expected 6"; failed=1; fi
+  # gbuffer, ao input, ssao, ao blur, lighting, composite and the total.
+  if [ "$count" -ne 7 ]; then echo "$output"; echo "FAIL: $count timed lines, expected 7"; failed=1; fi
   while IFS= read -r line; do
     case "$line" in
       *" ms  $want") ;;
