@@ -1,6 +1,9 @@
 #pragma once
-// The bilateral blur (shaders/bilateral_blur.frag) in plain C++ and double
-// precision, written separately from the shader.
+// The bilateral blur (shaders/bilateral_blur.comp) in plain C++ and double
+// precision, written separately from the shader. It reads the G-buffer
+// (depth, decoded normals) and rebuilds each neighbour's position from depth,
+// one pixel at a time; the shader reads the decoded AO input and blurs a
+// 4 × 4 block per invocation, which the result does not depend on.
 #include <span>
 #include <vector>
 
