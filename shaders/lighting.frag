@@ -2,7 +2,13 @@
 // engine/passes/lighting.hpp and its CPU twin is engine/reference/lighting.cpp.
 // Variants: AO, AO_ALL_TERMS, POINT_LIGHTS, TILED_LIGHTS (with POINT_LIGHTS:
 // each pixel shades with its tile's list from light_culling.comp),
-// SPECULAR; MAX_DIRECTIONAL_LIGHTS.
+// SPOT_LIGHTS (with POINT_LIGHTS: the cone code, only when a light is a
+// spot), POINT_LIGHT_BLOCK = N (the lights in a uniform block,
+// point_lights.glsl), TILE_LIST_TEXTURE (with TILED_LIGHTS: the lists
+// through a buffer texture, not a storage buffer), SPECULAR;
+// MAX_DIRECTIONAL_LIGHTS. llvmpipe runs both sides of every branch under
+// masks, so code a light does not need costs every light of every pixel:
+// the spot cone is compiled in only for scenes that have a spot light.
 #version 450 core
 
 #include "common.glsl"
@@ -34,7 +40,13 @@ uniform vec3 directionalRadiance[MAX_DIRECTIONAL_LIGHTS];
 #include "point_lights.glsl"
 #ifdef TILED_LIGHTS
 layout(binding = 5) uniform usampler2D tileLightCounts;  // lights listed, or tileLightsOverflow
+#ifdef TILE_LIST_TEXTURE
+layout(binding = 6) uniform usamplerBuffer tileLightList;  // a gather per load on llvmpipe
+#define TILE_LIGHT(i) texelFetch(tileLightList, int(i)).r
+#else
 layout(std430, binding = 1) readonly buffer TileLights { uint tileLights[]; };
+#define TILE_LIGHT(i) tileLights[i]
+#endif
 uniform uint tileCapacity;
 uniform int tileSizePx;
 #endif
@@ -86,12 +98,14 @@ vec3 pointLight(Surface s, PointLight light) {
   float attenuation = window / max(d2, minLightDistance * minLightDistance);
   // At the light's own position any direction is as good: take the normal.
   vec3 l = d2 > 1e-20 ? toLight * inversesqrt(d2) : s.normal;
+#ifdef SPOT_LIGHTS
   float cosOuter = light.spotDirectionCosOuter.w;
   if (cosOuter >= -1.0) {
     float cosAngle = dot(-l, light.spotDirectionCosOuter.xyz);
     float cosInner = light.radianceCosInner.w;
     attenuation *= smoothstep(cosOuter, max(cosInner, cosOuter + 1e-4), cosAngle);
   }
+#endif
   return light.radianceCosInner.rgb * attenuation * phong(s, l);
 }
 #endif
@@ -136,7 +150,7 @@ void main() {
     for (int i = 0; i < pointLightCount; ++i) direct += pointLight(s, pointLights[i]);
   } else {
     uint first = uint(tile.y * textureSize(tileLightCounts, 0).x + tile.x) * tileCapacity;
-    for (uint k = 0u; k < listed; ++k) direct += pointLight(s, pointLights[tileLights[first + k]]);
+    for (uint k = 0u; k < listed; ++k) direct += pointLight(s, pointLights[TILE_LIGHT(first + k)]);
   }
 #else
   for (int i = 0; i < pointLightCount; ++i) direct += pointLight(s, pointLights[i]);

@@ -32,4 +32,18 @@ void Buffer::update(std::size_t offsetBytes, std::span<const std::byte> data) {
                        static_cast<GLsizeiptr>(data.size()), data.data());
 }
 
+BufferTexture::BufferTexture(const std::string& label, const Buffer& buffer, GLenum format) {
+  GLuint name = 0;
+  glCreateTextures(GL_TEXTURE_BUFFER, 1, &name);
+  handle_ = GlHandle<destroy>(name);
+  glTextureBuffer(name, format, buffer.id());
+  labelObject(GL_TEXTURE, name, label);
+}
+
+std::size_t maxBufferTextureTexels() {
+  GLint texels = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &texels);
+  return static_cast<std::size_t>(std::max(texels, 0));
+}
+
 }  // namespace fovea::gpu

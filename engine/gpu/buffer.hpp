@@ -1,5 +1,6 @@
 #pragma once
-// Immutable-storage buffers (glNamedBufferStorage), labelled.
+// Immutable-storage buffers (glNamedBufferStorage), labelled, and buffer
+// textures over them (a shader's samplerBuffer).
 #include <cstddef>
 #include <span>
 #include <string>
@@ -30,5 +31,21 @@ class Buffer {
   GlHandle<destroy> handle_;
   std::size_t size_ = 0;
 };
+
+// A GL_TEXTURE_BUFFER over a whole buffer, read in shaders through a
+// samplerBuffer / usamplerBuffer. The buffer must outlive it. `format` is an
+// internal format such as GL_R32UI; the buffer's texels must not exceed
+// maxBufferTextureTexels().
+class BufferTexture {
+ public:
+  BufferTexture(const std::string& label, const Buffer& buffer, GLenum format);
+  GLuint id() const { return handle_.get(); }
+
+ private:
+  static void destroy(GLuint name) { glDeleteTextures(1, &name); }
+  GlHandle<destroy> handle_;
+};
+// GL_MAX_TEXTURE_BUFFER_SIZE of the current context (at least 65536 by the spec).
+std::size_t maxBufferTextureTexels();
 
 }  // namespace fovea::gpu

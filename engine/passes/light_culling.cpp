@@ -29,20 +29,23 @@ struct CullingState {
   int capacity = 0;
   glm::mat4 projection{1.0f};
   float rangeMargin = 0.0f;
+  bool listTexture = false;
 };
 
 }  // namespace
 
-PointLightBuffer uploadPointLights(std::span<const render::PointLight> lights) {
+PointLightBuffer uploadPointLights(std::span<const render::PointLight> lights, int paddedCount) {
   std::vector<GpuPointLight> packed;
-  packed.reserve(lights.size());
+  packed.reserve(std::max(lights.size(), std::size_t(std::max(paddedCount, 0))));
   for (const render::PointLight& light : lights)
     packed.push_back({glm::vec4(light.positionView, std::max(light.rangeM, 0.0f)),
                       glm::vec4(light.radiance, light.cosInner),
                       glm::vec4(light.spotDirectionView, light.cosOuter)});
+  const int count = static_cast<int>(packed.size());
+  if (count < paddedCount) packed.resize(std::size_t(paddedCount), GpuPointLight{});
   return {std::make_shared<const gpu::Buffer>(
               gpu::Buffer::fromSpan("point lights", std::span<const GpuPointLight>(packed))),
-          static_cast<int>(packed.size())};
+          count};
 }
 
 glm::ivec2 lightTileCount(glm::ivec2 outputSize, int tileSizePx) {
@@ -84,6 +87,7 @@ core::Result<LightTiles> addLightCullingPass(graph::RenderGraph& graph, gpu::Sha
   state->capacity = std::min(inputs.lights.count, settings.maxLightsPerTile);
   state->projection = inputs.projection;
   state->rangeMargin = settings.rangeMargin;
+  state->listTexture = settings.listTexture;
 
   struct Data {
     graph::Texture depth, counts;
@@ -102,8 +106,13 @@ core::Result<LightTiles> addLightCullingPass(graph::RenderGraph& graph, gpu::Sha
         // The lists are made only when the pass runs (a culled pass allocates nothing).
         const std::size_t entries = std::size_t(state->tiles.x) * std::size_t(state->tiles.y) *
                                     std::size_t(state->capacity);
+        state->lists->texture.reset();  // the old frame's view of the old buffer
         state->lists->indices = std::make_unique<gpu::Buffer>(
             "tile light lists", entries * sizeof(std::uint32_t), /*dynamic=*/false);
+        state->lists->texture =
+            state->listTexture ? std::make_unique<gpu::BufferTexture>(
+                                     "tile light lists", *state->lists->indices, GL_R32UI)
+                               : nullptr;
         const gpu::Program& shader = *state->program;
         shader.use();
         glBindTextureUnit(0, r.texture(d.depth).id());

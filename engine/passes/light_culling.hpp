@@ -54,7 +54,10 @@ struct PointLightBuffer {
   std::shared_ptr<const gpu::Buffer> buffer;
   int count = 0;
 };
-PointLightBuffer uploadPointLights(std::span<const render::PointLight> lights);
+// `paddedCount`: the buffer holds at least this many lights (zeros after the
+// real ones), for a reader that declares a fixed-size array (a uniform block).
+PointLightBuffer uploadPointLights(std::span<const render::PointLight> lights,
+                                   int paddedCount = 0);
 
 struct LightCullingInputs {
   graph::Texture depth;  // DEPTH32F, reversed Z, at the output's size
@@ -66,12 +69,14 @@ struct LightCullingSettings {
   int tileSizePx = 16;  // one of lightTileSizesPx
   int maxLightsPerTile = 256;
   float rangeMargin = 1e-3f;  // the sphere grows by this × (range + distance to the eye)
+  bool listTexture = false;   // also a GL_R32UI buffer texture over the lists (TileLightLists)
 };
 
 // The index SSBO, filled when the pass runs: tile t's lights are entries
 // [t·capacity, t·capacity + count) with t = y · tiles.x + x.
 struct TileLightLists {
   std::unique_ptr<gpu::Buffer> indices;
+  std::unique_ptr<gpu::BufferTexture> texture;  // over indices, with settings.listTexture
 };
 
 struct LightTiles {

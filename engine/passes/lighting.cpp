@@ -1,5 +1,6 @@
 #include "engine/passes/lighting.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <span>
@@ -13,6 +14,14 @@ namespace {
 
 constexpr GLuint pointLightBinding = 0;  // point_lights.glsl
 constexpr GLuint tileListBinding = 1;    // lighting.frag's TileLights
+constexpr GLuint tileListUnit = 6;       // lighting.frag's tileLightList
+
+bool hasSpotLight(const std::vector<render::PointLight>& lights) {
+  // lighting.frag's test: a spot light has cosOuter ≥ −1.
+  for (const render::PointLight& light : lights)
+    if (light.cosOuter >= -1.0f) return true;
+  return false;
+}
 
 struct LightingState {
   const gpu::Program* program = nullptr;
@@ -20,6 +29,7 @@ struct LightingState {
   std::shared_ptr<TileLightLists> tileLists;
   int tileCapacity = 0;
   int tileSizePx = 0;
+  bool lightBlock = false;  // the lights bound as a uniform block, not an SSBO
   std::vector<render::DirectionalLight> directional;
   glm::mat4 projection{1.0f};
   LightingSettings settings;
@@ -34,20 +44,31 @@ gpu::ShaderProgramDesc lightingProgram(const LightingVariant& variant) {
   if (variant.pointLights) desc.defines.push_back({"POINT_LIGHTS", ""});
   if (variant.specular) desc.defines.push_back({"SPECULAR", ""});
   if (variant.pointLights && variant.tiledLights) desc.defines.push_back({"TILED_LIGHTS", ""});
+  if (variant.pointLights && variant.spotLights) desc.defines.push_back({"SPOT_LIGHTS", ""});
+  if (variant.pointLights && variant.lightBlock)
+    desc.defines.push_back({"POINT_LIGHT_BLOCK", std::to_string(maxUniformBlockLights)});
+  if (variant.pointLights && variant.tiledLights && variant.tileListTexture)
+    desc.defines.push_back({"TILE_LIST_TEXTURE", ""});
   desc.defines.push_back({"MAX_DIRECTIONAL_LIGHTS", std::to_string(maxDirectionalLights)});
   return desc;
 }
 
 std::vector<gpu::ShaderProgramDesc> lightingShaderPrograms() {
   std::vector<gpu::ShaderProgramDesc> programs;
-  for (int bits = 0; bits < 32; ++bits) {
+  for (int bits = 0; bits < 256; ++bits) {
     const LightingVariant variant{.ao = (bits & 1) != 0,
                                   .aoOnAllTerms = (bits & 2) != 0,
                                   .pointLights = (bits & 4) != 0,
                                   .specular = (bits & 8) != 0,
-                                  .tiledLights = (bits & 16) != 0};
-    if (variant.aoOnAllTerms && !variant.ao) continue;  // the same program as without
-    if (variant.tiledLights && !variant.pointLights) continue;
+                                  .tiledLights = (bits & 16) != 0,
+                                  .spotLights = (bits & 32) != 0,
+                                  .lightBlock = (bits & 64) != 0,
+                                  .tileListTexture = (bits & 128) != 0};
+    // Flags without the feature they qualify give the same program as without.
+    if (variant.aoOnAllTerms && !variant.ao) continue;
+    if (!variant.pointLights && (variant.tiledLights || variant.spotLights || variant.lightBlock))
+      continue;
+    if (variant.tileListTexture && !variant.tiledLights) continue;
     programs.push_back(lightingProgram(variant));
   }
   for (auto& culling : lightCullingShaderPrograms()) programs.push_back(std::move(culling));
@@ -61,11 +82,26 @@ core::Result<LightingOutputs> addLightingPass(graph::RenderGraph& graph,
   if (inputs.lights.directional.size() > static_cast<std::size_t>(maxDirectionalLights))
     return core::fail("lighting: ", inputs.lights.directional.size(),
                       " directional lights, at most ", maxDirectionalLights, " are supported");
-  const LightingVariant variant{.ao = inputs.ao.valid(),
-                                .aoOnAllTerms = settings.aoOnAllTerms,
-                                .pointLights = !inputs.lights.points.empty(),
-                                .specular = settings.specular,
-                                .tiledLights = settings.lightCulling == LightCulling::tiled};
+  const auto& points = inputs.lights.points;
+  const bool tiled = settings.lightCulling == LightCulling::tiled;
+  const LightingPaths& paths = settings.paths;
+  LightCullingSettings culling = settings.culling;
+  // The lists' texels: tiles × capacity, as light_culling.cpp sizes them.
+  const glm::ivec2 tileCount = lightTileCount(graph.outputSize(), culling.tileSizePx);
+  const std::size_t listTexels =
+      std::size_t(tileCount.x) * std::size_t(tileCount.y) *
+      std::size_t(std::min<std::size_t>(points.size(), std::size_t(std::max(culling.maxLightsPerTile, 1))));
+  culling.listTexture = tiled && !points.empty() && paths.tileListTexture &&
+                        listTexels <= gpu::maxBufferTextureTexels();
+  const LightingVariant variant{
+      .ao = inputs.ao.valid(),
+      .aoOnAllTerms = settings.aoOnAllTerms,
+      .pointLights = !points.empty(),
+      .specular = settings.specular,
+      .tiledLights = tiled,
+      .spotLights = !paths.spotCodeOnlyForSpots || hasSpotLight(points),
+      .lightBlock = paths.uniformBlock && points.size() <= std::size_t(maxUniformBlockLights),
+      .tileListTexture = culling.listTexture};
   auto program = shaders.program(lightingProgram(variant));
   if (!program) return std::unexpected(program.error());
 
@@ -76,12 +112,15 @@ core::Result<LightingOutputs> addLightingPass(graph::RenderGraph& graph,
   state->settings = settings;
   LightTiles tiles;
   if (variant.pointLights) {
-    state->pointLights = uploadPointLights(inputs.lights.points);
+    // A uniform block is read to its declared size: the buffer is padded to it.
+    state->pointLights =
+        uploadPointLights(points, variant.lightBlock ? maxUniformBlockLights : 0);
+    state->lightBlock = variant.lightBlock;
     if (variant.tiledLights) {
       auto culled = addLightCullingPass(
           graph, shaders,
           {.depth = inputs.depth, .projection = inputs.projection, .lights = state->pointLights},
-          settings.culling);
+          culling);
       if (!culled) return std::unexpected(culled.error());
       tiles = *culled;
       state->tileLists = tiles.lists;
@@ -119,13 +158,17 @@ core::Result<LightingOutputs> addLightingPass(graph::RenderGraph& graph,
         glBindTextureUnit(2, r.texture(d.albedo).id());
         if (d.specular.valid()) glBindTextureUnit(3, r.texture(d.specular).id());
         if (d.ao.valid()) glBindTextureUnit(4, r.texture(d.ao).id());
+        const GLenum lightTarget =
+            state->lightBlock ? GL_UNIFORM_BUFFER : GL_SHADER_STORAGE_BUFFER;
         if (state->pointLights.buffer)
-          glBindBufferBase(GL_SHADER_STORAGE_BUFFER, pointLightBinding,
-                           state->pointLights.buffer->id());
+          glBindBufferBase(lightTarget, pointLightBinding, state->pointLights.buffer->id());
         if (d.tileCounts.valid()) {
           glBindTextureUnit(5, r.texture(d.tileCounts).id());
-          glBindBufferBase(GL_SHADER_STORAGE_BUFFER, tileListBinding,
-                           state->tileLists->indices->id());
+          if (state->tileLists->texture)
+            glBindTextureUnit(tileListUnit, state->tileLists->texture->id());
+          else
+            glBindBufferBase(GL_SHADER_STORAGE_BUFFER, tileListBinding,
+                             state->tileLists->indices->id());
           shader.set("tileCapacity", static_cast<unsigned>(state->tileCapacity));
           shader.set("tileSizePx", state->tileSizePx);
         }
@@ -148,8 +191,9 @@ core::Result<LightingOutputs> addLightingPass(graph::RenderGraph& graph,
           shader.set(core::concat("directionalRadiance[", i, "]"), state->directional[i].radiance);
         }
         r.drawFullscreenTriangle();
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, pointLightBinding, 0);
+        glBindBufferBase(lightTarget, pointLightBinding, 0);
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, tileListBinding, 0);
+        if (d.tileCounts.valid() && state->tileLists->texture) glBindTextureUnit(tileListUnit, 0);
       });
   return LightingOutputs{.lit = data.lit, .tiles = tiles};
 }

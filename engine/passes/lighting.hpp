@@ -30,8 +30,15 @@
 //
 // Variants: AO (an ao texture is read: with AO off the lighting pass does
 // not read it, so the graph culls the SSAO and blur passes), AO_ALL_TERMS,
-// POINT_LIGHTS (the SSBO loop; left out when the scene has none, and with it
-// the cull pass), TILED_LIGHTS (the tile lists), SPECULAR.
+// POINT_LIGHTS (the light loop; left out when the scene has none, and with
+// it the cull pass), TILED_LIGHTS (the tile lists), SPOT_LIGHTS (the cone
+// code, only when a light is a spot), POINT_LIGHT_BLOCK (the lights in a
+// uniform block instead of an SSBO), TILE_LIST_TEXTURE (the lists through a
+// buffer texture instead of the SSBO), SPECULAR. The last three change how
+// the shader reads its data, never the image (`LightingPaths`): on llvmpipe
+// a storage-buffer load walks the pixels of a SIMD vector one by one, and
+// both sides of every branch run under masks, so each costs every light of
+// every pixel (docs/deferred.md has the measurements).
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -45,6 +52,10 @@
 namespace fovea::passes {
 
 inline constexpr int maxDirectionalLights = 4;
+// Lights a uniform block holds: 16 KB (GL_MAX_UNIFORM_BLOCK_SIZE is at least
+// that on every GL 4.5 driver) over 48 bytes a light. A scene with more
+// reads its lights from the SSBO.
+inline constexpr int maxUniformBlockLights = 16384 / 48;
 
 struct LightingInputs {
   graph::Texture depth, normals, albedo, specular;
@@ -58,6 +69,19 @@ enum class LightCulling {
   none,   // every light at every pixel
 };
 
+// How the lighting shader reads its point lights and tile lists. Every
+// choice gives the same image (tested bit for bit); the defaults are the
+// fast ones on llvmpipe, `baseline()` the first tiled version, which
+// tests/bench/lighting/lighting_cost measures against.
+struct LightingPaths {
+  bool uniformBlock = true;     // the lights in a uniform block when they fit maxUniformBlockLights
+  bool tileListTexture = true;  // the lists through a buffer texture when they fit its limit
+  bool spotCodeOnlyForSpots = true;  // without spot lights, no cone code
+  static constexpr LightingPaths baseline() {
+    return {.uniformBlock = false, .tileListTexture = false, .spotCodeOnlyForSpots = false};
+  }
+};
+
 struct LightingSettings {
   glm::vec3 ambient{0.15f};  // ambient radiance
   glm::vec3 skyColor{0.0f};
@@ -66,6 +90,7 @@ struct LightingSettings {
   float minLightDistanceM = 0.01f;  // inverse-square clamp next to a light
   LightCulling lightCulling = LightCulling::tiled;
   LightCullingSettings culling;  // with LightCulling::tiled
+  LightingPaths paths;
 };
 
 struct LightingOutputs {
@@ -78,7 +103,10 @@ struct LightingVariant {
   bool aoOnAllTerms = false;
   bool pointLights = false;
   bool specular = false;
-  bool tiledLights = false;  // with pointLights
+  bool tiledLights = false;      // with pointLights
+  bool spotLights = false;       // with pointLights: the cone code
+  bool lightBlock = false;       // with pointLights: a uniform block of maxUniformBlockLights
+  bool tileListTexture = false;  // with tiledLights
 };
 gpu::ShaderProgramDesc lightingProgram(const LightingVariant& variant);
 std::vector<gpu::ShaderProgramDesc> lightingShaderPrograms();

@@ -2,7 +2,8 @@
 // every candle lit (the scene as loaded: the game puts candles out, the
 // .glb has them burning), with tiled light culling (the cull pass and the
 // lighting pass together) and without, against the full-32 SSAO pass of
-// the same frames. The variants are interleaved frame by frame in one
+// the same frames; and the shader's data paths (passes::LightingPaths) from
+// the first tiled version to the default one step at a time. The variants are interleaved frame by frame in one
 // process; each figure is the median of --frames frames, in the executor's
 // timing mode (fenced on llvmpipe). Not a ctest test: timings are never
 // asserted.
@@ -40,7 +41,8 @@ struct Variant {
   std::string name;
   passes::LightCulling culling;
   int tileSizePx = 16;
-  std::vector<double> lightingMs, ssaoMs, cullMs;
+  passes::LightingPaths paths = passes::LightingPaths::baseline();
+  std::vector<double> lightingMs{}, ssaoMs{}, cullMs{};
   double meanListed = 0.0;  // lights per tile with geometry
 };
 
@@ -76,10 +78,29 @@ int run(glm::ivec2 size, int frames, int onlyCamera, const std::vector<int>& til
       std::fprintf(stderr, "%s\n", lists.error().message.c_str());
       return 1;
     }
-    std::vector<Variant> variants{{"unculled", passes::LightCulling::none, 16, {}, {}, {}}};
+    // The baseline paths (lights and lists in SSBOs, the cone code always
+    // compiled: the first tiled version), then the new paths one step at a
+    // time at 16 px tiles; the last, "tiled 16 fast", is the default.
+    using passes::LightCulling;
+    using passes::LightingPaths;
+    std::vector<Variant> variants{{.name = "unculled", .culling = LightCulling::none}};
     for (int tile : tileSizes)
-      variants.push_back({"tiled " + std::to_string(tile), passes::LightCulling::tiled, tile, {},
-                          {}, {}});
+      variants.push_back({.name = "tiled " + std::to_string(tile),
+                          .culling = LightCulling::tiled,
+                          .tileSizePx = tile});
+    // The first tiled version at 16 px tiles (the default), else at the last size asked for.
+    std::size_t baselineTiled = variants.size() - 1;
+    for (std::size_t v = 1; v < variants.size(); ++v)
+      if (variants[v].tileSizePx == 16) baselineTiled = v;
+    LightingPaths step = LightingPaths::baseline();
+    step.spotCodeOnlyForSpots = true;
+    variants.push_back({.name = "  no cone code", .culling = LightCulling::tiled, .paths = step});
+    step.uniformBlock = true;
+    variants.push_back({.name = "  + light UBO", .culling = LightCulling::tiled, .paths = step});
+    step.tileListTexture = true;
+    variants.push_back(
+        {.name = "  + list texture", .culling = LightCulling::tiled, .paths = LightingPaths{}});
+    variants.push_back({.name = "unculled fast", .culling = LightCulling::none, .paths = {}});
     // Two warm-up rounds (shader compiles, pool), then the measured ones, interleaved.
     for (int round = 0; round < frames + 2; ++round) {
       for (Variant& variant : variants) {
@@ -88,6 +109,7 @@ int run(glm::ivec2 size, int frames, int onlyCamera, const std::vector<int>& til
         settings.lighting.specular = loaded.specular;
         settings.lighting.lightCulling = variant.culling;
         settings.lighting.culling.tileSizePx = variant.tileSizePx;
+        settings.lighting.paths = variant.paths;
         settings.display = foveation::DisplayGeometry::paper().withRenderSize(size);
         graph::RenderGraph graph(size);
         auto frame = passes::addDeferredFrame(graph, shaders, {lists->draws, view, projection},
@@ -130,13 +152,15 @@ int run(glm::ivec2 size, int frames, int onlyCamera, const std::vector<int>& til
     }
     std::printf("camera %zu (%zu point lights):\n", c, lists->lights.points.size());
     const double unculled = median(variants[0].lightingMs);
+    const double oldTiled = median(variants[baselineTiled].lightingMs);
+    std::printf("  (the first tiled version: %s)\n", variants[baselineTiled].name.c_str());
     for (const Variant& variant : variants) {
       const double lighting = median(variant.lightingMs), ssao = median(variant.ssaoMs);
       std::printf(
-          "  %-9s lighting %7.2f ms (cull %5.2f ms): %.3f of unculled, %.3f of the full-32 SSAO "
-          "pass (%.2f ms); %.1f lights per tile with geometry\n",
+          "  %-16s lighting %7.2f ms (cull %5.2f ms): %.3f of unculled, %.3f of the first tiled, "
+          "%.3f of the full-32 SSAO pass (%.2f ms); %.1f lights per tile with geometry\n",
           variant.name.c_str(), lighting, median(variant.cullMs), lighting / unculled,
-          lighting / ssao, ssao,
+          lighting / oldTiled, lighting / ssao, ssao,
           variant.culling == passes::LightCulling::none ? double(lists->lights.points.size())
                                                         : variant.meanListed);
     }

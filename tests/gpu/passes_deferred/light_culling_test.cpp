@@ -48,6 +48,7 @@ std::vector<std::uint32_t> countsOf(const gpu::Texture2D& texture) {
 
 struct Comparison {
   double maxCulledVsUnculled = 0.0;  // the two GPU loops
+  double maxPathsVsBaseline = 0.0;   // culled, settings.paths against LightingPaths::baseline()
   double maxVsReference = 0.0;       // culled GPU against the CPU reference (absolute)
   double maxRelativeVsReference = 0.0;
   int geometry = 0;
@@ -55,7 +56,8 @@ struct Comparison {
   double meanListed = 0.0;
 };
 
-// The G-buffer once, then lighting with the tile lists and without, in one graph.
+// The G-buffer once, then lighting with the tile lists and without, and
+// with the lists and the baseline data paths (the first tiled version), in one graph.
 Comparison compareCulledWithUnculled(const GBufferInputs& gbufferInputs, glm::ivec2 size,
                                      const glm::mat4& projection,
                                      const render::SceneLights& lights,
@@ -69,18 +71,25 @@ Comparison compareCulledWithUnculled(const GBufferInputs& gbufferInputs, glm::iv
   settings.lightCulling = LightCulling::tiled;
   auto culled = addLightingPass(graph, shaders, inputs, settings);
   EXPECT_TRUE(culled) << culled.error().message;
+  LightingSettings baselineSettings = settings;
+  baselineSettings.paths = LightingPaths::baseline();
+  auto baseline = addLightingPass(graph, shaders, inputs, baselineSettings);
+  EXPECT_TRUE(baseline) << baseline.error().message;
   settings.lightCulling = LightCulling::none;
   auto unculled = addLightingPass(graph, shaders, inputs, settings);
   EXPECT_TRUE(unculled) << unculled.error().message;
   EXPECT_TRUE(culled->tiles.counts.valid());
   for (auto t : {g->depth, g->normals, g->albedo, g->specular, culled->lit, unculled->lit,
-                 culled->tiles.counts})
+                 baseline->lit, culled->tiles.counts})
     graph.markOutput(t);
   EXPECT_TRUE(graph.compile(executor.limits()));
   EXPECT_TRUE(graph.execute(executor));
 
   const auto a = graph.outputTexture(culled->lit).readFloats();
   const auto b = graph.outputTexture(unculled->lit).readFloats();
+  const auto old = graph.outputTexture(baseline->lit).readFloats();
+  for (std::size_t i = 0; i < a.size(); ++i)
+    result.maxPathsVsBaseline = std::max(result.maxPathsVsBaseline, double(std::abs(a[i] - old[i])));
   const reference::CpuGBuffer cpu{size.x,
                                   size.y,
                                   graph.outputTexture(g->depth).readFloats(),
@@ -133,10 +142,10 @@ Comparison compareCulledWithUnculled(const GBufferInputs& gbufferInputs, glm::iv
 
 void print(const char* what, const Comparison& c) {
   std::printf(
-      "%s: culled vs unculled GPU max |diff| %.3g; culled vs CPU reference max |diff| %.3g "
-      "(relative %.2e above 0.05); %d geometry pixels, %.1f lights per lit tile, %d tiles "
-      "overflowed\n",
-      what, c.maxCulledVsUnculled, c.maxVsReference, c.maxRelativeVsReference, c.geometry,
+      "%s: culled vs unculled GPU max |diff| %.3g; vs the baseline data paths %.3g; culled vs "
+      "CPU reference max |diff| %.3g (relative %.2e above 0.05); %d geometry pixels, %.1f "
+      "lights per lit tile, %d tiles overflowed\n",
+      what, c.maxCulledVsUnculled, c.maxPathsVsBaseline, c.maxVsReference, c.maxRelativeVsReference, c.geometry,
       c.meanListed, c.overflowTiles);
 }
 
@@ -168,6 +177,17 @@ TEST(LightCulling, CathedralWithEveryCandleLitMatchesUnculledLighting) {
                                                  lists->lights, {}, shaders, executor);
   print("cathedral, every candle lit", c);
   EXPECT_LE(c.maxCulledVsUnculled, 1.0 / 255.0);
+  EXPECT_EQ(c.maxPathsVsBaseline, 0.0) << "the data paths change how, not what, lighting computes";
+  // Point lights only: the default paths compiled lighting without the cone
+  // code, with the lights in a uniform block and the lists in a buffer texture.
+  bool fastVariant = false;
+  for (const auto& key : shaders.compiledVariants())
+    fastVariant |= key.find("lighting.frag") != std::string::npos &&
+                   key.find("TILED_LIGHTS") != std::string::npos &&
+                   key.find("SPOT_LIGHTS") == std::string::npos &&
+                   key.find("POINT_LIGHT_BLOCK") != std::string::npos &&
+                   key.find("TILE_LIST_TEXTURE") != std::string::npos;
+  EXPECT_TRUE(fastVariant);
   EXPECT_GT(c.geometry, size.x * size.y / 2);
   EXPECT_LT(c.meanListed, double(lists->lights.points.size())) << "the lists cull something";
 }
@@ -216,6 +236,7 @@ TEST_F(MixedLights, TwoHundredFiftySixLightsMatchUnculledLighting) {
                                                  lights, {}, shaders, executor);
   print("256 mixed lights", c);
   EXPECT_LE(c.maxCulledVsUnculled, 1.0 / 255.0);
+  EXPECT_EQ(c.maxPathsVsBaseline, 0.0);
   EXPECT_EQ(c.overflowTiles, 0);
   EXPECT_LT(c.meanListed, 256.0);
 }
@@ -228,6 +249,20 @@ TEST_F(MixedLights, OverflowingTilesShadeWithEveryLight) {
   print("256 mixed lights, lists of 8", c);
   EXPECT_GT(c.overflowTiles, 0);
   EXPECT_LE(c.maxCulledVsUnculled, 1.0 / 255.0);
+  EXPECT_EQ(c.maxPathsVsBaseline, 0.0);
+}
+
+TEST_F(MixedLights, MoreLightsThanAUniformBlockHoldsReadTheStorageBuffer) {
+  const render::SceneLights first = lights;
+  while (lights.points.size() <= std::size_t(maxUniformBlockLights))
+    lights.points.push_back(first.points[lights.points.size() % first.points.size()]);
+  const Comparison c = compareCulledWithUnculled(scene.gbufferInputs(), size, scene.projection,
+                                                 lights, {}, shaders, executor);
+  print("more lights than a uniform block holds", c);
+  EXPECT_LE(c.maxCulledVsUnculled, 1.0 / 255.0);
+  EXPECT_EQ(c.maxPathsVsBaseline, 0.0);
+  for (const auto& key : shaders.compiledVariants())
+    EXPECT_EQ(key.find("POINT_LIGHT_BLOCK"), std::string::npos) << key;
 }
 
 // A depth plane at z = −planeM over the bottom two tile rows, sky above;
