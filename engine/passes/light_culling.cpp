@@ -109,10 +109,10 @@ core::Result<LightTiles> addLightCullingPass(graph::RenderGraph& graph, gpu::Sha
         state->lists->texture.reset();  // the old frame's view of the old buffer
         state->lists->indices = std::make_unique<gpu::Buffer>(
             "tile light lists", entries * sizeof(std::uint32_t), /*dynamic=*/false);
-        state->lists->texture =
-            state->listTexture ? std::make_unique<gpu::BufferTexture>(
-                                     "tile light lists", *state->lists->indices, GL_R32UI)
-                               : nullptr;
+        state->lists->texture = state->listTexture
+                                    ? std::make_unique<gpu::BufferTexture>(
+                                          "tile light lists", *state->lists->indices, GL_R32UI)
+                                    : nullptr;
         const gpu::Program& shader = *state->program;
         shader.use();
         glBindTextureUnit(0, r.texture(d.depth).id());

@@ -26,7 +26,8 @@
 // (R32UI, one texel per tile) that the lighting pass reads: when lighting is
 // culled, nothing reads the counts and the graph culls this pass too. The
 // index SSBO is made when the pass runs and is shared with the lighting pass
-// the way the light SSBO is.
+// the way the light buffer is (with `listTexture`, through a buffer texture
+// over it: lighting's cheap path on llvmpipe).
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -56,8 +57,7 @@ struct PointLightBuffer {
 };
 // `paddedCount`: the buffer holds at least this many lights (zeros after the
 // real ones), for a reader that declares a fixed-size array (a uniform block).
-PointLightBuffer uploadPointLights(std::span<const render::PointLight> lights,
-                                   int paddedCount = 0);
+PointLightBuffer uploadPointLights(std::span<const render::PointLight> lights, int paddedCount = 0);
 
 struct LightCullingInputs {
   graph::Texture depth;  // DEPTH32F, reversed Z, at the output's size

@@ -69,6 +69,16 @@ std::vector<gpu::ShaderProgramDesc> lightingShaderPrograms() {
     if (!variant.pointLights && (variant.tiledLights || variant.spotLights || variant.lightBlock))
       continue;
     if (variant.tileListTexture && !variant.tiledLights) continue;
+    // The data paths (LightingPaths) are independent of AO and specular:
+    // every AO and specular choice with the default paths (points only, and
+    // with spots); the other paths (the baseline, the SSBO fallbacks) only
+    // with AO and specular, which keeps the catalogue (and the glslang test)
+    // at 38 lighting variants instead of 78.
+    const bool defaultPaths =
+        variant.lightBlock && (variant.tileListTexture || !variant.tiledLights);
+    if (variant.pointLights && !defaultPaths &&
+        !(variant.ao && !variant.aoOnAllTerms && variant.specular))
+      continue;
     programs.push_back(lightingProgram(variant));
   }
   for (auto& culling : lightCullingShaderPrograms()) programs.push_back(std::move(culling));
@@ -90,7 +100,8 @@ core::Result<LightingOutputs> addLightingPass(graph::RenderGraph& graph,
   const glm::ivec2 tileCount = lightTileCount(graph.outputSize(), culling.tileSizePx);
   const std::size_t listTexels =
       std::size_t(tileCount.x) * std::size_t(tileCount.y) *
-      std::size_t(std::min<std::size_t>(points.size(), std::size_t(std::max(culling.maxLightsPerTile, 1))));
+      std::size_t(
+          std::min<std::size_t>(points.size(), std::size_t(std::max(culling.maxLightsPerTile, 1))));
   culling.listTexture = tiled && !points.empty() && paths.tileListTexture &&
                         listTexels <= gpu::maxBufferTextureTexels();
   const LightingVariant variant{
@@ -113,8 +124,7 @@ core::Result<LightingOutputs> addLightingPass(graph::RenderGraph& graph,
   LightTiles tiles;
   if (variant.pointLights) {
     // A uniform block is read to its declared size: the buffer is padded to it.
-    state->pointLights =
-        uploadPointLights(points, variant.lightBlock ? maxUniformBlockLights : 0);
+    state->pointLights = uploadPointLights(points, variant.lightBlock ? maxUniformBlockLights : 0);
     state->lightBlock = variant.lightBlock;
     if (variant.tiledLights) {
       auto culled = addLightCullingPass(
@@ -158,8 +168,7 @@ core::Result<LightingOutputs> addLightingPass(graph::RenderGraph& graph,
         glBindTextureUnit(2, r.texture(d.albedo).id());
         if (d.specular.valid()) glBindTextureUnit(3, r.texture(d.specular).id());
         if (d.ao.valid()) glBindTextureUnit(4, r.texture(d.ao).id());
-        const GLenum lightTarget =
-            state->lightBlock ? GL_UNIFORM_BUFFER : GL_SHADER_STORAGE_BUFFER;
+        const GLenum lightTarget = state->lightBlock ? GL_UNIFORM_BUFFER : GL_SHADER_STORAGE_BUFFER;
         if (state->pointLights.buffer)
           glBindBufferBase(lightTarget, pointLightBinding, state->pointLights.buffer->id());
         if (d.tileCounts.valid()) {

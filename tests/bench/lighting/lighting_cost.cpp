@@ -3,10 +3,10 @@
 // .glb has them burning), with tiled light culling (the cull pass and the
 // lighting pass together) and without, against the full-32 SSAO pass of
 // the same frames; and the shader's data paths (passes::LightingPaths) from
-// the first tiled version to the default one step at a time. The variants are interleaved frame by frame in one
-// process; each figure is the median of --frames frames, in the executor's
-// timing mode (fenced on llvmpipe). Not a ctest test: timings are never
-// asserted.
+// the first tiled version to the default one step at a time. The variants
+// are interleaved frame by frame in one process; each figure is the median
+// of --frames frames, in the executor's timing mode (fenced on llvmpipe).
+// Not a ctest test: timings are never asserted.
 //
 //   lighting_cost [--size=WxH] [--frames=N] [--camera=I|all] [--tiles=8,16,32]
 #include <algorithm>

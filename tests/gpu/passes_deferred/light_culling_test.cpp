@@ -59,10 +59,9 @@ struct Comparison {
 // The G-buffer once, then lighting with the tile lists and without, and
 // with the lists and the baseline data paths (the first tiled version), in one graph.
 Comparison compareCulledWithUnculled(const GBufferInputs& gbufferInputs, glm::ivec2 size,
-                                     const glm::mat4& projection,
-                                     const render::SceneLights& lights,
+                                     const glm::mat4& projection, const render::SceneLights& lights,
                                      LightingSettings settings, gpu::ShaderLibrary& shaders,
-                                     graph::Executor& executor) {
+                                     graph::Executor& executor, bool againstBaseline = true) {
   Comparison result;
   graph::RenderGraph graph(size);
   auto g = addGBufferPass(graph, shaders, gbufferInputs);
@@ -73,7 +72,9 @@ Comparison compareCulledWithUnculled(const GBufferInputs& gbufferInputs, glm::iv
   EXPECT_TRUE(culled) << culled.error().message;
   LightingSettings baselineSettings = settings;
   baselineSettings.paths = LightingPaths::baseline();
-  auto baseline = addLightingPass(graph, shaders, inputs, baselineSettings);
+  // (A third program to compile: only where the test asks for it.)
+  auto baseline =
+      againstBaseline ? addLightingPass(graph, shaders, inputs, baselineSettings) : culled;
   EXPECT_TRUE(baseline) << baseline.error().message;
   settings.lightCulling = LightCulling::none;
   auto unculled = addLightingPass(graph, shaders, inputs, settings);
@@ -89,7 +90,8 @@ Comparison compareCulledWithUnculled(const GBufferInputs& gbufferInputs, glm::iv
   const auto b = graph.outputTexture(unculled->lit).readFloats();
   const auto old = graph.outputTexture(baseline->lit).readFloats();
   for (std::size_t i = 0; i < a.size(); ++i)
-    result.maxPathsVsBaseline = std::max(result.maxPathsVsBaseline, double(std::abs(a[i] - old[i])));
+    result.maxPathsVsBaseline =
+        std::max(result.maxPathsVsBaseline, double(std::abs(a[i] - old[i])));
   const reference::CpuGBuffer cpu{size.x,
                                   size.y,
                                   graph.outputTexture(g->depth).readFloats(),
@@ -145,8 +147,8 @@ void print(const char* what, const Comparison& c) {
       "%s: culled vs unculled GPU max |diff| %.3g; vs the baseline data paths %.3g; culled vs "
       "CPU reference max |diff| %.3g (relative %.2e above 0.05); %d geometry pixels, %.1f "
       "lights per lit tile, %d tiles overflowed\n",
-      what, c.maxCulledVsUnculled, c.maxPathsVsBaseline, c.maxVsReference, c.maxRelativeVsReference, c.geometry,
-      c.meanListed, c.overflowTiles);
+      what, c.maxCulledVsUnculled, c.maxPathsVsBaseline, c.maxVsReference, c.maxRelativeVsReference,
+      c.geometry, c.meanListed, c.overflowTiles);
 }
 
 TEST(LightCulling, CathedralWithEveryCandleLitMatchesUnculledLighting) {
@@ -245,11 +247,10 @@ TEST_F(MixedLights, OverflowingTilesShadeWithEveryLight) {
   LightingSettings settings;
   settings.culling.maxLightsPerTile = 8;  // far fewer than the tiles list
   const Comparison c = compareCulledWithUnculled(scene.gbufferInputs(), size, scene.projection,
-                                                 lights, settings, shaders, executor);
+                                                 lights, settings, shaders, executor, false);
   print("256 mixed lights, lists of 8", c);
   EXPECT_GT(c.overflowTiles, 0);
   EXPECT_LE(c.maxCulledVsUnculled, 1.0 / 255.0);
-  EXPECT_EQ(c.maxPathsVsBaseline, 0.0);
 }
 
 TEST_F(MixedLights, MoreLightsThanAUniformBlockHoldsReadTheStorageBuffer) {
@@ -257,10 +258,9 @@ TEST_F(MixedLights, MoreLightsThanAUniformBlockHoldsReadTheStorageBuffer) {
   while (lights.points.size() <= std::size_t(maxUniformBlockLights))
     lights.points.push_back(first.points[lights.points.size() % first.points.size()]);
   const Comparison c = compareCulledWithUnculled(scene.gbufferInputs(), size, scene.projection,
-                                                 lights, {}, shaders, executor);
+                                                 lights, {}, shaders, executor, false);
   print("more lights than a uniform block holds", c);
   EXPECT_LE(c.maxCulledVsUnculled, 1.0 / 255.0);
-  EXPECT_EQ(c.maxPathsVsBaseline, 0.0);
   for (const auto& key : shaders.compiledVariants())
     EXPECT_EQ(key.find("POINT_LIGHT_BLOCK"), std::string::npos) << key;
 }
