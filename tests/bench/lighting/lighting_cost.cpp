@@ -10,6 +10,7 @@
 //
 //   lighting_cost [--size=WxH] [--frames=N] [--camera=I|all] [--tiles=8,16,32]
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstdint>
@@ -43,6 +44,7 @@ struct Variant {
   int tileSizePx = 16;
   passes::LightingPaths paths = passes::LightingPaths::baseline();
   std::vector<double> lightingMs{}, ssaoMs{}, cullMs{};
+  double maxDiffVsUnculled = 0.0;  // the lit image of the last frame against unculled's
   double meanListed = 0.0;  // lights per tile with geometry
 };
 
@@ -101,6 +103,7 @@ int run(glm::ivec2 size, int frames, int onlyCamera, const std::vector<int>& til
     variants.push_back(
         {.name = "  + list texture", .culling = LightCulling::tiled, .paths = LightingPaths{}});
     variants.push_back({.name = "unculled fast", .culling = LightCulling::none, .paths = {}});
+    std::vector<float> unculledLit;  // variants[0]'s lit image, last frame
     // Two warm-up rounds (shader compiles, pool), then the measured ones, interleaved.
     for (int round = 0; round < frames + 2; ++round) {
       for (Variant& variant : variants) {
@@ -120,6 +123,7 @@ int run(glm::ivec2 size, int frames, int onlyCamera, const std::vector<int>& til
         }
         graph.markOutput(frame->display);
         if (frame->lightTiles.counts.valid()) graph.markOutput(frame->lightTiles.counts);
+        graph.markOutput(frame->lit);
         if (auto ok = graph.compile(executor.limits()); !ok) {
           std::fprintf(stderr, "%s\n", ok.error().message.c_str());
           return 1;
@@ -130,6 +134,13 @@ int run(glm::ivec2 size, int frames, int onlyCamera, const std::vector<int>& til
         }
         glFinish();
         if (round < 2) continue;
+        if (round == frames + 1) {  // the last frame: the images must not differ
+          const auto lit = graph.outputTexture(frame->lit).readFloats();
+          if (unculledLit.empty()) unculledLit = lit;
+          for (std::size_t i = 0; i < lit.size() && i < unculledLit.size(); ++i)
+            variant.maxDiffVsUnculled =
+                std::max(variant.maxDiffVsUnculled, double(std::abs(lit[i] - unculledLit[i])));
+        }
         if (frame->lightTiles.counts.valid()) {
           const auto bytes = graph.outputTexture(frame->lightTiles.counts).readBytes();
           std::vector<std::uint32_t> counts(bytes.size() / 4);
@@ -158,11 +169,13 @@ int run(glm::ivec2 size, int frames, int onlyCamera, const std::vector<int>& til
       const double lighting = median(variant.lightingMs), ssao = median(variant.ssaoMs);
       std::printf(
           "  %-16s lighting %7.2f ms (cull %5.2f ms): %.3f of unculled, %.3f of the first tiled, "
-          "%.3f of the full-32 SSAO pass (%.2f ms); %.1f lights per tile with geometry\n",
+          "%.3f of the full-32 SSAO pass (%.2f ms); %.1f lights per tile with geometry; lit image "
+          "max |diff| %.3g vs unculled\n",
           variant.name.c_str(), lighting, median(variant.cullMs), lighting / unculled,
           lighting / oldTiled, lighting / ssao, ssao,
           variant.culling == passes::LightCulling::none ? double(lists->lights.points.size())
-                                                        : variant.meanListed);
+                                                        : variant.meanListed,
+          variant.maxDiffVsUnculled);
     }
   }
   return 0;
