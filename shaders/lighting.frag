@@ -5,7 +5,8 @@
 // SPOT_LIGHTS (with POINT_LIGHTS: the cone code, only when a light is a
 // spot), POINT_LIGHT_BLOCK = N (the lights in a uniform block,
 // point_lights.glsl), TILE_LIST_TEXTURE (with TILED_LIGHTS: the lists
-// through a buffer texture, not a storage buffer), SPECULAR;
+// through a buffer texture, not a storage buffer), BOTTOM_TESTED_LOOPS (the
+// light loops as do-whiles, below), SPECULAR;
 // MAX_DIRECTIONAL_LIGHTS. llvmpipe runs both sides of every branch under
 // masks, so code a light does not need costs every light of every pixel:
 // the spot cone is compiled in only for scenes that have a spot light.
@@ -139,6 +140,42 @@ void main() {
 #endif
 
   vec3 direct = vec3(0.0);
+#ifdef BOTTOM_TESTED_LOOPS
+  // The loops as guarded do-whiles. llvmpipe tests a for loop's condition at
+  // the top and breaks under the mask, then runs the rest of the body with
+  // every lane off before it finds none left: one wasted light per loop. A
+  // do-while tests at the bottom and leaves at once. The same sums in the
+  // same order; an overflowed tile takes every light in the list's loop.
+  if (directionalCount > 0) {
+    int i = 0;
+    do {
+      direct += directionalRadiance[i] * phong(s, -directionalDirection[i]);
+    } while (++i < directionalCount);
+  }
+#ifdef POINT_LIGHTS
+#ifdef TILED_LIGHTS
+  ivec2 tile = pixel / tileSizePx;
+  uint listed = texelFetch(tileLightCounts, tile, 0).r;
+  bool overflow = listed == tileLightsOverflow;
+  uint count = overflow ? uint(pointLightCount) : listed;
+  uint first = uint(tile.y * textureSize(tileLightCounts, 0).x + tile.x) * tileCapacity;
+  if (count > 0u) {
+    uint k = 0u;
+    do {
+      uint entry = TILE_LIGHT(first + min(k, tileCapacity - 1u));  // in range when overflowed
+      direct += pointLight(s, pointLights[overflow ? k : entry]);
+    } while (++k < count);
+  }
+#else
+  if (pointLightCount > 0) {
+    int i = 0;
+    do {
+      direct += pointLight(s, pointLights[i]);
+    } while (++i < pointLightCount);
+  }
+#endif
+#endif
+#else  // the first version's loops (LightingPaths::baseline())
   for (int i = 0; i < directionalCount; ++i)
     direct += directionalRadiance[i] * phong(s, -directionalDirection[i]);
 #ifdef POINT_LIGHTS
@@ -154,6 +191,7 @@ void main() {
   }
 #else
   for (int i = 0; i < pointLightCount; ++i) direct += pointLight(s, pointLights[i]);
+#endif
 #endif
 #endif
 

@@ -49,13 +49,14 @@ gpu::ShaderProgramDesc lightingProgram(const LightingVariant& variant) {
     desc.defines.push_back({"POINT_LIGHT_BLOCK", std::to_string(maxUniformBlockLights)});
   if (variant.pointLights && variant.tiledLights && variant.tileListTexture)
     desc.defines.push_back({"TILE_LIST_TEXTURE", ""});
+  if (variant.bottomTestedLoops) desc.defines.push_back({"BOTTOM_TESTED_LOOPS", ""});
   desc.defines.push_back({"MAX_DIRECTIONAL_LIGHTS", std::to_string(maxDirectionalLights)});
   return desc;
 }
 
 std::vector<gpu::ShaderProgramDesc> lightingShaderPrograms() {
   std::vector<gpu::ShaderProgramDesc> programs;
-  for (int bits = 0; bits < 256; ++bits) {
+  for (int bits = 0; bits < 512; ++bits) {
     const LightingVariant variant{.ao = (bits & 1) != 0,
                                   .aoOnAllTerms = (bits & 2) != 0,
                                   .pointLights = (bits & 4) != 0,
@@ -63,7 +64,8 @@ std::vector<gpu::ShaderProgramDesc> lightingShaderPrograms() {
                                   .tiledLights = (bits & 16) != 0,
                                   .spotLights = (bits & 32) != 0,
                                   .lightBlock = (bits & 64) != 0,
-                                  .tileListTexture = (bits & 128) != 0};
+                                  .tileListTexture = (bits & 128) != 0,
+                                  .bottomTestedLoops = (bits & 256) != 0};
     // Flags without the feature they qualify give the same program as without.
     if (variant.aoOnAllTerms && !variant.ao) continue;
     if (!variant.pointLights && (variant.tiledLights || variant.spotLights || variant.lightBlock))
@@ -73,12 +75,12 @@ std::vector<gpu::ShaderProgramDesc> lightingShaderPrograms() {
     // every AO and specular choice with the default paths (points only, and
     // with spots); the other paths (the baseline, the SSBO fallbacks) only
     // with AO and specular, which keeps the catalogue (and the glslang test)
-    // at 38 lighting variants instead of 78.
+    // at 51 lighting variants instead of 156.
     const bool defaultPaths =
-        variant.lightBlock && (variant.tileListTexture || !variant.tiledLights);
-    if (variant.pointLights && !defaultPaths &&
-        !(variant.ao && !variant.aoOnAllTerms && variant.specular))
-      continue;
+        variant.bottomTestedLoops &&
+        (!variant.pointLights ||
+         (variant.lightBlock && (variant.tileListTexture || !variant.tiledLights)));
+    if (!defaultPaths && !(variant.ao && !variant.aoOnAllTerms && variant.specular)) continue;
     programs.push_back(lightingProgram(variant));
   }
   for (auto& culling : lightCullingShaderPrograms()) programs.push_back(std::move(culling));
@@ -112,7 +114,8 @@ core::Result<LightingOutputs> addLightingPass(graph::RenderGraph& graph,
       .tiledLights = tiled,
       .spotLights = !paths.spotCodeOnlyForSpots || hasSpotLight(points),
       .lightBlock = paths.uniformBlock && points.size() <= std::size_t(maxUniformBlockLights),
-      .tileListTexture = culling.listTexture};
+      .tileListTexture = culling.listTexture,
+      .bottomTestedLoops = paths.bottomTestedLoops};
   auto program = shaders.program(lightingProgram(variant));
   if (!program) return std::unexpected(program.error());
 

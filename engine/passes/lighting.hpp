@@ -34,7 +34,8 @@
 // it the cull pass), TILED_LIGHTS (the tile lists), SPOT_LIGHTS (the cone
 // code, only when a light is a spot), POINT_LIGHT_BLOCK (the lights in a
 // uniform block instead of an SSBO), TILE_LIST_TEXTURE (the lists through a
-// buffer texture instead of the SSBO), SPECULAR. The last three change how
+// buffer texture instead of the SSBO), BOTTOM_TESTED_LOOPS (the loops as
+// do-whiles), SPECULAR. The last four change how
 // the shader reads its data, never the image (`LightingPaths`): on llvmpipe
 // a storage-buffer load walks the pixels of a SIMD vector one by one, and
 // both sides of every branch run under masks, so each costs every light of
@@ -77,8 +78,12 @@ struct LightingPaths {
   bool uniformBlock = true;     // the lights in a uniform block when they fit maxUniformBlockLights
   bool tileListTexture = true;  // the lists through a buffer texture when they fit its limit
   bool spotCodeOnlyForSpots = true;  // without spot lights, no cone code
+  bool bottomTestedLoops = true;     // the light loops as do-whiles: no masked extra iteration
   static constexpr LightingPaths baseline() {
-    return {.uniformBlock = false, .tileListTexture = false, .spotCodeOnlyForSpots = false};
+    return {.uniformBlock = false,
+            .tileListTexture = false,
+            .spotCodeOnlyForSpots = false,
+            .bottomTestedLoops = false};
   }
 };
 
@@ -107,6 +112,7 @@ struct LightingVariant {
   bool spotLights = false;       // with pointLights: the cone code
   bool lightBlock = false;       // with pointLights: a uniform block of maxUniformBlockLights
   bool tileListTexture = false;  // with tiledLights
+  bool bottomTestedLoops = false;
 };
 gpu::ShaderProgramDesc lightingProgram(const LightingVariant& variant);
 std::vector<gpu::ShaderProgramDesc> lightingShaderPrograms();

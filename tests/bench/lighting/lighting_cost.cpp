@@ -100,8 +100,9 @@ int run(glm::ivec2 size, int frames, int onlyCamera, const std::vector<int>& til
     step.uniformBlock = true;
     variants.push_back({.name = "  + light UBO", .culling = LightCulling::tiled, .paths = step});
     step.tileListTexture = true;
+    variants.push_back({.name = "  + list texture", .culling = LightCulling::tiled, .paths = step});
     variants.push_back(
-        {.name = "  + list texture", .culling = LightCulling::tiled, .paths = LightingPaths{}});
+        {.name = "  + do-while loops", .culling = LightCulling::tiled, .paths = LightingPaths{}});
     variants.push_back({.name = "unculled fast", .culling = LightCulling::none, .paths = {}});
     std::vector<float> unculledLit;  // variants[0]'s lit image, last frame
     // Two warm-up rounds (shader compiles, pool), then the measured ones, interleaved.
@@ -168,7 +169,7 @@ int run(glm::ivec2 size, int frames, int onlyCamera, const std::vector<int>& til
     for (const Variant& variant : variants) {
       const double lighting = median(variant.lightingMs), ssao = median(variant.ssaoMs);
       std::printf(
-          "  %-16s lighting %7.2f ms (cull %5.2f ms): %.3f of unculled, %.3f of the first tiled, "
+          "  %-18s lighting %7.2f ms (cull %5.2f ms): %.3f of unculled, %.3f of the first tiled, "
           "%.3f of the full-32 SSAO pass (%.2f ms); %.1f lights per tile with geometry; lit image "
           "max |diff| %.3g vs unculled\n",
           variant.name.c_str(), lighting, median(variant.cullMs), lighting / unculled,

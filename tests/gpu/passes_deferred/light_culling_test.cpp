@@ -181,14 +181,16 @@ TEST(LightCulling, CathedralWithEveryCandleLitMatchesUnculledLighting) {
   EXPECT_LE(c.maxCulledVsUnculled, 1.0 / 255.0);
   EXPECT_EQ(c.maxPathsVsBaseline, 0.0) << "the data paths change how, not what, lighting computes";
   // Point lights only: the default paths compiled lighting without the cone
-  // code, with the lights in a uniform block and the lists in a buffer texture.
+  // code, with the lights in a uniform block, the lists in a buffer texture
+  // and the loops as do-whiles.
   bool fastVariant = false;
   for (const auto& key : shaders.compiledVariants())
     fastVariant |= key.find("lighting.frag") != std::string::npos &&
                    key.find("TILED_LIGHTS") != std::string::npos &&
                    key.find("SPOT_LIGHTS") == std::string::npos &&
                    key.find("POINT_LIGHT_BLOCK") != std::string::npos &&
-                   key.find("TILE_LIST_TEXTURE") != std::string::npos;
+                   key.find("TILE_LIST_TEXTURE") != std::string::npos &&
+                   key.find("BOTTOM_TESTED_LOOPS") != std::string::npos;
   EXPECT_TRUE(fastVariant);
   EXPECT_GT(c.geometry, size.x * size.y / 2);
   EXPECT_LT(c.meanListed, double(lists->lights.points.size())) << "the lists cull something";

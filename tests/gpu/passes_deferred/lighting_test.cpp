@@ -172,13 +172,13 @@ TEST_F(Lighting, WithoutAoOrSpecularMatchesAndUsesTheSmallerVariant) {
   settings.specular = false;
   settings.skyColor = {0.1f, 0.2f, 0.3f};
   expectMatchesReference(render(settings, false), settings, "no AO, no specular");
-  const std::string used =
-      lightingProgram({.pointLights = true,
-                       .tiledLights = true,
-                       .spotLights = true,  // the fixture has spot lights
-                       .lightBlock = true,
-                       .tileListTexture = true})
-          .variantKey();
+  const std::string used = lightingProgram({.pointLights = true,
+                                            .tiledLights = true,
+                                            .spotLights = true,  // the fixture has spot lights
+                                            .lightBlock = true,
+                                            .tileListTexture = true,
+                                            .bottomTestedLoops = true})
+                               .variantKey();
   const auto compiled = shaders.compiledVariants();
   EXPECT_NE(std::find(compiled.begin(), compiled.end(), used), compiled.end());
   for (const auto& key : compiled) EXPECT_EQ(key.find("|AO"), std::string::npos) << key;
