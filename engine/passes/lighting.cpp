@@ -73,14 +73,21 @@ std::vector<gpu::ShaderProgramDesc> lightingShaderPrograms() {
     if (variant.tileListTexture && !variant.tiledLights) continue;
     // The data paths (LightingPaths) are independent of AO and specular:
     // every AO and specular choice with the default paths (points only, and
-    // with spots); the other paths (the baseline, the SSBO fallbacks) only
-    // with AO and specular, which keeps the catalogue (and the glslang test)
-    // at 51 lighting variants instead of 156.
+    // with spots); the other paths (the baseline, the SSBO fallbacks) with
+    // AO, specular and spots only, and without tiles only as the baseline.
+    // That covers every define's code with and without it and keeps the
+    // catalogue (and the glslang test) at 39 lighting variants, not 156.
     const bool defaultPaths =
         variant.bottomTestedLoops &&
         (!variant.pointLights ||
          (variant.lightBlock && (variant.tileListTexture || !variant.tiledLights)));
-    if (!defaultPaths && !(variant.ao && !variant.aoOnAllTerms && variant.specular)) continue;
+    if (!defaultPaths) {
+      if (!(variant.ao && !variant.aoOnAllTerms && variant.specular)) continue;
+      if (variant.pointLights && !variant.spotLights) continue;
+      if (variant.pointLights && !variant.tiledLights &&
+          (variant.lightBlock || variant.bottomTestedLoops))
+        continue;
+    }
     programs.push_back(lightingProgram(variant));
   }
   for (auto& culling : lightCullingShaderPrograms()) programs.push_back(std::move(culling));
