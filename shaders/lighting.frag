@@ -2,7 +2,14 @@
 // engine/passes/lighting.hpp and its CPU twin is engine/reference/lighting.cpp.
 // Variants: AO, AO_ALL_TERMS, POINT_LIGHTS, TILED_LIGHTS (with POINT_LIGHTS:
 // each pixel shades with its tile's list from light_culling.comp),
-// SPECULAR; MAX_DIRECTIONAL_LIGHTS.
+// SPOT_LIGHTS (with POINT_LIGHTS: the cone code, only when a light is a
+// spot), POINT_LIGHT_BLOCK = N (the lights in a uniform block,
+// point_lights.glsl), TILE_LIST_TEXTURE (with TILED_LIGHTS: the lists
+// through a buffer texture, not a storage buffer), BOTTOM_TESTED_LOOPS (the
+// light loops as do-whiles, below), SPECULAR;
+// MAX_DIRECTIONAL_LIGHTS. llvmpipe runs both sides of every branch under
+// masks, so code a light does not need costs every light of every pixel:
+// the spot cone is compiled in only for scenes that have a spot light.
 #version 450 core
 
 #include "common.glsl"
@@ -34,7 +41,13 @@ uniform vec3 directionalRadiance[MAX_DIRECTIONAL_LIGHTS];
 #include "point_lights.glsl"
 #ifdef TILED_LIGHTS
 layout(binding = 5) uniform usampler2D tileLightCounts;  // lights listed, or tileLightsOverflow
+#ifdef TILE_LIST_TEXTURE
+layout(binding = 6) uniform usamplerBuffer tileLightList;  // a gather per load on llvmpipe
+#define TILE_LIGHT(i) texelFetch(tileLightList, int(i)).r
+#else
 layout(std430, binding = 1) readonly buffer TileLights { uint tileLights[]; };
+#define TILE_LIGHT(i) tileLights[i]
+#endif
 uniform uint tileCapacity;
 uniform int tileSizePx;
 #endif
@@ -86,12 +99,14 @@ vec3 pointLight(Surface s, PointLight light) {
   float attenuation = window / max(d2, minLightDistance * minLightDistance);
   // At the light's own position any direction is as good: take the normal.
   vec3 l = d2 > 1e-20 ? toLight * inversesqrt(d2) : s.normal;
+#ifdef SPOT_LIGHTS
   float cosOuter = light.spotDirectionCosOuter.w;
   if (cosOuter >= -1.0) {
     float cosAngle = dot(-l, light.spotDirectionCosOuter.xyz);
     float cosInner = light.radianceCosInner.w;
     attenuation *= smoothstep(cosOuter, max(cosInner, cosOuter + 1e-4), cosAngle);
   }
+#endif
   return light.radianceCosInner.rgb * attenuation * phong(s, l);
 }
 #endif
@@ -125,6 +140,42 @@ void main() {
 #endif
 
   vec3 direct = vec3(0.0);
+#ifdef BOTTOM_TESTED_LOOPS
+  // The loops as guarded do-whiles. llvmpipe tests a for loop's condition at
+  // the top and breaks under the mask, then runs the rest of the body with
+  // every lane off before it finds none left: one wasted light per loop. A
+  // do-while tests at the bottom and leaves at once. The same sums in the
+  // same order; an overflowed tile takes every light in the list's loop.
+  if (directionalCount > 0) {
+    int i = 0;
+    do {
+      direct += directionalRadiance[i] * phong(s, -directionalDirection[i]);
+    } while (++i < directionalCount);
+  }
+#ifdef POINT_LIGHTS
+#ifdef TILED_LIGHTS
+  ivec2 tile = pixel / tileSizePx;
+  uint listed = texelFetch(tileLightCounts, tile, 0).r;
+  bool overflow = listed == tileLightsOverflow;
+  uint count = overflow ? uint(pointLightCount) : listed;
+  uint first = uint(tile.y * textureSize(tileLightCounts, 0).x + tile.x) * tileCapacity;
+  if (count > 0u) {
+    uint k = 0u;
+    do {
+      uint entry = TILE_LIGHT(first + min(k, tileCapacity - 1u));  // in range when overflowed
+      direct += pointLight(s, pointLights[overflow ? k : entry]);
+    } while (++k < count);
+  }
+#else
+  if (pointLightCount > 0) {
+    int i = 0;
+    do {
+      direct += pointLight(s, pointLights[i]);
+    } while (++i < pointLightCount);
+  }
+#endif
+#endif
+#else  // the first version's loops (LightingPaths::baseline())
   for (int i = 0; i < directionalCount; ++i)
     direct += directionalRadiance[i] * phong(s, -directionalDirection[i]);
 #ifdef POINT_LIGHTS
@@ -136,10 +187,11 @@ void main() {
     for (int i = 0; i < pointLightCount; ++i) direct += pointLight(s, pointLights[i]);
   } else {
     uint first = uint(tile.y * textureSize(tileLightCounts, 0).x + tile.x) * tileCapacity;
-    for (uint k = 0u; k < listed; ++k) direct += pointLight(s, pointLights[tileLights[first + k]]);
+    for (uint k = 0u; k < listed; ++k) direct += pointLight(s, pointLights[TILE_LIGHT(first + k)]);
   }
 #else
   for (int i = 0; i < pointLightCount; ++i) direct += pointLight(s, pointLights[i]);
+#endif
 #endif
 #endif
 
