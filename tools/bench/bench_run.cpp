@@ -76,6 +76,19 @@ core::Result<bool> Bench::runScene(LoadedScene& loaded) {
 
 // References and full-frame SSAO depend on the view only: made once for all
 // gazes; GD-SSAO for every gaze is rendered interleaved with them.
+core::Result<Bench::ViewFrame> Bench::viewFrame(const LoadedScene& loaded, glm::ivec2 size) const {
+  ViewFrame frame;
+  frame.base.ao.mode = passes::AoMode::full;
+  frame.base.lighting.specular = loaded.specular;
+  auto display = foveation::DisplayGeometry::make(
+      loaded.display.widthCm, loaded.display.heightCm, loaded.display.distanceCm,
+      loaded.display.resolutionPx, size, "the scene's display");
+  if (!display) return std::unexpected(display.error());
+  frame.base.display = display->withRenderSize(size);
+  frame.gazes = placeGazes(o_.gazes, frame.base.display, o_.warmup + o_.frames);
+  return frame;
+}
+
 core::Result<bool> Bench::runView(LoadedScene& loaded, std::size_t cameraIndex, glm::ivec2 size) {
   if (o_.timingOnly) return runTimingView(loaded, cameraIndex, size);
   const ChosenCamera camera = sceneCamera(loaded, cameraIndex);
@@ -90,9 +103,10 @@ core::Result<bool> Bench::runView(LoadedScene& loaded, std::size_t cameraIndex, 
   if (!gbuffer) return std::unexpected(gbuffer.error());
   seconds[0] = phase.elapsedSec();
 
-  passes::DeferredFrameSettings base;
-  base.ao.mode = passes::AoMode::full;
-  base.lighting.specular = loaded.specular;
+  auto frame = viewFrame(loaded, size);
+  if (!frame) return std::unexpected(frame.error());
+  const passes::DeferredFrameSettings& base = frame->base;
+  const std::vector<BenchGaze>& gazes = frame->gazes;
   std::printf("%s: references (%d rays per pixel, %d-sample SSAO)\n", tag.c_str(), o_.rays,
               kConvergedSamples);
   phase.restart();
@@ -130,13 +144,6 @@ core::Result<bool> Bench::runView(LoadedScene& loaded, std::size_t cameraIndex, 
     return std::unexpected(ok.error());
   if (auto ok = writeGray(o_.out / "images" / (tag + "_ssao512.png"), convergedTop, size); !ok)
     return std::unexpected(ok.error());
-
-  auto display = foveation::DisplayGeometry::make(
-      loaded.display.widthCm, loaded.display.heightCm, loaded.display.distanceCm,
-      loaded.display.resolutionPx, size, "the scene's display");
-  if (!display) return std::unexpected(display.error());
-  base.display = display->withRenderSize(size);
-  const std::vector<BenchGaze> gazes = placeGazes(o_.gazes, base.display, o_.warmup + o_.frames);
 
   phase.restart();
   std::vector<Variant> variants = makeVariants(base, gazes, context_.info());
@@ -181,15 +188,10 @@ core::Result<bool> Bench::runView(LoadedScene& loaded, std::size_t cameraIndex, 
 core::Result<bool> Bench::runTimingView(LoadedScene& loaded, std::size_t cameraIndex,
                                         glm::ivec2 size) {
   const ViewSetup setup = makeViewSetup(sceneCamera(loaded, cameraIndex), size);
-  passes::DeferredFrameSettings base;
-  base.ao.mode = passes::AoMode::full;
-  base.lighting.specular = loaded.specular;
-  auto display = foveation::DisplayGeometry::make(
-      loaded.display.widthCm, loaded.display.heightCm, loaded.display.distanceCm,
-      loaded.display.resolutionPx, size, "the scene's display");
-  if (!display) return std::unexpected(display.error());
-  base.display = display->withRenderSize(size);
-  const std::vector<BenchGaze> gazes = placeGazes(o_.gazes, base.display, o_.warmup + o_.frames);
+  auto frame = viewFrame(loaded, size);
+  if (!frame) return std::unexpected(frame.error());
+  const passes::DeferredFrameSettings& base = frame->base;
+  const std::vector<BenchGaze>& gazes = frame->gazes;
   std::vector<Variant> variants = makeVariants(base, gazes, context_.info());
   auto rendered = measurement_.renderVariants(loaded, setup, variants);
   if (!rendered || !*rendered) return rendered;

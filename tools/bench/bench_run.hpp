@@ -37,6 +37,13 @@ class Bench {
   BenchMeta& meta() { return meta_; }
 
  private:
+  // A view's frame settings (full-32 AO, the scene's specular, its display at
+  // this render size) and the gazes GD-SSAO looks at.
+  struct ViewFrame {
+    passes::DeferredFrameSettings base;
+    std::vector<BenchGaze> gazes;
+  };
+  core::Result<ViewFrame> viewFrame(const LoadedScene& loaded, glm::ivec2 size) const;
   core::Result<std::vector<std::size_t>> cameraIndices(const LoadedScene& loaded) const;
   core::Result<bool> runScene(LoadedScene& loaded);
   core::Result<bool> runView(LoadedScene& loaded, std::size_t cameraIndex, glm::ivec2 size);

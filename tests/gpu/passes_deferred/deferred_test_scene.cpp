@@ -78,6 +78,14 @@ ecs::Entity TestScene::add(scene::MeshHandle mesh, scene::MaterialHandle materia
   return e;
 }
 
+void TestScene::addFloorAndSphere() {
+  const auto floor = assets.add(makeQuad(30.0f));
+  const auto sphere = assets.add(makeSphere(1.0f, 24, 48));
+  add(floor, addMaterial({0.6f, 0.55f, 0.5f}, glm::vec3(0.04f), 16.0f), {0, -1, -5},
+      glm::angleAxis(-1.2f, glm::vec3(1, 0, 0)));
+  add(sphere, addMaterial({0.2f, 0.4f, 0.9f}, glm::vec3(0.5f), 64.0f), {0.3f, 0, -5});
+}
+
 void TestScene::update() {
   scene::updateWorldTransforms(world);
   scene::updateWorldBounds(world);

@@ -32,6 +32,9 @@ struct TestScene {
                                     float shininess = 32.0f);
   ecs::Entity add(scene::MeshHandle mesh, scene::MaterialHandle material, glm::vec3 translation,
                   glm::quat rotation = glm::quat(1, 0, 0, 0), glm::vec3 scale = glm::vec3(1.0f));
+  // The lighting tests' stage: a 30 m floor tilted towards the camera 1 m
+  // below it and a 1 m sphere 5 m ahead, with specular materials.
+  void addFloorAndSphere();
   // Runs the transform and bounds systems; call after the last add.
   void update();
   // Collects and uploads the draws (a failure fails the test) for the pass;

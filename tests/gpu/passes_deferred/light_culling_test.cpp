@@ -201,11 +201,7 @@ class MixedLights : public ::testing::Test {
   void SetUp() override {
     scene.projection = scene::reversedZInfinitePerspective(std::numbers::pi_v<float> / 3.0f,
                                                            float(size.x) / size.y, 0.05f);
-    const auto floor = scene.assets.add(test::makeQuad(30.0f));
-    const auto sphere = scene.assets.add(test::makeSphere(1.0f, 24, 48));
-    scene.add(floor, scene.addMaterial({0.6f, 0.55f, 0.5f}, glm::vec3(0.04f), 16.0f), {0, -1, -5},
-              glm::angleAxis(-1.2f, glm::vec3(1, 0, 0)));
-    scene.add(sphere, scene.addMaterial({0.2f, 0.4f, 0.9f}, glm::vec3(0.5f), 64.0f), {0.3f, 0, -5});
+    scene.addFloorAndSphere();
     scene.update();
     // 256 lights: ranges 0.2 … 6 m, every 64th unlimited (range 0), every
     // third a spot light pointing somewhere downwards.
@@ -344,12 +340,17 @@ TEST(LightCulling, TileListsAreConservativeAndCullWhatIsClearlyOutside) {
   }
 }
 
-TEST(LightCulling, LeftOutWithLightingAndWithoutPointLights) {
-  test::TestScene scene;
+// A 1 m sphere 4 m ahead of a square camera: geometry for the graph tests.
+void addOneSphere(test::TestScene& scene) {
   scene.projection = scene::reversedZInfinitePerspective(1.0f, 1.0f, 0.05f);
   scene.add(scene.assets.add(test::makeSphere(1.0f, 8, 16)),
             scene.addMaterial({0.5f, 0.5f, 0.5f}, glm::vec3(0.04f), 16.0f), {0, 0, -4});
   scene.update();
+}
+
+TEST(LightCulling, LeftOutWithLightingAndWithoutPointLights) {
+  test::TestScene scene;
+  addOneSphere(scene);
   gpu::ShaderLibrary shaders;
   render::SceneLights lights;
   lights.points.push_back({});
@@ -387,10 +388,7 @@ TEST(LightCulling, LeftOutWithLightingAndWithoutPointLights) {
 
 TEST(GBufferTargets, AnAoFrameNeitherAllocatesNorWritesAlbedoOrSpecular) {
   test::TestScene scene;
-  scene.projection = scene::reversedZInfinitePerspective(1.0f, 1.0f, 0.05f);
-  scene.add(scene.assets.add(test::makeSphere(1.0f, 8, 16)),
-            scene.addMaterial({0.5f, 0.5f, 0.5f}, glm::vec3(0.04f), 16.0f), {0, 0, -4});
-  scene.update();
+  addOneSphere(scene);
   gpu::ShaderLibrary shaders;
   graph::Executor executor(test::glContext().info());
   render::SceneLights lights;

@@ -31,11 +31,7 @@ class Lighting : public ::testing::Test {
   void SetUp() override {
     scene.projection = scene::reversedZInfinitePerspective(std::numbers::pi_v<float> / 3.0f,
                                                            float(width) / height, 0.05f);
-    const auto floor = scene.assets.add(test::makeQuad(30.0f));
-    const auto sphere = scene.assets.add(test::makeSphere(1.0f, 24, 48));
-    scene.add(floor, scene.addMaterial({0.6f, 0.55f, 0.5f}, glm::vec3(0.04f), 16.0f), {0, -1, -5},
-              glm::angleAxis(-1.2f, glm::vec3(1, 0, 0)));
-    scene.add(sphere, scene.addMaterial({0.2f, 0.4f, 0.9f}, glm::vec3(0.5f), 64.0f), {0.3f, 0, -5});
+    scene.addFloorAndSphere();
     scene.update();
 
     // AO 0.2 … 1 in a pattern that differs from pixel to pixel.
