@@ -13,8 +13,7 @@ const gpu::ShaderProgramDesc aoInputProgram = gpu::fullscreenProgram("ao_input",
 
 std::vector<gpu::ShaderProgramDesc> aoInputShaderPrograms() { return {aoInputProgram}; }
 
-void setAoInputUniforms(const gpu::Program& program, const glm::mat4& projection,
-                        glm::ivec2 size) {
+void setAoInputUniforms(const gpu::Program& program, const glm::mat4& projection, glm::ivec2 size) {
   const glm::vec2 half = glm::vec2(size) * 0.5f;
   const glm::vec2 scale = half * glm::vec2(projection[0][0], projection[1][1]);
   program.set("aoScreenScale", scale);
@@ -45,7 +44,7 @@ core::Result<graph::Texture> addAoInputPass(graph::RenderGraph& graph, gpu::Shad
             b.create("ao input", graph::TextureDesc::sameAsOutput(gpu::TextureFormat::rgba32f)));
       },
       [program = *program, projection = sources.projection](const AoInputData& d,
-                                                             graph::PassResources& r) {
+                                                            graph::PassResources& r) {
         r.framebuffer({d.decoded}).bind();
         glBindTextureUnit(0, r.texture(d.depth).id());
         glBindTextureUnit(1, r.texture(d.normals).id());

@@ -34,7 +34,7 @@ struct DeferredFrameSettings {
   GdSsaoSettings ao = offAo();         // mode, Nmin/Nmax/s, SSAO radius and bias, blur
   foveation::FoveaGaze gaze;           // for AoMode::gaze (see GdSsaoInputs)
   foveation::DisplayGeometry display;  // the viewer's display; render size from the graph
-  GBufferSettings gbuffer;  // targets: narrowed to what `composite.view` reads
+  GBufferSettings gbuffer;             // targets: narrowed to what `composite.view` reads
   LightingSettings lighting;
   CompositeSettings composite;
 };
@@ -46,9 +46,9 @@ struct DeferredFrameOutputs {
   graph::Texture samples;  // N(E) per pixel, R32UI (gaze mode only)
   AoMode effectiveAo = AoMode::off;
   foveation::SampleBudget budget;  // gaze mode
-  graph::Texture lit;      // the final view only
-  LightTiles lightTiles;   // the light-culling pass's lists (counts invalid without it)
-  graph::Texture display;  // RGBA8, sRGB-encoded: mark it as output and read it back
+  graph::Texture lit;              // the final view only
+  LightTiles lightTiles;           // the light-culling pass's lists (counts invalid without it)
+  graph::Texture display;          // RGBA8, sRGB-encoded: mark it as output and read it back
 };
 
 // Every shader variant of the G-buffer, lighting (with light culling) and composite passes.

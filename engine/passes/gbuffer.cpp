@@ -110,8 +110,7 @@ ResolvedDraw resolve(const render::GpuDraw& draw, const glm::mat4& view) {
 }  // namespace
 
 std::vector<gpu::ShaderProgramDesc> gbufferShaderPrograms() {
-  return {gbufferProgram(false, GBufferTargets::all),
-          gbufferProgram(true, GBufferTargets::all),
+  return {gbufferProgram(false, GBufferTargets::all), gbufferProgram(true, GBufferTargets::all),
           gbufferProgram(false, GBufferTargets::noSpecular),
           gbufferProgram(true, GBufferTargets::noSpecular),
           gbufferProgram(false, GBufferTargets::geometry)};

@@ -67,17 +67,15 @@ core::Result<GdSsaoOutputs> addGdSsaoPass(graph::RenderGraph& graph, gpu::Shader
       {.depth = inputs.depth, .normals = inputs.normals, .projection = inputs.projection});
   if (!aoInput) return std::unexpected(aoInput.error());
   outputs.aoInput = *aoInput;
-  auto raw = addSsaoPass(graph, shaders, {.aoInput = *aoInput, .projection = inputs.projection},
-                         ssao);
+  auto raw =
+      addSsaoPass(graph, shaders, {.aoInput = *aoInput, .projection = inputs.projection}, ssao);
   if (!raw) return std::unexpected(raw.error());
   outputs.aoRaw = raw->ao;
   outputs.ao = raw->ao;
   if (settings.blur) {
-    auto blurred = addBilateralBlurPass(graph, shaders,
-                                        {.ao = raw->ao,
-                                         .aoInput = *aoInput,
-                                         .projection = inputs.projection},
-                                        settings.blurSettings);
+    auto blurred = addBilateralBlurPass(
+        graph, shaders, {.ao = raw->ao, .aoInput = *aoInput, .projection = inputs.projection},
+        settings.blurSettings);
     if (!blurred) return std::unexpected(blurred.error());
     outputs.ao = blurred->ao;
   }

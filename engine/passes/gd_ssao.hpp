@@ -66,5 +66,4 @@ core::Result<GdSsaoOutputs> addGdSsaoPass(graph::RenderGraph& graph, gpu::Shader
                                           const GdSsaoInputs& inputs,
                                           const GdSsaoSettings& settings);
 
-
 }  // namespace fovea::passes

@@ -95,12 +95,11 @@ core::Result<LightTiles> addLightCullingPass(graph::RenderGraph& graph, gpu::Sha
   const auto& data = graph.addPass<Data>(
       "light culling",
       [&](graph::PassBuilder& b, Data& d) {
-        d.depth = b.read(inputs.depth,
-                         {.format = gpu::TextureFormat::depth32f, .outputSize = true});
-        d.counts = b.write(b.create(
-            "tile light counts",
-            graph::TextureDesc::absolute(gpu::TextureFormat::r32ui, state->tiles.x,
-                                         state->tiles.y)));
+        d.depth =
+            b.read(inputs.depth, {.format = gpu::TextureFormat::depth32f, .outputSize = true});
+        d.counts = b.write(b.create("tile light counts",
+                                    graph::TextureDesc::absolute(gpu::TextureFormat::r32ui,
+                                                                 state->tiles.x, state->tiles.y)));
       },
       [state](const Data& d, graph::PassResources& r) {
         // The lists are made only when the pass runs (a culled pass allocates nothing).
@@ -152,11 +151,10 @@ std::vector<std::uint32_t> readTileLights(const LightTiles& tiles,
   }
   lights.resize(counts[index]);
   if (!lights.empty())
-    glGetNamedBufferSubData(tiles.lists->indices->id(),
-                            static_cast<GLintptr>(index * std::size_t(tiles.capacity) *
-                                                  sizeof(std::uint32_t)),
-                            static_cast<GLsizeiptr>(lights.size() * sizeof(std::uint32_t)),
-                            lights.data());
+    glGetNamedBufferSubData(
+        tiles.lists->indices->id(),
+        static_cast<GLintptr>(index * std::size_t(tiles.capacity) * sizeof(std::uint32_t)),
+        static_cast<GLsizeiptr>(lights.size() * sizeof(std::uint32_t)), lights.data());
   return lights;
 }
 

@@ -98,8 +98,8 @@ core::Result<SsaoOutputs> addSsaoPass(graph::RenderGraph& graph, gpu::ShaderLibr
   state->projection = inputs.projection;
   state->size = graph.outputSize();
   state->settings = settings;
-  state->budget = settings.budget ? *settings.budget
-                                  : foveation::uniformSampleBudget(settings.sampleCount);
+  state->budget =
+      settings.budget ? *settings.budget : foveation::uniformSampleBudget(settings.sampleCount);
 
   struct SsaoData {
     graph::Texture aoInput, ao;

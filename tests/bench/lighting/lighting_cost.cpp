@@ -11,9 +11,9 @@
 //   lighting_cost [--size=WxH] [--frames=N] [--camera=I|all] [--tiles=8,16,32]
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
-#include <cstdint>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -45,7 +45,7 @@ struct Variant {
   passes::LightingPaths paths = passes::LightingPaths::baseline();
   std::vector<double> lightingMs{}, ssaoMs{}, cullMs{};
   double maxDiffVsUnculled = 0.0;  // the lit image of the last frame against unculled's
-  double meanListed = 0.0;  // lights per tile with geometry
+  double meanListed = 0.0;         // lights per tile with geometry
 };
 
 int run(glm::ivec2 size, int frames, int onlyCamera, const std::vector<int>& tileSizes) {
@@ -63,9 +63,10 @@ int run(glm::ivec2 size, int frames, int onlyCamera, const std::vector<int>& til
   }
   gpu::ShaderLibrary shaders;
   graph::Executor executor((*context)->info());
-  std::printf("lighting_cost: cathedral %dx%d, all candles lit, full-32 SSAO, median of %d frames, "
-              "timing mode %s\n",
-              size.x, size.y, frames, gpu::timingModeName(executor.timer().mode()));
+  std::printf(
+      "lighting_cost: cathedral %dx%d, all candles lit, full-32 SSAO, median of %d frames, "
+      "timing mode %s\n",
+      size.x, size.y, frames, gpu::timingModeName(executor.timer().mode()));
   for (std::size_t c = 0; c < loaded.cameras.size(); ++c) {
     if (onlyCamera >= 0 && static_cast<std::size_t>(onlyCamera) != c) continue;
     const ecs::Entity camera = loaded.cameras[c];
