@@ -28,8 +28,9 @@ struct TimingRow {
   glm::dvec2 gazePx{0.0};
   std::string method;  // the label: full-32, gaze-s1, ...
   double meanSamples = 0.0;
-  gpu::FrameTimings passes;                             // per pass, the median over `frames`
-  double ssaoMs = 0.0, aoChainMs = 0.0, frameMs = 0.0;  // medians (AO chain: AO input + SSAO + blur)
+  gpu::FrameTimings passes;  // per pass, the median over `frames`
+  double ssaoMs = 0.0, aoChainMs = 0.0,
+         frameMs = 0.0;  // medians (AO chain: AO input + SSAO + blur)
   // full-32's median over this method's (> 1: faster); 0 where not measured.
   double ssaoRatio = 0.0, aoChainRatio = 0.0, frameRatio = 0.0;
   std::vector<std::uint64_t> frames;  // the executor frames timed (1 = the first warm-up frame)

@@ -105,7 +105,8 @@ Comparison compareCulledWithUnculled(const GBufferInputs& gbufferInputs, glm::iv
   params.skyColor = settings.skyColor;
   params.specular = settings.specular;
   params.minLightDistanceM = settings.minLightDistanceM;
-  for (const auto& d : lights.directional) params.directional.push_back({d.directionView, d.radiance});
+  for (const auto& d : lights.directional)
+    params.directional.push_back({d.directionView, d.radiance});
   for (const auto& p : lights.points)
     params.points.push_back(
         {p.positionView, p.rangeM, p.radiance, p.spotDirectionView, p.cosInner, p.cosOuter});
@@ -114,7 +115,8 @@ Comparison compareCulledWithUnculled(const GBufferInputs& gbufferInputs, glm::iv
     result.geometry += cpu.depth[i] > 0.0f;
     for (int c = 0; c < 3; ++c) {
       const double got = a[4 * i + c];
-      result.maxCulledVsUnculled = std::max(result.maxCulledVsUnculled, std::abs(got - b[4 * i + c]));
+      result.maxCulledVsUnculled =
+          std::max(result.maxCulledVsUnculled, std::abs(got - b[4 * i + c]));
       const double error = std::abs(got - expected[i][c]);
       result.maxVsReference = std::max(result.maxVsReference, error);
       if (std::abs(expected[i][c]) > 0.05)
@@ -156,8 +158,8 @@ TEST(LightCulling, CathedralWithEveryCandleLitMatchesUnculledLighting) {
   // puts them out and lights them one by one): 10 candles, 5 lamps.
   ecs::World world;
   scene::SceneAssets assets;
-  auto imported = scene::importGltf(std::string(FOVEA_GENERATED_ASSETS_DIR) + "/cathedral.glb",
-                                    world, assets);
+  auto imported =
+      scene::importGltf(std::string(FOVEA_GENERATED_ASSETS_DIR) + "/cathedral.glb", world, assets);
   ASSERT_TRUE(imported) << imported.error().message;
   scene::updateWorldTransforms(world);
   scene::updateWorldBounds(world);
@@ -171,8 +173,8 @@ TEST(LightCulling, CathedralWithEveryCandleLitMatchesUnculledLighting) {
   auto lists = render::collectFrameLists(world, assets, cache, view, projection, false);
   ASSERT_TRUE(lists) << lists.error().message;
   ASSERT_GE(lists->lights.points.size(), 15u) << "10 candles and 5 lamps";
-  lists->lights.directional = {{glm::normalize(glm::mat3(view) * glm::vec3(0.3f, -1.0f, -0.2f)),
-                                glm::vec3(2.0f)}};
+  lists->lights.directional = {
+      {glm::normalize(glm::mat3(view) * glm::vec3(0.3f, -1.0f, -0.2f)), glm::vec3(2.0f)}};
   gpu::ShaderLibrary shaders;
   graph::Executor executor(test::glContext().info());
   const Comparison c = compareCulledWithUnculled({lists->draws, view, projection}, size, projection,
@@ -274,7 +276,8 @@ TEST(LightCulling, TileListsAreConservativeAndCullWhatIsClearlyOutside) {
   std::vector<float> depth(std::size_t(size.x) * size.y, 0.0f);
   for (int y = 0; y < 32; ++y)
     for (int x = 0; x < size.x; ++x) depth[std::size_t(y) * size.x + x] = nearM / planeM;
-  auto texture = gpu::Texture2D::create("plane depth", {size.x, size.y, gpu::TextureFormat::depth32f});
+  auto texture =
+      gpu::Texture2D::create("plane depth", {size.x, size.y, gpu::TextureFormat::depth32f});
   ASSERT_TRUE(texture);
   texture->upload(std::as_bytes(std::span(depth)));
 
@@ -284,9 +287,9 @@ TEST(LightCulling, TileListsAreConservativeAndCullWhatIsClearlyOutside) {
     return glm::dvec3(planeM * (ndcX + projection[2][0]) / projection[0][0],
                       planeM * (ndcY + projection[2][1]) / projection[1][1], -planeM);
   };
-  const glm::dvec3 leftCentre = positionOf(16.5, 8.0);    // tile (1,0)'s first pixel column
-  const glm::dvec3 leftEdge = positionOf(16.0, 8.0);      // its left edge
-  const glm::dvec3 middle = positionOf(24.0, 8.0);        // its middle
+  const glm::dvec3 leftCentre = positionOf(16.5, 8.0);  // tile (1,0)'s first pixel column
+  const glm::dvec3 leftEdge = positionOf(16.0, 8.0);    // its left edge
+  const glm::dvec3 middle = positionOf(24.0, 8.0);      // its middle
   const double r = 0.5;
   const double pixelM = positionOf(17.5, 8.0).x - leftCentre.x;
   ASSERT_LT(pixelM, 0.2 * r) << "a tile spans several ranges' worth of pixels";
@@ -314,10 +317,9 @@ TEST(LightCulling, TileListsAreConservativeAndCullWhatIsClearlyOutside) {
   graph::Executor executor(test::glContext().info());
   graph::RenderGraph graph(size);
   const graph::Texture depthHandle = graph.importTexture("depth", *texture);
-  auto tiles = addLightCullingPass(graph, shaders,
-                                   {.depth = depthHandle,
-                                    .projection = projection,
-                                    .lights = uploadPointLights(lights.points)});
+  auto tiles = addLightCullingPass(
+      graph, shaders,
+      {.depth = depthHandle, .projection = projection, .lights = uploadPointLights(lights.points)});
   ASSERT_TRUE(tiles) << tiles.error().message;
   ASSERT_EQ(tiles->tiles, glm::ivec2(4, 3));
   graph.markOutput(tiles->counts);
@@ -364,8 +366,8 @@ TEST(LightCulling, LeftOutWithLightingAndWithoutPointLights) {
     graph::RenderGraph lit({32, 32});
     auto g = addGBufferPass(lit, shaders, scene.gbufferInputs());
     ASSERT_TRUE(g);
-    auto l = addLightingPass(lit, shaders,
-                             {g->depth, g->normals, g->albedo, g->specular, {}, scene.projection, lights});
+    auto l = addLightingPass(
+        lit, shaders, {g->depth, g->normals, g->albedo, g->specular, {}, scene.projection, lights});
     ASSERT_TRUE(l);
     lit.markOutput(g->normals);  // lighting's image is not an output
     ASSERT_TRUE(lit.compile());
