@@ -78,6 +78,24 @@ ecs::Entity TestScene::add(scene::MeshHandle mesh, scene::MaterialHandle materia
   return e;
 }
 
+reference::ReferenceLightingParams referenceLightingParams(const passes::LightingSettings& settings,
+                                                           const render::SceneLights& lights,
+                                                           const glm::mat4& projection) {
+  reference::ReferenceLightingParams params;
+  params.projection = projection;
+  params.ambient = settings.ambient;
+  params.skyColor = settings.skyColor;
+  params.aoOnAllTerms = settings.aoOnAllTerms;
+  params.specular = settings.specular;
+  params.minLightDistanceM = settings.minLightDistanceM;
+  for (const auto& d : lights.directional)
+    params.directional.push_back({d.directionView, d.radiance});
+  for (const auto& p : lights.points)
+    params.points.push_back(
+        {p.positionView, p.rangeM, p.radiance, p.spotDirectionView, p.cosInner, p.cosOuter});
+  return params;
+}
+
 void TestScene::addFloorAndSphere() {
   const auto floor = assets.add(makeQuad(30.0f));
   const auto sphere = assets.add(makeSphere(1.0f, 24, 48));

@@ -10,6 +10,8 @@
 
 #include "engine/ecs/world.hpp"
 #include "engine/passes/gbuffer.hpp"
+#include "engine/passes/lighting.hpp"
+#include "engine/reference/lighting.hpp"
 #include "engine/render/draw_list.hpp"
 #include "engine/render/gpu_scene_cache.hpp"
 #include "engine/scene/scene_assets.hpp"
@@ -42,6 +44,12 @@ struct TestScene {
   passes::GBufferInputs gbufferInputs(bool useTextures = true);
   render::DrawList draws;
 };
+
+// The CPU reference's parameters for the lighting pass with these settings,
+// lights and projection (the model is the same; only the types differ).
+reference::ReferenceLightingParams referenceLightingParams(const passes::LightingSettings& settings,
+                                                           const render::SceneLights& lights,
+                                                           const glm::mat4& projection);
 
 // Angle between two directions in degrees, by atan2 (exact near 0).
 double angleDeg(const glm::dvec3& a, const glm::dvec3& b);

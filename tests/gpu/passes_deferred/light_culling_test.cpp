@@ -99,18 +99,8 @@ Comparison compareCulledWithUnculled(const GBufferInputs& gbufferInputs, glm::iv
                                   bytesOf(graph.outputTexture(g->albedo)),
                                   bytesOf(graph.outputTexture(g->specular)),
                                   {}};
-  reference::ReferenceLightingParams params;
-  params.projection = projection;
-  params.ambient = settings.ambient;
-  params.skyColor = settings.skyColor;
-  params.specular = settings.specular;
-  params.minLightDistanceM = settings.minLightDistanceM;
-  for (const auto& d : lights.directional)
-    params.directional.push_back({d.directionView, d.radiance});
-  for (const auto& p : lights.points)
-    params.points.push_back(
-        {p.positionView, p.rangeM, p.radiance, p.spotDirectionView, p.cosInner, p.cosOuter});
-  const auto expected = reference::referenceLighting(cpu, params);
+  const auto expected = reference::referenceLighting(
+      cpu, test::referenceLightingParams(settings, lights, projection));
   for (std::size_t i = 0; i < expected.size(); ++i) {
     result.geometry += cpu.depth[i] > 0.0f;
     for (int c = 0; c < 3; ++c) {

@@ -95,22 +95,6 @@ class Lighting : public ::testing::Test {
     return out;
   }
 
-  reference::ReferenceLightingParams referenceParams(const LightingSettings& settings) const {
-    reference::ReferenceLightingParams params;
-    params.projection = scene.projection;
-    params.ambient = settings.ambient;
-    params.skyColor = settings.skyColor;
-    params.aoOnAllTerms = settings.aoOnAllTerms;
-    params.specular = settings.specular;
-    params.minLightDistanceM = settings.minLightDistanceM;
-    for (const auto& d : lights.directional)
-      params.directional.push_back({d.directionView, d.radiance});
-    for (const auto& p : lights.points)
-      params.points.push_back(
-          {p.positionView, p.rangeM, p.radiance, p.spotDirectionView, p.cosInner, p.cosOuter});
-    return params;
-  }
-
   // |gpu − cpu| ≤ relative·|cpu| + 1e-4 per channel: RGBA16F keeps 11 bits
   // (relative step 4.9e-4) and the shader works in float; llvmpipe decodes
   // sRGB texels approximately (measured: +0.41% for byte 124, the sphere's
@@ -119,7 +103,8 @@ class Lighting : public ::testing::Test {
   // absolute one below.
   void expectMatchesReference(const Lit& lit, const LightingSettings& settings, const char* what,
                               double relative = 6e-3) {
-    const auto expected = reference::referenceLighting(lit.gbuffer, referenceParams(settings));
+    const auto expected = reference::referenceLighting(
+        lit.gbuffer, test::referenceLightingParams(settings, lights, scene.projection));
     double maxRelative = 0.0, maxAbsoluteDark = 0.0;
     int failures = 0, geometry = 0;
     for (std::size_t i = 0; i < expected.size(); ++i) {
