@@ -1,0 +1,40 @@
+#pragma once
+// The horizon-based AO pass (engine/passes/gtao.hpp) in plain C++ and double
+// precision, for tests: the same slices, steps, noise (ao::gtaoWork,
+// ao::gtaoSliceNoise/gtaoStepNoise), falloff and thickness rule, written from
+// the GTAO integral, not from the shader. The slice's visibility
+// ∫ cos(θ − γ)|sin θ| dθ between the horizons is integrated numerically here
+// (the shader uses its closed form), so the two check each other.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "engine/core/result.hpp"
+#include "engine/reference/gbuffer_view.hpp"
+
+namespace fovea::reference {
+
+struct GtaoReferenceSettings {
+  double radiusM = 0.5;
+  double falloffFraction = 0.2;
+  double thicknessBlend = 0.0;
+  int sampleCount = 32;  // used where perPixelSampleCount is empty
+  // Optional: a budget per pixel (GL row order), e.g. GD-SSAO's N(E).
+  std::span<const int> perPixelSampleCount;
+  std::uint32_t frameIndex = 0;
+  // For convergence checks (the analytic corner): when > 0, every pixel
+  // searches this many slices and steps per side instead of gtaoWork(N),
+  // and `jitter` false puts slices and steps at their strata's centres.
+  int slices = 0, stepsPerSide = 0;
+  bool jitter = true;
+};
+
+// AO per pixel in [0, 1] (1 = unoccluded), GL row order. Errors on a
+// malformed G-buffer, projection or settings.
+core::Result<std::vector<double>> gtaoReference(const GBufferView& gbuffer,
+                                                const glm::mat4& projection,
+                                                const GtaoReferenceSettings& settings);
+
+}  // namespace fovea::reference
