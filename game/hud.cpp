@@ -89,7 +89,7 @@ void Hud::draw(HudModel& m) {
       float scale = static_cast<float>(f.scale);
       ImGui::SliderFloat("s", &scale, 1.0f, 8.0f, "%.2f");
       f.scale = scale;
-      ImGui::SliderFloat("radius m", &ao.ssao.radiusM, 0.05f, 2.0f, "%.2f");
+      ImGui::SliderFloat("radius m", &ao.radiusM, 0.05f, 2.0f, "%.2f");
       ImGui::Checkbox("blur", &ao.blur);
     }
     if (ImGui::CollapsingHeader("Gaze and display", ImGuiTreeNodeFlags_DefaultOpen)) {

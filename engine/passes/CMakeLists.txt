@@ -5,6 +5,7 @@ target_sources(fovea_engine PRIVATE
   ssao.cpp
   foveation_views.cpp
   gd_ssao.cpp
+  gtao.cpp
   host_gbuffer.cpp
   present.cpp
   shader_catalog.cpp

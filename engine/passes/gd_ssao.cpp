@@ -22,9 +22,23 @@ std::optional<AoMode> parseAoMode(std::string_view name) {
   return std::nullopt;
 }
 
+const char* aoEstimatorName(AoEstimator estimator) {
+  switch (estimator) {
+    case AoEstimator::hemisphere: return "hemisphere";
+    case AoEstimator::gtao: return "gtao";
+  }
+  return "?";
+}
+
+std::optional<AoEstimator> parseAoEstimator(std::string_view name) {
+  for (AoEstimator estimator : {AoEstimator::hemisphere, AoEstimator::gtao})
+    if (name == aoEstimatorName(estimator)) return estimator;
+  return std::nullopt;
+}
+
 std::optional<double> aoChainMs(const gpu::FrameTimings& timings) {
   std::optional<double> sum;
-  for (const char* pass : {"ao input", "ssao", "ao blur"})
+  for (const char* pass : {"ao input", "ssao", "gtao", "ao blur"})
     if (auto ms = timings.passMs(pass)) sum = sum.value_or(0.0) + *ms;
   return sum;
 }
@@ -48,8 +62,12 @@ core::Result<GdSsaoOutputs> addGdSsaoPass(graph::RenderGraph& graph, gpu::Shader
                       "; expected a finite number >= 1");
 
   SsaoSettings ssao = settings.ssao;
+  ssao.radiusM = settings.radiusM;
   ssao.kernelSize = settings.foveation.maxSamples;  // same kernel in both modes
   ssao.sampleCount = settings.foveation.maxSamples;
+  GtaoSettings gtao = settings.gtao;
+  gtao.radiusM = settings.radiusM;
+  gtao.sampleCount = settings.foveation.maxSamples;
   if (outputs.effectiveMode == AoMode::gaze) {
     const foveation::DisplayGeometry display = inputs.display.withRenderSize(graph.outputSize());
     foveation::FoveationSettings foveation = settings.foveation;
@@ -57,6 +75,7 @@ core::Result<GdSsaoOutputs> addGdSsaoPass(graph::RenderGraph& graph, gpu::Shader
     const glm::dvec2 centre = adjustment.atScreenCentre ? display.centrePx() : gaze.positionPx;
     outputs.budget = foveation::makeSampleBudget(display, centre, foveation);
     ssao.budget = outputs.budget;
+    gtao.budget = outputs.budget;
     auto samples = addSampleCountMapPass(graph, shaders, outputs.budget);
     if (!samples) return std::unexpected(samples.error());
     outputs.samples = *samples;
@@ -67,14 +86,21 @@ core::Result<GdSsaoOutputs> addGdSsaoPass(graph::RenderGraph& graph, gpu::Shader
       {.depth = inputs.depth, .normals = inputs.normals, .projection = inputs.projection});
   if (!aoInput) return std::unexpected(aoInput.error());
   outputs.aoInput = *aoInput;
-  auto raw =
-      addSsaoPass(graph, shaders, {.aoInput = *aoInput, .projection = inputs.projection}, ssao);
-  if (!raw) return std::unexpected(raw.error());
-  outputs.aoRaw = raw->ao;
-  outputs.ao = raw->ao;
+  if (settings.estimator == AoEstimator::gtao) {
+    auto raw =
+        addGtaoPass(graph, shaders, {.aoInput = *aoInput, .projection = inputs.projection}, gtao);
+    if (!raw) return std::unexpected(raw.error());
+    outputs.aoRaw = raw->ao;
+  } else {
+    auto raw =
+        addSsaoPass(graph, shaders, {.aoInput = *aoInput, .projection = inputs.projection}, ssao);
+    if (!raw) return std::unexpected(raw.error());
+    outputs.aoRaw = raw->ao;
+  }
+  outputs.ao = outputs.aoRaw;
   if (settings.blur) {
     auto blurred = addBilateralBlurPass(
-        graph, shaders, {.ao = raw->ao, .aoInput = *aoInput, .projection = inputs.projection},
+        graph, shaders, {.ao = outputs.aoRaw, .aoInput = *aoInput, .projection = inputs.projection},
         settings.blurSettings);
     if (!blurred) return std::unexpected(blurred.error());
     outputs.ao = blurred->ao;

@@ -20,6 +20,7 @@
 #include "engine/foveation/sample_budget.hpp"
 #include "engine/gpu/timer.hpp"
 #include "engine/passes/bilateral_blur.hpp"
+#include "engine/passes/gtao.hpp"
 #include "engine/passes/ssao.hpp"
 
 namespace fovea::passes {
@@ -29,6 +30,13 @@ namespace fovea::passes {
 enum class AoMode { off, full, gaze };
 const char* aoModeName(AoMode mode);
 std::optional<AoMode> parseAoMode(std::string_view name);  // "off", "full", "gaze"
+
+// What estimates the AO under the budget: hemisphere = the paper's
+// normal-oriented hemisphere SSAO (addSsaoPass); gtao = the horizon-based
+// estimator (addGtaoPass). Both read the same AO input and feed the same blur.
+enum class AoEstimator { hemisphere, gtao };
+const char* aoEstimatorName(AoEstimator estimator);
+std::optional<AoEstimator> parseAoEstimator(std::string_view name);  // "hemisphere", "gtao"
 
 struct GdSsaoInputs {
   graph::Texture depth;
@@ -42,9 +50,16 @@ struct GdSsaoInputs {
 
 struct GdSsaoSettings {
   AoMode mode = AoMode::gaze;
+  AoEstimator estimator = AoEstimator::hemisphere;
   foveation::FoveationSettings foveation;  // Nmin, Nmax (= kernel size), s
-  // Radius and bias; kernelSize and sampleCount are set from Nmax here.
+  // The AO radius of either estimator (and of the ray-traced reference the
+  // bench measures against), metres: it overrides ssao.radiusM and
+  // gtao.radiusM.
+  float radiusM = 0.5f;
+  // Bias; radius, kernelSize and sampleCount are set here (from radiusM, Nmax).
   SsaoSettings ssao;
+  // Falloff, thickness, frame index; radius and sampleCount are set here.
+  GtaoSettings gtao;
   bool blur = true;
   BilateralBlurSettings blurSettings;
 };
@@ -59,7 +74,8 @@ struct GdSsaoOutputs {
 };
 
 // The AO chain's time in a frame: the passes addGdSsaoPass adds (the AO
-// input, SSAO and the blur), summed; none when the frame ran none of them.
+// input, the estimator (SSAO or GTAO) and the blur), summed; none when the
+// frame ran none of them.
 std::optional<double> aoChainMs(const gpu::FrameTimings& timings);
 
 core::Result<GdSsaoOutputs> addGdSsaoPass(graph::RenderGraph& graph, gpu::ShaderLibrary& shaders,

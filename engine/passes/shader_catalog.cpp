@@ -4,6 +4,7 @@
 #include "engine/passes/demo_frame.hpp"
 #include "engine/passes/foveation_views.hpp"
 #include "engine/passes/gd_ssao.hpp"
+#include "engine/passes/gtao.hpp"
 #include "engine/passes/host_gbuffer.hpp"
 #include "engine/passes/ssao.hpp"
 
@@ -17,6 +18,7 @@ std::vector<gpu::ShaderProgramDesc> declaredShaderPrograms() {
   };
   append(demoFrameShaderPrograms());
   append(ssaoShaderPrograms());      // the AO input, ssao and its bilateral blur
+  append({gtaoProgram()});           // the horizon-based estimator
   append(deferredShaderPrograms());  // gbuffer (by targets), lighting, light culling, composite
   append(foveationViewShaderPrograms());
   append(hostGBufferShaderPrograms());

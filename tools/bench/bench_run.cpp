@@ -113,7 +113,7 @@ core::Result<bool> Bench::runView(LoadedScene& loaded, std::size_t cameraIndex, 
   auto rayScene = viewSpaceRayScene(loaded, setup.view);
   if (!rayScene) return std::unexpected(rayScene.error());
   reference::AoRaytraceSettings raySettings;
-  raySettings.radiusM = base.ao.ssao.radiusM;
+  raySettings.radiusM = base.ao.radiusM;
   raySettings.raysPerPixel = o_.rays;
   ProgressBar rayBar("  ray-traced AO", static_cast<double>(gbuffer->depth.size()));
   auto traced = reference::raytraceAo(*rayScene, gbuffer->view(), setup.projection, raySettings,
@@ -127,7 +127,7 @@ core::Result<bool> Bench::runView(LoadedScene& loaded, std::size_t cameraIndex, 
   phase.restart();
   auto converged = reference::convergedSsao(
       gbuffer->view(), setup.projection,
-      {.radiusM = base.ao.ssao.radiusM,
+      {.radiusM = base.ao.radiusM,
        .biasM = base.ao.ssao.biasM,
        .biasDepthFactor = base.ao.ssao.biasDepthFactor,
        .sampleCount = kConvergedSamples,

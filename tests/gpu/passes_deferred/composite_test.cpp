@@ -50,7 +50,7 @@ class Composite : public ::testing::Test {
     Frame frame{std::make_unique<graph::RenderGraph>(glm::ivec2(width, height)), {}};
     DeferredFrameSettings settings;
     settings.ao.mode = ao;
-    settings.ao.ssao.radiusM = 0.5f;
+    settings.ao.radiusM = 0.5f;
     settings.composite.view = view;
     settings.composite.exposure = 0.7f;
     auto out = addDeferredFrame(*frame.graph, shaders, scene.gbufferInputs(), lights, settings);

@@ -1,0 +1,93 @@
+#include "engine/passes/gtao.hpp"
+
+#include <cmath>
+#include <memory>
+
+#include "engine/ao/gtao_work.hpp"
+#include "engine/ao/view_position.hpp"
+#include "engine/gpu/framebuffer.hpp"
+#include "engine/gpu/texture.hpp"
+#include "engine/passes/ao_input.hpp"
+#include "engine/passes/ssao.hpp"
+
+namespace fovea::passes {
+namespace {
+
+core::Result<void> checkSettings(const GtaoSettings& s) {
+  if (!(s.radiusM > 0.0f) || !std::isfinite(s.radiusM))
+    return core::fail("GTAO radius ", s.radiusM, " m is not a positive finite number");
+  if (!(s.falloffFraction >= 0.0f && s.falloffFraction <= 2.0f))
+    return core::fail("GTAO falloff fraction ", s.falloffFraction, " is outside [0, 2]");
+  if (!(s.thicknessBlend >= 0.0f && s.thicknessBlend < 1.0f))
+    return core::fail("GTAO thickness blend ", s.thicknessBlend, " is outside [0, 1)");
+  if (s.sampleCount < 1 || s.sampleCount > ao::gtaoMaxSamples)
+    return core::fail("GTAO sample count ", s.sampleCount, " is outside [1, ", ao::gtaoMaxSamples,
+                      "]");
+  if (s.budget && (s.budget->minSamples < 1 || s.budget->minSamples > s.budget->maxSamples ||
+                   s.budget->maxSamples > ao::gtaoMaxSamples))
+    return core::fail("GTAO sample budget [", s.budget->minSamples, ", ", s.budget->maxSamples,
+                      "] is not a range within [1, ", ao::gtaoMaxSamples, "]");
+  return {};
+}
+
+struct GtaoState {
+  const gpu::Program* program = nullptr;
+  glm::mat4 projection{1.0f};
+  glm::ivec2 size{0};
+  GtaoSettings settings;
+  foveation::SampleBudget budget;
+};
+
+void uploadUniforms(const GtaoState& s) {
+  const gpu::Program& p = *s.program;
+  setAoInputUniforms(p, s.projection, s.size);
+  setFoveationUniforms(p, s.budget);
+  p.set("radiusM", s.settings.radiusM);
+  p.set("falloffFraction", s.settings.falloffFraction);
+  p.set("thicknessBlend", s.settings.thicknessBlend);
+  glProgramUniform1ui(p.id(), p.uniformLocation("frameIndex"), s.settings.frameIndex);
+}
+
+}  // namespace
+
+gpu::ShaderProgramDesc gtaoProgram() { return gpu::fullscreenProgram("gtao", "gtao.frag"); }
+
+core::Result<GtaoOutputs> addGtaoPass(graph::RenderGraph& graph, gpu::ShaderLibrary& shaders,
+                                      const GtaoInputs& inputs, const GtaoSettings& settings) {
+  if (!inputs.aoInput.valid()) return core::fail("GTAO needs the decoded AO input texture");
+  if (auto ok = checkSettings(settings); !ok) return std::unexpected(ok.error());
+  if (auto p = ao::reversedZProjection(inputs.projection); !p)
+    return core::prefixed(p.error(), "GTAO: ");
+  auto program = shaders.program(gtaoProgram());
+  if (!program) return std::unexpected(program.error());
+
+  auto state = std::make_shared<GtaoState>();
+  state->program = *program;
+  state->projection = inputs.projection;
+  state->size = graph.outputSize();
+  state->settings = settings;
+  state->budget =
+      settings.budget ? *settings.budget : foveation::uniformSampleBudget(settings.sampleCount);
+
+  struct GtaoData {
+    graph::Texture aoInput, ao;
+  };
+  const auto& data = graph.addPass<GtaoData>(
+      "gtao",
+      [&](graph::PassBuilder& b, GtaoData& d) {
+        d.aoInput =
+            b.read(inputs.aoInput, {.format = gpu::TextureFormat::rgba32f, .outputSize = true});
+        d.ao =
+            b.write(b.create("ao raw", graph::TextureDesc::sameAsOutput(gpu::TextureFormat::r16f)));
+      },
+      [state](const GtaoData& d, graph::PassResources& r) {
+        r.framebuffer({d.ao}).bind();
+        glBindTextureUnit(0, r.texture(d.aoInput).id());
+        uploadUniforms(*state);
+        state->program->use();
+        r.drawFullscreenTriangle();
+      });
+  return GtaoOutputs{data.ao};
+}
+
+}  // namespace fovea::passes
