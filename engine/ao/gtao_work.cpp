@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/ao/ssao_kernel.hpp"
+
 namespace fovea::ao {
 namespace {
 
@@ -14,6 +16,11 @@ constexpr std::uint32_t kR2Y = 2447445414u;
 constexpr std::uint32_t kGolden = 2654435769u;
 
 double fixedPointUnit(std::uint32_t v) { return static_cast<double>(v >> 8) * 0x1.0p-24; }
+
+// stratum/16 + dither/16 + frame·φ, modulo 1, in 0.32 fixed point.
+std::uint32_t stratifiedNoise(int stratum, std::uint32_t dither, std::uint32_t frame) {
+  return (static_cast<std::uint32_t>(stratum) << 28) + (dither >> 4) + frame * kGolden;
+}
 
 }  // namespace
 
@@ -27,13 +34,15 @@ GtaoWork gtaoWork(int samples) {
 }
 
 double gtaoSliceNoise(glm::ivec2 pixel, std::uint32_t frame) {
-  return fixedPointUnit(static_cast<std::uint32_t>(pixel.x) * kR2X +
-                        static_cast<std::uint32_t>(pixel.y) * kR2Y + frame * kGolden);
+  const auto bx = static_cast<std::uint32_t>(pixel.x >> 2),
+             by = static_cast<std::uint32_t>(pixel.y >> 2);
+  return fixedPointUnit(stratifiedNoise(bayer4(pixel.x, pixel.y), bx * kR2X + by * kR2Y, frame));
 }
 
 double gtaoStepNoise(glm::ivec2 pixel, std::uint32_t frame) {
-  return fixedPointUnit(static_cast<std::uint32_t>(pixel.x) * kR2Y +
-                        static_cast<std::uint32_t>(pixel.y) * kR2X + frame * kGolden);
+  const auto bx = static_cast<std::uint32_t>(pixel.x >> 2),
+             by = static_cast<std::uint32_t>(pixel.y >> 2);
+  return fixedPointUnit(stratifiedNoise(bayer4(pixel.y, pixel.x), bx * kR2Y + by * kR2X, frame));
 }
 
 }  // namespace fovea::ao

@@ -29,13 +29,16 @@ struct GtaoWork {
 GtaoWork gtaoWork(int samples);
 
 // Per-pixel noise in [0, 1), exact in float and double (24-bit fixed point
-// from 32-bit integer arithmetic): the R2 sequence's dither (Roberts 2018,
-// α = 1/g, 1/g², g the plastic number) over the pixel grid, shifted by the
-// golden ratio per frame. It does not repeat with any small period (unlike
-// a 4 × 4 tile) and stays deterministic per frame index. `pixel` counts rows
-// from the bottom, as GL does.
+// from 32-bit integer arithmetic). Stratified in every 4 × 4 window, so the
+// bilateral blur's 4 × 4 window averages one value from each sixteenth: the
+// Bayer entry of (x mod 4, y mod 4) picks the stratum, and the R2 sequence's
+// dither (Roberts 2018: fract(α₁·bx + α₂·by), α = 1/g, 1/g², g the plastic
+// number) of the 4 × 4 block (bx, by) the offset inside it, so the pattern
+// never repeats; the frame index shifts it by the golden ratio. Deterministic
+// per frame index. `pixel` counts rows from the bottom, as GL does.
 double gtaoSliceNoise(glm::ivec2 pixel, std::uint32_t frame);
-// The same dither with α transposed, for the step offsets.
+// The same with the Bayer matrix and the dither transposed, for the step
+// offsets.
 double gtaoStepNoise(glm::ivec2 pixel, std::uint32_t frame);
 
 }  // namespace fovea::ao

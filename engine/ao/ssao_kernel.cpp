@@ -37,13 +37,16 @@ core::Result<std::vector<glm::vec3>> ssaoKernel(int size) {
   return kernel;
 }
 
-SsaoNoise ssaoRotationNoise() {
-  // Bayer ordering: index = bayer[y][x], y from the bottom row.
+int bayer4(int x, int y) {
   constexpr int bayer[4][4] = {{0, 8, 2, 10}, {12, 4, 14, 6}, {3, 11, 1, 9}, {15, 7, 13, 5}};
+  return bayer[y & 3][x & 3];
+}
+
+SsaoNoise ssaoRotationNoise() {
   SsaoNoise noise{};
   for (int y = 0; y < 4; ++y)
     for (int x = 0; x < 4; ++x) {
-      const double theta = 2.0 * std::numbers::pi * (bayer[y][x] + 0.5) / 16.0;
+      const double theta = 2.0 * std::numbers::pi * (bayer4(x, y) + 0.5) / 16.0;
       noise[static_cast<std::size_t>(y * 4 + x)] =
           glm::vec2(static_cast<float>(std::cos(theta)), static_cast<float>(std::sin(theta)));
     }

@@ -40,5 +40,8 @@ core::Result<std::vector<glm::vec3>> ssaoKernel(int size);
 // by large angles, so a 4 × 4 box average sees every rotation exactly once.
 using SsaoNoise = std::array<glm::vec2, 16>;
 SsaoNoise ssaoRotationNoise();
+// The 4 × 4 Bayer matrix's entry (0 … 15) for pixel (x mod 4, y mod 4), y
+// from the bottom row: any 4 × 4 window holds each entry once.
+int bayer4(int x, int y);
 
 }  // namespace fovea::ao
