@@ -17,55 +17,52 @@ layout(binding = 0) uniform sampler2D aoInput;  // RGBA32F: view normal, view z 
 layout(location = 0) out float ambientOcclusion;
 
 uniform float radiusM;
-uniform float falloffFraction;
+uniform float falloffEndM;       // (1 + f/2)·R: no weight from here
+uniform float falloffInvWidthM;  // 1/(f·R); f = 0: a step at R (a very large slope)
 uniform float thicknessBlend;
 uniform uint frameIndex;
 
 const float PI = 3.14159265358979;
 
-// One side's horizon cosine after its steps (step 6–8 of the specification).
-float searchHorizon(vec2 centre, vec2 direction, float side, float radiusPx, int steps,
-                    float stepNoise, vec3 position, vec3 view, float start, vec2 size) {
-  float horizon = start;
-  for (int i = 0; i < steps; ++i) {
-    float u = (float(i) + stepNoise) / float(steps);
-    float t = 1.0 + (radiusPx - 1.0) * (u * u);
-    vec2 q = centre + side * t * direction;
-    if (!(all(greaterThanEqual(q, vec2(0.0))) && all(lessThan(q, size)))) break;
-    ivec2 texel = ivec2(q);
-    vec4 scene = texelFetch(aoInput, texel, 0);
-    if (isSkyTexel(scene)) continue;
-    // The eye ray through q met by the texel's tangent plane: samples of a
-    // plane lie on the plane, whatever texel they snap to.
-    vec3 ray = vec3((q - aoScreenOffset) * aoInverseScreenScale, -1.0);
-    vec3 stored = aoViewPosition(texel, scene.w);
-    float facing = dot(ray, scene.xyz);
-    float along = dot(stored, scene.xyz) / facing;
-    vec3 sampled = abs(facing) > 1e-6 * length(ray) && along > 0.0 ? along * ray
-                                                                    : -scene.w * ray;
-    vec3 h = sampled - position;
-    float distance = length(h);
-    if (!(distance > 1e-6 * -position.z)) continue;  // the centre itself: no direction
-    float c = dot(h, view) / distance;
-    // Full weight to (1 − f/2)R, none from (1 + f/2)R: centred on the
-    // reference's hard cut-off.
-    float w = falloffFraction > 0.0
-                  ? clamp(((1.0 + 0.5 * falloffFraction) * radiusM - distance) /
-                              (falloffFraction * radiusM), 0.0, 1.0)
-                  : (distance <= radiusM ? 1.0 : 0.0);
-    float weighted = start + w * (c - start);
-    if (weighted > horizon) {
-      horizon = weighted;
-    } else {
-      horizon = max(start, horizon + thicknessBlend * (weighted - horizon));
-    }
-  }
-  return horizon;
+// One step of one side's search (steps 6–8 of the specification): the
+// horizon cosine after the sample at screen position q; `counts` false (q off
+// screen) leaves it as it was.
+float stepHorizon(vec2 q, bool counts, vec3 position, vec3 view, float start, float horizon,
+                  vec2 size) {
+  ivec2 texel = ivec2(clamp(q, vec2(0.0), size - 1.0));
+  vec4 scene = texelFetch(aoInput, texel, 0);
+  // The eye ray through q met by the texel's tangent plane: samples of a
+  // plane lie on the plane, whatever texel they snap to.
+  vec3 ray = vec3((q - aoScreenOffset) * aoInverseScreenScale, -1.0);
+  vec3 stored = aoViewPosition(texel, scene.w);
+  float facing = dot(ray, scene.xyz);
+  float along = dot(stored, scene.xyz) / facing;
+  vec3 sampled = abs(facing) > 1e-6 * length(ray) && along > 0.0 ? along * ray : -scene.w * ray;
+  vec3 h = sampled - position;
+  float distance2 = dot(h, h);
+  float inverseDistance = inversesqrt(distance2);
+  float c = dot(h, view) * inverseDistance;
+  // Full weight to (1 − f/2)R, none from (1 + f/2)R, centred on the
+  // reference's hard cut-off; sky texels and the centre itself weigh nothing.
+  float w = clamp((falloffEndM - distance2 * inverseDistance) * falloffInvWidthM, 0.0, 1.0);
+  if (!counts || isSkyTexel(scene) || !(distance2 > 1e-12 * position.z * position.z)) w = 0.0;
+  float weighted = start + w * (c - start);
+  return weighted > horizon ? weighted
+                            : max(start, horizon + thicknessBlend * (weighted - horizon));
 }
 
-// ∫ cos(θ − γ)|sin θ| dθ from 0 to θ (either sign), in closed form.
-float arc(float theta, float gamma) {
-  return 0.25 * (-cos(2.0 * theta - gamma) + cos(gamma) + 2.0 * theta * sin(gamma));
+bool onScreen(vec2 q, vec2 size) {
+  return all(greaterThanEqual(q, vec2(0.0))) && all(lessThan(q, size));
+}
+
+// ∫ cos(θ − γ)|sin θ| dθ from 0 to the horizon θ = ±acos(h) (side ±1), in
+// closed form: ¼[−cos(2θ − γ) + cos γ + 2θ sin γ], with cos 2θ and sin 2θ
+// from h (no trigonometry but the one acos).
+float arc(float h, float side, float cosGamma, float sinGamma) {
+  float sinTheta = sqrt(max(0.0, 1.0 - h * h));
+  float cos2 = 2.0 * h * h - 1.0, sin2 = side * 2.0 * h * sinTheta;
+  float theta = side * acos(clamp(h, -1.0, 1.0));
+  return 0.25 * (-(cos2 * cosGamma + sin2 * sinGamma) + cosGamma + 2.0 * theta * sinGamma);
 }
 
 void main() {
@@ -80,6 +77,7 @@ void main() {
   vec3 normal = centreTexel.xyz;
   if (dot(normal, position) > 0.0) normal = -normal;
   vec3 view = normalize(-position);
+  float normalView = dot(normal, view);
 
   float radiusPx = radiusM * aoScreenScale.x / -position.z;
   if (!(radiusPx >= 1.0)) {
@@ -91,28 +89,38 @@ void main() {
   float sliceNoise = gtaoSliceNoise(pixel, frameIndex);
   float stepNoise = gtaoStepNoise(pixel, frameIndex);
   vec2 centre = vec2(pixel) + 0.5;
+  float inverseSteps = 1.0 / float(work.y);
 
   float visible = 0.0, open = 0.0;
   for (int j = 0; j < work.x; ++j) {
     float phi = PI * (float(j) + sliceNoise) / float(work.x);
     vec2 direction = vec2(cos(phi), sin(phi));
-    vec3 omega = normalize(vec3(direction * aoInverseScreenScale, 0.0));
+    // The slice plane holds V and ω (the view direction that moves along d
+    // on screen); T is ⟂ V in it. The projected normal is (N·V)V + (N·T)T.
+    vec3 omega = vec3(direction * aoInverseScreenScale, 0.0);
     vec3 tangent = normalize(omega - view * dot(omega, view));
-    vec3 axis = cross(view, tangent);
-    vec3 projected = normal - axis * dot(normal, axis);
-    float len = length(projected);
+    float normalTangent = dot(normal, tangent);
+    float len = sqrt(normalView * normalView + normalTangent * normalTangent);
     if (!(len > 0.0)) continue;
-    float cosGamma = clamp(dot(projected, view) / len, -1.0, 1.0);
-    float gamma = (dot(projected, tangent) >= 0.0 ? 1.0 : -1.0) * acos(cosGamma);
-    float startPlus = -sin(gamma), startMinus = sin(gamma);
-    float hPlus = searchHorizon(centre, direction, 1.0, radiusPx, work.y, stepNoise, position,
-                                view, startPlus, size);
-    float hMinus = searchHorizon(centre, direction, -1.0, radiusPx, work.y, stepNoise, position,
-                                 view, startMinus, size);
-    float thetaPlus = acos(clamp(hPlus, -1.0, 1.0));
-    float thetaMinus = -acos(clamp(hMinus, -1.0, 1.0));
-    visible += len * (arc(thetaPlus, gamma) + arc(thetaMinus, gamma));
-    open += len * (cosGamma + gamma * sin(gamma));
+    float cosGamma = normalView / len, sinGamma = normalTangent / len;
+    // Each side starts at the tangent plane: cos(γ ± π/2) = ∓sin γ.
+    float hPlus = -sinGamma, hMinus = sinGamma;
+    bool plusOn = true, minusOn = true;
+    for (int i = 0; i < work.y; ++i) {
+      float u = (float(i) + stepNoise) * inverseSteps;
+      vec2 offset = (1.0 + (radiusPx - 1.0) * (u * u)) * direction;
+      vec2 qPlus = centre + offset, qMinus = centre - offset;
+      // Off screen ends a side.
+      // Off screen ends a side: the steps only move outwards, so weighing
+      // every later one 0 is the same, without a branch.
+      plusOn = plusOn && onScreen(qPlus, size);
+      minusOn = minusOn && onScreen(qMinus, size);
+      hPlus = stepHorizon(qPlus, plusOn, position, view, -sinGamma, hPlus, size);
+      hMinus = stepHorizon(qMinus, minusOn, position, view, sinGamma, hMinus, size);
+    }
+    visible += len * (arc(hPlus, 1.0, cosGamma, sinGamma) + arc(hMinus, -1.0, cosGamma, sinGamma));
+    float gamma = (sinGamma >= 0.0 ? 1.0 : -1.0) * acos(clamp(cosGamma, -1.0, 1.0));
+    open += len * (cosGamma + gamma * sinGamma);
   }
   ambientOcclusion = open > 0.0 ? clamp(visible / open, 0.0, 1.0) : 1.0;
 }

@@ -12,8 +12,8 @@ namespace fovea::ao {
 
 // The largest budget the estimator maps (full-frame GTAO at 64 samples).
 inline constexpr int gtaoMaxSamples = 64;
-// Steps per side of a slice once N ≥ 8; fewer samples drop slices first.
-inline constexpr int gtaoFullStepsPerSide = 4;
+// Steps per side of a slice once N ≥ 16; fewer samples drop steps first.
+inline constexpr int gtaoFullStepsPerSide = 8;
 
 struct GtaoWork {
   int slices = 1;
@@ -23,9 +23,12 @@ struct GtaoWork {
 };
 
 // N samples (clamped to [1, gtaoMaxSamples]) as slices × steps: slices =
-// ⌈N/8⌉, steps per side = max(1, round(N / 2·slices)), so taps ≈ N (equal
-// at N = 2, 4, 6, 8, 12, 16, 24, 32, 64) and the work follows the budget as
-// SSAO's one fetch per sample does.
+// ⌈N/16⌉, steps per side = max(1, round(N / 2·slices)), so taps ≈ N (equal
+// at every even N ≤ 16 and at 24, 32, 48, 64) and the work follows the
+// budget as SSAO's one fetch per sample does. Two slices of eight steps at
+// N = 32 rather than four of four: the per-slice set-up (the projected
+// normal, three acos) cost 23 % of the pass on llvmpipe (tests/bench/ao_cost),
+// and the blur's 4 × 4 window still sees 32 slice directions.
 GtaoWork gtaoWork(int samples);
 
 // Per-pixel noise in [0, 1), exact in float and double (24-bit fixed point

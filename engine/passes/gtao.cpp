@@ -42,8 +42,12 @@ void uploadUniforms(const GtaoState& s) {
   const gpu::Program& p = *s.program;
   setAoInputUniforms(p, s.projection, s.size);
   setFoveationUniforms(p, s.budget);
-  p.set("radiusM", s.settings.radiusM);
-  p.set("falloffFraction", s.settings.falloffFraction);
+  const GtaoSettings& g = s.settings;
+  p.set("radiusM", g.radiusM);
+  p.set("falloffEndM", (1.0f + 0.5f * g.falloffFraction) * g.radiusM);
+  // A hard cut-off as the limit of a steep ramp: weight 1 below R, 0 from R.
+  p.set("falloffInvWidthM",
+        g.falloffFraction > 0.0f ? 1.0f / (g.falloffFraction * g.radiusM) : 1e30f);
   p.set("thicknessBlend", s.settings.thicknessBlend);
   glProgramUniform1ui(p.id(), p.uniformLocation("frameIndex"), s.settings.frameIndex);
 }

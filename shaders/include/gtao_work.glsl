@@ -6,10 +6,10 @@
 
 #define GTAO_MAX_SAMPLES 64
 
-// slices = ⌈N/8⌉, steps per side = max(1, round(N / 2·slices)).
+// slices = ⌈N/16⌉, steps per side = max(1, round(N / 2·slices)).
 ivec2 gtaoWork(int samples) {
   int n = clamp(samples, 1, GTAO_MAX_SAMPLES);
-  int slices = (n + 7) / 8;
+  int slices = (n + 15) / 16;
   return ivec2(slices, max(1, (n + slices) / (2 * slices)));
 }
 
