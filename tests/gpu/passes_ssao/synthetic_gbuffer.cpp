@@ -81,8 +81,13 @@ SyntheticGBuffer rayCast(const SyntheticScene& scene, glm::ivec2 size) {
                      static_cast<std::size_t>(x);
       g.depth[i] = static_cast<float>(near / -viewPoint.z);
       const glm::vec3 viewNormal(glm::dmat3(view) * hit.normal);
-      g.encodedNormals[i] = reference::roundToHalf(reference::octahedralEncode(viewNormal));
-      g.normals[i] = reference::octahedralDecode(g.encodedNormals[i]);
+      if (scene.roundNormalsToHalf) {
+        g.encodedNormals[i] = reference::roundToHalf(reference::octahedralEncode(viewNormal));
+        g.normals[i] = reference::octahedralDecode(g.encodedNormals[i]);
+      } else {
+        g.encodedNormals[i] = reference::octahedralEncode(viewNormal);
+        g.normals[i] = viewNormal;
+      }
     }
   return g;
 }

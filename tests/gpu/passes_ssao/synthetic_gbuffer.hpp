@@ -25,6 +25,9 @@ struct SyntheticScene {
   glm::dvec3 eye{0, 1, 5}, target{0, 0, 0};
   double verticalFovRad = 1.0;
   float nearM = 0.05f;
+  // false: normals stored as the float of the analytic normal, not rounded
+  // through RG16F (for CPU references checked against exact planes).
+  bool roundNormalsToHalf = true;
   std::vector<Plane> planes;
   std::vector<Box> boxes;
   std::vector<Sphere> spheres;
