@@ -5,6 +5,7 @@ target_sources(fovea_engine PRIVATE
   converged_ssao.cpp
   gbuffer_view.cpp
   ssao_reference.cpp
+  gtao_reference.cpp
   lighting.cpp
   composite.cpp
   foveated_metrics.cpp

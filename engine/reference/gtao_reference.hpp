@@ -37,4 +37,10 @@ core::Result<std::vector<double>> gtaoReference(const GBufferView& gbuffer,
                                                 const glm::mat4& projection,
                                                 const GtaoReferenceSettings& settings);
 
+// The slice's cosine-weighted visible measure ∫_{θ₋}^{θ₊} cos(θ − γ)|sin θ| dθ
+// for θ₋ ≤ 0 ≤ θ₊, by Gauss–Legendre quadrature on each side of θ = 0, as
+// gtaoReference integrates it (exposed so that tests can hold it to the
+// closed form).
+double gtaoSliceVisibility(double thetaMinus, double thetaPlus, double gamma);
+
 }  // namespace fovea::reference
