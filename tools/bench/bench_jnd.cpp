@@ -15,7 +15,6 @@ namespace {
 
 // Each gaze's viewers: the default k first, then kJndKs.
 constexpr std::size_t kViewersPerGaze = 1 + kJndKs.size();
-constexpr std::size_t kRaytraced = 2;  // kReferenceNames' index
 
 using Viewers = std::vector<std::optional<reference::JndViewer>>;
 
@@ -145,7 +144,7 @@ class VariantJnd {
           continue;
         }
         v_.jnd[slot].lit[r] = summary->first;
-        if (v_.isPaperGaze() && r != kRaytraced) {
+        if (v_.isGazeS1() && (r == 0 || r == kSsao512)) {
           const auto file = imageDir_ / (viewTag_ + "_" + gazes_[g].name + "_" + v_.label() +
                                          "_jnd_" + name + ".png");
           if (auto ok = writeJndMap(file, summary->second, size_); !ok)

@@ -23,10 +23,10 @@
 
 namespace fovea::tools::bench {
 
-// Fills every variant's `jnd`. Writes, for GD-SSAO s = 1 (Nmax 32) at each
-// gaze, its JND maps against full-32 and the 512-sample SSAO to
-// `imageDir`/<viewTag>_<gaze>_gaze-s1_jnd_<ref>.png. What cannot be measured
-// is left NaN, with a message on stderr.
+// Fills every variant's `jnd`. Writes, for GD-SSAO s = 1 (Nmax 32) of each
+// estimator at each gaze, its JND maps against full-32 and the 512-sample SSAO to
+// `imageDir`/<viewTag>_<gaze>_<label>_jnd_<ref>.png (label gaze-s1 or gtao-gaze-s1). What cannot be
+// measured is left NaN, with a message on stderr.
 void measureJnd(std::vector<Variant>& variants, const References& refs,
                 const reference::LitParts& lit, const foveation::DisplayGeometry& display,
                 const std::vector<BenchGaze>& gazes, const std::filesystem::path& imageDir,

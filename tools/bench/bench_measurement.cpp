@@ -52,7 +52,7 @@ void Measurement::recordTimings(Variant& v) const {
   // Each variant's executor runs only its frames: 1..warmup are the warm-up.
   for (auto& t : v.executor->timer().takeFinished()) {
     if (t.frame <= static_cast<std::uint64_t>(o_.warmup) || t.passes.empty()) continue;
-    v.ssaoMs.push_back(t.passMs("ssao").value_or(0.0));
+    v.estimatorMs.push_back(t.passMs(estimatorPassName(v.estimator)).value_or(0.0));
     v.blurMs.push_back(t.passMs("ao blur").value_or(0.0));
     v.aoChainMs.push_back(passes::aoChainMs(t).value_or(0.0));
     v.frameMs.push_back(t.totalMs());

@@ -25,12 +25,13 @@ std::pair<std::vector<float>, std::vector<float>> whiteSpot(const Variant& v, gl
   return {mask, level};
 }
 
-// The full-frame method with n samples, if it was measured.
-const Variant* fullFrameMethod(const std::vector<const Variant*>& methods, int samples) {
-  const auto found = std::find_if(methods.begin(), methods.end(), [&](const Variant* v) {
-    return v->gaze < 0 && v->samples == samples;
-  });
-  return found == methods.end() ? nullptr : *found;
+// Mean of (a − b) over all pixels: the bias of a against b.
+double meanBias(const std::vector<float>& a, const std::vector<float>& b) {
+  if (a.empty() || a.size() != b.size()) return std::numeric_limits<double>::quiet_NaN();
+  double sum = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    sum += static_cast<double>(a[i]) - static_cast<double>(b[i]);
+  return sum / static_cast<double>(a.size());
 }
 
 }  // namespace
@@ -44,6 +45,7 @@ void fullFrameErrors(std::vector<Variant>& variants, const References& refs, glm
     auto [v, r] = pairs[i];
     if (auto e = image::compare({size.x, size.y, v->ao}, {size.x, size.y, *refs[r]}))
       v->global[r] = *e;
+    v->bias[r] = meanBias(v->ao, *refs[r]);
   });
 }
 
@@ -53,13 +55,13 @@ void Report::appendRows(const std::string& sceneName, std::size_t cameraIndex, g
                         const References& refs) {
   const std::string tag = viewTag + "_" + gaze.name;
   std::vector<const Variant*> methods;
-  const Variant* full32 = nullptr;
+  // The white spot of gaze-s1 depends on the foveation only: the paper's
+  // variant where it was run, else the other estimator's.
   const Variant* paper = nullptr;
   for (const auto& v : variants) {
     if (v.gaze >= 0 && v.gaze != gazeIndex) continue;
     methods.push_back(&v);
-    if (v.gaze < 0 && v.samples == kReferenceSamples) full32 = &v;
-    if (v.isPaperGaze()) paper = &v;
+    if (v.isGazeS1() && (!paper || v.isPaperGaze())) paper = &v;
     if (v.gaze >= 0)
       (void)writeGray(o_.out / "images" / (tag + "_" + v.label() + ".png"), v.ao, size);
   }
@@ -75,12 +77,14 @@ void Report::appendRows(const std::string& sceneName, std::size_t cameraIndex, g
     lowPassed[i] = field.lowPass(image::GrayView{size.x, size.y, *images[i]});
   });
 
-  const double fullAo = core::median(full32->aoChainMs);
-  const double fullFrame = core::median(full32->frameMs);
-  const double fullCpu = core::median(full32->frameCpuMs);
   std::vector<BenchRow> rows(methods.size());
   core::parallelFor(methods.size(), core::hardwareThreads(), [&](std::size_t m) {
     const Variant& v = *methods[m];
+    // Times and raw errors are against the same estimator's full budget.
+    const Variant* full32 = findFull(variants, v.estimator, kReferenceSamples);
+    const double fullAo = core::median(full32->aoChainMs);
+    const double fullFrame = core::median(full32->frameMs);
+    const double fullCpu = core::median(full32->frameCpuMs);
     BenchRow& row = rows[m];
     row.scene = sceneName;
     row.camera = static_cast<int>(cameraIndex);
@@ -90,6 +94,7 @@ void Report::appendRows(const std::string& sceneName, std::size_t cameraIndex, g
     row.gazeX = gaze.px.x;
     row.gazeY = gaze.px.y;
     row.method = v.method;
+    row.estimator = v.estimator;
     row.samples = v.samples;
     row.scale = v.scale;
     std::vector<float> mask = paperMask;
@@ -102,7 +107,7 @@ void Report::appendRows(const std::string& sceneName, std::size_t cameraIndex, g
     } else {
       row.meanSamples = v.samples;
     }
-    row.ssaoMs = core::median(v.ssaoMs);
+    row.estimatorMs = core::median(v.estimatorMs);
     row.aoMs = core::median(v.aoChainMs);
     row.blurMs = core::median(v.blurMs);
     row.frameMs = core::median(v.frameMs);
@@ -120,7 +125,7 @@ void Report::appendRows(const std::string& sceneName, std::size_t cameraIndex, g
         gpu::describeTimedFrames(timedFrames, static_cast<std::uint64_t>(meta_.warmup));
     row.timingMode = meta_.timingMode;
     // Inside its white spot GD-SSAO with Nmax = n takes full-n's samples.
-    const Variant* sameSamples = v.gaze < 0 ? full32 : fullFrameMethod(methods, v.samples);
+    const Variant* sameSamples = v.gaze < 0 ? full32 : findFull(variants, v.estimator, v.samples);
     row.whiteSpotRawRmse = sameSamples ? image::rmse({size.x, size.y, v.aoRaw},
                                                      {size.x, size.y, sameSamples->aoRaw}, mask)
                                        : std::numeric_limits<double>::quiet_NaN();
@@ -131,8 +136,10 @@ void Report::appendRows(const std::string& sceneName, std::size_t cameraIndex, g
       const image::GrayView ref{size.x, size.y, *refs[r]};
       if (v.gaze < 0) {
         row.errors[r].global = v.global[r];
-      } else if (auto global = image::compare(mine, ref)) {
-        row.errors[r].global = *global;
+        row.errors[r].meanBias = v.bias[r];
+      } else {
+        if (auto global = image::compare(mine, ref)) row.errors[r].global = *global;
+        row.errors[r].meanBias = meanBias(v.ao, *refs[r]);
       }
       if (auto fov = reference::foveatedErrors(mine, ref, lowPassed[refs.size() + m], lowPassed[r],
                                                field, mask))
@@ -140,21 +147,37 @@ void Report::appendRows(const std::string& sceneName, std::size_t cameraIndex, g
     }
   });
   const auto find = [&](const std::string& label) {
-    return *std::find_if(rows.begin(), rows.end(),
-                         [&](const BenchRow& r) { return r.label() == label; });
+    return std::find_if(rows.begin(), rows.end(),
+                        [&](const BenchRow& r) { return r.label() == label; });
   };
-  const BenchRow p = find("gaze-s1");
-  const BenchRow f = find("full-32");
-  std::printf("  %s: times are the %s, timing mode: %s\n", gaze.name.c_str(), f.timedFrames.c_str(),
-              meta_.timingMode.c_str());
-  std::printf(
-      "  %s: full-32 AO %.2f ms, frame %.2f ms; GD-SSAO s=1: mean N %.2f, AO ratio %.2f, frame "
-      "ratio %.2f, frame CPU ratio %.2f; RMSE vs full-32 %.4f (white spot %.2g, raw %.2g), vs "
-      "ray-traced %.4f (full-32: %.4f); JND p99 vs SSAO-512 %.3g (full-32: %.3g)\n",
-      gaze.name.c_str(), fullAo, fullFrame, p.meanSamples, p.aoRatio, p.frameRatio, p.frameCpuRatio,
-      p.errors[0].global.rmse, p.errors[0].foveated.whiteSpotRmse, p.whiteSpotRawRmse,
-      p.errors[2].global.rmse, f.errors[2].global.rmse, p.jnd.lit[kSsao512].all.p99,
-      f.jnd.lit[kSsao512].all.p99);
+  bool first = true;
+  for (passes::AoEstimator estimator : o_.estimators) {
+    const auto p = find(methodLabel("gaze", kReferenceSamples, 1.0, estimator));
+    const auto f = find(methodLabel("full", kReferenceSamples, 0.0, estimator));
+    if (p == rows.end() || f == rows.end()) continue;
+    if (first)
+      std::printf("  %s: times are the %s, timing mode: %s\n", gaze.name.c_str(),
+                  f->timedFrames.c_str(), meta_.timingMode.c_str());
+    first = false;
+    const bool hemisphere = estimator == passes::AoEstimator::hemisphere;
+    std::printf(
+        "  %s: %s AO %.2f ms, frame %.2f ms; %s: mean N %.2f, AO ratio %.2f, frame ratio %.2f, "
+        "frame CPU ratio %.2f; RMSE vs full-32 %.4f (white spot %.2g, raw %.2g), vs ray-traced "
+        "%.4f (%s: %.4f); JND p99 vs SSAO-512 %.3g (%s: %.3g)\n",
+        gaze.name.c_str(), f->label().c_str(), f->aoMs, f->frameMs,
+        hemisphere ? "GD-SSAO s=1" : p->label().c_str(), p->meanSamples, p->aoRatio, p->frameRatio,
+        p->frameCpuRatio, p->errors[0].global.rmse, p->errors[0].foveated.whiteSpotRmse,
+        p->whiteSpotRawRmse, p->errors[kRaytraced].global.rmse, f->label().c_str(),
+        f->errors[kRaytraced].global.rmse, p->jnd.lit[kSsao512].all.p99, f->label().c_str(),
+        f->jnd.lit[kSsao512].all.p99);
+    if (!hemisphere)
+      std::printf(
+          "  %s: %s vs ray-traced RMSE %.4f bias %+.4f, vs screen-space GT RMSE %.4f "
+          "bias %+.4f\n",
+          gaze.name.c_str(), f->label().c_str(), f->errors[kRaytraced].global.rmse,
+          f->errors[kRaytraced].meanBias, f->errors[kHeightfield].global.rmse,
+          f->errors[kHeightfield].meanBias);
+  }
   for (auto& row : rows) rows_.push_back(std::move(row));
 }
 

@@ -1,5 +1,6 @@
 #include "tools/bench/bench_results.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -46,13 +47,14 @@ nlohmann::json jndJson(const reference::JndStats& s, bool whole) {
 
 std::string csv(const std::vector<BenchRow>& rows) {
   std::ostringstream out;
-  out << "scene,camera,width,height,gaze,gaze_x,gaze_y,method,label,samples,scale,mean_samples,"
-         "ssao_ms,blur_ms,ao_ms,frame_ms,ao_ratio,frame_ratio,frames,timing,frame_cpu_ms,frame_cpu_"
+  out << "scene,camera,width,height,gaze,gaze_x,gaze_y,method,estimator,label,samples,scale,"
+         "mean_samples,estimator_ms,blur_ms,ao_ms,frame_ms,ao_ratio,frame_ratio,frames,timing,"
+         "frame_cpu_ms,frame_cpu_"
          "ratio,whitespot_raw_rmse_vs_"
          "full32";
   for (const char* ref : kReferenceNames) {
-    out << ',' << ref << "_rmse," << ref << "_mae," << ref << "_psnr," << ref << "_ssim," << ref
-        << "_whitespot_rmse," << ref << "_visible_rmse";
+    out << ',' << ref << "_rmse," << ref << "_bias," << ref << "_mae," << ref << "_psnr," << ref
+        << "_ssim," << ref << "_whitespot_rmse," << ref << "_visible_rmse";
     for (std::size_t b = 0; b < reference::kBandEdgesDeg.size(); ++b)
       out << ',' << ref << "_band_" << bandName(b) << "_rmse";
   }
@@ -69,16 +71,17 @@ std::string csv(const std::vector<BenchRow>& rows) {
   out << ",first_timed_frame,last_timed_frame\n";
   for (const auto& r : rows) {
     out << r.scene << ',' << r.camera << ',' << r.width << ',' << r.height << ',' << r.gaze << ','
-        << number(r.gazeX) << ',' << number(r.gazeY) << ',' << r.method << ',' << r.label() << ','
-        << r.samples << ',' << number(r.scale) << ',' << number(r.meanSamples) << ','
-        << number(r.ssaoMs) << ',' << number(r.blurMs) << ',' << number(r.aoMs) << ','
-        << number(r.frameMs) << ',' << number(r.aoRatio) << ',' << number(r.frameRatio) << ','
-        << r.frames << ',' << r.timingMode << ',' << number(r.frameCpuMs) << ','
-        << number(r.frameCpuRatio) << ',' << number(r.whiteSpotRawRmse);
+        << number(r.gazeX) << ',' << number(r.gazeY) << ',' << r.method << ','
+        << passes::aoEstimatorName(r.estimator) << ',' << r.label() << ',' << r.samples << ','
+        << number(r.scale) << ',' << number(r.meanSamples) << ',' << number(r.estimatorMs) << ','
+        << number(r.blurMs) << ',' << number(r.aoMs) << ',' << number(r.frameMs) << ','
+        << number(r.aoRatio) << ',' << number(r.frameRatio) << ',' << r.frames << ','
+        << r.timingMode << ',' << number(r.frameCpuMs) << ',' << number(r.frameCpuRatio) << ','
+        << number(r.whiteSpotRawRmse);
     for (const auto& e : r.errors) {
-      out << ',' << number(e.global.rmse) << ',' << number(e.global.mae) << ','
-          << number(e.global.psnrDb) << ',' << number(e.global.ssim) << ','
-          << number(e.foveated.whiteSpotRmse) << ',' << number(e.foveated.visibleRmse);
+      out << ',' << number(e.global.rmse) << ',' << number(e.meanBias) << ','
+          << number(e.global.mae) << ',' << number(e.global.psnrDb) << ',' << number(e.global.ssim)
+          << ',' << number(e.foveated.whiteSpotRmse) << ',' << number(e.foveated.visibleRmse);
       for (const auto& band : e.foveated.bands) out << ',' << number(band.rmse);
     }
     for (const auto& j : r.jnd.lit)
@@ -113,11 +116,12 @@ nlohmann::json json(const std::vector<BenchRow>& rows, const BenchMeta& meta) {
                        {"gaze", r.gaze},
                        {"gaze_px", {r.gazeX, r.gazeY}},
                        {"method", r.method},
+                       {"estimator", passes::aoEstimatorName(r.estimator)},
                        {"label", r.label()},
                        {"samples", r.samples},
                        {"scale", r.scale},
                        {"mean_samples", r.meanSamples},
-                       {"ssao_ms", r.ssaoMs},
+                       {"estimator_ms", r.estimatorMs},
                        {"blur_ms", r.blurMs},
                        {"ao_ms", r.aoMs},
                        {"frame_ms", r.frameMs},
@@ -138,6 +142,7 @@ nlohmann::json json(const std::vector<BenchRow>& rows, const BenchMeta& meta) {
                               {"mae", e.foveated.bands[b].mae},
                               {"pixels", e.foveated.bands[b].pixels}};
       row["errors"][kReferenceNames[k]] = {{"rmse", e.global.rmse},
+                                           {"bias", e.meanBias},
                                            {"mae", e.global.mae},
                                            {"max_abs", e.global.maxAbs},
                                            {"psnr_db", jsonNumber(e.global.psnrDb)},
@@ -164,6 +169,64 @@ nlohmann::json json(const std::vector<BenchRow>& rows, const BenchMeta& meta) {
   return j;
 }
 
+// report.md's lead: per view (scene, camera, size), each estimator at full
+// budget (full-32) and gaze-dependent (gaze-s1) at the centre gaze (or the
+// view's first gaze where the centre was not run).
+std::string estimatorTables(const std::vector<BenchRow>& rows) {
+  std::vector<std::string> views;
+  std::map<std::string, std::vector<const BenchRow*>> byView;
+  for (const auto& r : rows) {
+    std::ostringstream key;
+    key << r.scene << ", camera " << r.camera << ", " << r.width << "x" << r.height;
+    if (!byView.count(key.str())) views.push_back(key.str());
+    byView[key.str()].push_back(&r);
+  }
+  std::ostringstream out;
+  out << "\n## Estimators at full budget and gaze\n\n"
+         "Per view: each estimator's full-frame 32-sample row and its gaze-dependent s = 1 "
+         "row (Nmax 32) at the centre gaze. RMSE and mean bias (method − reference: > 0 is "
+         "too open) of the blurred AO against ray-traced AO and against the screen-space "
+         "ground truth (the depth buffer's own surface marched with the ray-traced "
+         "reference's rays: what a screen-space estimator could reach); the AO chain time "
+         "(AO input + estimator + blur) and its ratio to the same estimator's full-32; the "
+         "raw white-spot error against the same estimator's full-32 (0: the same samples); "
+         "the JND against the 512-sample SSAO.\n";
+  for (const auto& view : views) {
+    const auto& viewRows = byView[view];
+    const bool hasCenter = std::any_of(viewRows.begin(), viewRows.end(),
+                                       [](const BenchRow* r) { return r->gaze == "center"; });
+    const std::string gaze = hasCenter ? "center" : viewRows.front()->gaze;
+    std::vector<passes::AoEstimator> estimators;
+    for (const BenchRow* r : viewRows)
+      if (std::find(estimators.begin(), estimators.end(), r->estimator) == estimators.end())
+        estimators.push_back(r->estimator);
+    out << "\n### " << view << ", gaze " << gaze << "\n\n"
+        << "| estimator | method | mean N | AO chain ms | AO ratio | RMSE vs ray-traced | bias "
+           "vs ray-traced | RMSE vs screen-space GT | bias vs screen-space GT | white spot raw | "
+           "JND p99 vs SSAO-512 | above-1 JND % | pooled JND |\n"
+        << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (passes::AoEstimator e : estimators)
+      for (const std::string& label :
+           {methodLabel("full", 32, 0.0, e), methodLabel("gaze", 32, 1.0, e)}) {
+        const auto found = std::find_if(viewRows.begin(), viewRows.end(), [&](const BenchRow* r) {
+          return r->gaze == gaze && r->label() == label;
+        });
+        if (found == viewRows.end()) continue;
+        const BenchRow& r = **found;
+        const reference::JndStats& jnd = r.jnd.lit[kSsao512].all;
+        out << "| " << passes::aoEstimatorName(e) << " | " << label << " | "
+            << number(r.meanSamples, 4) << " | " << number(r.aoMs, 4) << " | "
+            << number(r.aoRatio, 3) << " | " << number(r.errors[kRaytraced].global.rmse, 3) << " | "
+            << number(r.errors[kRaytraced].meanBias, 3) << " | "
+            << number(r.errors[kHeightfield].global.rmse, 3) << " | "
+            << number(r.errors[kHeightfield].meanBias, 3) << " | " << number(r.whiteSpotRawRmse, 3)
+            << " | " << number(jnd.p99, 3) << " | " << number(100.0 * jnd.shareAbove1, 3) << " | "
+            << number(jnd.pooled, 3) << " |\n";
+      }
+  }
+  return out.str();
+}
+
 std::string report(const std::vector<BenchRow>& rows, const BenchMeta& meta) {
   std::ostringstream out;
   out << "# fovea bench report\n\n"
@@ -171,10 +234,16 @@ std::string report(const std::vector<BenchRow>& rows, const BenchMeta& meta) {
       << meta.frames << " frames after " << meta.warmup
       << " warm-up frames, all methods interleaved in one process; each table names the "
          "frames its times are from, 1 being a method's first warm-up frame)\n"
-      << "- ground truth: ray-traced AO, " << meta.rays << " rays per pixel (Embree)\n"
+      << "- ground truth: ray-traced AO, " << meta.rays
+      << " rays per pixel (Embree); screen-space ground truth: the same rays marched "
+         "through the depth buffer (height-field AO)\n"
       << "- command: `" << meta.command << "`\n";
   if (!meta.complete) out << "- **interrupted**: only the finished configurations are here\n";
-  out << "\nRatios are full-frame 32-sample SSAO's time divided by the method's (> 1: faster). "
+  out << "\nMethods: `full-n` and `gaze-…` are the hemisphere estimator (the paper's SSAO), "
+         "`gtao-full-n` and `gtao-gaze-…` the horizon-based one; each estimator's ratios and "
+         "raw white-spot errors are against its own full-32 (`full-32`, `gtao-full-32`). "
+         "Ratios are the full-frame 32-sample time of the same estimator divided by the "
+         "method's (> 1: faster). "
          "The paper reports frame-rate ratios of 1.59× (Sibenik) and 1.56× (dragon) for "
          "GD-SSAO against full 32-sample SSAO on a GPU. Errors are RMSE of the blurred AO "
          "(docs/metrics.md); *white spot* is the RMSE where N(E) = Nmax (raw: before the "
@@ -183,7 +252,10 @@ std::string report(const std::vector<BenchRow>& rows, const BenchMeta& meta) {
          "frame with the "
          "method's AO against the same frame with the 512-sample SSAO, in just-noticeable "
          "differences at the gaze (docs/metrics.md, \"What the viewer sees\"): its 99th "
-         "percentile, the share of pixels above 1 JND and the Minkowski-pooled JND.\n";
+         "percentile, the share of pixels above 1 JND and the Minkowski-pooled JND. "
+         "*bias* is the mean of method − reference (> 0: too open); *screen-space GT* the "
+         "height-field AO.\n";
+  out << estimatorTables(rows);
   std::map<std::string, std::vector<const BenchRow*>> groups;
   std::vector<std::string> order;
   for (const auto& r : rows) {
@@ -199,11 +271,14 @@ std::string report(const std::vector<BenchRow>& rows, const BenchMeta& meta) {
            "paper | "
            "err vs full32 | white spot vs full32 (raw / blurred) | visible vs full32 | err vs "
            "ssao512 | "
-           "err vs ray-traced | visible vs ray-traced | SSIM vs ray-traced | JND p99 vs "
+           "err vs ray-traced | bias vs ray-traced | visible vs ray-traced | SSIM vs ray-traced | "
+           "err vs screen-space GT | bias vs screen-space GT | JND p99 vs "
            "SSAO-512 | above-1 JND % vs SSAO-512 | pooled JND vs SSAO-512 |\n"
-        << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+           "\n";
     for (const BenchRow* r : groups[key]) {
-      const bool paperRow = r->method == "gaze" && r->samples == 32 && r->scale == 1.0;
+      const bool paperRow = r->method == "gaze" && r->samples == 32 && r->scale == 1.0 &&
+                            r->estimator == passes::AoEstimator::hemisphere;
       const reference::JndStats& jnd = r->jnd.lit[kSsao512].all;
       const std::string paper =
           paperRow ? (r->scene.find("dragon") != std::string::npos ? "1.56" : "1.59") : "";
@@ -213,9 +288,13 @@ std::string report(const std::vector<BenchRow>& rows, const BenchMeta& meta) {
           << " | " << number(r->errors[0].global.rmse, 3) << " | " << number(r->whiteSpotRawRmse, 3)
           << " / " << number(r->errors[0].foveated.whiteSpotRmse, 3) << " | "
           << number(r->errors[0].foveated.visibleRmse, 3) << " | "
-          << number(r->errors[1].global.rmse, 3) << " | " << number(r->errors[2].global.rmse, 3)
-          << " | " << number(r->errors[2].foveated.visibleRmse, 3) << " | "
-          << number(r->errors[2].global.ssim, 4) << " | " << number(jnd.p99, 3) << " | "
+          << number(r->errors[1].global.rmse, 3) << " | "
+          << number(r->errors[kRaytraced].global.rmse, 3) << " | "
+          << number(r->errors[kRaytraced].meanBias, 3) << " | "
+          << number(r->errors[kRaytraced].foveated.visibleRmse, 3) << " | "
+          << number(r->errors[kRaytraced].global.ssim, 4) << " | "
+          << number(r->errors[kHeightfield].global.rmse, 3) << " | "
+          << number(r->errors[kHeightfield].meanBias, 3) << " | " << number(jnd.p99, 3) << " | "
           << number(100.0 * jnd.shareAbove1, 3) << " | " << number(jnd.pooled, 3) << " |\n";
     }
   }
@@ -227,9 +306,14 @@ std::string report(const std::vector<BenchRow>& rows, const BenchMeta& meta) {
 
 }  // namespace
 
-std::string methodLabel(const std::string& method, int samples, double scale) {
-  if (method == "full") return "full-" + std::to_string(samples);
-  const std::string label = "gaze-s" + number(scale, 3);
+std::string methodLabel(const std::string& method, int samples, double scale,
+                        passes::AoEstimator estimator) {
+  // The hemisphere estimator's labels are those of the results before GTAO.
+  const std::string prefix = estimator == passes::AoEstimator::hemisphere
+                                 ? ""
+                                 : std::string(passes::aoEstimatorName(estimator)) + "-";
+  if (method == "full") return prefix + "full-" + std::to_string(samples);
+  const std::string label = prefix + "gaze-s" + number(scale, 3);
   // The paper's Nmax = 32 keeps the short label the tables and plots know.
   return samples == 32 ? label : label + "-n" + std::to_string(samples);
 }

@@ -9,6 +9,7 @@
 #include "engine/core/parallel.hpp"
 #include "engine/foveation/display_geometry.hpp"
 #include "engine/reference/converged_ssao.hpp"
+#include "engine/reference/heightfield_ao.hpp"
 #include "engine/scene/scene_file.hpp"
 #include "tools/bench/bench_images.hpp"
 #include "tools/bench/bench_jnd.hpp"
@@ -96,8 +97,9 @@ core::Result<bool> Bench::runView(LoadedScene& loaded, std::size_t cameraIndex, 
   const std::string tag = loaded.name + "_cam" + std::to_string(cameraIndex) + "_" +
                           std::to_string(size.x) + "x" + std::to_string(size.y);
   core::Stopwatch phase;
-  // G-buffer, ray tracing, 512-sample SSAO, frames, metrics, JND (its lit frame included)
-  std::array<double, 6> seconds{};
+  // G-buffer, ray tracing, 512-sample SSAO, frames, metrics, JND (its lit
+  // frame included), height-field AO
+  std::array<double, 7> seconds{};
   graph::Executor captureExecutor(context_.info());
   auto gbuffer = captureGBuffer(loaded, setup, shaders_, captureExecutor);
   if (!gbuffer) return std::unexpected(gbuffer.error());
@@ -107,8 +109,10 @@ core::Result<bool> Bench::runView(LoadedScene& loaded, std::size_t cameraIndex, 
   if (!frame) return std::unexpected(frame.error());
   const passes::DeferredFrameSettings& base = frame->base;
   const std::vector<BenchGaze>& gazes = frame->gazes;
-  std::printf("%s: references (%d rays per pixel, %d-sample SSAO)\n", tag.c_str(), o_.rays,
-              kConvergedSamples);
+  std::printf(
+      "%s: references (%d rays per pixel, traced and through the depth buffer; %d-sample "
+      "SSAO)\n",
+      tag.c_str(), o_.rays, kConvergedSamples);
   phase.restart();
   auto rayScene = viewSpaceRayScene(loaded, setup.view);
   if (!rayScene) return std::unexpected(rayScene.error());
@@ -124,6 +128,22 @@ core::Result<bool> Bench::runView(LoadedScene& loaded, std::size_t cameraIndex, 
   rayBar.finish();
   if (!traced) return interrupted() ? core::Result<bool>(false) : std::unexpected(traced.error());
   seconds[1] = phase.elapsedSec();
+  // The screen-space ground truth: the same rays and radius, marched through
+  // the depth buffer. A failure is the run's: the reference is not optional.
+  phase.restart();
+  ProgressBar heightBar("  height-field AO", static_cast<double>(gbuffer->depth.size()));
+  auto heightfield = reference::heightfieldAo(gbuffer->view(), setup.projection, raySettings,
+                                              [&](std::size_t done, std::size_t) {
+                                                heightBar.update(static_cast<double>(done));
+                                                return !interrupted();
+                                              });
+  heightBar.finish();
+  if (!heightfield) {
+    if (interrupted()) return false;
+    return core::fail("the screen-space ground truth (reference::heightfieldAo): ",
+                      heightfield.error().message);
+  }
+  seconds[6] = phase.elapsedSec();
   phase.restart();
   auto converged = reference::convergedSsao(
       gbuffer->view(), setup.projection,
@@ -140,21 +160,25 @@ core::Result<bool> Bench::runView(LoadedScene& loaded, std::size_t cameraIndex, 
   seconds[2] = phase.elapsedSec();
   const std::vector<float> tracedTop = flipRows(toFloats(*traced), size.x, size.y);
   const std::vector<float> convergedTop = flipRows(toFloats(*converged), size.x, size.y);
+  const std::vector<float> heightfieldTop = flipRows(toFloats(*heightfield), size.x, size.y);
   if (auto ok = writeGray(o_.out / "images" / (tag + "_raytraced.png"), tracedTop, size); !ok)
     return std::unexpected(ok.error());
   if (auto ok = writeGray(o_.out / "images" / (tag + "_ssao512.png"), convergedTop, size); !ok)
     return std::unexpected(ok.error());
+  if (auto ok = writeGray(o_.out / "images" / (tag + "_heightfield.png"), heightfieldTop, size);
+      !ok)
+    return std::unexpected(ok.error());
 
   phase.restart();
-  std::vector<Variant> variants = makeVariants(base, gazes, context_.info());
+  std::vector<Variant> variants = makeVariants(base, gazes, o_.estimators, context_.info());
   auto rendered = measurement_.renderVariants(loaded, setup, variants);
   if (!rendered || !*rendered) return rendered;
   seconds[3] = phase.elapsedSec();
 
-  const Variant& full32 = *std::find_if(variants.begin(), variants.end(), [](const Variant& v) {
-    return v.gaze < 0 && v.samples == kReferenceSamples;
-  });
-  const References refs{&full32.ao, &convergedTop, &tracedTop};
+  // The paper's reference: full-frame 32-sample hemisphere SSAO (a run with
+  // references always has it, bench.cpp).
+  const Variant& full32 = *findFull(variants, passes::AoEstimator::hemisphere, kReferenceSamples);
+  const References refs{&full32.ao, &convergedTop, &tracedTop, &heightfieldTop};
 
   phase.restart();
   auto lit = captureLitParts(loaded, setup, base, shaders_, gpuScene_, captureExecutor);
@@ -175,9 +199,9 @@ core::Result<bool> Bench::runView(LoadedScene& loaded, std::size_t cameraIndex, 
   double total = 0.0;
   for (double s : seconds) total += s;
   std::printf(
-      "  %s took %.1f s: G-buffer %.1f s, ray-traced AO %.1f s, %d-sample SSAO %.1f s, %zu "
-      "frames %.1f s, metrics %.1f s, JND %.1f s\n",
-      tag.c_str(), total, seconds[0], seconds[1], kConvergedSamples, seconds[2],
+      "  %s took %.1f s: G-buffer %.1f s, ray-traced AO %.1f s, height-field AO %.1f s, "
+      "%d-sample SSAO %.1f s, %zu frames %.1f s, metrics %.1f s, JND %.1f s\n",
+      tag.c_str(), total, seconds[0], seconds[1], seconds[6], kConvergedSamples, seconds[2],
       variants.size() * (o_.warmup + o_.frames), seconds[3], seconds[4], seconds[5]);
   if (auto ok = writeBenchResults(o_.out, rows_, meta_); !ok)
     std::fprintf(stderr, "fovea bench: %s\n", ok.error().message.c_str());
@@ -192,7 +216,7 @@ core::Result<bool> Bench::runTimingView(LoadedScene& loaded, std::size_t cameraI
   if (!frame) return std::unexpected(frame.error());
   const passes::DeferredFrameSettings& base = frame->base;
   const std::vector<BenchGaze>& gazes = frame->gazes;
-  std::vector<Variant> variants = makeVariants(base, gazes, context_.info());
+  std::vector<Variant> variants = makeVariants(base, gazes, o_.estimators, context_.info());
   auto rendered = measurement_.renderVariants(loaded, setup, variants);
   if (!rendered || !*rendered) return rendered;
   for (std::size_t g = 0; g < gazes.size(); ++g) {

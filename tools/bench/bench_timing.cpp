@@ -66,19 +66,19 @@ std::string csvName(std::string name) {
 std::string csv(const std::vector<TimingRow>& rows, const BenchMeta& meta) {
   const auto names = passNames(rows);
   std::ostringstream out;
-  out << "scene,camera,width,height,gaze,gaze_x,gaze_y,method,mean_samples";
+  out << "scene,camera,width,height,gaze,gaze_x,gaze_y,method,estimator,mean_samples";
   for (const auto& name : names) out << ',' << csvName(name) << "_ms";
-  out << ",ao_chain_ms,frame_ms,ssao_ratio,ao_chain_ratio,frame_ratio,frames,first_timed_frame,"
-         "last_timed_frame,warmup,timing_mode\n";
+  out << ",estimator_ms,ao_chain_ms,frame_ms,estimator_ratio,ao_chain_ratio,frame_ratio,frames,"
+         "first_timed_frame,last_timed_frame,warmup,timing_mode\n";
   for (const auto& r : rows) {
     out << r.scene << ',' << r.camera << ',' << r.size.x << ',' << r.size.y << ',' << r.gaze << ','
         << number(r.gazePx.x, 3) << ',' << number(r.gazePx.y, 3) << ',' << r.method << ','
-        << number(r.meanSamples, 4);
+        << passes::aoEstimatorName(r.estimator) << ',' << number(r.meanSamples, 4);
     for (const auto& name : names) out << ',' << cell(r, name, 6);
-    out << ',' << number(r.aoChainMs, 6) << ',' << number(r.frameMs, 6) << ','
-        << number(r.ssaoRatio, 4) << ',' << number(r.aoChainRatio, 4) << ','
-        << number(r.frameRatio, 4) << ',' << r.frames.size() << ','
-        << (r.frames.empty() ? 0 : r.frames.front()) << ','
+    out << ',' << number(r.estimatorMs, 6) << ',' << number(r.aoChainMs, 6) << ','
+        << number(r.frameMs, 6) << ',' << number(r.estimatorRatio, 4) << ','
+        << number(r.aoChainRatio, 4) << ',' << number(r.frameRatio, 4) << ',' << r.frames.size()
+        << ',' << (r.frames.empty() ? 0 : r.frames.front()) << ','
         << (r.frames.empty() ? 0 : r.frames.back()) << ',' << meta.warmup << ',' << meta.timingMode
         << '\n';
   }
@@ -94,8 +94,11 @@ std::string markdown(const std::vector<TimingRow>& rows, const BenchMeta& meta) 
       << "- command: `" << meta.command << "`\n";
   if (!meta.complete) out << "- **interrupted**: only the finished configurations are here\n";
   out << "\nMilliseconds per pass are medians over the frames named in each heading (frame 1 is "
-         "a method's first warm-up frame). Ratios are full-32's median divided by the method's "
-         "(> 1: faster); the AO chain is the AO input, the SSAO pass and the blur.\n";
+         "a method's first warm-up frame). `full-n`/`gaze-…` are the hemisphere estimator (pass "
+         "`ssao`), `gtao-full-n`/`gtao-gaze-…` the horizon-based one (pass `gtao`). Ratios are "
+         "the same estimator's full-32 median divided by the method's (> 1: faster): the "
+         "estimator's pass, the AO chain (the AO input, the estimator's pass and the blur) and "
+         "the frame.\n";
   const auto names = passNames(rows);
   std::map<std::string, std::vector<const TimingRow*>> groups;
   std::vector<std::string> order;
@@ -110,13 +113,13 @@ std::string markdown(const std::vector<TimingRow>& rows, const BenchMeta& meta) 
         << gpu::describeTimedFrames(first.frames, static_cast<std::uint64_t>(meta.warmup))
         << "\n\n| method | mean N |";
     for (const auto& name : names) out << ' ' << name << " ms |";
-    out << " frame ms | SSAO ratio | AO chain ratio | frame ratio | timed frames |\n|---|---|";
+    out << " frame ms | estimator ratio | AO chain ratio | frame ratio | timed frames |\n|---|---|";
     for (std::size_t i = 0; i < names.size(); ++i) out << "---|";
     out << "---|---|---|---|---|\n";
     for (const TimingRow* r : groups[key]) {
       out << "| " << r->method << " | " << number(r->meanSamples, 2) << " |";
       for (const auto& name : names) out << ' ' << cell(*r, name, 4) << " |";
-      out << ' ' << number(r->frameMs, 4) << " | " << number(r->ssaoRatio, 3) << " | "
+      out << ' ' << number(r->frameMs, 4) << " | " << number(r->estimatorRatio, 3) << " | "
           << number(r->aoChainRatio, 3) << " | " << number(r->frameRatio, 3) << " | "
           << frameRange(r->frames) << " |\n";
     }
@@ -139,24 +142,26 @@ std::vector<TimingRow> timingRows(const std::string& sceneName, std::size_t came
     row.gaze = gaze.name;
     row.gazePx = gaze.px;
     row.method = v.label();
+    row.estimator = v.estimator;
     row.meanSamples =
         v.gaze >= 0 ? foveation::meanSampleCount(v.budget, size.x, size.y) : v.samples;
     row.passes = gpu::medianTimings(v.timed);
-    row.ssaoMs = core::median(v.ssaoMs);
+    row.estimatorMs = core::median(v.estimatorMs);
     row.aoChainMs = core::median(v.aoChainMs);
     row.frameMs = core::median(v.frameMs);
     row.frames = v.timedFrames();
     rows.push_back(std::move(row));
   }
-  const auto full32 = std::find_if(rows.begin(), rows.end(), [](const TimingRow& r) {
-    return r.method == methodLabel("full", kReferenceSamples, 0.0);
-  });
-  if (full32 != rows.end())
-    for (auto& r : rows) {
-      r.ssaoRatio = ratio(full32->ssaoMs, r.ssaoMs);
-      r.aoChainRatio = ratio(full32->aoChainMs, r.aoChainMs);
-      r.frameRatio = ratio(full32->frameMs, r.frameMs);
-    }
+  // Each estimator against its own full budget.
+  for (auto& r : rows) {
+    const auto full32 = std::find_if(rows.begin(), rows.end(), [&](const TimingRow& f) {
+      return f.method == methodLabel("full", kReferenceSamples, 0.0, r.estimator);
+    });
+    if (full32 == rows.end()) continue;
+    r.estimatorRatio = ratio(full32->estimatorMs, r.estimatorMs);
+    r.aoChainRatio = ratio(full32->aoChainMs, r.aoChainMs);
+    r.frameRatio = ratio(full32->frameMs, r.frameMs);
+  }
   return rows;
 }
 
@@ -168,24 +173,24 @@ std::string timingTable(const std::vector<TimingRow>& rows, int warmup,
   out << viewName(rows.front()) << ": ms per pass, "
       << gpu::describeTimedFrames(rows.front().frames, static_cast<std::uint64_t>(warmup))
       << "; timing mode: " << timingMode
-      << "; ratios: full-32's median / this method's (> 1: faster)\n";
+      << "; ratios: the same estimator's full-32 median / this method's (> 1: faster)\n";
   char text[64];
-  std::snprintf(text, sizeof text, "  %-12s %7s", "method", "mean N");
+  std::snprintf(text, sizeof text, "  %-16s %7s", "method", "mean N");
   out << text;
   for (const auto& name : names) {
     std::snprintf(text, sizeof text, " %10s", name.c_str());
     out << text;
   }
-  out << "      frame |  SSAO ratio  AO chain ratio  frame ratio | frames\n";
+  out << "      frame |  est. ratio  AO chain ratio  frame ratio | frames\n";
   for (const auto& r : rows) {
-    std::snprintf(text, sizeof text, "  %-12s %7.2f", r.method.c_str(), r.meanSamples);
+    std::snprintf(text, sizeof text, "  %-16s %7.2f", r.method.c_str(), r.meanSamples);
     out << text;
     for (const auto& name : names) {
       std::snprintf(text, sizeof text, " %10s", cell(r, name, 3).c_str());
       out << text;
     }
-    std::snprintf(text, sizeof text, " %10.3f | %11.3f %15.3f %12.3f | ", r.frameMs, r.ssaoRatio,
-                  r.aoChainRatio, r.frameRatio);
+    std::snprintf(text, sizeof text, " %10.3f | %11.3f %15.3f %12.3f | ", r.frameMs,
+                  r.estimatorRatio, r.aoChainRatio, r.frameRatio);
     out << text;
     out << frameRange(r.frames) << "\n";
   }

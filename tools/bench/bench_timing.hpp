@@ -2,9 +2,10 @@
 // `fovea bench --timing-only` (docs/bench.md): the methods' frames timed by
 // bench_measurement as in a full run, with no references, metrics, JND or
 // images. One row per method and gaze: the median of every pass the graph's
-// timers name, the frame, and full-32's time over the method's for the SSAO
-// pass, the AO chain (AO input + SSAO + blur) and the frame. Printed as a table per view
-// and written as timing.csv and timing.md.
+// timers name, the frame, and the same estimator's full-32 time over the
+// method's for the estimator's pass ("ssao" or "gtao"), the AO chain (AO
+// input + estimator + blur) and the frame. Printed as a table per view and
+// written as timing.csv and timing.md.
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -26,13 +27,15 @@ struct TimingRow {
   glm::ivec2 size{0};
   std::string gaze;
   glm::dvec2 gazePx{0.0};
-  std::string method;  // the label: full-32, gaze-s1, ...
+  std::string method;  // the label: full-32, gaze-s1, gtao-full-32, ...
+  passes::AoEstimator estimator = passes::AoEstimator::hemisphere;
   double meanSamples = 0.0;
   gpu::FrameTimings passes;  // per pass, the median over `frames`
-  double ssaoMs = 0.0, aoChainMs = 0.0,
-         frameMs = 0.0;  // medians (AO chain: AO input + SSAO + blur)
-  // full-32's median over this method's (> 1: faster); 0 where not measured.
-  double ssaoRatio = 0.0, aoChainRatio = 0.0, frameRatio = 0.0;
+  // Medians: the estimator's pass, the AO chain (AO input + estimator + blur), the frame.
+  double estimatorMs = 0.0, aoChainMs = 0.0, frameMs = 0.0;
+  // The same estimator's full-32 median over this method's (> 1: faster); 0
+  // where not measured.
+  double estimatorRatio = 0.0, aoChainRatio = 0.0, frameRatio = 0.0;
   std::vector<std::uint64_t> frames;  // the executor frames timed (1 = the first warm-up frame)
 };
 

@@ -1,17 +1,20 @@
 // `fovea bench [--scene S|all] [--cameras all|0,1,..] [--res 1280x720,1920x1080]
 //  [--gaze center,corners,trace:F] [--frames N] [--warmup N] [--rays R] [--out DIR]
-//  [--no-plots] [--timing-only] [--build-dir DIR]`:
+//  [--estimators hemisphere,gtao] [--no-plots] [--timing-only] [--build-dir DIR]`:
 // error against run time (docs/bench.md). For each scene, camera, resolution
-// and gaze it renders the deferred frame with full-frame SSAO at n = 2 … 64
-// samples and GD-SSAO at s = 1, 1.5, 2 (and at s = 1 with Nmax = 8 … 24),
+// and gaze it renders the deferred frame, for each AO estimator (hemisphere
+// SSAO, GTAO), full-frame at n = 2 … 64 samples and gaze-dependent at
+// s = 1, 1.5, 2 (and at s = 1 with Nmax = 8 … 24),
 // interleaved in one process, takes the median time of the AO pass, the blur
 // and the frame over N frames after the warm-up, and measures each method's AO
 // against full 32-sample SSAO (the paper's reference), converged 512-sample
-// SSAO and ray-traced AO, as AO and in JND of the displayed frame. Writes
+// SSAO, ray-traced AO and the screen-space ground truth (height-field AO),
+// as AO and in JND of the displayed frame. Writes
 // results.csv/json and report.md after every configuration (atomically), AO
 // images, and plots through tools/plot_bench.py. Ctrl-C keeps finished rows.
 // --timing-only times the same methods the same way and stops there: ms per
 // pass and the ratios to full-32, printed and in timing.csv/timing.md.
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -19,6 +22,7 @@
 
 #include "engine/gpu/headless_context.hpp"
 #include "engine/gpu/shader_source.hpp"
+#include "engine/passes/gd_ssao.hpp"
 #include "tools/bench/bench_gazes.hpp"
 #include "tools/bench/bench_options.hpp"
 #include "tools/bench/bench_results.hpp"
@@ -37,11 +41,12 @@ using namespace fovea::tools::bench;
 namespace fs = std::filesystem;
 
 // The options as typed where reading them takes more than CLI11 does:
-// the scene list, and the gazes with their trace files.
+// the scene list, the gazes with their trace files, and the estimators.
 struct CommandLine {
   Options options;
   std::string scene = "all";
   std::string gaze = "center";
+  std::string estimators = "hemisphere,gtao";
   bool noPlots = false;
 };
 
@@ -71,8 +76,34 @@ core::Result<std::vector<glm::ivec2>> readSizeList(std::string_view text) {
   return sizes;
 }
 
+// --estimators hemisphere,gtao.
+core::Result<std::vector<passes::AoEstimator>> readEstimatorList(std::string_view text) {
+  std::vector<passes::AoEstimator> estimators;
+  for (const auto& item : cli::splitList(text)) {
+    auto estimator = passes::parseAoEstimator(item);
+    if (!estimator)
+      return core::fail("expected estimators among hemisphere,gtao, found \"", item, "\"");
+    if (std::find(estimators.begin(), estimators.end(), *estimator) == estimators.end())
+      estimators.push_back(*estimator);
+  }
+  if (estimators.empty())
+    return core::fail("expected estimators among hemisphere,gtao, found \"", text, "\"");
+  return estimators;
+}
+
 core::Result<Options> readOptions(const CommandLine& given) {
   Options o = given.options;
+  auto estimators = readEstimatorList(given.estimators);
+  if (!estimators) return core::fail("--estimators: ", estimators.error().message);
+  o.estimators = std::move(*estimators);
+  // Every method is measured against full-frame 32-sample hemisphere SSAO
+  // (the paper's reference): only a timing run can do without it.
+  if (!o.timingOnly && std::find(o.estimators.begin(), o.estimators.end(),
+                                 passes::AoEstimator::hemisphere) == o.estimators.end())
+    return core::fail(
+        "--estimators: a run with references needs hemisphere (its full-32 is the "
+        "paper's reference every method is compared with); time gtao alone with "
+        "--timing-only");
   if (given.scene == "all") {
     const fs::path dir = gpu::shaderRoot().parent_path() / "assets" / "scenes";
     o.scenes = {dir / "cathedral.json", dir / "dragon_box.json"};
@@ -134,6 +165,9 @@ cli::Run declareBench(CLI::App& app) {
   app.add_option("--gaze", given->gaze,
                  "where GD-SSAO looks: the centre, the four corners, or a recorded gaze trace")
       ->type_name("center,corners,trace:F");
+  app.add_option("--estimators", given->estimators,
+                 "the AO estimators whose methods are run (default: both)")
+      ->type_name("hemisphere,gtao");
   cli::addWholeNumber(app, "--frames", o.frames, 1, 1 << 20, "frames timed per method");
   cli::addWholeNumber(app, "--warmup", o.warmup, 0, 1 << 20, "frames before the timed ones");
   cli::addWholeNumber(app, "--rays", o.rays, 1, 1 << 20, "rays per pixel of the ray-traced AO",
