@@ -3,17 +3,26 @@
 images in DIR/images, writes DIR/plots/:
 
   error_vs_time_<config>.png  error against AO-pass time, one curve per method
-                              (full-frame SSAO n = 2..64, GD-SSAO s = 1, 1.5, 2,
-                              GD-SSAO s = 1 at Nmax = 8..32), one panel per
-                              error measure (RMSE, SSIM, JND)
+                              and estimator (full-frame n = 2..64, gaze-dependent
+                              s = 1, 1.5, 2, and s = 1 at Nmax = 8..32; for the
+                              hemisphere SSAO and GTAO), one panel per error
+                              measure (RMSE, bias, SSIM, JND)
   crops_<config>.png          AO at the fovea and in the periphery, per method
                               and reference, beside the region of interest
 
-and DIR/summary.md: first the verdicts on the JND against 512-sample SSAO
-(equal time: does GD-SSAO s = 1 beat full-frame SSAO at its AO time; equal
-quality: the cheapest counts with p99 JND <= 1 and their AO-time ratio), then
-the README's table: full-32 and GD-SSAO (s = 1) per configuration, and the
-full-frame error at GD-SSAO's AO time.
+and DIR/summary.md: first each view's estimators at full budget and gaze
+(full-32 and gaze-s1 of each estimator against ray-traced AO and the
+screen-space ground truth), then, per estimator, the verdicts on the JND
+against 512-sample SSAO (equal time: does gaze-dependent s = 1 beat the same
+estimator's full-frame AO at its AO time; equal quality: the cheapest counts
+with p99 JND <= 1 and their AO-time ratio), then the README's table: full-32
+and gaze-dependent s = 1 per configuration and estimator, and the full-frame
+error at the gaze-dependent AO time.
+
+Rows carry an `estimator` (hemisphere or gtao; rows without one, from a
+bench before GTAO, are hemisphere). Every comparison between methods is
+made within one estimator: the functions below that take a configuration's
+rows take the rows of one estimator (of_estimator).
 
 Run with Debian's matplotlib: /usr/bin/python3 tools/plot_bench.py DIR
 """
@@ -36,6 +45,8 @@ MEASURES = [
     ("errors", "full32", "rmse", "RMSE vs full-32 SSAO"),
     ("errors", "ssao512", "rmse", "RMSE vs 512-sample SSAO"),
     ("errors", "raytraced", "rmse", "RMSE vs ray-traced AO"),
+    ("errors", "raytraced", "bias", "mean bias vs ray-traced AO (method - reference)"),
+    ("errors", "heightfield", "rmse", "RMSE vs screen-space ground truth (height field)"),
     ("errors", "raytraced", "visible_rmse", "visible RMSE vs ray-traced"),
     ("errors", "full32", "visible_rmse", "visible RMSE vs full-32"),
     ("errors", "raytraced", "ssim", "SSIM vs ray-traced (higher is better)"),
@@ -44,23 +55,55 @@ MEASURES = [
 ]
 
 
+ESTIMATORS = ("hemisphere", "gtao")
+
+
+def estimator_of(row):
+    """A row's AO estimator; rows from before GTAO are the hemisphere's."""
+    return row.get("estimator", "hemisphere")
+
+
+def of_estimator(rows, estimator):
+    return [r for r in rows if estimator_of(r) == estimator]
+
+
+def estimators_in(rows):
+    """The estimators of `rows`, hemisphere first."""
+    present = {estimator_of(r) for r in rows}
+    return [e for e in ESTIMATORS if e in present] + sorted(present - set(ESTIMATORS))
+
+
+def label_of(method, estimator):
+    """`full-32` / `gaze-s1` as bench_results.cpp's methodLabel writes them
+    for `estimator`: the hemisphere's unprefixed, the others prefixed."""
+    return method if estimator == "hemisphere" else f"{estimator}-{method}"
+
+
 def measure(row, table, ref, name):
     """One measure of a row, None where the row lacks it (or it is null)."""
     return row.get(table, {}).get(ref, {}).get(name)
 
 
 def curves(rows):
-    """The methods' curves of one configuration: full-frame SSAO over n,
-    GD-SSAO (Nmax 32) over s, and GD-SSAO at s = 1 over Nmax (the Nmax-32
-    row included, where the two curves meet)."""
-    full = [r for r in rows if r["method"] == "full"]
-    scales = [r for r in rows if r["method"] == "gaze" and r["samples"] == 32]
-    budgets = [r for r in rows if r["method"] == "gaze" and r["scale"] == 1]
-    return [
-        ("full-frame SSAO (n)", "o-", full, lambda r: str(r["samples"])),
-        ("GD-SSAO Nmax 32 (s)", "s-", scales, lambda r: f"s={r['scale']:g}"),
-        ("GD-SSAO s=1, Nmax 8..32", "^--", budgets, lambda r: f"N={r['samples']}"),
-    ]
+    """The methods' curves of one configuration, per estimator: full-frame
+    over n, gaze-dependent (Nmax 32) over s, and gaze-dependent at s = 1
+    over Nmax (the Nmax-32 row included, where the two curves meet)."""
+    out = []
+    for estimator in estimators_in(rows):
+        mine = of_estimator(rows, estimator)
+        full = [r for r in mine if r["method"] == "full"]
+        scales = [r for r in mine if r["method"] == "gaze" and r["samples"] == 32]
+        budgets = [r for r in mine if r["method"] == "gaze" and r["scale"] == 1]
+        name, gd = ("SSAO", "GD-SSAO") if estimator == "hemisphere" else \
+            (estimator.upper(), f"gaze {estimator.upper()}")
+        # Solid lines for the paper's estimator, dotted for the others.
+        styles = ("o-", "s-", "^--") if estimator == "hemisphere" else ("o:", "s:", "^:")
+        out += [
+            (f"full-frame {name} (n)", styles[0], full, lambda r: str(r["samples"])),
+            (f"{gd} Nmax 32 (s)", styles[1], scales, lambda r: f"s={r['scale']:g}"),
+            (f"{gd} s=1, Nmax 8..32", styles[2], budgets, lambda r: f"N={r['samples']}"),
+        ]
+    return out
 
 
 def save(fig, path):
@@ -81,7 +124,7 @@ def config_tag(key):
 
 
 def plot_errors(key, rows, out_dir):
-    fig, axes = plt.subplots(2, 4, figsize=(20, 8))
+    fig, axes = plt.subplots(2, 5, figsize=(25, 8))
     for ax, (table, ref, name, title) in zip(axes.flat, MEASURES):
         for label, style, chosen, text in curves(rows):
             points = sorted(((r["ao_ms"], measure(r, table, ref, name), r) for r in chosen
@@ -117,6 +160,8 @@ def plot_crops(key, rows, image_dir, out_dir):
         ("full-32", f"{view_tag}_full-32.png"),  # full-frame AO: one per view
         ("GD-SSAO s=1", f"{tag}_gaze-s1.png"),
         ("full-8", f"{view_tag}_full-8.png"),
+        ("GTAO full-32", f"{view_tag}_gtao-full-32.png"),  # where the bench ran GTAO
+        ("GTAO gaze s=1", f"{tag}_gtao-gaze-s1.png"),
         ("SSAO 512", f"{view_tag}_ssao512.png"),
         ("ray-traced", f"{view_tag}_raytraced.png"),
     ]
@@ -347,20 +392,41 @@ JND_NOTE = ("no JND figures in results.json (a bench from before the JND metric)
 
 
 def verdict_sections(groups):
-    """summary.md's lead: equal time and equal quality on the JND."""
+    """summary.md's verdicts: equal time and equal quality on the JND, for
+    each estimator against its own full-frame rows (the hemisphere's first,
+    as before GTAO; the others' sections name their estimator)."""
     if not all(has_jnd(rows) for rows in groups.values()):
         return ["## Verdicts on the JND", "", f"Skipped: {JND_NOTE}.", ""]
+    lines = []
+    for estimator in estimators_in([r for rows in groups.values() for r in rows]):
+        mine = {key: of_estimator(rows, estimator) for key, rows in groups.items()}
+        lines += estimator_verdicts({key: rows for key, rows in mine.items() if rows}, estimator)
+    return lines
+
+
+def estimator_verdicts(groups, estimator):
+    """The verdicts of one estimator: `groups` holds its rows only."""
+    paper = estimator == "hemisphere"
+    gd = "GD-SSAO" if paper else f"gaze {estimator.upper()}"
+    suffix = "" if paper else f", {estimator} estimator"
     lines = [
-        "## Equal time, on the JND (against 512-sample SSAO)",
-        "",
-        "Per configuration: full-frame SSAO at the n whose AO time (fitted as linear in n over "
-        "the full-frame rows) equals GD-SSAO s = 1's (Nmax 32), its JND figures interpolated "
-        "linearly in n between the measured counts around it, against GD-SSAO's own. GD-SSAO "
-        "*wins* where it has both fewer pixels above 1 JND and a lower pooled JND; no verdict "
-        "(–) where the equal-time n lies outside the measured 2–64. Peli's k: the default "
-        "0.0435 and the paper's ends 0.030 and 0.057.",
+        f"## Equal time, on the JND (against 512-sample SSAO{suffix})",
         "",
     ]
+    if not paper:
+        lines += [f"As for the hemisphere estimator, with full-frame {estimator.upper()} against "
+                  f"{gd} s = 1 (Nmax 32): the equal-time n is on full-frame "
+                  f"{estimator.upper()}'s own fitted AO time.", ""]
+    else:
+        lines += [
+            "Per configuration: full-frame SSAO at the n whose AO time (fitted as linear in n "
+            "over the full-frame rows) equals GD-SSAO s = 1's (Nmax 32), its JND figures "
+            "interpolated linearly in n between the measured counts around it, against GD-SSAO's "
+            "own. GD-SSAO *wins* where it has both fewer pixels above 1 JND and a lower pooled "
+            "JND; no verdict (–) where the equal-time n lies outside the measured 2–64. Peli's k: "
+            "the default 0.0435 and the paper's ends 0.030 and 0.057.",
+            "",
+        ]
     verdicts = {key: [equal_time_jnd(rows, k) for k, _ in JND_KS] for key, rows in groups.items()}
     counts = []
     for i, (_, name) in enumerate(JND_KS):
@@ -368,10 +434,10 @@ def verdict_sections(groups):
         counts.append(f"{sum(decided)} of {len(decided)}" + (" configurations" if i == 0 else "")
                       + f" at {name}")
     undecided = len(groups) - sum(1 for v in verdicts.values() if v[0] and v[0]["wins"] is not None)
-    lines.append(f"**GD-SSAO wins on both in {', '.join(counts)}**"
+    lines.append(f"**{gd} wins on both in {', '.join(counts)}**"
                  + (f" ({undecided} of {len(groups)} configurations without a verdict at "
                     "k = 0.0435)." if undecided else "."))
-    lines += ["", "| scene (cam) | res | gaze | GD-SSAO AO ms | equal-time n | "
+    lines += ["", f"| scene (cam) | res | gaze | {gd} AO ms | equal-time n | "
               "above 1 JND: full / GD | pooled JND: full / GD | p99 JND: full / GD | "
               "GD wins (k = 0.0435) | k = 0.030 | k = 0.057 |",
               "|---|---|---|---|---|---|---|---|---|---|---|"]
@@ -389,20 +455,29 @@ def verdict_sections(groups):
     lines += [
         "",
         "## Equal quality: the cheapest count with p99 JND ≤ 1 "
-        "(against 512-sample SSAO, k = 0.0435)",
+        f"(against 512-sample SSAO, k = 0.0435{suffix})",
         "",
-        "Per scene, resolution and gaze: each count is the largest over the scene's cameras (and "
-        "the four corners for `corners`), so the error is invisible in all of them; AO times are "
-        "means over them. Full-frame SSAO: *measured* is the smallest measured n with p99 ≤ 1 at "
-        "its measured median AO time; *interpolated* the n where p99, interpolated linearly in "
-        "n, reaches 1, at the AO time of the linear fit (the better estimate). The table shows "
-        "both. GD-SSAO: s = 1, the smallest Nmax of 8, 12, 16, 24, 32 with p99 ≤ 1, at its "
-        "measured AO time. The ratio (uniform AO time / GD-SSAO's) is what foveation saves at "
-        "invisible error; the paper's 1.59× (Sibenik) and 1.56× (dragon) are frame-rate ratios "
-        "on a GPU at Nmax 32. none: no measured count reaches p99 ≤ 1.",
-        "",
+    ]
+    if not paper:
+        lines += [f"As for the hemisphere estimator, with full-frame {estimator.upper()} and "
+                  f"{gd} s = 1; the paper's ratios are SSAO's (–).", ""]
+    else:
+        lines += [
+            "Per scene, resolution and gaze: each count is the largest over the scene's cameras "
+            "(and the four corners for `corners`), so the error is invisible in all of them; AO "
+            "times are means over them. Full-frame SSAO: *measured* is the smallest measured n "
+            "with p99 ≤ 1 at its measured median AO time; *interpolated* the n where p99, "
+            "interpolated linearly in n, reaches 1, at the AO time of the linear fit (the better "
+            "estimate). The table shows both. GD-SSAO: s = 1, the smallest Nmax of 8, 12, 16, 24, "
+            "32 with p99 ≤ 1, at its measured AO time. The ratio (uniform AO time / GD-SSAO's) is "
+            "what foveation saves at invisible error; the paper's 1.59× (Sibenik) and 1.56× "
+            "(dragon) are frame-rate ratios on a GPU at Nmax 32. none: no measured count reaches "
+            "p99 ≤ 1.",
+            "",
+        ]
+    lines += [
         "| scene | res | gaze | configs | uniform n: measured | uniform n: interpolated | "
-        "GD-SSAO Nmax | AO ratio at measured n | AO ratio at interpolated n | paper |",
+        f"{gd} Nmax | AO ratio at measured n | AO ratio at interpolated n | paper |",
         "|---|---|---|---|---|---|---|---|---|---|",
     ]
 
@@ -412,7 +487,7 @@ def verdict_sections(groups):
         lines.append(f"| {scene} | {width}x{height} | {gaze} | {q['configs']} | "
                      f"{count(q['measured'])} | {count(q['interpolated'])} | {count(q['gd'])} | "
                      f"{fmt(q['ratio_measured'])} | {fmt(q['ratio_interpolated'])} | "
-                     f"{paper_ratio(scene)}× |")
+                     f"{paper_ratio(scene) + '×' if paper else '–'} |")
     return lines + [""]
 
 
@@ -481,41 +556,98 @@ def mean_columns(columns):
     return out
 
 
+def summary_rows(groups):
+    """(key, the estimator's rows of the configuration, row, method name) for
+    full-32 and gaze-dependent s = 1 of each estimator of each configuration."""
+    out = []
+    for key, rows in groups.items():
+        for estimator in estimators_in(rows):
+            mine = of_estimator(rows, estimator)
+            if estimator == "hemisphere":
+                names = {"full-32": "full 32", "gaze-s1": "GD-SSAO s=1"}
+            else:
+                e = estimator.upper()
+                names = {label_of("full-32", estimator): f"{e} full 32",
+                         label_of("gaze-s1", estimator): f"{e} gaze s=1"}
+            out += [(key, mine, r, names[r["label"]]) for r in mine if r["label"] in names]
+    return out
+
+
+def estimator_tables(groups):
+    """Per view (scene, camera, resolution), at the centre gaze (or the
+    view's first): each estimator's full-32 and gaze-s1 against ray-traced
+    AO and the screen-space ground truth, their AO time and the JND."""
+    lines = [
+        "## Estimators at full budget and gaze",
+        "",
+        "Per view, at the centre gaze: RMSE and mean bias (method − reference, > 0: too open) "
+        "of the blurred AO against ray-traced AO and against the screen-space ground truth "
+        "(height field: the depth buffer marched with the ray-traced reference's rays); the AO "
+        "time (AO input + estimator + blur) and its ratio to the same estimator's full-32; the "
+        "JND against 512-sample SSAO (k = 0.0435).",
+        "",
+    ]
+    views = {}
+    for key, rows in groups.items():
+        views.setdefault(key[:4], []).append((key[4], rows))
+    for (scene, camera, width, height), gazes in views.items():
+        gaze, rows = next(((g, r) for g, r in gazes if g == "center"), gazes[0])
+        lines += [f"### {scene}, camera {camera}, {width}x{height}, gaze {gaze}", "",
+                  "| method | mean N | AO ms | AO ratio | RMSE vs ray-traced | bias vs ray-traced "
+                  "| RMSE vs screen-space GT | bias vs screen-space GT | JND p99 | above 1 JND % "
+                  "| pooled JND |",
+                  "|---|---|---|---|---|---|---|---|---|---|---|"]
+        for estimator in estimators_in(rows):
+            for method in ("full-32", "gaze-s1"):
+                label = label_of(method, estimator)
+                r = next((r for r in rows if r["label"] == label), None)
+                if r is None:
+                    continue
+                jnd = jnd_of(r) or {}
+                above1 = jnd.get("above1")
+                errors = [fmt(measure(r, "errors", ref, name))
+                          for ref in ("raytraced", "heightfield") for name in ("rmse", "bias")]
+                lines.append(
+                    f"| {label} | {fmt(r.get('mean_samples'), 4)} | {fmt(r.get('ao_ms'))} | "
+                    f"{fmt(r.get('ao_ratio'))} | {' | '.join(errors)} | "
+                    f"{fmt(jnd.get('p99'))} | {fmt(None if above1 is None else 100 * above1)} | "
+                    f"{fmt(jnd.get('pooled'))} |")
+        lines.append("")
+    return lines
+
+
 def summary(groups, results, raw):
     lines = [
         f"Timing: {results['timing_mode']}, median of {results['frames']} frames after "
         f"{results['warmup']} warm-up, methods interleaved; {results['context']}.",
         "",
+        *estimator_tables(groups),
         *verdict_sections(groups),
         "## Full 32 and GD-SSAO s = 1",
         "",
         "Per scene, resolution and gaze: the mean over the scene's cameras (and over the four "
-        "corners for `corners`); the foveal errors are the largest of them.",
+        "corners for `corners`); the foveal errors are the largest of them. Each estimator "
+        "against its own full-frame rows (GTAO's equal-work and equal-time n are full-frame "
+        "GTAO's); the errors vs full-32 are against full-32 SSAO, the paper's reference.",
         "",
         SUMMARY_HEADER.format(what="scene | res | gaze | configs"),
         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     pooled = {}
-    for key, rows in groups.items():
+    for key, rows, r, name in summary_rows(groups):
         scene, camera, width, height, gaze = key
-        for r in rows:
-            if r["label"] in ("full-32", "gaze-s1"):
-                pooled.setdefault((scene, width, height, gaze_group(gaze), r["method"]), []).append(
-                    summary_columns(key, rows, r, raw))
-    for (scene, width, height, gaze, method), columns in pooled.items():
-        name = "full 32" if method == "full" else "GD-SSAO s=1"
+        pooled.setdefault((scene, width, height, gaze_group(gaze), name), []).append(
+            summary_columns(key, rows, r, raw))
+    for (scene, width, height, gaze, name), columns in pooled.items():
         lines.append(summary_line(f"{scene} | {width}x{height} | {gaze} | {len(columns)}", name,
                                   mean_columns(columns)))
     lines += ["", "Every configuration:", "",
               SUMMARY_HEADER.format(what="scene | res | gaze"),
               "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
-    for key, rows in groups.items():
+    for key, rows, r, name in summary_rows(groups):
         scene, camera, width, height, gaze = key
-        for r in rows:
-            if r["label"] in ("full-32", "gaze-s1"):
-                name = "full 32" if r["method"] == "full" else "GD-SSAO s=1"
-                lines.append(summary_line(f"{scene} (cam {camera}) | {width}x{height} | {gaze}",
-                                          name, summary_columns(key, rows, r, raw)))
+        lines.append(summary_line(f"{scene} (cam {camera}) | {width}x{height} | {gaze}",
+                                  name, summary_columns(key, rows, r, raw)))
     return "\n".join(lines) + "\n"
 
 

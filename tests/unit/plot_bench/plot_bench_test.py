@@ -140,6 +140,65 @@ class EqualQuality(unittest.TestCase):
                       text)
 
 
+def with_gtao(groups):
+    """Each configuration's rows again as GTAO's (labels prefixed), whose AO
+    times are 2 ms longer: full-frame GTAO 3 + 0.1 n ms in A, GTAO gaze s=1
+    5.0 ms, so its equal-time n is A's 20 again, but only on GTAO's own fit
+    (mixed with SSAO's rows, the fit and every verdict would move)."""
+    out = copy.deepcopy(groups)
+    for rows in out.values():
+        for r in list(rows):
+            g = copy.deepcopy(r)
+            g["estimator"] = "gtao"
+            g["label"] = "gtao-" + r["label"]
+            g["ao_ms"] = r["ao_ms"] + 2
+            r["estimator"] = "hemisphere"
+            rows.append(g)
+    return out
+
+
+class Estimators(unittest.TestCase):
+    def setUp(self):
+        self.groups = load()
+        self.both = with_gtao(self.groups)
+
+    def test_each_estimator_against_its_own_rows(self):
+        a = self.both[A]
+        ssao = plot_bench.equal_time_jnd(plot_bench.of_estimator(a, "hemisphere"))
+        gtao = plot_bench.equal_time_jnd(plot_bench.of_estimator(a, "gtao"))
+        self.assertEqual(ssao, plot_bench.equal_time_jnd(self.groups[A]))
+        self.assertAlmostEqual(gtao["n"], 20)
+        self.assertAlmostEqual(gtao["gd_ms"], 5.0)
+        self.assertIs(gtao["wins"], True)
+
+    def test_rows_without_an_estimator_are_the_hemisphere(self):
+        self.assertEqual(plot_bench.estimators_in(self.groups[A]), ["hemisphere"])
+        self.assertEqual(plot_bench.estimators_in(self.both[A]), ["hemisphere", "gtao"])
+
+    def test_verdicts_per_estimator(self):
+        text = "\n".join(plot_bench.verdict_sections(self.both))
+        # The hemisphere's verdicts read as they did before GTAO...
+        self.assertIn("GD-SSAO wins on both in 1 of 2 configurations at k = 0.0435, "
+                      "1 of 2 at k = 0.030, 2 of 2 at k = 0.057** (1 of 3 configurations "
+                      "without a verdict at k = 0.0435).", text)
+        self.assertIn("| cathedral | 64x36 | center | 2 | 32 | 26 | 16 | 2.1 | 1.8 | 1.59× |",
+                      text)
+        # ...and GTAO's follow, on its own times: C's equal-time n is
+        # (3.1 − 3) / 0.1 = 1 again, no verdict; the equal-quality ratios are
+        # (6.3 + 2) / (3.0 + 2) = 1.66 and (5.4 + 2) / 5.0 = 1.48, no paper figure.
+        self.assertIn("## Equal time, on the JND (against 512-sample SSAO, gtao estimator)", text)
+        self.assertIn("**gaze GTAO wins on both in 1 of 2 configurations at k = 0.0435, "
+                      "1 of 2 at k = 0.030, 2 of 2 at k = 0.057** (1 of 3 configurations "
+                      "without a verdict at k = 0.0435).", text)
+        self.assertIn("| cathedral | 64x36 | center | 2 | 32 | 26 | 16 | 1.66 | 1.48 | – |", text)
+
+    def test_the_estimators_table(self):
+        text = "\n".join(plot_bench.estimator_tables(self.both))
+        self.assertIn("### cathedral, camera 0, 64x36, gaze center", text)
+        self.assertIn("| full-32 |", text)
+        self.assertIn("| gtao-gaze-s1 |", text)
+
+
 class WithoutJnd(unittest.TestCase):
     def test_skipped_with_a_note(self):
         # A bench from before the JND metric: the lead says the verdicts are
