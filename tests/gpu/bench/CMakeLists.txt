@@ -29,17 +29,32 @@ bench_test(bench_writes_every_file TIMEOUT 120 EXIT 0 PASS "^bench output comple
 # gaze that first happens at about 300·s pixels across (docs/bench.md), so a
 # smaller run foveates nothing; at 320x180 s = 1 foveates from a corner
 # (checked), s = 1.5 and 2 do not yet (640x360 would, at 4x the time). One
-# frame and 4 rays: the checks need no timing and no ray-traced AO.
-bench_test(bench_values_hold TIMEOUT 300 EXIT 0 PASS "^bench values hold: [0-9]+ rows, 5 configurations"
+# frame and 4 rays: the checks need no timing and no ray-traced AO. Both
+# estimators (the default), each checked against its own full-frame rows.
+bench_test(bench_values_hold TIMEOUT 300 EXIT 0
+  PASS "^bench values hold: [0-9]+ rows, 5 configurations, estimators hemisphere, gtao$"
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_values.sh ${CMAKE_CURRENT_BINARY_DIR}/values
           $<TARGET_FILE:fovea> bench --scene ${cathedral} --cameras 0 --res 320x180
           --gaze center,corners --frames 1 --warmup 0 --rays 4 --no-plots)
 # --timing-only at 320x180 (as gpu_check.sh runs it, smaller): the times and
-# ratios only, every row timed on the frames after the warm-up.
+# ratios only, every row timed on the frames after the warm-up, both
+# estimators' rows; then GTAO alone (--estimators gtao, which only a timing
+# run may ask for).
 bench_test(bench_timing_only TIMEOUT 180 EXIT 0 PASS "^timing-only output complete"
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_timing.sh ${CMAKE_CURRENT_BINARY_DIR}/timing 1 2
           $<TARGET_FILE:fovea> bench --scene ${cathedral} --cameras 0 --res 320x180
           --gaze center --build-dir ${CMAKE_BINARY_DIR})
+bench_test(bench_timing_only_one_estimator TIMEOUT 120 EXIT 0 PASS "^timing-only output complete"
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_timing.sh ${CMAKE_CURRENT_BINARY_DIR}/timing-gtao 0 1
+          $<TARGET_FILE:fovea> bench --scene ${cathedral} --cameras 0 --res 64x36
+          --gaze center --estimators gtao --build-dir ${CMAKE_BINARY_DIR})
+bench_test(bench_rejects_gtao_alone_with_references TIMEOUT 60 EXIT 1
+  PASS "--estimators: a run with references needs hemisphere"
+  COMMAND $<TARGET_FILE:fovea> bench --estimators gtao --out ${CMAKE_CURRENT_BINARY_DIR}/never)
+bench_test(bench_rejects_unknown_estimator TIMEOUT 60 EXIT 1
+  PASS "--estimators: expected estimators among hemisphere,gtao, found \"ssdo\""
+  COMMAND $<TARGET_FILE:fovea> bench --estimators hemisphere,ssdo
+          --out ${CMAKE_CURRENT_BINARY_DIR}/never)
 bench_test(bench_rejects_unknown_gaze TIMEOUT 60 EXIT 1
   PASS "--gaze: expected center, corners or trace:FILE"
   COMMAND $<TARGET_FILE:fovea> bench --gaze nowhere --out ${CMAKE_CURRENT_BINARY_DIR}/never)
@@ -95,5 +110,14 @@ bench_values(catch_jnd_full32 1
 bench_values(catch_jnd_nan 1
   "^FAIL: cathedral cam 0 640x360 center gaze-s1-n8: ssao512_jnd_p99 = nan, expected finite and >= 0"
   broken_jnd_nan.csv)
+bench_values(pass_with_both_estimators 0
+  "^bench values hold: 60 rows, 2 configurations, estimators hemisphere, gtao$"
+  values_ok_estimators.csv)
+bench_values(catch_gtao_whitespot 1
+  "^FAIL: cathedral cam 0 640x360 corner-tl gtao-gaze-s1: whitespot_raw_rmse_vs_full32 = 0.002, expected exactly 0"
+  broken_gtao_whitespot.csv)
+bench_values(catch_missing_gtao_count 1
+  "^FAIL: cathedral cam 0 640x360 center gtao: full-frame n = \\[2, 4, 8, 16, 24, 32, 64\\], expected"
+  broken_gtao_full_counts.csv)
 bench_values(catch_no_corner 1
   "^FAIL: gazes \\['center'\\]: the checks need a centre and a corner gaze" broken_no_corner.csv)

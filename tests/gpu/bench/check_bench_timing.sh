@@ -2,8 +2,9 @@
 # check_bench_timing.sh OUT WARMUP FRAMES FOVEA bench ...: runs
 # `fovea bench --timing-only --warmup WARMUP --frames FRAMES` and checks what
 # it promises: timing.csv and timing.md and nothing of a full run (no
-# results.csv, no images); one row per method (15) with a median for every
-# pass the frame runs and the three ratios, full-32's being exactly 1; every
+# results.csv, no images); one row per method (15 per estimator run) with a
+# median for every pass the frame runs (the estimator's: ssao or gtao) and the
+# three ratios, each estimator's full-32's being exactly 1; every
 # row timed on frames WARMUP+1..WARMUP+FRAMES, never a warm-up frame; and the
 # printed table headed by those frames. The expected frames come from the
 # options given here. Times themselves are not checked: they vary.
@@ -31,29 +32,45 @@ import csv, sys
 path, warmup, frames = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
 rows = list(csv.DictReader(open(path)))
 fail = []
-if len(rows) != 15:
-    fail.append(f"{len(rows)} rows, expected 15 methods")
-passes = ["gbuffer_ms", "ao_input_ms", "ssao_ms", "ao_blur_ms", "lighting_ms", "composite_ms"]
+estimators = sorted({r["estimator"] for r in rows})
+if len(rows) != 15 * len(estimators):
+    fail.append(f"{len(rows)} rows, expected 15 methods for each of {estimators}")
+pass_of = {"hemisphere": "ssao_ms", "gtao": "gtao_ms"}
+passes = ["gbuffer_ms", "ao_input_ms", "ao_blur_ms", "lighting_ms", "composite_ms"]
 for r in rows:
     m = r["method"]
-    for p in passes + ["ao_chain_ms", "frame_ms", "ssao_ratio", "ao_chain_ratio", "frame_ratio"]:
+    if (r["estimator"] == "gtao") != m.startswith("gtao-"):
+        fail.append(f"{m}: estimator {r['estimator']!r} does not match the label")
+    mine = pass_of.get(r["estimator"], "?")
+    for p in passes + [mine, "estimator_ms", "ao_chain_ms", "frame_ms", "estimator_ratio",
+                       "ao_chain_ratio", "frame_ratio"]:
         if p not in r or r[p] == "" or not float(r[p]) > 0:
             fail.append(f"{m}: {p} = {r.get(p)!r}, expected a positive number")
     if (int(r["frames"]), int(r["first_timed_frame"]), int(r["last_timed_frame"]), int(r["warmup"])) != \
             (frames, warmup + 1, warmup + frames, warmup):
         fail.append(f"{m}: timed {r['frames']} frames {r['first_timed_frame']}..{r['last_timed_frame']}"
                     f" after {r['warmup']} warm-up, expected {frames} frames {warmup + 1}..{warmup + frames}")
-full = [r for r in rows if r["method"] == "full-32"]
-if len(full) != 1:
-    fail.append("no full-32 row")
-else:
-    for k in ["ssao_ratio", "ao_chain_ratio", "frame_ratio"]:
+    if mine in r and r[mine] != r["estimator_ms"]:
+        fail.append(f"{m}: estimator_ms {r['estimator_ms']} is not its pass's {mine} {r[mine]}")
+    other = [p for e, p in pass_of.items() if e != r["estimator"] and r.get(p)]
+    if other:
+        fail.append(f"{m}: {other} timed, not the {r['estimator']} estimator's pass")
+for e in estimators:
+    label = "full-32" if e == "hemisphere" else f"{e}-full-32"
+    full = [r for r in rows if r["method"] == label]
+    if len(full) != 1:
+        fail.append(f"no {label} row")
+        continue
+    for k in ["estimator_ratio", "ao_chain_ratio", "frame_ratio"]:
         if float(full[0][k]) != 1.0:
-            fail.append(f"full-32: {k} = {full[0][k]}, expected exactly 1")
-    # Two timed frames: a median is their mean, so the chain's median is the sum of its passes'.
-    chain = float(full[0]["ao_input_ms"]) + float(full[0]["ssao_ms"]) + float(full[0]["ao_blur_ms"])
+            fail.append(f"{label}: {k} = {full[0][k]}, expected exactly 1")
+    # One or two timed frames: a median is their mean, so the chain's median
+    # is the sum of its passes'.
+    chain = float(full[0]["ao_input_ms"]) + float(full[0]["estimator_ms"]) + \
+        float(full[0]["ao_blur_ms"])
     if abs(chain - float(full[0]["ao_chain_ms"])) > 1e-5:
-        fail.append(f"full-32: ao_chain_ms {full[0]['ao_chain_ms']} is not AO input + ssao + blur = {chain}")
+        fail.append(f"{label}: ao_chain_ms {full[0]['ao_chain_ms']} is not AO input + "
+                    f"{pass_of[e]} + blur = {chain}")
 for f in fail:
     print("FAIL:", f)
 sys.exit(1 if fail else 0)

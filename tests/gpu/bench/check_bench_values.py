@@ -3,11 +3,15 @@
 follow from how the methods are built, so a wrong one is a bug, not noise.
 Timings are never checked: they vary.
 
-Per configuration (scene, camera, resolution, gaze):
+Per configuration (scene, camera, resolution, gaze) and AO estimator (the
+`estimator` column: hemisphere or gtao; a CSV from before GTAO has none and
+is all hemisphere; GTAO's labels are the hemisphere's prefixed `gtao-`):
 - the full-frame rows are n = 2, 4, …, 64, each once, with mean N = n;
-- GD-SSAO at Nmax 32 (s = 1, 1.5, 2) equals full-32 before the blur inside
-  its white spot, so its raw white-spot error is exactly 0;
-- full-32 against itself has RMSE 0 (and JND 0, where the columns exist);
+- GD-SSAO at Nmax 32 (s = 1, 1.5, 2) equals the same estimator's full-32
+  before the blur inside its white spot, so its raw white-spot error is
+  exactly 0;
+- full-32 SSAO (the hemisphere's, the reference) against itself has RMSE 0
+  (and JND 0, where the columns exist);
 - GD-SSAO at s = 1 has a mean N below Nmax at a corner gaze (most of the
   screen is far from the gaze), and every GD-SSAO row at most Nmax anywhere
   (at the test's 320 x 180, s = 1.5 and 2 widen the fovea over the whole
@@ -36,13 +40,26 @@ def number(text):
         return math.nan
 
 
+def estimator_of(r):
+    return r.get("estimator") or "hemisphere"
+
+
+def method_label(r):
+    """The label without the estimator's prefix: full-32, gaze-s1, …"""
+    prefix = "" if estimator_of(r) == "hemisphere" else estimator_of(r) + "-"
+    return r["label"][len(prefix):] if r["label"].startswith(prefix) else r["label"]
+
+
 def check(rows, columns):
     failures = []
     notes = []
     configs = {}
+    groups = {}
     for r in rows:
         key = (r["scene"], r["camera"], f"{r['width']}x{r['height']}", r["gaze"])
         configs.setdefault(key, []).append(r)
+        groups.setdefault(key + (estimator_of(r),), []).append(r)
+    estimators = sorted({estimator_of(r) for r in rows}, key=lambda e: (e != "hemisphere", e))
 
     def fail(r, text):
         failures.append(f"{r['scene']} cam {r['camera']} {r['width']}x{r['height']} "
@@ -53,8 +70,9 @@ def check(rows, columns):
         failures.append(f"gazes {sorted(gazes)}: the checks need a centre and a corner gaze "
                         "(--gaze center,corners)")
 
-    for key, group in configs.items():
-        where = f"{key[0]} cam {key[1]} {key[2]} {key[3]}"
+    for key, group in groups.items():
+        where = f"{key[0]} cam {key[1]} {key[2]} {key[3]}" + \
+            ("" if key[4] == "hemisphere" else f" {key[4]}")
         full = [r for r in group if r["method"] == "full"]
         counts = sorted(int(r["samples"]) for r in full)
         if counts != FULL_COUNTS:
@@ -62,11 +80,12 @@ def check(rows, columns):
         for r in full:
             if number(r["mean_samples"]) != int(r["samples"]):
                 fail(r, f"mean_samples = {r['mean_samples']}, expected n = {r['samples']}")
-            if r["label"] == "full-32" and number(r["full32_rmse"]) != 0:
+            if r["label"] == "full-32" and estimator_of(r) == "hemisphere" and \
+                    number(r["full32_rmse"]) != 0:
                 fail(r, f"full32_rmse = {r['full32_rmse']}, expected exactly 0")
 
         gaze = [r for r in group if r["method"] == "gaze"]
-        labels = sorted(r["label"] for r in gaze)
+        labels = sorted(method_label(r) for r in gaze)
         extra = sorted(set(labels) - set(NMAX32_LABELS))
         nmax = [f"gaze-s1-n{n}" for n in NMAX_COUNTS]
         if sorted(set(labels) & set(NMAX32_LABELS)) != NMAX32_LABELS or \
@@ -75,11 +94,11 @@ def check(rows, columns):
                             f"with or without {nmax}")
         for r in gaze:
             samples, mean = int(r["samples"]), number(r["mean_samples"])
-            nmax_label = re.fullmatch(r"gaze-s1-n(\d+)", r["label"])
+            nmax_label = re.fullmatch(r"gaze-s1-n(\d+)", method_label(r))
             if nmax_label and (int(nmax_label.group(1)) != samples or number(r["scale"]) != 1):
                 fail(r, f"samples {samples}, scale {r['scale']}: expected Nmax "
                         f"{nmax_label.group(1)}, s = 1")
-            if r["label"] in NMAX32_LABELS:
+            if method_label(r) in NMAX32_LABELS:
                 if samples != 32:
                     fail(r, f"samples (Nmax) = {samples}, expected 32")
                 if number(r["whitespot_raw_rmse_vs_full32"]) != 0:
@@ -96,7 +115,8 @@ def check(rows, columns):
                          "metric), so full-32's JND = 0 is not checked")
             continue
         for r in rows:
-            if r["label"] == "full-32" and number(r[column]) != 0:
+            if r["label"] == "full-32" and estimator_of(r) == "hemisphere" and \
+                    number(r[column]) != 0:
                 fail(r, f"{column} = {r[column]}, expected exactly 0")
     jnd = [c for c in columns if "_jnd" in c]
     for column in jnd:
@@ -106,7 +126,10 @@ def check(rows, columns):
                 fail(r, f"{column} = {r[column]}, expected finite and >= 0")
     if jnd:
         notes.append(f"checked {len(jnd)} JND column(s): finite and >= 0")
-    return failures, notes, len(configs)
+    if any(estimator_of(r) != "hemisphere" for r in rows) and \
+            not any(estimator_of(r) == "hemisphere" for r in rows):
+        failures.append(f"estimators {estimators}: no hemisphere rows, the reference full-32's")
+    return failures, notes, len(configs), estimators
 
 
 def main():
@@ -117,7 +140,7 @@ def main():
         reader = csv.DictReader(f)
         rows = list(reader)
         columns = reader.fieldnames or []
-    failures, notes, configs = check(rows, columns)
+    failures, notes, configs, estimators = check(rows, columns)
     for note in notes:
         print(note)
     for failure in failures:
@@ -125,7 +148,8 @@ def main():
     if failures:
         print(f"bench values: {len(failures)} failure(s) in {len(rows)} rows")
         return 1
-    print(f"bench values hold: {len(rows)} rows, {configs} configurations")
+    print(f"bench values hold: {len(rows)} rows, {configs} configurations, "
+          f"estimators {', '.join(estimators)}")
     return 0
 
 
