@@ -170,13 +170,12 @@ void Report::appendRows(const std::string& sceneName, std::size_t cameraIndex, g
         p->whiteSpotRawRmse, p->errors[kRaytraced].global.rmse, f->label().c_str(),
         f->errors[kRaytraced].global.rmse, p->jnd.lit[kSsao512].all.p99, f->label().c_str(),
         f->jnd.lit[kSsao512].all.p99);
-    if (!hemisphere)
-      std::printf(
-          "  %s: %s vs ray-traced RMSE %.4f bias %+.4f, vs screen-space GT RMSE %.4f "
-          "bias %+.4f\n",
-          gaze.name.c_str(), f->label().c_str(), f->errors[kRaytraced].global.rmse,
-          f->errors[kRaytraced].meanBias, f->errors[kHeightfield].global.rmse,
-          f->errors[kHeightfield].meanBias);
+    std::printf(
+        "  %s: %s vs ray-traced RMSE %.4f bias %+.4f, vs screen-space GT RMSE %.4f "
+        "bias %+.4f\n",
+        gaze.name.c_str(), f->label().c_str(), f->errors[kRaytraced].global.rmse,
+        f->errors[kRaytraced].meanBias, f->errors[kHeightfield].global.rmse,
+        f->errors[kHeightfield].meanBias);
   }
   for (auto& row : rows) rows_.push_back(std::move(row));
 }
