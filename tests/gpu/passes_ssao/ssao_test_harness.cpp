@@ -70,6 +70,43 @@ AoImages SsaoHarness::run(const SyntheticGBuffer& g, const passes::SsaoSettings&
   return images;
 }
 
+std::vector<float> SsaoHarness::runGtao(const SyntheticGBuffer& g,
+                                        const passes::GtaoSettings& settings) {
+  auto depth =
+      gpu::Texture2D::create("test depth", {g.size.x, g.size.y, gpu::TextureFormat::depth32f});
+  auto normals =
+      gpu::Texture2D::create("test normals", {g.size.x, g.size.y, gpu::TextureFormat::rg16f});
+  if (!depth || !normals) {
+    ADD_FAILURE() << "cannot create the G-buffer textures";
+    return {};
+  }
+  depth->upload(std::as_bytes(std::span(g.depth)));
+  normals->upload(std::as_bytes(std::span(g.encodedNormals)));
+  graph::RenderGraph graph(g.size);
+  auto aoInput = passes::addAoInputPass(graph, shaders_,
+                                        {graph.importTexture("depth", *depth),
+                                         graph.importTexture("normals", *normals), g.projection});
+  if (!aoInput) {
+    ADD_FAILURE() << aoInput.error().message;
+    return {};
+  }
+  auto gtao = passes::addGtaoPass(graph, shaders_, {*aoInput, g.projection}, settings);
+  if (!gtao) {
+    ADD_FAILURE() << gtao.error().message;
+    return {};
+  }
+  graph.markOutput(gtao->ao);
+  if (auto ok = graph.compile(executor_.limits()); !ok) {
+    ADD_FAILURE() << ok.error().message;
+    return {};
+  }
+  if (auto ok = graph.execute(executor_); !ok) {
+    ADD_FAILURE() << ok.error().message;
+    return {};
+  }
+  return graph.outputTexture(gtao->ao).readFloats();
+}
+
 reference::GBufferView view(const SyntheticGBuffer& g) { return {g.size, g.depth, g.normals}; }
 
 reference::SsaoReferenceSettings referenceSettings(const passes::SsaoSettings& s) {

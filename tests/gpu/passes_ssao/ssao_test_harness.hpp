@@ -7,6 +7,7 @@
 #include "engine/gpu/program.hpp"
 #include "engine/graph/executor.hpp"
 #include "engine/passes/bilateral_blur.hpp"
+#include "engine/passes/gtao.hpp"
 #include "engine/passes/ssao.hpp"
 #include "engine/reference/gbuffer_view.hpp"
 #include "engine/reference/ssao_reference.hpp"
@@ -25,6 +26,8 @@ class SsaoHarness {
   AoImages run(const SyntheticGBuffer& g, const passes::SsaoSettings& settings,
                const passes::BilateralBlurSettings& blur = {},
                const std::vector<float>* rawOverride = nullptr);
+  // Raw AO from the horizon-based pass (addGtaoPass) on the same input.
+  std::vector<float> runGtao(const SyntheticGBuffer& g, const passes::GtaoSettings& settings);
   gpu::ShaderLibrary& shaders() { return shaders_; }
 
  private:
