@@ -22,18 +22,10 @@ std::optional<AoMode> parseAoMode(std::string_view name) {
   return std::nullopt;
 }
 
-const char* aoEstimatorName(AoEstimator estimator) {
-  switch (estimator) {
-    case AoEstimator::hemisphere: return "hemisphere";
-    case AoEstimator::gtao: return "gtao";
-  }
-  return "?";
-}
-
-std::optional<AoEstimator> parseAoEstimator(std::string_view name) {
-  for (AoEstimator estimator : {AoEstimator::hemisphere, AoEstimator::gtao})
-    if (name == aoEstimatorName(estimator)) return estimator;
-  return std::nullopt;
+void applyAoChoice(GdSsaoSettings& settings, const ao::AoChoice& choice) {
+  if (choice.estimator) settings.estimator = *choice.estimator;
+  if (choice.radiusM) settings.radiusM = *choice.radiusM;
+  if (choice.intensity) settings.intensity = *choice.intensity;
 }
 
 std::optional<double> aoChainMs(const gpu::FrameTimings& timings) {

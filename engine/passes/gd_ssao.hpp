@@ -14,6 +14,7 @@
 #include <optional>
 #include <string_view>
 
+#include "engine/ao/ao_choice.hpp"
 #include "engine/foveation/display_geometry.hpp"
 #include "engine/foveation/fovea_gaze.hpp"
 #include "engine/foveation/gd_csf.hpp"
@@ -31,12 +32,14 @@ enum class AoMode { off, full, gaze };
 const char* aoModeName(AoMode mode);
 std::optional<AoMode> parseAoMode(std::string_view name);  // "off", "full", "gaze"
 
-// What estimates the AO under the budget: hemisphere = the paper's
-// normal-oriented hemisphere SSAO (addSsaoPass); gtao = the horizon-based
-// estimator (addGtaoPass). Both read the same AO input and feed the same blur.
-enum class AoEstimator { hemisphere, gtao };
-const char* aoEstimatorName(AoEstimator estimator);
-std::optional<AoEstimator> parseAoEstimator(std::string_view name);  // "hemisphere", "gtao"
+// What estimates the AO under the budget (hemisphere = addSsaoPass, gtao =
+// addGtaoPass; both read the same AO input and feed the same blur), its
+// names and its default: engine/ao/ao_choice.hpp, which scene files and the
+// command lines read too.
+using ao::AoEstimator;
+using ao::aoEstimatorName;
+using ao::defaultAoEstimator;
+using ao::parseAoEstimator;
 
 struct GdSsaoInputs {
   graph::Texture depth;
@@ -50,12 +53,17 @@ struct GdSsaoInputs {
 
 struct GdSsaoSettings {
   AoMode mode = AoMode::gaze;
-  AoEstimator estimator = AoEstimator::hemisphere;
+  AoEstimator estimator = defaultAoEstimator;
   foveation::FoveationSettings foveation;  // Nmin, Nmax (= kernel size), s
   // The AO radius of either estimator (and of the ray-traced reference the
   // bench measures against), metres: it overrides ssao.radiusM and
   // gtao.radiusM.
   float radiusM = 0.5f;
+  // The exponent the lighting pass applies where it consumes the AO
+  // (ambient · AO^intensity; passes/lighting.hpp): 1 = as estimated, 0 = no
+  // AO; finite and >= 0 (ao::checkAoIntensity). The AO textures the node
+  // outputs stay the estimator's, comparable with ray-traced AO.
+  float intensity = 1.0f;
   // Bias; radius, kernelSize and sampleCount are set here (from radiusM, Nmax).
   SsaoSettings ssao;
   // Falloff, thickness, frame index; radius and sampleCount are set here.
@@ -77,6 +85,11 @@ struct GdSsaoOutputs {
 // input, the estimator (SSAO or GTAO) and the blur), summed; none when the
 // frame ran none of them.
 std::optional<double> aoChainMs(const gpu::FrameTimings& timings);
+
+// What a scene file or a command line chose (ao::AoChoice), over `settings`:
+// each value given replaces the setting, the others stay. Programs apply
+// the scene's choice, then the command line's.
+void applyAoChoice(GdSsaoSettings& settings, const ao::AoChoice& choice);
 
 core::Result<GdSsaoOutputs> addGdSsaoPass(graph::RenderGraph& graph, gpu::ShaderLibrary& shaders,
                                           const GdSsaoInputs& inputs,
