@@ -23,6 +23,10 @@ layout(binding = 3) uniform sampler2D specularMap;
 #endif
 #ifdef AO
 layout(binding = 4) uniform sampler2D aoMap;
+// The exponent on AO (engine/passes/lighting.hpp): at 1 the AO is used as
+// read, with no pow, so the image is bit for bit the one before the
+// intensity existed; at 0 none is applied (pow(0, 0) is undefined in GLSL).
+uniform float aoIntensity;
 #endif
 
 uniform vec2 projectionScale;   // P[0][0], P[1][1]
@@ -137,6 +141,7 @@ void main() {
   float ao = 1.0;
 #ifdef AO
   ao = saturate(texelFetch(aoMap, pixel, 0).r);
+  if (aoIntensity != 1.0) ao = aoIntensity == 0.0 ? 1.0 : pow(ao, aoIntensity);
 #endif
 
   vec3 direct = vec3(0.0);

@@ -51,7 +51,8 @@ core::Result<DeferredFrameOutputs> addDeferredFrame(graph::RenderGraph& graph,
                             .specular = out.gbuffer.specular,
                             .ao = out.ao,
                             .projection = inputs.projection,
-                            .lights = lights};
+                            .lights = lights,
+                            .aoIntensity = settings.ao.intensity};
     auto added = addLightingPass(graph, shaders, lighting, settings.lighting);
     if (!added) return std::unexpected(added.error());
     out.lit = added->lit;

@@ -5,6 +5,7 @@
 #include <memory>
 #include <span>
 
+#include "engine/ao/ao_choice.hpp"
 #include "engine/gpu/buffer.hpp"
 #include "engine/gpu/framebuffer.hpp"
 #include "engine/gpu/texture.hpp"
@@ -32,6 +33,7 @@ struct LightingState {
   bool lightBlock = false;  // the lights bound as a uniform block, not an SSBO
   std::vector<render::DirectionalLight> directional;
   glm::mat4 projection{1.0f};
+  float aoIntensity = 1.0f;
   LightingSettings settings;
 };
 
@@ -101,6 +103,8 @@ core::Result<LightingOutputs> addLightingPass(graph::RenderGraph& graph,
   if (inputs.lights.directional.size() > static_cast<std::size_t>(maxDirectionalLights))
     return core::fail("lighting: ", inputs.lights.directional.size(),
                       " directional lights, at most ", maxDirectionalLights, " are supported");
+  if (auto intensity = ao::checkAoIntensity(inputs.aoIntensity); !intensity)
+    return core::fail("lighting: AO intensity: ", intensity.error().message);
   const auto& points = inputs.lights.points;
   const bool tiled = settings.lightCulling == LightCulling::tiled;
   const LightingPaths& paths = settings.paths;
@@ -130,6 +134,7 @@ core::Result<LightingOutputs> addLightingPass(graph::RenderGraph& graph,
   state->program = *program;
   state->directional = inputs.lights.directional;
   state->projection = inputs.projection;
+  state->aoIntensity = inputs.aoIntensity;
   state->settings = settings;
   LightTiles tiles;
   if (variant.pointLights) {
@@ -201,6 +206,7 @@ core::Result<LightingOutputs> addLightingPass(graph::RenderGraph& graph,
         shader.set("outputSize", glm::vec2(r.size(d.lit)));
         shader.set("ambient", state->settings.ambient);
         shader.set("skyColor", state->settings.skyColor);
+        if (d.ao.valid()) shader.set("aoIntensity", state->aoIntensity);
         shader.set("minLightDistance", state->settings.minLightDistanceM);
         shader.set("pointLightCount", state->pointLights.count);
         shader.set("directionalCount", static_cast<int>(state->directional.size()));

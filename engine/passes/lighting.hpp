@@ -2,7 +2,7 @@
 // Deferred Phong lighting (Blinn-Phong, energy-normalised specular) from the
 // G-buffer into an HDR RGBA16F image:
 //
-//   lit = ambient · albedo · AO
+//   lit = ambient · albedo · AO^k
 //       + Σ directional  E · (albedo · N·L + specular)
 //       + Σ point / spot E · window(d, range) / max(d², dmin²) · (albedo · N·L + specular)
 //   specular = specColor · (n + 8) / 8π · (N·H)^n   (where N·L > 0)
@@ -15,7 +15,11 @@
 // AO multiplies the ambient term only (the physically meaningful place:
 // it is an estimate of ambient visibility). The paper blends AO with the
 // whole Phong image; `aoOnAllTerms` gives that look for viewing. AO is
-// applied here and nowhere else (composite does not touch it).
+// applied here and nowhere else (composite does not touch it). k is the AO
+// intensity (`LightingInputs::aoIntensity`, GdSsaoSettings::intensity): 1
+// applies the AO as estimated, and then the shader skips the power, so the
+// image is bit for bit the one without it; 0 applies none. Its CPU twin is
+// reference::appliedAo.
 //
 // Point and spot lights: by default the pass adds the tiled light-culling
 // compute pass before itself (light_culling.hpp) and each pixel loops over
@@ -63,6 +67,7 @@ struct LightingInputs {
   graph::Texture ao;  // optional: invalid means no AO (and the AO passes get culled)
   glm::mat4 projection{1.0f};
   render::SceneLights lights;
+  float aoIntensity = 1.0f;  // the exponent on `ao`; finite, >= 0 (ao::checkAoIntensity)
 };
 
 enum class LightCulling {
@@ -119,7 +124,8 @@ std::vector<gpu::ShaderProgramDesc> lightingShaderPrograms();
 
 // Compiles the one variant these inputs need, uploads the point lights and,
 // with LightCulling::tiled and point lights, adds the light-culling pass.
-// More than maxDirectionalLights directional lights is an error.
+// More than maxDirectionalLights directional lights, or an AO intensity that
+// is negative or not finite, is an error.
 core::Result<LightingOutputs> addLightingPass(graph::RenderGraph& graph,
                                               gpu::ShaderLibrary& shaders,
                                               const LightingInputs& inputs,

@@ -50,7 +50,7 @@ core::Result<std::vector<float>> displayedFrameLuminance(const LitParts& lit,
   if (auto ok = checkAo(ao, pixels); !ok) return std::unexpected(ok.error());
   std::vector<float> out(pixels);
   for (std::size_t i = 0; i < pixels; ++i) {
-    const double a = std::clamp(static_cast<double>(ao[i]), 0.0, 1.0);
+    const double a = appliedAo(ao[i], lit.aoIntensity);
     const glm::dvec3 ambient(lit.ambient[i]), direct(lit.direct[i]);
     const glm::dvec3 hdr = lit.aoOnAllTerms ? (ambient + direct) * a : ambient * a + direct;
     const glm::dvec3 encoded = compositeFinal(hdr, lit.exposure);

@@ -28,19 +28,21 @@ struct DisplayModel {
 double displayedLuminance(const glm::u8vec3& code, const DisplayModel& model);
 
 // The lit frame in the two parts AO acts on (passes/lighting.hpp's model:
-// lit = ambient · AO + direct, or (ambient + direct) · AO with AO on all
-// terms), linear HDR RGB, top row first, so any AO image can be applied to
+// lit = ambient · AO^k + direct, or (ambient + direct) · AO^k with AO on
+// all terms, k the AO intensity), linear HDR RGB, top row first, so any AO image can be applied to
 // it on the CPU exactly as the lighting and composite passes do.
 struct LitParts {
   glm::ivec2 size{0};
   std::vector<glm::vec3> ambient;  // ambient · albedo
   std::vector<glm::vec3> direct;   // every light's diffuse and specular terms
   bool aoOnAllTerms = false;
-  double exposure = 1.0;  // the composite's (CompositeSettings::exposure)
+  double aoIntensity = 1.0;  // k, GdSsaoSettings::intensity (reference::appliedAo)
+  double exposure = 1.0;     // the composite's (CompositeSettings::exposure)
 };
 
 // The final view's luminance with `ao` applied (top row first, one value per
-// pixel, clamped to [0, 1] as the lighting pass does), through the
+// pixel, clamped to [0, 1] and raised to the intensity as the lighting
+// pass does, reference::appliedAo), through the
 // composite's tone map and sRGB encoding (reference/composite.hpp) and the
 // panel. Fails on a size mismatch or a NaN in `ao`.
 core::Result<std::vector<float>> displayedFrameLuminance(const LitParts& lit,

@@ -65,6 +65,13 @@ Vec pointContribution(const Surface& s, const ReferencePointLight& light,
 
 }  // namespace
 
+double appliedAo(double ao, double intensity) {
+  const double a = clamp01(ao);
+  if (intensity == 1.0) return a;
+  if (intensity == 0.0) return 1.0;
+  return std::pow(a, intensity);
+}
+
 double srgbByteToLinear(std::uint8_t value) {
   const double c = value / 255.0;
   return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
@@ -100,7 +107,7 @@ std::vector<glm::vec3> referenceLighting(const CpuGBuffer& g, const ReferenceLig
                 srgbByteToLinear(g.specular[4 * i + 2]));
         s.shininess = std::exp2(g.specular[4 * i + 3] / 255.0 * 11.0);
       }
-      const double ao = g.ao.empty() ? 1.0 : clamp01(g.ao[i]);
+      const double ao = g.ao.empty() ? 1.0 : appliedAo(g.ao[i], p.aoIntensity);
 
       Vec direct(0.0);
       for (const auto& light : p.directional)

@@ -41,6 +41,7 @@ struct ReferenceLightingParams {
   glm::vec3 ambient{0.15f};
   glm::vec3 skyColor{0.0f};
   bool aoOnAllTerms = false;
+  double aoIntensity = 1.0;  // the exponent on AO (appliedAo)
   bool specular = true;
   float minLightDistanceM = 0.01f;
   std::vector<ReferenceDirectionalLight> directional;
@@ -50,6 +51,12 @@ struct ReferenceLightingParams {
 // Linear RGB per pixel, same row order as the input.
 std::vector<glm::vec3> referenceLighting(const CpuGBuffer& gbuffer,
                                          const ReferenceLightingParams& params);
+
+// The factor AO contributes where it is applied, the one place the CPU
+// references (this lighting, displayed_luminance's lit frame) turn an AO
+// value into light: AO clamped to [0, 1], raised to `intensity` (1: itself,
+// no pow; 0: 1, none applied), as shaders/lighting.frag does.
+double appliedAo(double ao, double intensity);
 
 // IEC 61966-2-1 decoding of one 8-bit sRGB value.
 double srgbByteToLinear(std::uint8_t value);

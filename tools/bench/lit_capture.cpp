@@ -49,6 +49,7 @@ core::Result<reference::LitParts> captureLitParts(LoadedScene& loaded, const Vie
   reference::LitParts parts;
   parts.size = setup.size;
   parts.aoOnAllTerms = settings.lighting.aoOnAllTerms;
+  parts.aoIntensity = settings.ao.intensity;
   parts.exposure = settings.composite.exposure;
   parts.ambient.resize(all->size());
   // Never below 0: ambient · albedo ≥ 0, and the pass's clamp at 65000 and

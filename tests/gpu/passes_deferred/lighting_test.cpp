@@ -1,9 +1,11 @@
 // The lighting pass against engine/reference/lighting.cpp on the same
 // read-back G-buffer: a sphere on a tilted plane under two directional
 // lights, 300 point lights (ranges from 0.5 to 4 m) and a spot light, with
-// an AO texture imported into the graph.
+// an AO texture imported into the graph, applied with an intensity
+// (ambient · AO^k).
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -65,15 +67,15 @@ class Lighting : public ::testing::Test {
                           {glm::normalize(glm::vec3(-1, -0.2f, 0.1f)), {0.1f, 0.1f, 0.3f}}};
   }
 
-  Lit render(const LightingSettings& settings, bool withAo) {
+  Lit render(const LightingSettings& settings, bool withAo, float aoIntensity = 1.0f) {
     graph::RenderGraph graph({width, height});
     auto g = addGBufferPass(graph, shaders, scene.gbufferInputs());
     EXPECT_TRUE(g);
     graph::Texture aoHandle = withAo ? graph.importTexture("ao", *ao) : graph::Texture{};
-    auto lit = addLightingPass(
-        graph, shaders,
-        {g->depth, g->normals, g->albedo, g->specular, aoHandle, scene.projection, lights},
-        settings);
+    auto lit = addLightingPass(graph, shaders,
+                               {g->depth, g->normals, g->albedo, g->specular, aoHandle,
+                                scene.projection, lights, aoIntensity},
+                               settings);
     EXPECT_TRUE(lit) << lit.error().message;
     for (auto t : {g->depth, g->normals, g->albedo, g->specular, lit->lit}) graph.markOutput(t);
     EXPECT_TRUE(graph.compile(executor.limits()));
@@ -102,9 +104,9 @@ class Lighting : public ::testing::Test {
   // relative difference where the reference is above 0.05 and the largest
   // absolute one below.
   void expectMatchesReference(const Lit& lit, const LightingSettings& settings, const char* what,
-                              double relative = 6e-3) {
-    const auto expected = reference::referenceLighting(
-        lit.gbuffer, test::referenceLightingParams(settings, lights, scene.projection));
+                              double relative = 6e-3, double aoIntensity = 1.0) {
+    const auto expected =
+        reference::referenceLighting(lit.gbuffer, referenceParams(settings, aoIntensity));
     double maxRelative = 0.0, maxAbsoluteDark = 0.0;
     int failures = 0, geometry = 0;
     for (std::size_t i = 0; i < expected.size(); ++i) {
@@ -130,6 +132,13 @@ class Lighting : public ::testing::Test {
     EXPECT_GT(geometry, width * height / 2) << "the scene fills most of the image";
   }
 
+  reference::ReferenceLightingParams referenceParams(const LightingSettings& settings,
+                                                     double aoIntensity) const {
+    auto params = test::referenceLightingParams(settings, lights, scene.projection);
+    params.aoIntensity = aoIntensity;
+    return params;
+  }
+
   test::TestScene scene;
   gpu::ShaderLibrary shaders;
   graph::Executor executor{test::glContext().info()};
@@ -146,6 +155,67 @@ TEST_F(Lighting, AoOnAllTermsMatchesTheCpuReference) {
   LightingSettings settings;
   settings.aoOnAllTerms = true;
   expectMatchesReference(render(settings, true), settings, "AO on all terms");
+}
+
+// Intensity 2 squares the AO on the ambient term: the GPU image matches the
+// reference's, and what it takes away from the intensity-1 image is, pixel
+// for pixel, ambient · albedo · (AO − AO²) as the reference says.
+TEST_F(Lighting, AoIntensityIsAnExponentOnTheAmbientAo) {
+  const LightingSettings settings;
+  const Lit one = render(settings, true, 1.0f);
+  const Lit two = render(settings, true, 2.0f);
+  expectMatchesReference(two, settings, "AO^2 on ambient", 6e-3, 2.0);
+  const auto want1 = reference::referenceLighting(one.gbuffer, referenceParams(settings, 1.0));
+  const auto want2 = reference::referenceLighting(two.gbuffer, referenceParams(settings, 2.0));
+  int failures = 0, darkened = 0;
+  double largest = 0.0;
+  for (std::size_t i = 0; i < want1.size(); ++i)
+    for (int c = 0; c < 3; ++c) {
+      const double want = double(want1[i][c]) - double(want2[i][c]);
+      const double got = double(one.rgba[4 * i + c]) - double(two.rgba[4 * i + c]);
+      ASSERT_GE(want, 0.0) << "AO <= 1: a larger exponent never brightens";
+      darkened += want > 1e-3;
+      largest = std::max(largest, want);
+      // Each image to 6e-3 relative (RGBA16F, llvmpipe's sRGB decode), so their difference too.
+      const double tolerance = 6e-3 * (std::abs(want1[i][c]) + std::abs(want2[i][c])) + 2e-4;
+      if (std::abs(got - want) > tolerance && failures++ < 5)
+        ADD_FAILURE() << "pixel " << i << " channel " << c << ": GPU darkened by " << got
+                      << ", reference " << want;
+    }
+  std::printf("AO^2: %d channels darkened by more than 1e-3, at most %.4f\n", darkened, largest);
+  EXPECT_EQ(failures, 0);
+  EXPECT_GT(darkened, width * height) << "the ambient term darkens where AO < 1";
+}
+
+// Intensity 1 is the AO as read (no pow): bit for bit the image lit without
+// an intensity given, from the same program variant; intensity 0 is bit for
+// bit the image without AO.
+TEST_F(Lighting, AoIntensityOneIsTheAoAsReadAndZeroIsNoAo) {
+  const LightingSettings settings;
+  const Lit asBefore = render(settings, true);
+  const Lit one = render(settings, true, 1.0f);
+  EXPECT_EQ(asBefore.rgba, one.rgba);
+  const auto variants = shaders.compiledVariants();
+  const Lit none = render(settings, false);
+  const Lit zero = render(settings, true, 0.0f);
+  EXPECT_EQ(none.rgba, zero.rgba);
+  EXPECT_NE(one.rgba, zero.rgba);
+  // Intensities are a uniform: no variant of their own.
+  for (const auto& key : variants) EXPECT_EQ(key.find("INTENSITY"), std::string::npos) << key;
+}
+
+TEST_F(Lighting, ANegativeOrNanAoIntensityIsAnError) {
+  for (float bad :
+       {-1.0f, std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity()}) {
+    graph::RenderGraph graph({8, 8});
+    auto result =
+        addLightingPass(graph, shaders, {{}, {}, {}, {}, {}, scene.projection, lights, bad});
+    ASSERT_FALSE(result) << bad;
+    EXPECT_NE(
+        result.error().message.find("lighting: AO intensity: expected a finite exponent >= 0"),
+        std::string::npos)
+        << result.error().message;
+  }
 }
 
 TEST_F(Lighting, WithoutAoOrSpecularMatchesAndUsesTheSmallerVariant) {
