@@ -22,7 +22,7 @@ ARROWS = {
     "anim": ["core"],
     "gpu": ["core"],
     "graph": ["gpu", "core"],
-    "scene": ["ecs", "anim", "core"],
+    "scene": ["ecs", "anim", "ao", "core"],
     "render": ["scene", "gpu", "core"],
     "gaze": ["foveation", "ecs", "core"],
     "passes": ["graph", "foveation", "ao", "render", "core"],

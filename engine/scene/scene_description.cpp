@@ -238,6 +238,35 @@ core::Result<SceneFeatures> readFeatures(const JsonObject& top) {
   return f;
 }
 
+// "ao": {"estimator": "hemisphere" | "gtao", "radius_m": M, "intensity": K},
+// each value read or checked by engine/ao/ao_choice.hpp.
+core::Result<ao::AoChoice> readAo(const JsonObject& o) {
+  if (auto k = o.checkKeys({"estimator", "radius_m", "intensity"}); !k)
+    return std::unexpected(k.error());
+  ao::AoChoice choice;
+  std::optional<std::string> estimator;
+  FOVEA_TRY_ASSIGN(estimator, o.string("estimator"));
+  if (estimator) {
+    auto read = ao::readAoEstimator(*estimator);
+    if (!read) return o.fail("estimator", read.error().message);
+    choice.estimator = *read;
+  }
+  std::optional<double> n;
+  FOVEA_TRY_ASSIGN(n, o.number("radius_m"));
+  if (n) {
+    auto radius = ao::checkAoRadiusM(*n);
+    if (!radius) return o.fail("radius_m", radius.error().message);
+    choice.radiusM = *radius;
+  }
+  FOVEA_TRY_ASSIGN(n, o.number("intensity"));
+  if (n) {
+    auto intensity = ao::checkAoIntensity(*n);
+    if (!intensity) return o.fail("intensity", intensity.error().message);
+    choice.intensity = *intensity;
+  }
+  return choice;
+}
+
 }  // namespace
 
 core::Result<std::filesystem::path> expandScenePath(std::string_view text,
@@ -281,14 +310,15 @@ core::Result<SceneDescription> parseSceneDescription(std::string_view json,
   nlohmann::json document;
   try {
     document = nlohmann::json::parse(json);
-  } catch (const nlohmann::json::parse_error& error) {
+  } catch (const nlohmann::json::exception& error) {
+    // parse_error, and out_of_range for a number beyond a double (1e999).
     return core::fail(name, ": not valid JSON: ", error.what());
   }
   auto topLevel = JsonObject::from(document, name, "");
   if (!topLevel) return std::unexpected(topLevel.error());
   const JsonObject& o = *topLevel;
   if (auto k = o.checkKeys({"name", "description", "gltf", "lights", "cameras", "active_camera",
-                            "camera_paths", "display", "default_gaze_px", "features"});
+                            "camera_paths", "display", "default_gaze_px", "features", "ao"});
       !k)
     return std::unexpected(k.error());
 
@@ -349,6 +379,9 @@ core::Result<SceneDescription> parseSceneDescription(std::string_view json,
     }
   }
   FOVEA_TRY_ASSIGN(scene.features, readFeatures(o));
+  std::optional<JsonObject> ao;
+  FOVEA_TRY_ASSIGN(ao, o.object("ao"));
+  if (ao) FOVEA_TRY_ASSIGN(scene.ao, readAo(*ao));
   return scene;
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // Scene description files (assets/scenes/*.json): which glTF files to load
 // and where, extra lights, cameras and camera paths, the default gaze and
-// display geometry, and the render features the scene needs. The keys are
+// display geometry, the render features the scene needs, and its AO
+// (estimator, radius, intensity). The keys are
 // documented in docs/scene-files.md; unknown keys and wrong types are errors
 // naming the file and the key.
 #include <filesystem>
@@ -14,6 +15,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "engine/anim/camera_keyframe.hpp"
+#include "engine/ao/ao_choice.hpp"
 #include "engine/core/result.hpp"
 #include "engine/scene/light.hpp"
 
@@ -81,6 +83,9 @@ struct SceneDescription {
   SceneDisplay display;
   std::optional<glm::vec2> defaultGazePx;  // window pixels, top-left origin; none: centre
   SceneFeatures features;
+  // "ao": {"estimator", "radius_m", "intensity"}; what is absent stays the
+  // program's (passes::applyAoChoice).
+  ao::AoChoice ao;
 };
 
 // `file` names the JSON in messages; its folder (made absolute) is ${scene_dir}

@@ -1,7 +1,7 @@
 #pragma once
 // Loading a scene for a program (fovea render, aoref, bench, fovea-walk): a
 // scene description (.json) instantiated into a World, or a bare glTF file,
-// with its cameras, camera paths, display and render features. The one place
+// with its cameras, camera paths, display, render features and AO choice. The one place
 // that sets the scene files' placeholders (docs/scene-files.md), so every
 // program understands the same files.
 #include <filesystem>
@@ -34,6 +34,8 @@ struct LoadedScene {
   // Render features: a scene file lists the ones it needs; a bare glTF gets all.
   bool textured = true;
   bool specular = true;
+  // A scene file's "ao" (estimator, radius, intensity); a bare glTF chooses none.
+  ao::AoChoice ao;
   bool bareGltf = false;
 };
 

@@ -145,6 +145,52 @@ TEST(SceneDescription, BadValuesAreErrors) {
               AllOf(HasSubstr("test.json"), HasSubstr("not valid JSON")));
 }
 
+TEST(SceneDescription, AoChoosesEstimatorRadiusAndIntensity) {
+  auto r = parse(R"({"ao": {"estimator": "gtao", "radius_m": 0.75, "intensity": 2}})");
+  ASSERT_TRUE(r.has_value()) << r.error().message;
+  EXPECT_EQ(r->ao.estimator, ao::AoEstimator::gtao);
+  EXPECT_EQ(r->ao.radiusM, 0.75f);
+  EXPECT_EQ(r->ao.intensity, 2.0f);
+  auto some = parse(R"({"ao": {"estimator": "hemisphere", "intensity": 0}})");
+  ASSERT_TRUE(some.has_value()) << some.error().message;
+  EXPECT_EQ(some->ao.estimator, ao::AoEstimator::hemisphere);
+  EXPECT_FALSE(some->ao.radiusM.has_value());  // the program's default stands
+  EXPECT_EQ(some->ao.intensity, 0.0f);         // 0: no AO, allowed
+  // Without "ao" nothing is chosen.
+  auto none = parse("{}");
+  ASSERT_TRUE(none.has_value()) << none.error().message;
+  EXPECT_FALSE(none->ao.estimator || none->ao.radiusM || none->ao.intensity);
+}
+
+TEST(SceneDescription, BadAoValuesNameTheFileTheKeyAndWhatIsAllowed) {
+  EXPECT_EQ(errorOf(R"({"ao": {"estimator": "hbao"}})"),
+            "/scenes/test.json: ao.estimator: expected hemisphere or gtao, found \"hbao\"");
+  EXPECT_THAT(errorOf(R"({"ao": {"estimator": 1}})"),
+              AllOf(HasSubstr("ao.estimator"), HasSubstr("expected a string")));
+  EXPECT_EQ(errorOf(R"({"ao": {"radius_m": -0.5}})"),
+            "/scenes/test.json: ao.radius_m: expected a positive finite radius in metres, found "
+            "-0.5");
+  EXPECT_THAT(errorOf(R"({"ao": {"radius_m": 0}})"),
+              AllOf(HasSubstr("ao.radius_m"), HasSubstr("found 0")));
+  // JSON has neither NaN nor infinity, and a number beyond a double is an
+  // error of the file, not an exception (ao_choice_test checks NaN and
+  // infinity themselves).
+  EXPECT_THAT(errorOf(R"({"ao": {"radius_m": NaN}})"),
+              AllOf(HasSubstr("/scenes/test.json"), HasSubstr("not valid JSON")));
+  EXPECT_THAT(errorOf(R"({"ao": {"radius_m": 1e999}})"),
+              AllOf(HasSubstr("/scenes/test.json"), HasSubstr("not valid JSON"),
+                    HasSubstr("number overflow")));
+  EXPECT_EQ(errorOf(R"({"ao": {"intensity": -1}})"),
+            "/scenes/test.json: ao.intensity: expected a finite exponent >= 0 (1: the AO as "
+            "estimated, 0: no AO), found -1");
+  EXPECT_THAT(errorOf(R"({"ao": {"intensity": -1e-9}})"),
+              AllOf(HasSubstr("ao.intensity"), HasSubstr("finite exponent")));
+  EXPECT_THAT(errorOf(R"({"ao": {"radius": 1}})"),
+              AllOf(HasSubstr("ao"), HasSubstr("unknown key \"radius\""), HasSubstr("radius_m")));
+  EXPECT_THAT(errorOf(R"({"ao": "gtao"})"),
+              AllOf(HasSubstr("ao"), HasSubstr("expected an object")));
+}
+
 TEST(SceneDescription, MissingGltfFileIsReportedWithItsHint) {
   auto r = parse(R"({"name": "dragon box", "gltf": [{"file": "${build}/nope.glb",
                      "missing_hint": "run tools/setup.sh"}]})");

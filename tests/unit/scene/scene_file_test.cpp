@@ -113,7 +113,7 @@ TEST(SceneFile, LoadsEveryDocumentedKeyAndPlaceholder) {
   EXPECT_EQ(scene.paths[1].name(), "dolly");
   expectNear(scene.paths[1].at(10.0).position, {0, 1, 2});
 
-  // display, default_gaze_px, features.
+  // display, default_gaze_px, features, ao.
   EXPECT_FLOAT_EQ(scene.display.widthCm, 60.0f);
   EXPECT_FLOAT_EQ(scene.display.heightCm, 34.0f);
   EXPECT_FLOAT_EQ(scene.display.distanceCm, 70.0f);
@@ -122,6 +122,10 @@ TEST(SceneFile, LoadsEveryDocumentedKeyAndPlaceholder) {
   EXPECT_EQ(*scene.defaultGazePx, glm::vec2(960, 400));
   EXPECT_TRUE(scene.textured);
   EXPECT_TRUE(scene.specular);
+  // ao: the estimator, radius and intensity reach the loaded scene.
+  EXPECT_EQ(scene.ao.estimator, ao::AoEstimator::gtao);
+  EXPECT_EQ(scene.ao.radiusM, 0.75f);
+  EXPECT_EQ(scene.ao.intensity, 2.0f);
 }
 
 // `fovea render --scene every_key.json` run in the scene's folder: the file
