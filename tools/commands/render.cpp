@@ -1,4 +1,5 @@
 // `fovea render --scene S --out F.png [--res WxH] [--camera N] [--ao off|full|gaze]
+//  [--ao-estimator hemisphere|gtao] [--ao-radius M] [--ao-intensity K]
 //  [--gaze X,Y] [--display paper|W_CM,H_CM,D_CM] [--scale S] [--nmin N] [--nmax N]
 //  [--view final|ao|ao-raw|normals|depth|albedo|roi|samples] [--show-gaze]
 //  [--samples N] [--ao-all-terms]
@@ -23,6 +24,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "engine/ao/ao_choice.hpp"
 #include "engine/core/file.hpp"
 #include "engine/core/median.hpp"
 #include "engine/ecs/world.hpp"
@@ -58,6 +60,7 @@ struct Options {
   glm::ivec2 res{1280, 720};
   std::optional<int> width, height;  // --width W --height H, as issue 4 spells it, override --res
   std::string ao = "full";
+  ao::AoChoice aoChoice;  // --ao-estimator, --ao-radius, --ao-intensity: over the scene's
   std::string view = "final";
   std::optional<int> samples, nmax, nmin;
   std::optional<double> scale, exposure;
@@ -69,6 +72,32 @@ struct Options {
   fs::path buildDir;
   std::optional<std::string> graphFile;
 };
+
+// --ao-estimator, --ao-radius and --ao-intensity, each value checked as a
+// scene file's "ao" is (engine/ao/ao_choice.hpp).
+void addAoChoiceOptions(CLI::App& app, ao::AoChoice& choice) {
+  const passes::GdSsaoSettings defaults;
+  cli::addRead(
+      app, "--ao-estimator", choice.estimator,
+      [](std::string_view text) { return ao::readAoEstimator(text); },
+      "what estimates the AO: the paper's hemisphere SSAO or the horizon-based GTAO (default: "
+      "the scene's, else " +
+          std::string(ao::aoEstimatorName(ao::defaultAoEstimator)) + ")",
+      ao::aoEstimatorNames("|", "|"));
+  cli::addRead(
+      app, "--ao-radius", choice.radiusM,
+      [](std::string_view text) { return ao::readAoRadiusM(text); },
+      "the AO radius in metres (default: the scene's, else " + cli::defaultText(defaults.radiusM) +
+          ")",
+      "M");
+  cli::addRead(
+      app, "--ao-intensity", choice.intensity,
+      [](std::string_view text) { return ao::readAoIntensity(text); },
+      "the exponent on AO where lighting applies it: 1 as estimated, 2 darker, 0 none (default: "
+      "the scene's, else " +
+          cli::defaultText(defaults.intensity) + ")",
+      "K");
+}
 
 core::Result<void> render(const Options& o) {
   if (o.width.has_value() != o.height.has_value())
@@ -108,6 +137,9 @@ core::Result<void> render(const Options& o) {
 
   LoadedScene loaded;
   if (auto ok = scene::loadScene(o.scene, buildDir, loaded); !ok) return ok;
+  // The AO's estimator, radius and intensity: the options, else the scene's.
+  passes::applyAoChoice(settings.ao, loaded.ao);
+  passes::applyAoChoice(settings.ao, o.aoChoice);
   // Display geometry and gaze: the options, else the scene's defaults.
   const auto& sceneDisplay = loaded.display;
   auto displayGeometry = foveation::DisplayGeometry::make(
@@ -196,6 +228,10 @@ core::Result<void> render(const Options& o) {
               loaded.name.c_str(), camera->what.c_str(), outputs.gbuffer.drawCount,
               outputs.gbuffer.culledCount, lights.points.size(), lights.directional.size());
   std::printf("ao: %s, view: %s\n", passes::aoModeName(outputs.effectiveAo), viewText.c_str());
+  if (outputs.effectiveAo != passes::AoMode::off)
+    std::printf("ao estimator: %s, radius %g m, intensity %g\n",
+                passes::aoEstimatorName(settings.ao.estimator), settings.ao.radiusM,
+                settings.ao.intensity);
   if (outputs.effectiveAo == passes::AoMode::gaze) {
     const double mean = foveation::meanSampleCount(outputs.budget, renderSize.x, renderSize.y);
     std::printf(
@@ -245,6 +281,7 @@ cli::Run declareRender(CLI::App& app) {
   cli::addWholeNumber(app, "--height", o->height, 1, 1 << 20, "with --width: the render size", "H");
   cli::addChoice(app, "--ao", o->ao, {"off", "full", "gaze"},
                  "ambient occlusion: none, full-frame SSAO or GD-SSAO");
+  addAoChoiceOptions(app, o->aoChoice);
   cli::addRead(
       app, "--gaze", o->gaze,
       [](std::string_view text) {

@@ -7,4 +7,21 @@ add_test(NAME scene_file_render_sets_scene_dir
                  --res 96x54 --out ${CMAKE_CURRENT_BINARY_DIR}/every_key.png
          WORKING_DIRECTORY ${scenes})
 set_tests_properties(scene_file_render_sets_scene_dir PROPERTIES LABELS gpu TIMEOUT 60
-  PASS_REGULAR_EXPRESSION "scene: every key \\(the active camera\\); 4 draws.*wrote .*every_key.png \\(96x54\\)")
+  PASS_REGULAR_EXPRESSION "scene: every key \\(the active camera\\); 4 draws.*ao estimator: gtao, radius 0.75 m, intensity 2\n.*wrote .*every_key.png \\(96x54\\)")
+
+# The scene's "ao" (gtao, 0.75 m, intensity 2) under the command line's
+# choice: each option replaces its value, GD-SSAO with either estimator.
+add_test(NAME scene_file_render_ao_options_override_the_scene
+         COMMAND $<TARGET_FILE:fovea> render --scene every_key.json --build-dir ${scenes}
+                 --res 64x36 --ao gaze --ao-estimator hemisphere --ao-radius 0.3 --ao-intensity 1.5
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/every_key_hemisphere.png
+         WORKING_DIRECTORY ${scenes})
+set_tests_properties(scene_file_render_ao_options_override_the_scene PROPERTIES LABELS gpu
+  TIMEOUT 60 PASS_REGULAR_EXPRESSION "ao: gaze.*ao estimator: hemisphere, radius 0.3 m, intensity 1.5\n.*wrote .*\\(64x36\\)")
+add_test(NAME scene_file_render_gtao_gaze
+         COMMAND $<TARGET_FILE:fovea> render --scene every_key.json --build-dir ${scenes}
+                 --res 64x36 --ao gaze --ao-estimator gtao --ao-intensity 1
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/every_key_gtao.png
+         WORKING_DIRECTORY ${scenes})
+set_tests_properties(scene_file_render_gtao_gaze PROPERTIES LABELS gpu TIMEOUT 60
+  PASS_REGULAR_EXPRESSION "ao: gaze.*ao estimator: gtao, radius 0.75 m, intensity 1\n.*pass gtao.*wrote .*\\(64x36\\)")

@@ -32,12 +32,14 @@ cli_help(foveation ${fovea} foveation -- "Usage: fovea foveation" --display --ga
 cli_help(gaze ${fovea} gaze -- "Usage: fovea gaze" --device --seconds --width --height --display
   --rate --record --one-euro)
 cli_help(render ${fovea} render -- "Usage: fovea render" --scene --out --res --width --height --ao
-  --gaze --display --scale --nmin --nmax --view --show-gaze --samples --ao-all-terms --exposure
+  --ao-estimator hemisphere|gtao --ao-radius --ao-intensity --gaze --display --scale --nmin --nmax
+  --view --show-gaze --samples --ao-all-terms --exposure
   --warmup --frames --graph --camera --eye --look-at --fov --build-dir)
 cli_help(shaders ${fovea} shaders -- "Usage: fovea shaders" --list --emit --root --map-log
   --sources)
 cli_help(version ${fovea} version -- "Usage: fovea version")
-cli_help(walk ${walk} -- "Usage: fovea-walk" --scene --gaze --camera --ao --width --height
+cli_help(walk ${walk} -- "Usage: fovea-walk" --scene --gaze --camera --ao --ao-estimator
+  hemisphere|gtao --ao-radius --ao-intensity --width --height
   --fullscreen --no-vsync --frames --script --out --build-dir --headless --every)
 
 # cli_refuses_NAME: the command fails (no crash) with a message matching REGEX.
@@ -65,3 +67,23 @@ cli_refuses(bad_camera_list "fovea bench: --cameras: expected all or camera indi
 cli_refuses(walk_unknown_option "fovea-walk: .*not expected: --bogus" ${walk} --bogus)
 cli_refuses(walk_bad_width "fovea-walk: --width: Value 10 not in range 16 to 8192" ${walk} --width 10)
 cli_refuses(walk_bad_ao "fovea-walk: --ao: expected off, full or gaze, found \"x\"" ${walk} --ao x)
+
+# The AO choice: one reader per value (engine/ao/ao_choice.hpp) behind both
+# programs' options and the scene file's "ao".
+cli_refuses(bad_ao_estimator
+  "fovea render: --ao-estimator: expected hemisphere or gtao, found \"hbao\""
+  ${fovea} render --scene s.json --out x.png --ao-estimator hbao)
+cli_refuses(bad_ao_radius
+  "fovea render: --ao-radius: expected a positive finite radius in metres, found \"-1\""
+  ${fovea} render --scene s.json --out x.png --ao-radius -1)
+cli_refuses(nan_ao_radius "fovea render: --ao-radius: expected a positive finite .* found \"nan\""
+  ${fovea} render --scene s.json --out x.png --ao-radius nan)
+cli_refuses(bad_ao_intensity
+  "fovea render: --ao-intensity: expected a finite exponent >= 0 \\(1: the AO as estimated, 0: no AO\\), found \"-2\""
+  ${fovea} render --scene s.json --out x.png --ao-intensity -2)
+cli_refuses(walk_bad_ao_estimator
+  "fovea-walk: --ao-estimator: expected hemisphere or gtao, found \"x\"" ${walk} --ao-estimator x)
+cli_refuses(walk_bad_ao_radius "fovea-walk: --ao-radius: expected a positive finite radius"
+  ${walk} --ao-radius 0)
+cli_refuses(walk_bad_ao_intensity "fovea-walk: --ao-intensity: expected a finite exponent"
+  ${walk} --ao-intensity inf)
