@@ -25,11 +25,14 @@ struct FlickerVariant {
   std::vector<std::uint8_t> previous;  // the last displayed frame, RGBA8, top row first
 };
 
-std::vector<FlickerVariant> makeVariants(const gpu::ContextInfo& info) {
+// Each variant on `base`, the walk's AO (estimator, radius, intensity).
+std::vector<FlickerVariant> makeVariants(const gpu::ContextInfo& info,
+                                         const passes::GdSsaoSettings& base) {
   std::vector<FlickerVariant> variants;
   auto add = [&](std::string label, passes::AoMode mode, double scale) {
     FlickerVariant v;
     v.label = std::move(label);
+    v.ao = base;
     v.ao.mode = mode;
     v.ao.foveation.scale = scale;
     v.executor = std::make_unique<graph::Executor>(info);
@@ -57,7 +60,7 @@ core::Result<void> runFlickerTour(const WalkOptions& options) {
   auto stage = TourStage::open(options);
   if (!stage) return std::unexpected(stage.error());
   TourStage& tour = **stage;
-  std::vector<FlickerVariant> variants = makeVariants(tour.contextInfo());
+  std::vector<FlickerVariant> variants = makeVariants(tour.contextInfo(), tour.ao());
   std::vector<std::string> labels;
   for (const auto& v : variants) labels.push_back(v.label);
 

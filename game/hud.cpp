@@ -15,6 +15,7 @@ const char* const kWalkHelp =
     "  J L / I K         turn / look up and down (keyboard)\n"
     "  0                 walk        1..9   camera paths (the switch blends)\n"
     "  M                 AO mode off -> full -> gaze   B  A/B flip full <-> gaze\n"
+    "  E                 AO estimator hemisphere <-> gtao\n"
     "  [ ]               Nmax down / up                V  view final/ao/roi/samples\n"
     "  G                 gaze cursor  P  screenshot    F11 fullscreen  F9 vsync\n"
     "  Tab               HUD on/off   H  this help     Esc quit\n"
@@ -89,7 +90,14 @@ void Hud::draw(HudModel& m) {
       float scale = static_cast<float>(f.scale);
       ImGui::SliderFloat("s", &scale, 1.0f, 8.0f, "%.2f");
       f.scale = scale;
+      // In the enum's order, named as the scene file and the options name them.
+      const char* const estimators[] = {passes::aoEstimatorName(passes::AoEstimator::hemisphere),
+                                        passes::aoEstimatorName(passes::AoEstimator::gtao)};
+      int estimator = static_cast<int>(ao.estimator);
+      ImGui::Combo("estimator (E)", &estimator, estimators, IM_ARRAYSIZE(estimators));
+      ao.estimator = static_cast<passes::AoEstimator>(estimator);
       ImGui::SliderFloat("radius m", &ao.radiusM, 0.05f, 2.0f, "%.2f");
+      ImGui::SliderFloat("intensity", &ao.intensity, 0.0f, 4.0f, "%.2f");
       ImGui::Checkbox("blur", &ao.blur);
     }
     if (ImGui::CollapsingHeader("Gaze and display", ImGuiTreeNodeFlags_DefaultOpen)) {

@@ -42,6 +42,10 @@ core::Result<std::unique_ptr<TourStage>> TourStage::open(const WalkOptions& opti
   stage->context_ = std::move(*context);
   gpu::enableDebugOutput();
   std::printf("context: %s\n", gpu::describe(stage->context_->info()).c_str());
+  stage->ao_ = walkAoSettings(options, stage->scene_.ao);
+  std::printf("ao estimator: %s, radius %g m, intensity %g\n",
+              passes::aoEstimatorName(stage->ao_.estimator), stage->ao_.radiusM,
+              stage->ao_.intensity);
 
   // The tour shows the cathedral lit, with the lamp swinging (AO on moving
   // geometry) unless the scene is held still.
@@ -75,6 +79,7 @@ const foveation::FoveaGaze& TourStage::advance(const TourFrameTimes& times) {
 TourFrame TourStage::startFrame(int frame) {
   TourFrame out;
   out.times = timesOf(frame);
+  out.settings.ao = ao_;
   out.settings.display = display_;
   out.settings.gaze = advance(out.times);
   out.view = viewAt(out.times);

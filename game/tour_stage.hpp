@@ -34,7 +34,8 @@ struct TourFrameTimes {
 };
 
 // One frame as both runs start it: its times, its view, and the frame
-// settings with the display and the frame's gaze (the caller sets the AO).
+// settings with the display, the frame's gaze and the walk's AO
+// (TourStage::ao(): the caller sets the mode).
 struct TourFrame {
   TourFrameTimes times;
   FrameView view;
@@ -61,6 +62,8 @@ class TourStage {
 
   const WalkOptions& options() const { return options_; }
   const foveation::DisplayGeometry& display() const { return display_; }
+  // The walk's AO: the scene's and the command line's choice (walkAoSettings).
+  const passes::GdSsaoSettings& ao() const { return ao_; }
   const gpu::ContextInfo& contextInfo() const { return context_->info(); }
   scene::LoadedScene& scene() { return scene_; }
   FrameRenderer& renderer() { return renderer_; }
@@ -72,6 +75,7 @@ class TourStage {
   scene::LoadedScene scene_;
   const anim::CameraPath* path_ = nullptr;  // in scene_.paths
   foveation::DisplayGeometry display_;
+  passes::GdSsaoSettings ao_;
   double gazeClockSec_ = 0.0;
   std::optional<GazeInput> gaze_;
   std::optional<NamedCamera> lens_;  // the scene's first camera: field of view and near plane

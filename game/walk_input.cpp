@@ -53,6 +53,7 @@ WalkActions WalkInputReader::read(double dtSec) {
   actions.toggleHelp = pressed(gpu::Key::H);
   actions.toggleHud = pressed(gpu::Key::Tab);
   actions.nextAoMode = pressed(gpu::Key::M);
+  actions.nextAoEstimator = pressed(gpu::Key::E);
   actions.flipAoMode = pressed(gpu::Key::B);
   actions.nextView = pressed(gpu::Key::V);
   actions.toggleGazeCursor = pressed(gpu::Key::G);

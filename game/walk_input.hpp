@@ -22,6 +22,7 @@ struct WalkActions {
   bool toggleHelp = false;        // H
   bool toggleHud = false;         // Tab
   bool nextAoMode = false;        // M
+  bool nextAoEstimator = false;   // E
   bool flipAoMode = false;        // B
   bool nextView = false;          // V
   bool toggleGazeCursor = false;  // G

@@ -1,5 +1,9 @@
 #include "game/walk_options.hpp"
 
+#include <cstdio>
+#include <optional>
+#include <string>
+
 #include <CLI/CLI.hpp>
 
 #include "engine/gpu/shader_source.hpp"
@@ -7,6 +11,12 @@
 
 namespace fovea::game {
 namespace {
+
+std::string shortNumber(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
 
 // The checks that join several options: what a headless tour needs.
 core::Result<void> checkHeadless(const WalkOptions& options) {
@@ -26,7 +36,33 @@ core::Result<void> checkHeadless(const WalkOptions& options) {
   return {};
 }
 
+// An option whose text `read` (engine/ao/ao_choice.hpp) turns into `target`:
+// the same values and messages as a scene file's "ao" and `fovea render`.
+template <typename Value, typename Read>
+CLI::Option* addAoOption(CLI::App& app, const std::string& name, std::optional<Value>& target,
+                         Read read, const std::string& description, const std::string& typeName) {
+  return app
+      .add_option(
+          name,
+          [&target, read, name](const CLI::results_t& texts) {
+            auto value = read(texts.back());
+            if (!value) throw CLI::ValidationError(name, value.error().message);
+            target = *value;
+            return true;
+          },
+          description)
+      ->type_name(typeName);
+}
+
 }  // namespace
+
+passes::GdSsaoSettings walkAoSettings(const WalkOptions& options, const ao::AoChoice& sceneChoice) {
+  passes::GdSsaoSettings settings;
+  settings.mode = options.ao;
+  passes::applyAoChoice(settings, sceneChoice);
+  passes::applyAoChoice(settings, options.aoChoice);
+  return settings;
+}
 
 core::Result<WalkCommandLine> parseWalkCommandLine(int argc, char** argv) {
   CLI::App app{
@@ -55,6 +91,26 @@ core::Result<WalkCommandLine> parseWalkCommandLine(int argc, char** argv) {
         return passes::parseAoMode(text) ? std::string()
                                          : "expected off, full or gaze, found \"" + text + "\"";
       });
+  const passes::GdSsaoSettings aoDefaults;
+  addAoOption(
+      app, "--ao-estimator", options.aoChoice.estimator,
+      [](const std::string& text) { return ao::readAoEstimator(text); },
+      std::string("what estimates the AO (default: the scene's, else ") +
+          ao::aoEstimatorName(ao::defaultAoEstimator) + "; E cycles it)",
+      ao::aoEstimatorNames("|", "|"));
+  addAoOption(
+      app, "--ao-radius", options.aoChoice.radiusM,
+      [](const std::string& text) { return ao::readAoRadiusM(text); },
+      "the AO radius in metres (default: the scene's, else " + shortNumber(aoDefaults.radiusM) +
+          ")",
+      "M");
+  addAoOption(
+      app, "--ao-intensity", options.aoChoice.intensity,
+      [](const std::string& text) { return ao::readAoIntensity(text); },
+      "the exponent on AO where lighting applies it: 1 as estimated, 0 none (default: the "
+      "scene's, else " +
+          shortNumber(aoDefaults.intensity) + ")",
+      "K");
   app.add_option("--width", options.size.x, "window or frame width")
       ->type_name("W")
       ->check(CLI::Range(16, 8192));

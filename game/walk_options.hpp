@@ -17,6 +17,8 @@ struct WalkOptions {
   std::string gaze = "mouse";         // a gaze device string (engine/gaze/device_spec.hpp)
   std::optional<std::string> camera;  // a camera path or camera name; none: walking
   passes::AoMode ao = passes::AoMode::gaze;
+  // --ao-estimator, --ao-radius, --ao-intensity: over the scene file's "ao".
+  ao::AoChoice aoChoice;
   glm::ivec2 size{1280, 720};
   bool headless = false;
   bool fullscreen = false;
@@ -43,5 +45,10 @@ struct WalkCommandLine {
 
 // Errors name the option, what was found and what was expected.
 core::Result<WalkCommandLine> parseWalkCommandLine(int argc, char** argv);
+
+// The AO the walk starts with: --ao's mode, then the scene's choice
+// (`sceneChoice`, its file's "ao"), then the command line's, over the node's
+// defaults. The window's toggles and HUD change it from there.
+passes::GdSsaoSettings walkAoSettings(const WalkOptions& options, const ao::AoChoice& sceneChoice);
 
 }  // namespace fovea::game

@@ -36,6 +36,7 @@ void applyToggles(const WalkActions& actions, WalkToggles& toggles, Hud& hud, gp
   if (actions.toggleHud) hud.toggleVisible();
   auto& ao = toggles.settings.ao;
   if (actions.nextAoMode) ao.mode = nextAoMode(ao.mode);
+  if (actions.nextAoEstimator) ao.estimator = ao::nextAoEstimator(ao.estimator);
   if (actions.flipAoMode)
     ao.mode = ao.mode == passes::AoMode::gaze ? passes::AoMode::full : passes::AoMode::gaze;
   if (actions.nextView) toggles.view = nextView(toggles.view);

@@ -1,6 +1,6 @@
 #pragma once
-// What the toggle keys switch, kept from frame to frame: the AO mode and its
-// sample budget, the debug view, the gaze cursor, vsync; and the HUD's and
+// What the toggle keys switch, kept from frame to frame: the AO mode, its
+// estimator and its sample budget, the debug view, the gaze cursor, vsync; and the HUD's and
 // the window's own switches (help, HUD, fullscreen).
 #include "engine/gpu/window.hpp"
 #include "engine/passes/deferred_frame.hpp"
@@ -11,7 +11,7 @@
 namespace fovea::game {
 
 struct WalkToggles {
-  passes::DeferredFrameSettings settings;  // AO mode (M, B), Nmax ([ ])
+  passes::DeferredFrameSettings settings;  // AO mode (M, B), estimator (E), Nmax ([ ])
   WalkView view = WalkView::final;         // V
   bool showGaze = false;                   // G
   bool vsync = true;                       // F9

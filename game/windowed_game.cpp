@@ -70,7 +70,7 @@ class WindowedGame {
         objective_(props_.candles().size(),
                    {.radiusPx = std::max(8.0, 40.0 * options.size.y / 720.0)}),
         shown_(player.walker.pose()) {
-    toggles_.settings.ao.mode = options.ao;
+    toggles_.settings.ao = walkAoSettings(options, scene.ao);
     toggles_.vsync = options.vsync;
   }
 
@@ -170,8 +170,10 @@ core::Result<void> WindowedGame::saveScreenshots(const RenderedFrame& rendered, 
   for (const fs::path& path : paths) {
     if (auto saved = saveDisplay(*rendered.display, path); !saved) return saved;
     ++screenshots_;
-    std::printf("screenshot: %s (ao %s, view %s)\n", fs::absolute(path).c_str(),
-                passes::aoModeName(rendered.outputs.effectiveAo), walkViewName(toggles_.view));
+    std::printf("screenshot: %s (ao %s, %s, view %s)\n", fs::absolute(path).c_str(),
+                passes::aoModeName(rendered.outputs.effectiveAo),
+                passes::aoEstimatorName(toggles_.settings.ao.estimator),
+                walkViewName(toggles_.view));
   }
   return {};
 }
@@ -211,10 +213,12 @@ void WindowedGame::updateTitle() {
   if (elapsedSec < 0.5) return;
   char title[256];
   std::snprintf(title, sizeof title,
-                "fovea-walk  %.0f fps  GPU %.2f ms  AO %s  %s  gaze %s  candles %zu/%zu",
+                "fovea-walk  %.0f fps  GPU %.2f ms  AO %s %s  %s  gaze %s  candles %zu/%zu",
                 titleFrames_ / elapsedSec, executor_.timings().totalMs(),
-                passes::aoModeName(toggles_.settings.ao.mode), player_.director.describe().c_str(),
-                gaze_.gaze().valid ? "valid" : "lost", objective_.litCount(), objective_.size());
+                passes::aoModeName(toggles_.settings.ao.mode),
+                passes::aoEstimatorName(toggles_.settings.ao.estimator),
+                player_.director.describe().c_str(), gaze_.gaze().valid ? "valid" : "lost",
+                objective_.litCount(), objective_.size());
   window_.setTitle(title);
   lastTitleSec_ = clock_.nowSec;
   titleFrames_ = 0.0;

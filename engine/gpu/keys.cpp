@@ -28,6 +28,7 @@ const std::map<std::string_view, Key>& nameTable() {
                                                         {"4", Key::Digit4},
                                                         {"5", Key::Digit5},
                                                         {"M", Key::M},
+                                                        {"E", Key::E},
                                                         {"B", Key::B},
                                                         {"V", Key::V},
                                                         {"G", Key::G},

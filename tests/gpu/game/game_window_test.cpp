@@ -1,8 +1,7 @@
 // fovea-walk in a real X window (Xvfb): ~120 scripted frames at 320x180 —
 // walk forward, ride the tour and come back, a minimised stretch, then one
-// screenshot per AO mode — and checks that the screenshots exist, are not
-// blank, change with the AO mode, leave the HUD out, and that GL reported
-// no errors.
+// screenshot per AO mode, and the AO view with each estimator (E) — and checks that the screenshots
+// exist, are not blank, change with the AO mode, leave the HUD out, and that GL reported no errors.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -70,6 +69,9 @@ TEST(FoveaWalk, ScriptedWindowWalksSwitchesAndTakesScreenshots) {
                         << "107 press V\n"
                            "108 screenshot "
                         << (dir / "ao.png").string() << "\n"
+                        << "110 press E     # the horizon-based estimator\n"
+                           "112 screenshot "
+                        << (dir / "gtao.png").string() << "\n"
                         << "120 quit\n";
   int status = -1;
   const std::string output =
@@ -85,9 +87,10 @@ TEST(FoveaWalk, ScriptedWindowWalksSwitchesAndTakesScreenshots) {
   EXPECT_NE(output.find("5 skipped (0x0 framebuffer)"), std::string::npos);
   EXPECT_NE(output.find("GL errors 0"), std::string::npos);
 
-  fovea::image::Image8 shots[4];
-  const char* names[4] = {"gaze.png", "off.png", "full.png", "ao.png"};
-  for (int i = 0; i < 4; ++i) {
+  EXPECT_NE(output.find("gtao.png (ao full, gtao, view ao)"), std::string::npos);
+  fovea::image::Image8 shots[5];
+  const char* names[5] = {"gaze.png", "off.png", "full.png", "ao.png", "gtao.png"};
+  for (int i = 0; i < 5; ++i) {
     auto image = fovea::image::readImage8(dir / names[i]);
     ASSERT_TRUE(image) << names[i] << ": " << image.error().message;
     EXPECT_EQ(image->width, 320);
@@ -102,6 +105,8 @@ TEST(FoveaWalk, ScriptedWindowWalksSwitchesAndTakesScreenshots) {
   // AO darkens creases: off and full differ visibly; the AO view differs from the picture.
   EXPECT_GT(meanAbsoluteDifference(shots[1], shots[2]), 0.5);
   EXPECT_GT(meanAbsoluteDifference(shots[2], shots[3]), 5.0);
+  // E switched the estimator: the AO view changes.
+  EXPECT_GT(meanAbsoluteDifference(shots[3], shots[4]), 0.5);
   fs::remove_all(dir);
 }
 

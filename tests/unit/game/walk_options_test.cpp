@@ -59,3 +59,49 @@ TEST(WalkOptions, FlickerAndStillRulesNameWhatIsMissing) {
             std::string::npos);
   EXPECT_NE(errorOf(headlessWith({"--still", "--fps", "0"})).find("--fps"), std::string::npos);
 }
+
+TEST(WalkOptions, AoEstimatorRadiusAndIntensityParse) {
+  auto parsed = parse({"--ao-estimator", "gtao", "--ao-radius", "0.8", "--ao-intensity", "2"});
+  ASSERT_TRUE(parsed) << parsed.error().message;
+  const ao::AoChoice& choice = parsed->options.aoChoice;
+  EXPECT_EQ(choice.estimator, ao::AoEstimator::gtao);
+  EXPECT_EQ(choice.radiusM, 0.8f);
+  EXPECT_EQ(choice.intensity, 2.0f);
+  auto none = parse({});
+  ASSERT_TRUE(none) << none.error().message;
+  EXPECT_FALSE(none->options.aoChoice.estimator || none->options.aoChoice.radiusM ||
+               none->options.aoChoice.intensity);
+}
+
+TEST(WalkOptions, TheCommandLineOverridesTheSceneWhichOverridesTheDefaults) {
+  auto parsed = parse({"--ao", "full", "--ao-intensity", "3"});
+  ASSERT_TRUE(parsed) << parsed.error().message;
+  const ao::AoChoice scene{.estimator = ao::AoEstimator::gtao, .radiusM = 1.25f, .intensity = 0.5f};
+  const passes::GdSsaoSettings ao = walkAoSettings(parsed->options, scene);
+  EXPECT_EQ(ao.mode, passes::AoMode::full);
+  EXPECT_EQ(ao.estimator, ao::AoEstimator::gtao);  // the scene's
+  EXPECT_EQ(ao.radiusM, 1.25f);                    // the scene's
+  EXPECT_EQ(ao.intensity, 3.0f);                   // the command line's
+  auto plain = parse({});
+  ASSERT_TRUE(plain) << plain.error().message;
+  const passes::GdSsaoSettings defaults = walkAoSettings(plain->options, {});
+  EXPECT_EQ(defaults.mode, passes::AoMode::gaze);
+  EXPECT_EQ(defaults.estimator, ao::defaultAoEstimator);
+  EXPECT_EQ(defaults.radiusM, passes::GdSsaoSettings{}.radiusM);
+  EXPECT_EQ(defaults.intensity, 1.0f);
+}
+
+TEST(WalkOptions, BadAoValuesSayWhatIsAllowed) {
+  EXPECT_NE(errorOf({"--ao-estimator", "hbao"})
+                .find("--ao-estimator: expected hemisphere or gtao, found \"hbao\""),
+            std::string::npos);
+  EXPECT_NE(errorOf({"--ao-radius", "-1"})
+                .find("--ao-radius: expected a positive finite radius in metres, found \"-1\""),
+            std::string::npos);
+  EXPECT_NE(errorOf({"--ao-radius", "nan"}).find("found \"nan\""), std::string::npos);
+  EXPECT_NE(errorOf({"--ao-intensity", "-0.5"})
+                .find("--ao-intensity: expected a finite exponent >= 0 (1: the AO as estimated, "
+                      "0: no AO), found \"-0.5\""),
+            std::string::npos);
+  EXPECT_NE(errorOf({"--ao-intensity", "nan"}).find("found \"nan\""), std::string::npos);
+}
