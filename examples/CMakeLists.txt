@@ -6,4 +6,13 @@ target_include_directories(embed_gdssao PRIVATE ${PROJECT_SOURCE_DIR})
 if(FOVEA_BUILD_TESTS)
   add_test(NAME example_embed_gdssao COMMAND embed_gdssao)
   set_tests_properties(example_embed_gdssao PROPERTIES LABELS gpu TIMEOUT 120)
+  # The other estimator by name (the default one runs above), and a bad name
+  # refused with the accepted ones.
+  add_test(NAME example_embed_gdssao_gtao COMMAND embed_gdssao --estimator gtao)
+  set_tests_properties(example_embed_gdssao_gtao PROPERTIES LABELS gpu TIMEOUT 120)
+  add_test(NAME example_embed_gdssao_bad_estimator
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/gpu/cli/expect_failure.sh
+                   "embed_gdssao: --estimator: expected hemisphere or gtao, found \"hbao\""
+                   $<TARGET_FILE:embed_gdssao> --estimator hbao)
+  set_tests_properties(example_embed_gdssao_bad_estimator PROPERTIES LABELS unit TIMEOUT 30)
 endif()

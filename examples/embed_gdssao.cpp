@@ -5,15 +5,21 @@
 // made here with plain GL calls. It imports both into a fovea render graph,
 // converts them to fovea's conventions (importHostGBuffer), adds only the
 // GD-SSAO node and reads the ambient occlusion back. Then it checks the
-// result against the CPU reference and prints what it found.
+// result and prints what it found: with the paper's hemisphere estimator
+// against the CPU reference, with the horizon-based one (gtao) for a range
+// and for the contact shadow in the wall-floor corner.
 //
-// Run: build/default/examples/embed_gdssao   (headless: EGL, no window)
+// Run: build/default/examples/embed_gdssao [--estimator hemisphere|gtao]
+//      (headless: EGL, no window; the default estimator is the engine's,
+//      ao::defaultAoEstimator)
 #include <cmath>
 #include <cstdio>
+#include <string_view>
 #include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "engine/ao/ao_choice.hpp"
 #include "engine/ao/ssao_kernel.hpp"
 #include "engine/foveation/sample_budget.hpp"
 #include "engine/gpu/debug.hpp"
@@ -37,6 +43,7 @@ struct HostFrame {
   glm::mat4 view, projection;
   std::vector<float> depth;               // [0, 1], 1 = nothing drawn
   std::vector<std::uint8_t> normalsRgba;  // n*0.5+0.5
+  std::vector<float> floorToWallM;        // floor pixels: distance to the wall; others -1
 };
 
 HostFrame makeHostFrame() {
@@ -55,6 +62,7 @@ HostFrame makeHostFrame() {
       if (dir.y < 0 && -eye.y / dir.y < t) t = -eye.y / dir.y, normal = {0, 1, 0};
       if (dir.z < 0 && (-3 - eye.z) / dir.z < t) t = (-3 - eye.z) / dir.z, normal = {0, 0, 1};
       float depth = 1.0f;
+      f.floorToWallM.push_back(normal.y > 0 ? eye.z + t * dir.z + 3.0f : -1.0f);
       if (t < 1e29f) {
         const glm::vec4 clip = f.projection * f.view * glm::vec4(eye + t * dir, 1);
         depth = clip.z / clip.w * 0.5f + 0.5f;
@@ -75,7 +83,27 @@ GLuint hostTexture(GLenum format, int w, int h, GLenum pixelFormat, GLenum type,
   return name;
 }
 
-int main() {
+// The one flag: --estimator NAME (ao::readAoEstimator says what it accepts).
+core::Result<ao::AoEstimator> readEstimatorFlag(int argc, char** argv) {
+  ao::AoEstimator estimator = ao::defaultAoEstimator;
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view arg = argv[i];
+    if (arg != "--estimator")
+      return core::fail("unknown argument \"", arg, "\" (usage: --estimator ",
+                        ao::aoEstimatorNames("|", "|"), ")");
+    if (i + 1 == argc)
+      return core::fail("--estimator: expected ", ao::aoEstimatorNames(), ", found nothing");
+    auto read = ao::readAoEstimator(argv[++i]);
+    if (!read) return core::fail("--estimator: ", read.error().message);
+    estimator = *read;
+  }
+  return estimator;
+}
+
+int main(int argc, char** argv) {
+  const auto estimator = readEstimatorFlag(argc, argv);
+  if (!estimator)
+    return std::fprintf(stderr, "embed_gdssao: %s\n", estimator.error().message.c_str()), 2;
   auto context = gpu::createHeadlessContext();
   if (!context) return std::fprintf(stderr, "%s\n", context.error().message.c_str()), 1;
   gpu::enableDebugOutput();
@@ -110,6 +138,7 @@ int main() {
   const auto display = *foveation::DisplayGeometry::make(20.0, 12.0, 344.0, {W, H}, {W, H});
   passes::GdSsaoSettings settings;  // gaze mode, N 2..32, s 1
   settings.blur = false;            // compare the raw AO with the reference
+  settings.estimator = *estimator;  // hemisphere (the paper's) or gtao (horizon-based)
   // A fixed gaze; a host with an eye tracker passes gaze::GazeTracker::update(now) here.
   const foveation::FoveaGaze gaze{.positionPx = {120.0, 70.0}, .valid = true};
   auto ao = passes::addGdSsaoPass(graph, shaders,
@@ -146,35 +175,63 @@ int main() {
         std::max(worstDepth, std::abs(depth[size_t(i)] - kNear / distance) / (kNear / distance));
   }
 
-  // 2. The AO against the CPU reference with the same per-pixel counts.
+  // 2. The AO. The hemisphere estimator against the CPU reference with the
+  // same per-pixel counts; gtao (no CPU reference here) for its range and
+  // for the contact shadow: darker in the corner than on the open floor.
   const auto counts = foveation::sampleCountMap(ao->budget, W, H);  // rows top-down
   std::vector<int> glRowCounts(counts.size());
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x)
       glRowCounts[size_t(y * W + x)] = counts[size_t((H - 1 - y) * W + x)];
-  const auto kernel = *ao::ssaoKernel(32);
-  const passes::SsaoSettings s;
-  auto cpu = reference::ssaoReference({{W, H}, depth, normals}, imported->projection, kernel,
-                                      ao::ssaoRotationNoise(),
-                                      {s.radiusM, s.biasM, s.biasDepthFactor, 32, glRowCounts});
-  if (!cpu) return std::fprintf(stderr, "%s\n", cpu.error().message.c_str()), 1;
   double worstAo = 0.0, sumSamples = 0.0, sumAo = 0.0;
   int over = 0;
   for (size_t i = 0; i < gpuAo.size(); ++i) {
-    const double diff = std::abs(gpuAo[i] - (*cpu)[i]);
-    worstAo = std::max(worstAo, diff);
-    over += diff > 1.0 / 255.0;
     sumSamples += glRowCounts[i];
     sumAo += gpuAo[i];
+    if (!(gpuAo[i] >= 0.0f && gpuAo[i] <= 1.0f)) ++over;  // out of range (or NaN)
+  }
+  const double meanAo = sumAo / gpuAo.size();
+  bool aoOk = meanAo < 0.999;
+  if (settings.estimator == ao::AoEstimator::hemisphere) {
+    const auto kernel = *ao::ssaoKernel(32);
+    const passes::SsaoSettings s;
+    auto cpu = reference::ssaoReference(
+        {{W, H}, depth, normals}, imported->projection, kernel, ao::ssaoRotationNoise(),
+        {settings.radiusM, s.biasM, s.biasDepthFactor, 32, glRowCounts});
+    if (!cpu) return std::fprintf(stderr, "%s\n", cpu.error().message.c_str()), 1;
+    for (size_t i = 0; i < gpuAo.size(); ++i) {
+      const double diff = std::abs(gpuAo[i] - (*cpu)[i]);
+      worstAo = std::max(worstAo, diff);
+      over += diff > 1.0 / 255.0;
+    }
+    std::printf(
+        "embed_gdssao: estimator hemisphere; GPU vs CPU reference: max |diff| %.5f, %d "
+        "pixels over 1/255\n",
+        worstAo, over);
+  } else {
+    // Mean AO of the floor within 0.3 m of the wall against the floor 1.5 m or more from it.
+    double corner = 0.0, open = 0.0;
+    int cornerCount = 0, openCount = 0;
+    for (size_t i = 0; i < gpuAo.size(); ++i) {
+      const float toWall = host.floorToWallM[i];
+      if (toWall >= 0.0f && toWall < 0.3f) corner += gpuAo[i], ++cornerCount;
+      if (toWall > 1.5f) open += gpuAo[i], ++openCount;
+    }
+    corner /= std::max(cornerCount, 1);
+    open /= std::max(openCount, 1);
+    aoOk = aoOk && over == 0 && cornerCount > 0 && openCount > 0 && corner < open - 0.05;
+    std::printf(
+        "embed_gdssao: estimator gtao; floor AO %.3f in the corner, %.3f in the open; "
+        "%d pixels out of [0, 1]\n",
+        corner, open, over);
   }
   std::printf(
       "embed_gdssao: %dx%d host G-buffer imported; depth conversion worst relative error "
-      "%.2e; mean AO %.3f; mean %.1f samples per pixel; GPU vs CPU reference: max |diff| "
-      "%.5f, %d pixels over 1/255\n",
-      W, H, worstDepth, sumAo / gpuAo.size(), sumSamples / gpuAo.size(), worstAo, over);
+      "%.2e; mean AO %.3f; mean %.1f samples per pixel\n",
+      W, H, worstDepth, meanAo, sumSamples / gpuAo.size());
   glDeleteTextures(1, &hostDepth);
   glDeleteTextures(1, &hostNormals);
-  const bool ok = worstDepth < 1e-4 && over <= W * H / 1000 && sumAo / gpuAo.size() < 0.999;
+  const bool ok = worstDepth < 1e-4 && over <= W * H / 1000 && aoOk;
   std::printf("%s\n", ok ? "ok" : "FAILED");
   return ok ? 0 : 1;
 }
