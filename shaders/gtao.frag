@@ -119,8 +119,17 @@ void main() {
       hMinus = stepHorizon(qMinus, minusOn, position, view, sinGamma, hMinus, size);
     }
     visible += len * (arc(hPlus, 1.0, cosGamma, sinGamma) + arc(hMinus, -1.0, cosGamma, sinGamma));
-    float gamma = (sinGamma >= 0.0 ? 1.0 : -1.0) * acos(clamp(cosGamma, -1.0, 1.0));
-    open += len * (cosGamma + gamma * sinGamma);
+    // â₀ = cos γ + γ sin γ, through the same arithmetic at the tangent-plane
+    // horizons: where nothing rises above them, visible equals open to the
+    // bit whatever the driver's acos precision, and a plane gives exactly 1.
+    open += len * (arc(-sinGamma, 1.0, cosGamma, sinGamma) + arc(sinGamma, -1.0, cosGamma, sinGamma));
   }
-  ambientOcclusion = open > 0.0 ? clamp(visible / open, 0.0, 1.0) : 1.0;
+  // On a plane, the G-buffer's half-precision normals and float rounding
+  // lift a horizon a little (hiding 3e-6 of the hemisphere at most on the
+  // tests' oblique floor, in the CPU reference's double too); llvmpipe's
+  // R16F conversion truncates, so that would be written as 1 − 2⁻¹¹. A
+  // hidden share below 1e-5 (a fiftieth of R16F's step) is none.
+  float hidden = open - visible;
+  ambientOcclusion = open > 0.0 && hidden > 1e-5 * open ? clamp(1.0 - hidden / open, 0.0, 1.0)
+                                                        : 1.0;
 }

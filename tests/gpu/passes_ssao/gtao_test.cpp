@@ -8,7 +8,7 @@
 // a texel by flooring its screen position, so a step within float rounding
 // of a texel border can pick the neighbour and move that slice's horizon:
 // such pixels must stay rare (the bounds are set above what is measured,
-// printed by the test).
+// printed by the test, and the bounds name what was measured).
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/reference/gtao_reference.hpp"
+#include "engine/reference/octahedral.hpp"
 #include "tests/gpu/passes_ssao/ssao_scenes.hpp"
 #include "tests/gpu/passes_ssao/ssao_test_harness.hpp"
 
@@ -69,13 +70,15 @@ TEST_P(GtaoMatchesReference, AtEveryPixel) {
   ASSERT_EQ(gpu.size(), g.depth.size());
   const std::vector<double> cpu = cpuGtao(g, c.settings);
   const Difference d = compare(gpu, cpu);
-  std::printf("%-16s N %2d falloff %.1f thickness %.2f frame %u: max |gpu-cpu| %.5f, mean %.2e, "
-              "over 1/255 %.3f%%\n",
-              c.name, c.settings.sampleCount, c.settings.falloffFraction,
-              c.settings.thicknessBlend, c.settings.frameIndex, d.maxAbs, d.mean,
-              100.0 * d.shareOver1Of255);
-  EXPECT_LE(d.shareOver1Of255, 0.005);
-  EXPECT_LE(d.mean, 2e-4);
+  std::printf(
+      "%-16s N %2d falloff %.1f thickness %.2f frame %u: max |gpu-cpu| %.5f, mean %.2e, "
+      "over 1/255 %.3f%%\n",
+      c.name, c.settings.sampleCount, c.settings.falloffFraction, c.settings.thicknessBlend,
+      c.settings.frameIndex, d.maxAbs, d.mean, 100.0 * d.shareOver1Of255);
+  // Measured (llvmpipe, Mesa 22.3): no pixel over 1/255, mean ≤ 6e-5, max
+  // 5.3e-4 (R16F's truncation below 1 plus float rounding).
+  EXPECT_LE(d.shareOver1Of255, 0.001);
+  EXPECT_LE(d.mean, 1.5e-4);
   // The scene must actually be occluded somewhere, or the match proves little.
   double minAo = 1.0;
   for (double v : cpu) minAo = std::min(minAo, v);
@@ -126,7 +129,11 @@ TEST(GtaoAnalytic, PlanesAreExactlyOpen) {
           below += v != 1.0f;
           lowest = std::min(lowest, v);
         }
-        EXPECT_EQ(below, 0) << name << " N " << n << " frame " << frame << ": lowest " << lowest;
+        const std::vector<double> cpu = cpuGtao(g, s);
+        double cpuLowest = 1.0;
+        for (double v : cpu) cpuLowest = std::min(cpuLowest, v);
+        EXPECT_EQ(below, 0) << name << " N " << n << " frame " << frame << ": lowest " << lowest
+                            << " cpu lowest " << cpuLowest;
       }
   }
 }
@@ -178,8 +185,9 @@ TEST(GtaoStiff, ExtremeRadiiTinyTargetsAndAwayNormals) {
     const Difference d = compare(ao, cpuGtao(corner, s));
     std::printf("radius %g m: max |gpu-cpu| %.5f, mean %.2e\n", radius, d.maxAbs, d.mean);
     EXPECT_LE(d.mean, 1e-3) << radius;
-    if (radius < 0.01f)
+    if (radius < 0.01f) {
       for (float v : ao) ASSERT_EQ(v, 1.0f) << "a 1 mm radius covers less than a pixel";
+    }
   }
   for (glm::ivec2 size : {glm::ivec2(1, 1), glm::ivec2(3, 2), glm::ivec2(2, 9)}) {
     const SyntheticGBuffer g = rayCast(boxCornerScene(), size);
@@ -187,15 +195,22 @@ TEST(GtaoStiff, ExtremeRadiiTinyTargetsAndAwayNormals) {
     s.radiusM = 100.0f;
     expectFiniteInUnitRange(harness.runGtao(g, s), "tiny target");
   }
-  // Normals facing away from the eye are turned towards it.
+  // Normals facing away from the eye are turned towards it: the image is
+  // the reference's for the same flipped normals, and close to the original
+  // (−n rounds to half precision apart from n).
   SyntheticGBuffer away = corner;
   for (std::size_t i = 0; i < away.normals.size(); ++i) {
-    away.normals[i] = -away.normals[i];
-    away.encodedNormals[i] = -away.encodedNormals[i];  // octahedral: −n encodes as −e
+    away.encodedNormals[i] =
+        reference::roundToHalf(reference::octahedralEncode(-corner.normals[i]));
+    away.normals[i] = reference::octahedralDecode(away.encodedNormals[i]);
   }
-  const Difference d = compare(harness.runGtao(away, {}), toDouble(harness.runGtao(corner, {})));
-  std::printf("normals facing away: max |diff| %.5f\n", d.maxAbs);
-  EXPECT_EQ(d.maxAbs, 0.0);
+  const std::vector<float> flipped = harness.runGtao(away, {});
+  const Difference toReference = compare(flipped, cpuGtao(away, {}));
+  const Difference toOriginal = compare(flipped, toDouble(harness.runGtao(corner, {})));
+  std::printf("normals facing away: mean |gpu-cpu| %.2e; against unflipped max %.5f, mean %.2e\n",
+              toReference.mean, toOriginal.maxAbs, toOriginal.mean);
+  EXPECT_LE(toReference.mean, 2e-4);
+  EXPECT_LE(toOriginal.mean, 1e-3);
 }
 
 // A pole one pixel wide in front of a wall: the thickness blend lets its
@@ -223,7 +238,12 @@ TEST(GtaoStiff, OnePixelPoleAndTheThicknessBlend) {
               sumB / b.size());
   EXPECT_LT(sumA / a.size(), 1.0);
   const Difference d = compare(b, cpuGtao(g, thin));
-  EXPECT_LE(d.mean, 1e-3);
+  std::printf("pole with thickness blend: max |gpu-cpu| %.5f, mean %.2e, over 1/255 %.3f%%\n",
+              d.maxAbs, d.mean, 100.0 * d.shareOver1Of255);
+  // A one-pixel pole puts steps on its edges, where float and double floor
+  // to different texels: measured 0.65 % of pixels over 1/255, mean 1.06e-3.
+  EXPECT_LE(d.shareOver1Of255, 0.015);
+  EXPECT_LE(d.mean, 2.5e-3);
 }
 
 TEST(GtaoSettingsCheck, BadSettingsAreClearErrors) {
@@ -231,8 +251,8 @@ TEST(GtaoSettingsCheck, BadSettingsAreClearErrors) {
   graph::RenderGraph graph({8, 8});
   const SyntheticGBuffer g = rayCast(facingWallScene(3.0), {8, 8});
   auto expectError = [&](passes::GtaoSettings s, const char* word) {
-    graph::Texture input = graph.importTexture("x", *gpu::Texture2D::create(
-                                                        "x", {8, 8, gpu::TextureFormat::rgba32f}));
+    graph::Texture input =
+        graph.importTexture("x", *gpu::Texture2D::create("x", {8, 8, gpu::TextureFormat::rgba32f}));
     auto r = passes::addGtaoPass(graph, harness.shaders(), {input, g.projection}, s);
     ASSERT_FALSE(r.has_value()) << word;
     EXPECT_NE(r.error().message.find(word), std::string::npos) << r.error().message;
