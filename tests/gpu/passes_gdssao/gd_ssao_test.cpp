@@ -10,6 +10,7 @@
 #include "engine/ao/ssao_kernel.hpp"
 #include "engine/gpu/texture.hpp"
 #include "engine/graph/executor.hpp"
+#include "engine/reference/gtao_reference.hpp"
 #include "engine/reference/ssao_reference.hpp"
 #include "tests/gpu/passes_ssao/ssao_scenes.hpp"
 #include "tests/gpu/passes_ssao/ssao_test_harness.hpp"
@@ -82,11 +83,9 @@ int cpuCount(const foveation::SampleBudget& budget, int x, int yFromBottom) {
   return foveation::sampleCountAt(budget, x, kSize.y - 1 - yFromBottom);
 }
 
-TEST_F(GdSsao, InsideTheWhiteSpotItIsFullFrameSsaoBitForBit) {
-  // A concave box corner: occlusion along the edges both inside and outside
-  // the white spot, so fewer samples must show somewhere.
-  const auto g = test::rayCast(test::boxCornerScene(), kSize);
-  const Frame frame = render(g, {150.0, 70.0}, {});
+// Full-frame and gaze-dependent raw AO of either estimator: equal bit for
+// bit where N = Nmax, different somewhere outside.
+void expectWhiteSpotIsFullFrame(const Frame& frame, const char* estimator) {
   ASSERT_EQ(frame.full.size(), static_cast<size_t>(kSize.x * kSize.y));
   int whiteSpot = 0, differingOutside = 0, outside = 0;
   for (int y = 0; y < kSize.y; ++y)
@@ -105,11 +104,52 @@ TEST_F(GdSsao, InsideTheWhiteSpotItIsFullFrameSsaoBitForBit) {
         differingOutside += frame.full[i] != frame.gaze[i];
       }
     }
-  std::printf("white spot %d px identical; outside it %d of %d px differ from full SSAO\n",
-              whiteSpot, differingOutside, outside);
+  std::printf("%s: white spot %d px identical; outside it %d of %d px differ from full-frame\n",
+              estimator, whiteSpot, differingOutside, outside);
   EXPECT_GT(whiteSpot, 1000);
   EXPECT_GT(outside, 1000);
   EXPECT_GT(differingOutside, 0) << "fewer samples must change some pixels";
+}
+
+TEST_F(GdSsao, InsideTheWhiteSpotItIsFullFrameSsaoBitForBit) {
+  // A concave box corner: occlusion along the edges both inside and outside
+  // the white spot, so fewer samples must show somewhere.
+  const auto g = test::rayCast(test::boxCornerScene(), kSize);
+  const Frame frame = render(g, {150.0, 70.0}, {});
+  ASSERT_EQ(frame.full.size(), static_cast<size_t>(kSize.x * kSize.y));
+  expectWhiteSpotIsFullFrame(frame, "hemisphere");
+}
+
+TEST_F(GdSsao, InsideTheWhiteSpotGazeGtaoIsFullFrameGtaoBitForBit) {
+  const auto g = test::rayCast(test::boxCornerScene(), kSize);
+  GdSsaoSettings settings;
+  settings.estimator = AoEstimator::gtao;
+  const Frame frame = render(g, {150.0, 70.0}, settings);
+  ASSERT_EQ(frame.full.size(), static_cast<size_t>(kSize.x * kSize.y));
+  expectWhiteSpotIsFullFrame(frame, "gtao");
+}
+
+TEST_F(GdSsao, GazeGtaoMatchesTheCpuReferenceWithPerPixelCounts) {
+  for (const auto& scene : {test::boxCornerScene(), test::sphereOnFloorScene()}) {
+    const auto g = test::rayCast(scene, kSize);
+    GdSsaoSettings settings;
+    settings.estimator = AoEstimator::gtao;
+    const Frame frame = render(g, {40.0, 100.0}, settings);
+    std::vector<int> counts(frame.samples.begin(), frame.samples.end());
+    reference::GtaoReferenceSettings ref;
+    ref.radiusM = settings.radiusM;
+    ref.falloffFraction = settings.gtao.falloffFraction;
+    ref.thicknessBlend = settings.gtao.thicknessBlend;
+    ref.perPixelSampleCount = counts;
+    auto cpu = reference::gtaoReference(test::view(g), g.projection, ref);
+    ASSERT_TRUE(cpu) << cpu.error().message;
+    const test::Difference d = test::compare(frame.gaze, *cpu);
+    std::printf("gaze GTAO vs CPU reference: max |diff| %.5f, mean %.2e, %.3f%% over 1/255\n",
+                d.maxAbs, d.mean, 100.0 * d.shareOver1Of255);
+    // As GtaoMatchesReference (tests/gpu/passes_ssao/gtao_test.cpp).
+    EXPECT_LE(d.shareOver1Of255, 0.001);
+    EXPECT_LE(d.mean, 1.5e-4);
+  }
 }
 
 TEST_F(GdSsao, MatchesTheCpuReferenceWithPerPixelCounts) {
