@@ -113,42 +113,46 @@ void tangentFrame(const glm::dvec3& n, glm::dvec3& t, glm::dvec3& b) {
 double aoAtPoint(const RayScene& scene, const glm::dvec3& p, const glm::dvec3& n, std::size_t index,
                  const AoRaytraceSettings& s) {
   if (glm::dot(n, n) < 0.5) return 1.0;
-  glm::dvec3 t, b;
-  tangentFrame(n, t, b);
-  const std::uint64_t h = mix(s.seed ^ mix(index));
-  const double shift1 = unitFromBits(h), shift2 = unitFromBits(mix(h));
-  const glm::vec3 origin(p + n * (s.relativeOffset * glm::length(p) + 1e-5));
+  const AoRayDirections directions(n, index, s);
+  const glm::vec3 origin(aoRayOrigin(p, n, s));
   const auto radius = static_cast<float>(s.radiusM);
   int open = 0;
-  for (int i = 0; i < s.raysPerPixel; ++i) {
-    // Hammersley point, rotated; mapped to the disk and lifted to the
-    // hemisphere (Malley): cosine-weighted directions.
-    double u1 = (i + 0.5) / s.raysPerPixel + shift1;
-    double u2 = ao::radicalInverse(static_cast<unsigned>(i), 2) + shift2;
-    u1 -= std::floor(u1);
-    u2 -= std::floor(u2);
-    const double r = std::sqrt(u1), phi = 2.0 * std::numbers::pi * u2;
-    const double x = r * std::cos(phi), y = r * std::sin(phi);
-    const double z = std::sqrt(std::max(0.0, 1.0 - u1));
-    const glm::vec3 direction(glm::normalize(x * t + y * b + z * n));
-    if (!scene.occluded(origin, direction, radius)) ++open;
-  }
-  return static_cast<double>(open) / s.raysPerPixel;
+  for (int i = 0; i < directions.count(); ++i)
+    if (!scene.occluded(origin, glm::vec3(directions(i)), radius)) ++open;
+  return static_cast<double>(open) / directions.count();
 }
 
 }  // namespace
 
-core::Result<std::vector<double>> raytraceAoAtPoints(const RayScene& scene,
-                                                     std::span<const glm::dvec3> points,
-                                                     std::span<const glm::dvec3> normals,
-                                                     const AoRaytraceSettings& settings,
-                                                     const AoProgress& progress) {
-  if (points.size() != normals.size())
-    return core::fail("ray-traced AO: ", points.size(), " points but ", normals.size(), " normals");
-  if (!(settings.radiusM > 0.0) || !std::isfinite(settings.radiusM))
-    return core::fail("ray-traced AO: radius ", settings.radiusM, " m is not positive");
-  if (settings.raysPerPixel < 1) return core::fail("ray-traced AO: need at least one ray");
-  std::vector<double> ao(points.size(), 1.0);
+AoRayDirections::AoRayDirections(const glm::dvec3& normal, std::size_t index,
+                                 const AoRaytraceSettings& s)
+    : n_(normal), count_(s.raysPerPixel) {
+  tangentFrame(n_, t_, b_);
+  const std::uint64_t h = mix(s.seed ^ mix(index));
+  shift1_ = unitFromBits(h);
+  shift2_ = unitFromBits(mix(h));
+}
+
+glm::dvec3 AoRayDirections::operator()(int i) const {
+  // Hammersley point, rotated; mapped to the disk and lifted to the
+  // hemisphere (Malley): cosine-weighted directions.
+  double u1 = (i + 0.5) / count_ + shift1_;
+  double u2 = ao::radicalInverse(static_cast<unsigned>(i), 2) + shift2_;
+  u1 -= std::floor(u1);
+  u2 -= std::floor(u2);
+  const double r = std::sqrt(u1), phi = 2.0 * std::numbers::pi * u2;
+  const double x = r * std::cos(phi), y = r * std::sin(phi);
+  const double z = std::sqrt(std::max(0.0, 1.0 - u1));
+  return glm::normalize(x * t_ + y * b_ + z * n_);
+}
+
+glm::dvec3 aoRayOrigin(const glm::dvec3& p, const glm::dvec3& n, const AoRaytraceSettings& s) {
+  return p + n * (s.relativeOffset * glm::length(p) + 1e-5);
+}
+
+core::Result<void> forEachAoPoint(std::size_t count, const AoRaytraceSettings& settings,
+                                  const std::function<void(std::size_t)>& perPoint,
+                                  const AoProgress& progress, const char* what) {
   // Work in chunks taken from a shared counter: threads stay busy however
   // uneven the cost, and the result does not depend on who ran what.
   constexpr std::size_t chunk = 256;
@@ -162,20 +166,40 @@ core::Result<std::vector<double>> raytraceAoAtPoints(const RayScene& scene,
       workers.emplace_back([&] {
         while (!stop.load(std::memory_order_relaxed)) {
           const std::size_t begin = next.fetch_add(chunk);
-          if (begin >= points.size()) return;
-          const std::size_t end = std::min(points.size(), begin + chunk);
-          for (std::size_t i = begin; i < end; ++i)
-            ao[i] = aoAtPoint(scene, points[i], normals[i], i, settings);
+          if (begin >= count) return;
+          const std::size_t end = std::min(count, begin + chunk);
+          for (std::size_t i = begin; i < end; ++i) perPoint(i);
           done.fetch_add(end - begin);
         }
       });
-    while (done.load() < points.size() && !stop.load()) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(200));
-      if (progress && !progress(done.load(), points.size())) stop = true;
+    // Poll often (small inputs end quickly), report about 5 times a second.
+    for (int tick = 1; done.load() < count && !stop.load(); ++tick) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      if (progress && tick % 20 == 0 && !progress(done.load(), count)) stop = true;
     }
   }
-  if (stop) return core::fail("ray-traced AO: stopped");
-  if (progress) progress(points.size(), points.size());
+  if (stop) return core::fail(what, ": stopped");
+  if (progress) progress(count, count);
+  return {};
+}
+
+core::Result<std::vector<double>> raytraceAoAtPoints(const RayScene& scene,
+                                                     std::span<const glm::dvec3> points,
+                                                     std::span<const glm::dvec3> normals,
+                                                     const AoRaytraceSettings& settings,
+                                                     const AoProgress& progress) {
+  if (points.size() != normals.size())
+    return core::fail("ray-traced AO: ", points.size(), " points but ", normals.size(), " normals");
+  if (!(settings.radiusM > 0.0) || !std::isfinite(settings.radiusM))
+    return core::fail("ray-traced AO: radius ", settings.radiusM, " m is not positive");
+  if (settings.raysPerPixel < 1) return core::fail("ray-traced AO: need at least one ray");
+  std::vector<double> ao(points.size(), 1.0);
+  if (auto ok = forEachAoPoint(
+          points.size(), settings,
+          [&](std::size_t i) { ao[i] = aoAtPoint(scene, points[i], normals[i], i, settings); },
+          progress, "ray-traced AO");
+      !ok)
+    return std::unexpected(ok.error());
   return ao;
 }
 

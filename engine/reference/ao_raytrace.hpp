@@ -59,6 +59,35 @@ struct AoRaytraceSettings {
 // total points; returning false stops the work (the result is then an error).
 using AoProgress = std::function<bool(std::size_t done, std::size_t total)>;
 
+// The rays of point `index` (shared by raytraceAo and heightfieldAo, so both
+// cast exactly the same rays): a Hammersley set of raysPerPixel points
+// rotated (Cranley–Patterson) by a SplitMix64 hash of (seed, index), mapped
+// to the disk and lifted to the hemisphere about unit `normal` (Malley):
+// cosine-weighted directions.
+class AoRayDirections {
+ public:
+  AoRayDirections(const glm::dvec3& normal, std::size_t index, const AoRaytraceSettings& settings);
+  int count() const { return count_; }
+  // Direction i < count(), unit length.
+  glm::dvec3 operator()(int i) const;
+
+ private:
+  glm::dvec3 n_, t_, b_;
+  double shift1_, shift2_;
+  int count_;
+};
+
+// Where the rays of a point p with unit normal n start: p + n·(relativeOffset·|p| + 1e-5 m).
+glm::dvec3 aoRayOrigin(const glm::dvec3& p, const glm::dvec3& n,
+                       const AoRaytraceSettings& settings);
+
+// perPoint(i) for i in [0, count) on settings.threads threads, in chunks
+// taken from an atomic counter (the result cannot depend on who ran what),
+// with `progress` as above; fails (naming `what`) when progress stops it.
+core::Result<void> forEachAoPoint(std::size_t count, const AoRaytraceSettings& settings,
+                                  const std::function<void(std::size_t)>& perPoint,
+                                  const AoProgress& progress, const char* what);
+
 // AO at each point (normals unit length; a zero normal gives AO 1).
 core::Result<std::vector<double>> raytraceAoAtPoints(const RayScene& scene,
                                                      std::span<const glm::dvec3> points,
