@@ -13,6 +13,7 @@ target_sources(fovea_engine PRIVATE
   displayed_luminance.cpp
   jnd_bands.cpp
   jnd.cpp
-  ao_raytrace.cpp)
+  ao_raytrace.cpp
+  heightfield_ao.cpp)
 # Embree (ray-traced ground-truth AO) only in engine/reference.
 target_link_libraries(fovea_engine PRIVATE embree)
