@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "engine/ao/view_position.hpp"
 
@@ -22,6 +23,28 @@ double smoothstep(double edge0, double edge1, double x) {
   return t * t * (3.0 - 2.0 * t);
 }
 
+// Kernel sample i with the ablation's length and elevation band (the
+// formulas of ao::ssaoKernelSample otherwise).
+glm::dvec3 ablatedSample(int index, const glm::vec3& kernelSample, const SsaoAblation& a) {
+  const auto i = static_cast<unsigned>(index);
+  glm::dvec3 direction = glm::normalize(glm::dvec3(kernelSample));
+  if (a.minElevationZ >= 0.0) {
+    const double azimuth = 2.0 * std::numbers::pi * (ao::radicalInverse(i, 2) + 0.125);
+    const double zMin2 = a.minElevationZ * a.minElevationZ;
+    const double z = std::sqrt(1.0 - ao::radicalInverse(i, 3) * (1.0 - zMin2));
+    const double r = std::sqrt(std::max(0.0, 1.0 - z * z));
+    direction = {r * std::cos(azimuth), r * std::sin(azimuth), z};
+  }
+  const double u = ao::radicalInverse(i, 5);
+  const double m = ao::ssaoMinSampleLength;
+  double length = glm::length(glm::dvec3(kernelSample));
+  if (a.length == SsaoSampleLength::uniformVolume)
+    length = std::cbrt(m * m * m + (1.0 - m * m * m) * u);
+  else if (a.length == SsaoSampleLength::radius)
+    length = 1.0;
+  return direction * length;
+}
+
 core::Result<void> checkSettings(const GBufferView& g, std::span<const glm::vec3> kernel,
                                  const SsaoReferenceSettings& s) {
   if (kernel.empty() || kernel.size() > static_cast<std::size_t>(ao::maxSsaoKernelSize))
@@ -33,10 +56,14 @@ core::Result<void> checkSettings(const GBufferView& g, std::span<const glm::vec3
       !std::isfinite(s.biasDepthFactor))
     return core::fail("SSAO bias ", s.biasM, " m + ", s.biasDepthFactor,
                       " x depth must be finite and non-negative");
+  if (s.ablation.firstSample < 0 ||
+      static_cast<std::size_t>(s.ablation.firstSample) >= kernel.size())
+    return core::fail("SSAO ablation: first sample ", s.ablation.firstSample, " is outside [0, ",
+                      kernel.size(), ")");
   if (s.perPixelSampleCount.empty()) {
-    if (s.sampleCount < 1 || static_cast<std::size_t>(s.sampleCount) > kernel.size())
-      return core::fail("SSAO sample count ", s.sampleCount, " is outside [1, ", kernel.size(),
-                        "]");
+    const std::size_t available = kernel.size() - static_cast<std::size_t>(s.ablation.firstSample);
+    if (s.sampleCount < 1 || static_cast<std::size_t>(s.sampleCount) > available)
+      return core::fail("SSAO sample count ", s.sampleCount, " is outside [1, ", available, "]");
   } else if (s.perPixelSampleCount.size() != g.depth.size()) {
     return core::fail("per-pixel sample counts hold ", s.perPixelSampleCount.size(),
                       " values, expected ", g.depth.size());
@@ -57,7 +84,10 @@ core::Result<std::vector<double>> ssaoReference(const GBufferView& g,
   if (!projection) return std::unexpected(projection.error());
   const glm::dmat4 clipFromView(projectionMatrix);
   const glm::dvec2 size(g.size);
-  const auto kernelSize = static_cast<int>(kernel.size());
+  const SsaoAblation& ablation = s.ablation;
+  const int first = ablation.firstSample;
+  const auto kernelSize = static_cast<int>(kernel.size()) - first;
+  const bool reshape = ablation.length != SsaoSampleLength::kernel || ablation.minElevationZ >= 0.0;
 
   std::vector<double> ao(g.depth.size(), 1.0);
   for (int y = 0; y < g.size.y; ++y)
@@ -82,7 +112,9 @@ core::Result<std::vector<double>> ssaoReference(const GBufferView& g,
       double occlusion = 0.0;
       int used = 0;
       for (int i = 0; i < count; ++i) {
-        const glm::dvec3 k(kernel[static_cast<std::size_t>(i)]);
+        const glm::vec3& kernelSample = kernel[static_cast<std::size_t>(i + first)];
+        const glm::dvec3 k =
+            reshape ? ablatedSample(i + first, kernelSample, ablation) : glm::dvec3(kernelSample);
         const glm::dvec3 sample = position + s.radiusM * (k.x * t + k.y * b + k.z * normal);
         const glm::dvec4 clip = clipFromView * glm::dvec4(sample, 1.0);
         if (!(clip.w > 0.0)) continue;
@@ -101,12 +133,13 @@ core::Result<std::vector<double>> ssaoReference(const GBufferView& g,
         const glm::dvec3 texelNormal(g.normals[texel]);
         double sceneZ = texelPosition.z;
         const double facing = glm::dot(sample, texelNormal);
-        if (std::abs(facing) > 1e-6 * glm::length(sample)) {
+        if (ablation.tangentPlane && std::abs(facing) > 1e-6 * glm::length(sample)) {
           const double along = glm::dot(texelPosition, texelNormal) / facing;
           if (along > 0.0) sceneZ = along * sample.z;
         }
-        const double range =
-            1.0 - smoothstep(s.radiusM, 2.0 * s.radiusM, std::abs(position.z - sceneZ));
+        const double range = ablation.rangeCheck ? 1.0 - smoothstep(s.radiusM, 2.0 * s.radiusM,
+                                                                    std::abs(position.z - sceneZ))
+                                                 : 1.0;
         if (sceneZ >= sample.z + bias) occlusion += range;
       }
       ao[index] = used > 0 ? 1.0 - occlusion / used : 1.0;

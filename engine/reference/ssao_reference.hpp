@@ -13,6 +13,31 @@
 
 namespace fovea::reference {
 
+// How the ablations below set each sample's length (as a fraction of the radius).
+enum class SsaoSampleLength {
+  kernel,         // the kernel's own: 0.1 + 0.9·Φ₅(i)² (the shader's)
+  uniformVolume,  // uniform in the volume of the shell [0.1, 1]: ∛(0.1³ + (1 − 0.1³)·Φ₅(i))
+  radius,         // every sample at the radius: the end of its ray
+};
+
+// Ablations (docs/ssao.md "Where SSAO's error comes from"): each switches off
+// or replaces one of the estimator's choices, in this CPU reference only
+// (shaders/ssao.frag has none of them). The defaults are the shader's
+// behaviour, bit for bit. `length` and `minElevationZ` re-derive sample i
+// from its Halton index as ao::ssaoKernelSample does, so they assume the
+// standard kernel (ao::ssaoKernel).
+struct SsaoAblation {
+  bool rangeCheck = true;    // false: an occluding sample counts fully at any depth difference
+  bool tangentPlane = true;  // false: compare with the texel centre's depth
+  // Samples firstSample … firstSample + N − 1 of the kernel (1: skip sample 0,
+  // which lies on the normal at 0.1 of the radius); the kernel must hold them.
+  int firstSample = 0;
+  SsaoSampleLength length = SsaoSampleLength::kernel;
+  // ≥ 0: directions re-derived cosine-weighted over z ∈ [minElevationZ, 1]
+  // (0: the whole hemisphere); < 0: the kernel's own (z ≥ 0.15).
+  double minElevationZ = -1.0;
+};
+
 struct SsaoReferenceSettings {
   double radiusM = 0.5;
   double biasM = 0.02;
@@ -20,6 +45,7 @@ struct SsaoReferenceSettings {
   int sampleCount = 32;  // ≤ kernel.size(); used where perPixelSampleCount is empty
   // Optional: a sample count per pixel (GL row order), e.g. GD-SSAO's N(E).
   std::span<const int> perPixelSampleCount;
+  SsaoAblation ablation{};
 };
 
 // AO per pixel in [0, 1] (1 = unoccluded), GL row order. Errors on a
