@@ -129,10 +129,15 @@ core::Result<bool> Bench::runView(LoadedScene& loaded, std::size_t cameraIndex, 
   if (!traced) return interrupted() ? core::Result<bool>(false) : std::unexpected(traced.error());
   seconds[1] = phase.elapsedSec();
   // The screen-space ground truth: the same rays and radius, marched through
-  // the depth buffer. A failure is the run's: the reference is not optional.
+  // the depth buffer, each pixel occluding one radius deep behind its surface
+  // (docs/ssao.md "Where SSAO's error comes from": solid to infinity it is
+  // darker than ray tracing by 0.04-0.07, one radius deep unbiased). A
+  // failure is the run's: the reference is not optional.
   phase.restart();
+  reference::HeightfieldAoSettings heightSettings(raySettings);
+  heightSettings.thicknessM = raySettings.radiusM;
   ProgressBar heightBar("  height-field AO", static_cast<double>(gbuffer->depth.size()));
-  auto heightfield = reference::heightfieldAo(gbuffer->view(), setup.projection, raySettings,
+  auto heightfield = reference::heightfieldAo(gbuffer->view(), setup.projection, heightSettings,
                                               [&](std::size_t done, std::size_t) {
                                                 heightBar.update(static_cast<double>(done));
                                                 return !interrupted();
