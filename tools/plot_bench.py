@@ -584,7 +584,7 @@ def estimator_tables(groups):
         "of the blurred AO against ray-traced AO and against the screen-space ground truth "
         "(height field: the depth buffer marched with the ray-traced reference's rays); the AO "
         "time (AO input + estimator + blur) and its ratio to the same estimator's full-32; the "
-        "JND against 512-sample SSAO (k = 0.0435).",
+        "JND against ray-traced AO (k = 0.0435).",
         "",
     ]
     views = {}
@@ -603,7 +603,7 @@ def estimator_tables(groups):
                 r = next((r for r in rows if r["label"] == label), None)
                 if r is None:
                     continue
-                jnd = jnd_of(r) or {}
+                jnd = r.get("jnd", {}).get("raytraced") or {}
                 above1 = jnd.get("above1")
                 errors = [fmt(measure(r, "errors", ref, name))
                           for ref in ("raytraced", "heightfield") for name in ("rmse", "bias")]

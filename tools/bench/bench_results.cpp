@@ -190,7 +190,8 @@ std::string estimatorTables(const std::vector<BenchRow>& rows) {
          "reference's rays: what a screen-space estimator could reach); the AO chain time "
          "(AO input + estimator + blur) and its ratio to the same estimator's full-32; the "
          "raw white-spot error against the same estimator's full-32 (0: the same samples); "
-         "the JND against the 512-sample SSAO.\n";
+         "the JND against ray-traced AO (against the 512-sample SSAO it would judge GTAO by how "
+         "far it is from SSAO).\n";
   for (const auto& view : views) {
     const auto& viewRows = byView[view];
     const bool hasCenter = std::any_of(viewRows.begin(), viewRows.end(),
@@ -203,7 +204,7 @@ std::string estimatorTables(const std::vector<BenchRow>& rows) {
     out << "\n### " << view << ", gaze " << gaze << "\n\n"
         << "| estimator | method | mean N | AO chain ms | AO ratio | RMSE vs ray-traced | bias "
            "vs ray-traced | RMSE vs screen-space GT | bias vs screen-space GT | white spot raw | "
-           "JND p99 vs SSAO-512 | above-1 JND % | pooled JND |\n"
+           "JND p99 vs ray-traced | above-1 JND % | pooled JND |\n"
         << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (passes::AoEstimator e : estimators)
       for (const std::string& label :
@@ -213,7 +214,7 @@ std::string estimatorTables(const std::vector<BenchRow>& rows) {
         });
         if (found == viewRows.end()) continue;
         const BenchRow& r = **found;
-        const reference::JndStats& jnd = r.jnd.lit[kSsao512].all;
+        const reference::JndStats& jnd = r.jnd.lit[kRaytraced].all;
         out << "| " << passes::aoEstimatorName(e) << " | " << label << " | "
             << number(r.meanSamples, 4) << " | " << number(r.aoMs, 4) << " | "
             << number(r.aoRatio, 3) << " | " << number(r.errors[kRaytraced].global.rmse, 3) << " | "

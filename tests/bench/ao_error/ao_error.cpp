@@ -20,6 +20,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,7 @@
 #include "engine/graph/executor.hpp"
 #include "engine/reference/ao_raytrace.hpp"
 #include "engine/reference/bilateral_blur_reference.hpp"
+#include "engine/reference/gtao_reference.hpp"
 #include "engine/reference/heightfield_ao.hpp"
 #include "engine/reference/ssao_reference.hpp"
 #include "tools/bench/camera_choice.hpp"
@@ -53,6 +55,8 @@ struct Variant {
   std::string name;
   reference::SsaoReferenceSettings settings;
   bool blurred = true;
+  // Set: the horizon-based estimator's CPU reference instead of SSAO's.
+  std::optional<reference::GtaoReferenceSettings> gtao;
 };
 
 // The estimator as the GPU runs it, then one choice changed per row.
@@ -63,7 +67,7 @@ std::vector<Variant> variants() {
   const auto add = [&](std::string name, auto change, bool blurred = true) {
     reference::SsaoReferenceSettings s = today;
     change(s);
-    v.push_back({std::move(name), s, blurred});
+    v.push_back({std::move(name), s, blurred, std::nullopt});
   };
   add("SSAO-32 (today)", [](auto&) {});
   add(
@@ -92,6 +96,20 @@ std::vector<Variant> variants() {
     s.ablation.minElevationZ = 0.0;
     s.ablation.rangeCheck = false;
   });
+  // The horizon-based estimator (docs/ssao.md "Horizon-based AO") at its
+  // defaults, then its falloff and thickness blend varied.
+  const auto addGtao = [&](std::string name, auto change) {
+    reference::GtaoReferenceSettings s;
+    change(s);
+    v.push_back({std::move(name), today, true, s});
+  };
+  addGtao("GTAO-32 (defaults)", [](auto&) {});
+  addGtao("GTAO-64", [](auto& s) { s.sampleCount = 64; });
+  addGtao("GTAO-32 hard falloff", [](auto& s) { s.falloffFraction = 0.0; });
+  addGtao("GTAO-32 falloff 0.5", [](auto& s) { s.falloffFraction = 0.5; });
+  for (double b : {0.1, 0.25, 0.5})
+    addGtao("GTAO-32 thickness blend " + std::to_string(b).substr(0, 4),
+            [b](auto& s) { s.thicknessBlend = b; });
   return v;
 }
 
@@ -193,7 +211,9 @@ bool measureView(const Options& o, tools::LoadedScene& loaded, std::size_t camer
   std::vector<std::string> failures(vs.size());
   const int threads = o.threads > 0 ? o.threads : core::hardwareThreads();
   core::parallelFor(vs.size(), threads, [&](std::size_t i) {
-    auto raw = reference::ssaoReference(g->view(), setup.projection, kernel, noise, vs[i].settings);
+    auto raw = vs[i].gtao ? reference::gtaoReference(g->view(), setup.projection, *vs[i].gtao)
+                          : reference::ssaoReference(g->view(), setup.projection, kernel, noise,
+                                                     vs[i].settings);
     if (!raw) {
       failures[i] = raw.error().message;
       return;
