@@ -20,6 +20,7 @@ uniform float radiusM;
 uniform float falloffEndM;       // (1 + f/2)·R: no weight from here
 uniform float falloffInvWidthM;  // 1/(f·R); f = 0: a step at R (a very large slope)
 uniform float thicknessBlend;
+uniform float thicknessM;
 uniform uint frameIndex;
 
 const float PI = 3.14159265358979;
@@ -38,13 +39,28 @@ float stepHorizon(vec2 q, bool counts, vec3 position, vec3 view, float start, fl
   float facing = dot(ray, scene.xyz);
   float along = dot(stored, scene.xyz) / facing;
   vec3 sampled = abs(facing) > 1e-6 * length(ray) && along > 0.0 ? along * ray : -scene.w * ray;
-  vec3 h = sampled - position;
+  vec3 front = sampled - position;
+  // The occluder is the slab from the sample to thicknessM behind it along
+  // the eye ray: its horizon point is the slab's first point within the
+  // radius (the sample itself when it is), its weight the falloff at the
+  // slab's point nearest to the centre.
+  vec3 behind = ray * inversesqrt(dot(ray, ray));
+  float along = dot(front, behind);
+  float frontDistance2 = dot(front, front);
+  float nearestDepth = clamp(-along, 0.0, thicknessM);
+  float nearest = length(front + nearestDepth * behind);
+  float radius2 = radiusM * radiusM;
+  float entryDepth =
+      frontDistance2 <= radius2
+          ? 0.0
+          : clamp(-along - sqrt(max(0.0, along * along - (frontDistance2 - radius2))), 0.0,
+                  nearestDepth);
+  vec3 h = front + entryDepth * behind;
   float distance2 = dot(h, h);
-  float inverseDistance = inversesqrt(distance2);
-  float c = dot(h, view) * inverseDistance;
+  float c = dot(h, view) * inversesqrt(distance2);
   // Full weight to (1 − f/2)R, none from (1 + f/2)R, centred on the
   // reference's hard cut-off; sky texels and the centre itself weigh nothing.
-  float w = clamp((falloffEndM - distance2 * inverseDistance) * falloffInvWidthM, 0.0, 1.0);
+  float w = clamp((falloffEndM - nearest) * falloffInvWidthM, 0.0, 1.0);
   if (!counts || isSkyTexel(scene) || !(distance2 > 1e-12 * position.z * position.z)) w = 0.0;
   float weighted = start + w * (c - start);
   return weighted > horizon ? weighted
@@ -79,7 +95,10 @@ void main() {
   vec3 view = normalize(-position);
   float normalView = dot(normal, view);
 
-  float radiusPx = radiusM * aoScreenScale.x / -position.z;
+  // At the nearest depth a point within the radius can have (capped at a
+  // quarter of the pixel's): the neighbourhood nearer the eye projects
+  // farther out.
+  float radiusPx = radiusM * aoScreenScale.x / max(-position.z - radiusM, 0.25 * -position.z);
   if (!(radiusPx >= 1.0)) {
     ambientOcclusion = 1.0;
     return;

@@ -20,7 +20,7 @@ enum class AoEstimator { hemisphere, gtao };
 
 // The estimator a program uses when nobody chose one: the one line to change
 // when the measurement (issue 15) decides.
-inline constexpr AoEstimator defaultAoEstimator = AoEstimator::hemisphere;
+inline constexpr AoEstimator defaultAoEstimator = AoEstimator::gtao;
 
 const char* aoEstimatorName(AoEstimator estimator);
 std::optional<AoEstimator> parseAoEstimator(std::string_view name);  // "hemisphere", "gtao"

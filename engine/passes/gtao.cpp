@@ -20,6 +20,8 @@ core::Result<void> checkSettings(const GtaoSettings& s) {
     return core::fail("GTAO falloff fraction ", s.falloffFraction, " is outside [0, 2]");
   if (!(s.thicknessBlend >= 0.0f && s.thicknessBlend < 1.0f))
     return core::fail("GTAO thickness blend ", s.thicknessBlend, " is outside [0, 1)");
+  if (!(s.thicknessM >= 0.0f) || std::isinf(s.thicknessM))
+    return core::fail("GTAO thickness ", s.thicknessM, " m is not a finite number >= 0");
   if (s.sampleCount < 1 || s.sampleCount > ao::gtaoMaxSamples)
     return core::fail("GTAO sample count ", s.sampleCount, " is outside [1, ", ao::gtaoMaxSamples,
                       "]");
@@ -49,6 +51,7 @@ void uploadUniforms(const GtaoState& s) {
   p.set("falloffInvWidthM",
         g.falloffFraction > 0.0f ? 1.0f / (g.falloffFraction * g.radiusM) : 1e30f);
   p.set("thicknessBlend", s.settings.thicknessBlend);
+  p.set("thicknessM", s.settings.thicknessM);
   glProgramUniform1ui(p.id(), p.uniformLocation("frameIndex"), s.settings.frameIndex);
 }
 

@@ -39,6 +39,12 @@ struct GtaoSettings {
   // far pulls that horizon down by this fraction of the gap, so a thin
   // occluder's shadow fades behind it. 0: every surface infinitely thick.
   float thicknessBlend = 0.0f;  // in [0, 1)
+  // Occluders are slabs this deep behind the depth buffer, along the eye
+  // ray, as the screen-space ground truth takes them (reference::
+  // heightfieldAo): a surface whose visible front lies beyond the radius
+  // still occludes where its slab reaches into it (the hidden side of a
+  // column next to the floor). 0: the front alone.
+  float thicknessM = 0.5f;  // ≥ 0
   int sampleCount = 32;         // uniform per-pixel budget, 1 … ao::gtaoMaxSamples
   // GD-SSAO's per-pixel budget N(E); none: every pixel sampleCount.
   std::optional<foveation::SampleBudget> budget;

@@ -160,7 +160,11 @@ double gtaoPixel(const Frame& f, glm::ivec2 pixel) {
   const int steps = s.stepsPerSide > 0 ? s.stepsPerSide : work.stepsPerSide;
 
   // 3. The radius on screen, in pixels.
-  const double radiusPx = s.radiusM * f.screenScale.x / std::abs(p.z);
+  // Taken at the nearest depth a point within the radius can have (capped at
+  // a quarter of the pixel's), so the neighbourhood nearer the eye, which
+  // projects farther out, is searched too.
+  const double radiusPx =
+      s.radiusM * f.screenScale.x / std::max(std::abs(p.z) - s.radiusM, 0.25 * std::abs(p.z));
   if (!(radiusPx >= 1.0)) return 1.0;
 
   // 4. Noise (strata centres without jitter).
@@ -197,14 +201,32 @@ double gtaoPixel(const Frame& f, glm::ivec2 pixel) {
         if (!(q.x >= 0.0 && q.y >= 0.0 && q.x < size.x && q.y < size.y)) break;  // off screen
         glm::dvec3 x;
         if (!samplePoint(f, q, x)) continue;  // sky
-        const glm::dvec3 toSample = x - p;
+        // 7. The occluder is the slab from x to thicknessM behind it along
+        // the eye ray; its horizon point is the slab's first point within the
+        // radius (x itself when x is), its weight the falloff at the slab's
+        // point nearest to P.
+        const glm::dvec3 front = x - p;
+        const double frontDistance = glm::length(front);
+        if (!(frontDistance > 0.0) || !std::isfinite(frontDistance)) continue;
+        const glm::dvec3 behind = x / glm::length(x);  // along the eye ray, away from the eye
+        const double along = glm::dot(front, behind);
+        const double nearestDepth = std::clamp(-along, 0.0, s.thicknessM);
+        const double nearest = glm::length(front + nearestDepth * behind);
+        const double entryDepth =
+            frontDistance <= radius
+                ? 0.0
+                : std::clamp(-along - std::sqrt(std::max(0.0, along * along -
+                                                                  (frontDistance * frontDistance -
+                                                                   radius * radius))),
+                             0.0, nearestDepth);
+        const glm::dvec3 toSample = front + entryDepth * behind;
         const double distance = glm::length(toSample);
-        if (!(distance > 0.0) || !std::isfinite(distance)) continue;
+        if (!(distance > 0.0)) continue;
         const double cosine = glm::dot(toSample, v) / distance;
         const double weight =
             s.falloffFraction == 0.0
-                ? (distance <= radius ? 1.0 : 0.0)
-                : std::clamp(((1.0 + 0.5 * s.falloffFraction) * radius - distance) /
+                ? (nearest < radius ? 1.0 : 0.0)
+                : std::clamp(((1.0 + 0.5 * s.falloffFraction) * radius - nearest) /
                                  (s.falloffFraction * radius),
                              0.0, 1.0);
         const double weighted = start + weight * (cosine - start);

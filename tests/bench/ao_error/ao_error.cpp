@@ -107,6 +107,13 @@ std::vector<Variant> variants() {
   addGtao("GTAO-64", [](auto& s) { s.sampleCount = 64; });
   addGtao("GTAO-32 hard falloff", [](auto& s) { s.falloffFraction = 0.0; });
   addGtao("GTAO-32 falloff 0.5", [](auto& s) { s.falloffFraction = 0.5; });
+  addGtao("GTAO-32 front only (thickness 0)", [](auto& s) { s.thicknessM = 0.0; });
+  addGtao("GTAO-32 thickness 1 m", [](auto& s) { s.thicknessM = 1.0; });
+  addGtao("GTAO-32 thickness 0.25 m", [](auto& s) { s.thicknessM = 0.25; });
+  addGtao("GTAO-32 hard falloff, thickness 1 m", [](auto& s) {
+    s.falloffFraction = 0.0;
+    s.thicknessM = 1.0;
+  });
   for (double b : {0.1, 0.25, 0.5})
     addGtao("GTAO-32 thickness blend " + std::to_string(b).substr(0, 4),
             [b](auto& s) { s.thicknessBlend = b; });

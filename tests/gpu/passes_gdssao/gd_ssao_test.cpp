@@ -140,6 +140,7 @@ TEST_F(GdSsao, GazeGtaoMatchesTheCpuReferenceWithPerPixelCounts) {
     ref.radiusM = settings.radiusM;
     ref.falloffFraction = settings.gtao.falloffFraction;
     ref.thicknessBlend = settings.gtao.thicknessBlend;
+    ref.thicknessM = settings.gtao.thicknessM;
     ref.perPixelSampleCount = counts;
     auto cpu = reference::gtaoReference(test::view(g), g.projection, ref);
     ASSERT_TRUE(cpu) << cpu.error().message;

@@ -28,6 +28,7 @@ reference::GtaoReferenceSettings referenceSettings(const passes::GtaoSettings& s
   r.radiusM = s.radiusM;
   r.falloffFraction = s.falloffFraction;
   r.thicknessBlend = s.thicknessBlend;
+  r.thicknessM = s.thicknessM;
   r.sampleCount = s.sampleCount;
   r.frameIndex = s.frameIndex;
   return r;

@@ -26,7 +26,7 @@ TEST(AoChoice, EstimatorNamesRoundTripAndCycle) {
   EXPECT_EQ(nextAoEstimator(AoEstimator::hemisphere), AoEstimator::gtao);
   EXPECT_EQ(nextAoEstimator(AoEstimator::gtao), AoEstimator::hemisphere);
   // Until the measurement decides (issue 15), the paper's estimator.
-  EXPECT_EQ(defaultAoEstimator, AoEstimator::hemisphere);
+  EXPECT_EQ(defaultAoEstimator, AoEstimator::gtao);
 }
 
 TEST(AoChoice, RadiusIsPositiveAndFinite) {
