@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "engine/core/median.hpp"
+#include "engine/passes/gd_ssao.hpp"
 
 namespace fovea::game {
 namespace {
@@ -18,7 +19,9 @@ std::string number(double value) {
 
 }  // namespace
 
-std::optional<double> aoPassMs(const gpu::FrameTimings& timings) { return timings.passMs("ssao"); }
+std::optional<double> aoPassMs(const gpu::FrameTimings& timings) {
+  return passes::aoEstimatorMs(timings);
+}
 
 std::string tourCsv(const std::vector<TourRow>& rows) {
   std::ostringstream out;

@@ -45,15 +45,15 @@ float stepHorizon(vec2 q, bool counts, vec3 position, vec3 view, float start, fl
   // radius (the sample itself when it is), its weight the falloff at the
   // slab's point nearest to the centre.
   vec3 behind = ray * inversesqrt(dot(ray, ray));
-  float along = dot(front, behind);
+  float toward = -dot(front, behind);  // how far the centre lies beyond the sample along the ray
   float frontDistance2 = dot(front, front);
-  float nearestDepth = clamp(-along, 0.0, thicknessM);
+  float nearestDepth = clamp(toward, 0.0, thicknessM);
   float nearest = length(front + nearestDepth * behind);
   float radius2 = radiusM * radiusM;
   float entryDepth =
       frontDistance2 <= radius2
           ? 0.0
-          : clamp(-along - sqrt(max(0.0, along * along - (frontDistance2 - radius2))), 0.0,
+          : clamp(toward - sqrt(max(0.0, toward * toward - (frontDistance2 - radius2))), 0.0,
                   nearestDepth);
   vec3 h = front + entryDepth * behind;
   float distance2 = dot(h, h);

@@ -28,9 +28,20 @@ void applyAoChoice(GdSsaoSettings& settings, const ao::AoChoice& choice) {
   if (choice.intensity) settings.intensity = *choice.intensity;
 }
 
+const char* aoEstimatorPassName(AoEstimator estimator) {
+  return estimator == AoEstimator::gtao ? "gtao" : "ssao";
+}
+
+std::optional<double> aoEstimatorMs(const gpu::FrameTimings& timings) {
+  for (AoEstimator estimator : {AoEstimator::hemisphere, AoEstimator::gtao})
+    if (auto ms = timings.passMs(aoEstimatorPassName(estimator))) return ms;
+  return std::nullopt;
+}
+
 std::optional<double> aoChainMs(const gpu::FrameTimings& timings) {
   std::optional<double> sum;
-  for (const char* pass : {"ao input", "ssao", "gtao", "ao blur"})
+  for (const char* pass : {"ao input", aoEstimatorPassName(AoEstimator::hemisphere),
+                           aoEstimatorPassName(AoEstimator::gtao), "ao blur"})
     if (auto ms = timings.passMs(pass)) sum = sum.value_or(0.0) + *ms;
   return sum;
 }

@@ -85,6 +85,10 @@ struct GdSsaoOutputs {
 // input, the estimator (SSAO or GTAO) and the blur), summed; none when the
 // frame ran none of them.
 std::optional<double> aoChainMs(const gpu::FrameTimings& timings);
+// The render-graph pass an estimator runs as ("ssao", "gtao"), and the time
+// of whichever of them a frame ran.
+const char* aoEstimatorPassName(AoEstimator estimator);
+std::optional<double> aoEstimatorMs(const gpu::FrameTimings& timings);
 
 // What a scene file or a command line chose (ao::AoChoice), over `settings`:
 // each value given replaces the setting, the others stay. Programs apply

@@ -59,7 +59,7 @@ std::vector<std::uint64_t> Variant::timedFrames() const {
 }
 
 const char* estimatorPassName(passes::AoEstimator estimator) {
-  return estimator == passes::AoEstimator::gtao ? "gtao" : "ssao";
+  return passes::aoEstimatorPassName(estimator);
 }
 
 const Variant* findFull(const std::vector<Variant>& variants, passes::AoEstimator estimator,

@@ -48,6 +48,7 @@ TEST(CathedralAo, GpuSsaoMatchesTheCpuReference) {
   graph::RenderGraph graph(size);
   DeferredFrameSettings settings;
   settings.ao.mode = AoMode::full;
+  settings.ao.estimator = AoEstimator::hemisphere;  // against the SSAO reference
   settings.ao.blur = false;
   auto frame =
       addDeferredFrame(graph, shaders, {lists->draws, view, projection}, lists->lights, settings);

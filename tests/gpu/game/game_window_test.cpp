@@ -71,7 +71,7 @@ TEST(FoveaWalk, ScriptedWindowWalksSwitchesAndTakesScreenshots) {
                         << (dir / "ao.png").string() << "\n"
                         << "110 press E     # the horizon-based estimator\n"
                            "112 screenshot "
-                        << (dir / "gtao.png").string() << "\n"
+                        << (dir / "hemisphere.png").string() << "\n"
                         << "120 quit\n";
   int status = -1;
   const std::string output =
@@ -87,9 +87,9 @@ TEST(FoveaWalk, ScriptedWindowWalksSwitchesAndTakesScreenshots) {
   EXPECT_NE(output.find("5 skipped (0x0 framebuffer)"), std::string::npos);
   EXPECT_NE(output.find("GL errors 0"), std::string::npos);
 
-  EXPECT_NE(output.find("gtao.png (ao full, gtao, view ao)"), std::string::npos);
+  EXPECT_NE(output.find("hemisphere.png (ao full, hemisphere, view ao)"), std::string::npos);
   fovea::image::Image8 shots[5];
-  const char* names[5] = {"gaze.png", "off.png", "full.png", "ao.png", "gtao.png"};
+  const char* names[5] = {"gaze.png", "off.png", "full.png", "ao.png", "hemisphere.png"};
   for (int i = 0; i < 5; ++i) {
     auto image = fovea::image::readImage8(dir / names[i]);
     ASSERT_TRUE(image) << names[i] << ": " << image.error().message;

@@ -142,7 +142,9 @@ TEST_F(Composite, NormalsViewCullsAoAndLighting) {
   for (const auto& c : frame.graph->compiled().culled) culled.push_back(c.name);
   std::sort(culled.begin(), culled.end());
   // Lighting (and its light culling) is not even added: only the final view reads it.
-  EXPECT_EQ(culled, (std::vector<std::string>{"ao blur", "ao input", "ssao"}));
+  EXPECT_EQ(culled,
+            (std::vector<std::string>{"ao blur", "ao input",
+                                      passes::aoEstimatorPassName(ao::defaultAoEstimator)}));
   const auto created = gpu::textureStats().created;
   ASSERT_TRUE(frame.graph->execute(executor));
   EXPECT_EQ(executedPasses(), (std::vector<std::string>{"gbuffer", "composite"}));

@@ -78,6 +78,13 @@ class GdSsao : public ::testing::Test {
   graph::Executor executor{test::glContext().info()};
 };
 
+// The paper's estimator, whatever the default.
+GdSsaoSettings hemisphere() {
+  GdSsaoSettings s;
+  s.estimator = AoEstimator::hemisphere;
+  return s;
+}
+
 // The C++ budget's count for GL pixel (x, yFromBottom).
 int cpuCount(const foveation::SampleBudget& budget, int x, int yFromBottom) {
   return foveation::sampleCountAt(budget, x, kSize.y - 1 - yFromBottom);
@@ -115,7 +122,7 @@ TEST_F(GdSsao, InsideTheWhiteSpotItIsFullFrameSsaoBitForBit) {
   // A concave box corner: occlusion along the edges both inside and outside
   // the white spot, so fewer samples must show somewhere.
   const auto g = test::rayCast(test::boxCornerScene(), kSize);
-  const Frame frame = render(g, {150.0, 70.0}, {});
+  const Frame frame = render(g, {150.0, 70.0}, hemisphere());
   ASSERT_EQ(frame.full.size(), static_cast<size_t>(kSize.x * kSize.y));
   expectWhiteSpotIsFullFrame(frame, "hemisphere");
 }
@@ -156,7 +163,7 @@ TEST_F(GdSsao, GazeGtaoMatchesTheCpuReferenceWithPerPixelCounts) {
 TEST_F(GdSsao, MatchesTheCpuReferenceWithPerPixelCounts) {
   for (const auto& scene : {test::boxCornerScene(), test::sphereOnFloorScene()}) {
     const auto g = test::rayCast(scene, kSize);
-    const Frame frame = render(g, {40.0, 100.0}, {});
+    const Frame frame = render(g, {40.0, 100.0}, hemisphere());
     std::vector<int> counts(frame.samples.begin(), frame.samples.end());
     auto kernel = ao::ssaoKernel(32);
     ASSERT_TRUE(kernel);
