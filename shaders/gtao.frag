@@ -98,7 +98,7 @@ void main() {
   // At the nearest depth a point within the radius can have (capped at a
   // quarter of the pixel's): the neighbourhood nearer the eye projects
   // farther out.
-  float radiusPx = radiusM * aoScreenScale.x / max(-position.z - radiusM, 0.25 * -position.z);
+  float radiusPx = radiusM * aoScreenScale.x / -position.z;
   if (!(radiusPx >= 1.0)) {
     ambientOcclusion = 1.0;
     return;

@@ -27,9 +27,9 @@ std::uint32_t stratifiedNoise(int stratum, std::uint32_t dither, std::uint32_t f
 GtaoWork gtaoWork(int samples) {
   const int n = std::clamp(samples, 1, gtaoMaxSamples);
   GtaoWork work;
-  work.slices = (n + 15) / 16;
-  // round(n / 2k), halves away from zero, in integers: ⌊(n + k) / 2k⌋.
-  work.stepsPerSide = std::max(1, (n + work.slices) / (2 * work.slices));
+  work.slices = (n + 31) / 32;
+  // round(n / 4k), halves up, in integers: ⌊(n + 2k) / 4k⌋.
+  work.stepsPerSide = std::max(1, (n + 2 * work.slices) / (4 * work.slices));
   return work;
 }
 

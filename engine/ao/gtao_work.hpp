@@ -12,8 +12,6 @@ namespace fovea::ao {
 
 // The largest budget the estimator maps (full-frame GTAO at 64 samples).
 inline constexpr int gtaoMaxSamples = 64;
-// Steps per side of a slice once N ≥ 16; fewer samples drop steps first.
-inline constexpr int gtaoFullStepsPerSide = 8;
 
 struct GtaoWork {
   int slices = 1;
@@ -23,12 +21,16 @@ struct GtaoWork {
 };
 
 // N samples (clamped to [1, gtaoMaxSamples]) as slices × steps: slices =
-// ⌈N/16⌉, steps per side = max(1, round(N / 2·slices)), so taps ≈ N (equal
-// at every even N ≤ 16 and at 24, 32, 48, 64) and the work follows the
-// budget as SSAO's one fetch per sample does. Two slices of eight steps at
-// N = 32 rather than four of four: the per-slice set-up (the projected
-// normal, three acos) cost 23 % of the pass on llvmpipe (tests/bench/ao_cost),
-// and the blur's 4 × 4 window still sees 32 slice directions.
+// ⌈N/32⌉, steps per side = max(1, round(N / 4·slices)), so taps ≈ N/2
+// (equal for N = 4m, 8 ≤ N ≤ 32, and at 64; 2 at the least) and the work
+// follows the budget as SSAO's one fetch per sample does. Half a tap per
+// sample because a GTAO tap (a fetch, the eye ray's tangent-plane meeting,
+// the slab) cost 1.3–1.4 SSAO samples on llvmpipe (tests/bench/ao_cost),
+// and one slice of eight steps per side (16 taps) erred by 0.063 and 0.112
+// against ray-traced AO where two slices of eight erred by 0.061 and 0.107
+// and two of four by 0.068 and 0.114 (cathedral, dragon box; 640 × 360,
+// tests/bench/ao_error): steps matter more than slices once the blur's
+// 4 × 4 window holds 16 slice directions.
 GtaoWork gtaoWork(int samples);
 
 // Per-pixel noise in [0, 1), exact in float and double (24-bit fixed point

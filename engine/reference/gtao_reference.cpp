@@ -160,11 +160,7 @@ double gtaoPixel(const Frame& f, glm::ivec2 pixel) {
   const int steps = s.stepsPerSide > 0 ? s.stepsPerSide : work.stepsPerSide;
 
   // 3. The radius on screen, in pixels.
-  // Taken at the nearest depth a point within the radius can have (capped at
-  // a quarter of the pixel's), so the neighbourhood nearer the eye, which
-  // projects farther out, is searched too.
-  const double radiusPx =
-      s.radiusM * f.screenScale.x / std::max(std::abs(p.z) - s.radiusM, 0.25 * std::abs(p.z));
+  const double radiusPx = s.radiusM * f.screenScale.x / std::abs(p.z);
   if (!(radiusPx >= 1.0)) return 1.0;
 
   // 4. Noise (strata centres without jitter).
@@ -215,9 +211,9 @@ double gtaoPixel(const Frame& f, glm::ivec2 pixel) {
         const double entryDepth =
             frontDistance <= radius
                 ? 0.0
-                : std::clamp(-along - std::sqrt(std::max(0.0, along * along -
-                                                                  (frontDistance * frontDistance -
-                                                                   radius * radius))),
+                : std::clamp(-along - std::sqrt(std::max(
+                                          0.0, along * along - (frontDistance * frontDistance -
+                                                                radius * radius))),
                              0.0, nearestDepth);
         const glm::dvec3 toSample = front + entryDepth * behind;
         const double distance = glm::length(toSample);

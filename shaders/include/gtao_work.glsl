@@ -6,11 +6,11 @@
 
 #define GTAO_MAX_SAMPLES 64
 
-// slices = ⌈N/16⌉, steps per side = max(1, round(N / 2·slices)).
+// slices = ⌈N/32⌉, steps per side = max(1, round(N / 4·slices)).
 ivec2 gtaoWork(int samples) {
   int n = clamp(samples, 1, GTAO_MAX_SAMPLES);
-  int slices = (n + 15) / 16;
-  return ivec2(slices, max(1, (n + slices) / (2 * slices)));
+  int slices = (n + 31) / 32;
+  return ivec2(slices, max(1, (n + 2 * slices) / (4 * slices)));
 }
 
 float gtaoFixedPointUnit(uint v) { return float(v >> 8u) * (1.0 / 16777216.0); }

@@ -105,6 +105,18 @@ std::vector<Variant> variants() {
   };
   addGtao("GTAO-32 (defaults)", [](auto&) {});
   addGtao("GTAO-64", [](auto& s) { s.sampleCount = 64; });
+  addGtao("GTAO 2 slices x 4 steps", [](auto& s) {
+    s.slices = 2;
+    s.stepsPerSide = 4;
+  });
+  addGtao("GTAO 2 slices x 6 steps", [](auto& s) {
+    s.slices = 2;
+    s.stepsPerSide = 6;
+  });
+  addGtao("GTAO 1 slice x 8 steps", [](auto& s) {
+    s.slices = 1;
+    s.stepsPerSide = 8;
+  });
   addGtao("GTAO-32 hard falloff", [](auto& s) { s.falloffFraction = 0.0; });
   addGtao("GTAO-32 falloff 0.5", [](auto& s) { s.falloffFraction = 0.5; });
   addGtao("GTAO-32 front only (thickness 0)", [](auto& s) { s.thicknessM = 0.0; });
