@@ -26,8 +26,9 @@ uniform uint frameIndex;
 const float PI = 3.14159265358979;
 
 // One step of one side's search (steps 6–8 of the specification): the
-// horizon cosine after the sample at screen position q; `counts` false (q off
-// screen) leaves it as it was.
+// horizon cosine after the sample at screen position q. A step that does not
+// count — q off screen (`counts` false), a sky texel, the centre itself, or
+// arithmetic that overflowed — returns the horizon as it was.
 float stepHorizon(vec2 q, bool counts, vec3 position, vec3 view, float start, float horizon,
                   vec2 size) {
   ivec2 texel = ivec2(clamp(q, vec2(0.0), size - 1.0));
@@ -59,12 +60,17 @@ float stepHorizon(vec2 q, bool counts, vec3 position, vec3 view, float start, fl
   float distance2 = dot(h, h);
   float c = dot(h, view) * inversesqrt(distance2);
   // Full weight to (1 − f/2)R, none from (1 + f/2)R, centred on the
-  // reference's hard cut-off; sky texels and the centre itself weigh nothing.
+  // reference's hard cut-off.
   float w = clamp((falloffEndM - nearest) * falloffInvWidthM, 0.0, 1.0);
-  if (!counts || isSkyTexel(scene) || !(distance2 > 1e-12 * position.z * position.z)) w = 0.0;
   float weighted = start + w * (c - start);
-  return weighted > horizon ? weighted
-                            : max(start, horizon + thicknessBlend * (weighted - horizon));
+  // `weighted` within [−1, 1] (and float rounding) also rejects a NaN from
+  // overflow.
+  bool valid = counts && !isSkyTexel(scene) && distance2 > 1e-12 * position.z * position.z &&
+               abs(weighted) <= 1.001;
+  float updated = weighted > horizon
+                      ? weighted
+                      : max(start, horizon + thicknessBlend * (weighted - horizon));
+  return valid ? updated : horizon;
 }
 
 bool onScreen(vec2 q, vec2 size) {
@@ -95,9 +101,7 @@ void main() {
   vec3 view = normalize(-position);
   float normalView = dot(normal, view);
 
-  // At the nearest depth a point within the radius can have (capped at a
-  // quarter of the pixel's): the neighbourhood nearer the eye projects
-  // farther out.
+  // The radius on screen at the pixel's depth.
   float radiusPx = radiusM * aoScreenScale.x / -position.z;
   if (!(radiusPx >= 1.0)) {
     ambientOcclusion = 1.0;
@@ -129,9 +133,8 @@ void main() {
       float u = (float(i) + stepNoise) * inverseSteps;
       vec2 offset = (1.0 + (radiusPx - 1.0) * (u * u)) * direction;
       vec2 qPlus = centre + offset, qMinus = centre - offset;
-      // Off screen ends a side.
-      // Off screen ends a side: the steps only move outwards, so weighing
-      // every later one 0 is the same, without a branch.
+      // Off screen ends a side: the steps only move outwards, so leaving
+      // every later step's horizon as it was is the same, without a branch.
       plusOn = plusOn && onScreen(qPlus, size);
       minusOn = minusOn && onScreen(qMinus, size);
       hPlus = stepHorizon(qPlus, plusOn, position, view, -sinGamma, hPlus, size);

@@ -22,7 +22,7 @@ struct GtaoWork {
 
 // N samples (clamped to [1, gtaoMaxSamples]) as slices × steps: slices =
 // ⌈N/32⌉, steps per side = max(1, round(N / 4·slices)), so taps ≈ N/2
-// (equal for N = 4m, 8 ≤ N ≤ 32, and at 64; 2 at the least) and the work
+// (equal for N = 4m ≤ 32 and at 40, 48, 56, 64; 2 at the least) and the work
 // follows the budget as SSAO's one fetch per sample does. Half a tap per
 // sample because a GTAO tap (a fetch, the eye ray's tangent-plane meeting,
 // the slab) cost 1.3–1.4 SSAO samples on llvmpipe (tests/bench/ao_cost),

@@ -44,7 +44,7 @@ struct GtaoSettings {
   // heightfieldAo): a surface whose visible front lies beyond the radius
   // still occludes where its slab reaches into it (the hidden side of a
   // column next to the floor). 0: the front alone.
-  float thicknessM = 0.25f;  // ≥ 0
+  float thicknessM = 0.25f;  // finite, ≥ 0
   int sampleCount = 32;         // uniform per-pixel budget, 1 … ao::gtaoMaxSamples
   // GD-SSAO's per-pixel budget N(E); none: every pixel sampleCount.
   std::optional<foveation::SampleBudget> budget;

@@ -94,6 +94,8 @@ core::Result<void> checkSettings(const GBufferView& g, const GtaoReferenceSettin
     return core::fail("GTAO falloff fraction ", s.falloffFraction, " is outside [0, 2]");
   if (!(s.thicknessBlend >= 0.0 && s.thicknessBlend < 1.0))
     return core::fail("GTAO thickness blend ", s.thicknessBlend, " is outside [0, 1)");
+  if (!(s.thicknessM >= 0.0) || std::isinf(s.thicknessM))
+    return core::fail("GTAO thickness ", s.thicknessM, " m is not a finite number >= 0");
   if (s.sampleCount < 1 || s.sampleCount > ao::gtaoMaxSamples)
     return core::fail("GTAO sample count ", s.sampleCount, " is outside [1, ", ao::gtaoMaxSamples,
                       "]");

@@ -113,15 +113,10 @@ std::vector<Variant> variants() {
     s.slices = 2;
     s.stepsPerSide = 6;
   });
-  addGtao("GTAO 1 slice x 8 steps", [](auto& s) {
-    s.slices = 1;
-    s.stepsPerSide = 8;
-  });
   addGtao("GTAO-32 hard falloff", [](auto& s) { s.falloffFraction = 0.0; });
   addGtao("GTAO-32 falloff 0.5", [](auto& s) { s.falloffFraction = 0.5; });
   addGtao("GTAO-32 front only (thickness 0)", [](auto& s) { s.thicknessM = 0.0; });
   addGtao("GTAO-32 thickness 1 m", [](auto& s) { s.thicknessM = 1.0; });
-  addGtao("GTAO-32 thickness 0.25 m", [](auto& s) { s.thicknessM = 0.25; });
   addGtao("GTAO-32 hard falloff, thickness 1 m", [](auto& s) {
     s.falloffFraction = 0.0;
     s.thicknessM = 1.0;
