@@ -28,6 +28,7 @@
 #include "engine/passes/ao_input.hpp"
 #include "engine/passes/gtao.hpp"
 #include "engine/passes/ssao.hpp"
+#include "tests/bench/one_pass_graph.hpp"
 #include "tools/bench/camera_choice.hpp"
 #include "tools/bench/gbuffer_capture.hpp"
 
@@ -49,28 +50,8 @@ struct Variant {
   std::vector<double> ms{};
 };
 
-std::unique_ptr<gpu::Texture2D> makeTexture(const char* name, glm::ivec2 size,
-                                            gpu::TextureFormat format) {
-  auto t = gpu::Texture2D::create(name, {size.x, size.y, format});
-  return t ? std::make_unique<gpu::Texture2D>(std::move(*t)) : nullptr;
-}
-
-bool runGraph(graph::Executor& executor, glm::ivec2 size,
-              const std::function<core::Result<graph::Texture>(graph::RenderGraph&)>& add,
-              gpu::Texture2D* out = nullptr) {
-  graph::RenderGraph graph(size);
-  auto result = add(graph);
-  if (!result) {
-    std::fprintf(stderr, "%s\n", result.error().message.c_str());
-    return false;
-  }
-  graph.markOutput(*result);
-  if (!graph.compile(executor.limits()) || !graph.execute(executor)) return false;
-  if (out)
-    glCopyImageSubData(graph.outputTexture(*result).id(), GL_TEXTURE_2D, 0, 0, 0, 0, out->id(),
-                       GL_TEXTURE_2D, 0, 0, 0, 0, size.x, size.y, 1);
-  return true;
-}
+using bench::makeTexture;
+using bench::runGraph;
 
 passes::SsaoSettings ssaoSettings(int samples) {
   passes::SsaoSettings s;

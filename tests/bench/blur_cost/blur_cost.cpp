@@ -38,6 +38,7 @@
 #include "engine/passes/ao_input.hpp"
 #include "engine/passes/bilateral_blur.hpp"
 #include "engine/passes/ssao.hpp"
+#include "tests/bench/one_pass_graph.hpp"
 #include "tools/bench/camera_choice.hpp"
 #include "tools/bench/gbuffer_capture.hpp"
 
@@ -60,31 +61,8 @@ struct Variant {
   std::vector<double> ms{};
 };
 
-std::unique_ptr<gpu::Texture2D> makeTexture(const char* name, glm::ivec2 size,
-                                            gpu::TextureFormat format) {
-  auto t = gpu::Texture2D::create(name, {size.x, size.y, format});
-  return t ? std::make_unique<gpu::Texture2D>(std::move(*t)) : nullptr;
-}
-
-// Runs `add`'s one-pass graph on the executor; its output is copied to `out`
-// when given.
-bool runGraph(graph::Executor& executor, glm::ivec2 size,
-              const std::function<core::Result<graph::Texture>(graph::RenderGraph&)>& add,
-              gpu::Texture2D* out = nullptr) {
-  graph::RenderGraph graph(size);
-  auto result = add(graph);
-  if (!result) {
-    std::fprintf(stderr, "%s\n", result.error().message.c_str());
-    return false;
-  }
-  graph.markOutput(*result);
-  if (!graph.compile(executor.limits()) || !graph.execute(executor)) return false;
-  if (out) {
-    glCopyImageSubData(graph.outputTexture(*result).id(), GL_TEXTURE_2D, 0, 0, 0, 0, out->id(),
-                       GL_TEXTURE_2D, 0, 0, 0, 0, size.x, size.y, 1);
-  }
-  return true;
-}
+using bench::makeTexture;
+using bench::runGraph;
 
 bool measureScene(const Options& o, const std::string& sceneFile, gpu::ShaderLibrary& shaders,
                   graph::Executor& executor) {

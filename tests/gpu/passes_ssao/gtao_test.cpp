@@ -140,17 +140,8 @@ TEST(GtaoAnalytic, PlanesAreExactlyOpen) {
 }
 
 TEST(GtaoStiff, GrazingFloorToTenThousandMetresAndSkyStayOpen) {
-  SyntheticScene s;
-  s.nearM = 0.001f;
-  s.eye = {0.0, 1.7, 0.0};
-  s.planes = {floorPlane};
-  // Row 70's centre ray meets the floor 10 km away (as SsaoStiff's case).
   const glm::ivec2 size(128, 96);
-  const double f = 1.0 / std::tan(0.5 * s.verticalFovRad);
-  const double rowAngle = std::atan(((70 + 0.5) / size.y * 2.0 - 1.0) / f);
-  const double pitch = -1.7 / 12000.0 - rowAngle;
-  s.target = s.eye + glm::dvec3(0.0, std::sin(pitch), -std::cos(pitch));
-  const SyntheticGBuffer g = rayCast(s, size);
+  const SyntheticGBuffer g = rayCast(grazingFloorScene(size), size);
   SsaoHarness harness;
   const std::vector<float> ao = harness.runGtao(g, {});
   expectFiniteInUnitRange(ao, "grazing floor");

@@ -139,18 +139,8 @@ TEST(SsaoStiff, NearPlaneAtOneMillimetre) {
 // Near 0.001, floor 1.7 m below the eye, out to the horizon: reversed-Z depth
 // falls towards 0 and one pixel spans kilometres near the horizon.
 TEST(SsaoStiff, GrazingFloorToTenThousandMetresAndSkyStayOpen) {
-  SyntheticScene s;
-  s.nearM = 0.001f;
-  s.eye = {0.0, 1.7, 0.0};
-  s.planes = {floorPlane};
-  // Pitch the camera so that row 70's centre ray meets the floor 10 km away
-  // (elevation −1.7e-4 rad); the rows above see the sky.
   const glm::ivec2 size(128, 96);
-  const double f = 1.0 / std::tan(0.5 * s.verticalFovRad);
-  const double rowAngle = std::atan(((70 + 0.5) / size.y * 2.0 - 1.0) / f);
-  const double pitch = -1.7 / 12000.0 - rowAngle;
-  s.target = s.eye + glm::dvec3(0.0, std::sin(pitch), -std::cos(pitch));
-  const SyntheticGBuffer g = rayCast(s, size);
+  const SyntheticGBuffer g = rayCast(grazingFloorScene(size), size);
   double farthest = 0;
   int sky = 0;
   for (float d : g.depth) {

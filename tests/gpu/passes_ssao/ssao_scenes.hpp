@@ -1,5 +1,7 @@
 #pragma once
 // The analytic scenes the SSAO tests render.
+#include <cmath>
+
 #include "tests/gpu/passes_ssao/synthetic_gbuffer.hpp"
 
 namespace fovea::test {
@@ -43,6 +45,21 @@ inline SyntheticScene concaveEdgeScene() {
   s.target = {0.0, 0.0, 0.0};
   const double h = 1.0 / std::sqrt(2.0);
   s.planes = {{{0, 0, 0}, {h, 0, h}}, {{0, 0, 0}, {-h, 0, h}}};
+  return s;
+}
+
+// A floor seen from 1.7 m, pitched so that row 70's centre ray (of `size`'s
+// rows) meets it 10 km away (elevation −1.7e-4 rad); the rows above see
+// the sky. The near plane is 1 mm.
+inline SyntheticScene grazingFloorScene(glm::ivec2 size) {
+  SyntheticScene s;
+  s.nearM = 0.001f;
+  s.eye = {0.0, 1.7, 0.0};
+  s.planes = {floorPlane};
+  const double f = 1.0 / std::tan(0.5 * s.verticalFovRad);
+  const double rowAngle = std::atan(((70 + 0.5) / size.y * 2.0 - 1.0) / f);
+  const double pitch = -1.7 / 12000.0 - rowAngle;
+  s.target = s.eye + glm::dvec3(0.0, std::sin(pitch), -std::cos(pitch));
   return s;
 }
 

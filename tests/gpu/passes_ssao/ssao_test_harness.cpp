@@ -16,6 +16,33 @@ const gpu::ContextInfo& SsaoHarness::glContextInfo() { return glContext().info()
 AoImages SsaoHarness::run(const SyntheticGBuffer& g, const passes::SsaoSettings& settings,
                           const passes::BilateralBlurSettings& blurSettings,
                           const std::vector<float>* rawOverride) {
+  return runChain(
+      g,
+      [&](graph::RenderGraph& graph, graph::Texture aoInput) -> core::Result<graph::Texture> {
+        auto ssao = passes::addSsaoPass(graph, shaders_, {aoInput, g.projection}, settings);
+        if (!ssao) return std::unexpected(ssao.error());
+        return ssao->ao;
+      },
+      blurSettings, rawOverride);
+}
+
+std::vector<float> SsaoHarness::runGtao(const SyntheticGBuffer& g,
+                                        const passes::GtaoSettings& settings) {
+  return runChain(
+             g,
+             [&](graph::RenderGraph& graph,
+                 graph::Texture aoInput) -> core::Result<graph::Texture> {
+               auto gtao = passes::addGtaoPass(graph, shaders_, {aoInput, g.projection}, settings);
+               if (!gtao) return std::unexpected(gtao.error());
+               return gtao->ao;
+             },
+             {}, nullptr)
+      .raw;
+}
+
+AoImages SsaoHarness::runChain(const SyntheticGBuffer& g, const AddEstimator& addEstimator,
+                               const passes::BilateralBlurSettings& blurSettings,
+                               const std::vector<float>* rawOverride) {
   auto depth =
       gpu::Texture2D::create("test depth", {g.size.x, g.size.y, gpu::TextureFormat::depth32f});
   auto normals =
@@ -41,12 +68,12 @@ AoImages SsaoHarness::run(const SyntheticGBuffer& g, const passes::SsaoSettings&
   if (rawOverride) {
     rawHandle = graph.importTexture("raw ao", *raw);
   } else {
-    auto ssao = passes::addSsaoPass(graph, shaders_, {*aoInput, g.projection}, settings);
-    if (!ssao) {
-      ADD_FAILURE() << ssao.error().message;
+    auto estimated = addEstimator(graph, *aoInput);
+    if (!estimated) {
+      ADD_FAILURE() << estimated.error().message;
       return {};
     }
-    rawHandle = ssao->ao;
+    rawHandle = *estimated;
     graph.markOutput(rawHandle);
   }
   auto blurred = passes::addBilateralBlurPass(graph, shaders_, {rawHandle, *aoInput, g.projection},
@@ -68,43 +95,6 @@ AoImages SsaoHarness::run(const SyntheticGBuffer& g, const passes::SsaoSettings&
   images.raw = rawOverride ? *rawOverride : graph.outputTexture(rawHandle).readFloats();
   images.blurred = graph.outputTexture(blurred->ao).readFloats();
   return images;
-}
-
-std::vector<float> SsaoHarness::runGtao(const SyntheticGBuffer& g,
-                                        const passes::GtaoSettings& settings) {
-  auto depth =
-      gpu::Texture2D::create("test depth", {g.size.x, g.size.y, gpu::TextureFormat::depth32f});
-  auto normals =
-      gpu::Texture2D::create("test normals", {g.size.x, g.size.y, gpu::TextureFormat::rg16f});
-  if (!depth || !normals) {
-    ADD_FAILURE() << "cannot create the G-buffer textures";
-    return {};
-  }
-  depth->upload(std::as_bytes(std::span(g.depth)));
-  normals->upload(std::as_bytes(std::span(g.encodedNormals)));
-  graph::RenderGraph graph(g.size);
-  auto aoInput = passes::addAoInputPass(graph, shaders_,
-                                        {graph.importTexture("depth", *depth),
-                                         graph.importTexture("normals", *normals), g.projection});
-  if (!aoInput) {
-    ADD_FAILURE() << aoInput.error().message;
-    return {};
-  }
-  auto gtao = passes::addGtaoPass(graph, shaders_, {*aoInput, g.projection}, settings);
-  if (!gtao) {
-    ADD_FAILURE() << gtao.error().message;
-    return {};
-  }
-  graph.markOutput(gtao->ao);
-  if (auto ok = graph.compile(executor_.limits()); !ok) {
-    ADD_FAILURE() << ok.error().message;
-    return {};
-  }
-  if (auto ok = graph.execute(executor_); !ok) {
-    ADD_FAILURE() << ok.error().message;
-    return {};
-  }
-  return graph.outputTexture(gtao->ao).readFloats();
 }
 
 reference::GBufferView view(const SyntheticGBuffer& g) { return {g.size, g.depth, g.normals}; }

@@ -1,6 +1,7 @@
 #pragma once
 // Runs the SSAO and blur passes on a synthetic G-buffer through a real render
 // graph and reads both AO textures back; and the statistics the tests print.
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -31,6 +32,13 @@ class SsaoHarness {
   gpu::ShaderLibrary& shaders() { return shaders_; }
 
  private:
+  // Adds the estimator's pass on the decoded AO input; returns its raw AO.
+  using AddEstimator =
+      std::function<core::Result<graph::Texture>(graph::RenderGraph&, graph::Texture aoInput)>;
+  // The AO input, the estimator (or `rawOverride` imported) and the blur.
+  AoImages runChain(const SyntheticGBuffer& g, const AddEstimator& addEstimator,
+                    const passes::BilateralBlurSettings& blurSettings,
+                    const std::vector<float>* rawOverride);
   gpu::ShaderLibrary shaders_;
   graph::Executor executor_{glContextInfo()};
   static const gpu::ContextInfo& glContextInfo();
