@@ -80,6 +80,9 @@ core::Result<bool> Bench::runScene(LoadedScene& loaded) {
 core::Result<Bench::ViewFrame> Bench::viewFrame(const LoadedScene& loaded, glm::ivec2 size) const {
   ViewFrame frame;
   frame.base.ao.mode = passes::AoMode::full;
+  // The scene's AO radius and intensity (its estimator is each method's own);
+  // the references take the same radius.
+  passes::applyAoChoice(frame.base.ao, loaded.ao);
   frame.base.lighting.specular = loaded.specular;
   auto display = foveation::DisplayGeometry::make(
       loaded.display.widthCm, loaded.display.heightCm, loaded.display.distanceCm,
