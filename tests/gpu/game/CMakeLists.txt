@@ -14,7 +14,8 @@ find_program(XVFB_RUN xvfb-run REQUIRED)
 add_test(NAME fovea_walk_under_xvfb
          COMMAND ${XVFB_RUN} --auto-servernum --server-args=-screen\ 0\ 640x480x24
                  $<TARGET_FILE:game_window_tests>)
-set_tests_properties(fovea_walk_under_xvfb PROPERTIES LABELS "gpu;window" TIMEOUT 180)
+set_tests_properties(fovea_walk_under_xvfb PROPERTIES LABELS "gpu;window" TIMEOUT 180
+                     RESOURCE_LOCK xvfb)  # one virtual X server at a time (tests/gpu/window)
 
 # The headless tour through EGL: 4 frames of the "tour" path at 96x54, the
 # CSV and the summary with its gaze / full ratios.

@@ -7,4 +7,7 @@ find_program(XVFB_RUN xvfb-run REQUIRED)
 add_test(NAME window_context_under_xvfb
          COMMAND ${XVFB_RUN} --auto-servernum --server-args=-screen\ 0\ 640x480x24
                  $<TARGET_FILE:window_tests>)
-set_tests_properties(window_context_under_xvfb PROPERTIES LABELS "gpu;window" TIMEOUT 120)
+# xvfb-run --auto-servernum races when two start at once (both take :99 and
+# the first to finish takes the server away): one virtual X server at a time.
+set_tests_properties(window_context_under_xvfb PROPERTIES LABELS "gpu;window" TIMEOUT 120
+                     RESOURCE_LOCK xvfb)
