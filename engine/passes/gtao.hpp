@@ -45,7 +45,7 @@ struct GtaoSettings {
   // still occludes where its slab reaches into it (the hidden side of a
   // column next to the floor). 0: the front alone.
   float thicknessM = 0.25f;  // finite, ≥ 0
-  int sampleCount = 32;         // uniform per-pixel budget, 1 … ao::gtaoMaxSamples
+  int sampleCount = 32;      // uniform per-pixel budget, 1 … ao::gtaoMaxSamples
   // GD-SSAO's per-pixel budget N(E); none: every pixel sampleCount.
   std::optional<foveation::SampleBudget> budget;
   // Shifts the noise; the same index gives the same image.

@@ -21,7 +21,7 @@ struct GtaoReferenceSettings {
   double falloffFraction = 0.2;
   double thicknessBlend = 0.0;
   double thicknessM = 0.25;  // GtaoSettings::thicknessM
-  int sampleCount = 32;  // used where perPixelSampleCount is empty
+  int sampleCount = 32;      // used where perPixelSampleCount is empty
   // Optional: a budget per pixel (GL row order), e.g. GD-SSAO's N(E).
   std::span<const int> perPixelSampleCount;
   std::uint32_t frameIndex = 0;
