@@ -13,6 +13,7 @@
 
 #include "engine/reference/gtao_reference.hpp"
 #include "engine/scene/camera.hpp"
+#include "tests/gpu/passes_ssao/ssao_scenes.hpp"
 #include "tests/gpu/passes_ssao/synthetic_gbuffer.hpp"
 
 namespace fovea::reference {
@@ -222,15 +223,9 @@ TEST(GtaoReference, FlatPlanesAreUnoccludedAtEveryBudget) {
 // Near plane 1 mm, a floor 1.7 m below the eye out to 11.6 km (reversed-Z
 // depth towards 0, one pixel spanning kilometres), sky above the horizon.
 TEST(GtaoReference, GrazingFloorToElevenKilometresAndSkyStayOpen) {
-  SyntheticScene s = exactScene();
-  s.nearM = 0.001f;
-  s.eye = {0.0, 1.7, 0.0};
-  s.planes = {{{0, 0, 0}, {0, 1, 0}}};
   const glm::ivec2 size(128, 96);
-  const double f = 1.0 / std::tan(0.5 * s.verticalFovRad);
-  const double rowAngle = std::atan(((70 + 0.5) / size.y * 2.0 - 1.0) / f);
-  const double pitch = -1.7 / 12000.0 - rowAngle;
-  s.target = s.eye + glm::dvec3(0.0, std::sin(pitch), -std::cos(pitch));
+  SyntheticScene s = test::grazingFloorScene(size);
+  s.roundNormalsToHalf = false;
   SyntheticGBuffer g = rayCast(s, size);
   double farthest = 0.0;
   int sky = 0;
