@@ -25,12 +25,10 @@
 #include "engine/gpu/program.hpp"
 #include "engine/gpu/texture.hpp"
 #include "engine/graph/executor.hpp"
-#include "engine/passes/ao_input.hpp"
 #include "engine/passes/gtao.hpp"
 #include "engine/passes/ssao.hpp"
 #include "tests/bench/one_pass_graph.hpp"
-#include "tools/bench/camera_choice.hpp"
-#include "tools/bench/gbuffer_capture.hpp"
+#include "tests/bench/scene_ao_input.hpp"
 
 namespace {
 
@@ -73,37 +71,9 @@ double median(std::vector<double> v) {
 
 bool measureScene(const Options& o, const std::string& sceneFile, gpu::ShaderLibrary& shaders,
                   gpu::ShaderLibrary* otherShaders, graph::Executor& executor) {
-  scene::LoadedScene loaded;
-  if (auto ok =
-          scene::loadScene(std::filesystem::path(FOVEA_SOURCE_DIR) / "assets/scenes" / sceneFile,
-                           FOVEA_BINARY_DIR, loaded);
-      !ok) {
-    std::fprintf(stderr, "%s\n", ok.error().message.c_str());
-    return false;
-  }
   const glm::ivec2 size = o.size;
-  const tools::ViewSetup setup = tools::makeViewSetup(tools::sceneCamera(loaded, 0), size);
-  auto g = tools::captureGBuffer(loaded, setup, shaders, executor);
-  if (!g) {
-    std::fprintf(stderr, "%s\n", g.error().message.c_str());
-    return false;
-  }
-  auto depth = makeTexture("depth", size, gpu::TextureFormat::depth32f);
-  auto normals = makeTexture("normals", size, gpu::TextureFormat::rg16f);
-  auto aoInput = makeTexture("ao input", size, gpu::TextureFormat::rgba32f);
-  if (!depth || !normals || !aoInput) return false;
-  depth->upload(std::as_bytes(std::span(g->depth)));
-  normals->upload(std::as_bytes(std::span(g->encodedNormals)));
-  if (!runGraph(
-          executor, size,
-          [&](graph::RenderGraph& graph) {
-            return passes::addAoInputPass(
-                graph, shaders,
-                {graph.importTexture("depth", *depth), graph.importTexture("normals", *normals),
-                 setup.projection});
-          },
-          aoInput.get()))
-    return false;
+  auto in = bench::prepareSceneAoInput(sceneFile, size, shaders, executor);
+  if (!in) return false;
 
   std::vector<Variant> variants;
   for (int n : o.samples) {
@@ -111,16 +81,16 @@ bool measureScene(const Options& o, const std::string& sceneFile, gpu::ShaderLib
                         [&, n](graph::RenderGraph& graph) -> core::Result<graph::Texture> {
                           auto s = passes::addSsaoPass(
                               graph, shaders,
-                              {graph.importTexture("ao input", *aoInput), setup.projection},
+                              {graph.importTexture("ao input", *in->aoInput), in->projection},
                               ssaoSettings(n));
                           if (!s) return std::unexpected(s.error());
                           return s->ao;
                         }});
     const auto gtao = [&, n](gpu::ShaderLibrary& library) {
       return [&, n](graph::RenderGraph& graph) -> core::Result<graph::Texture> {
-        auto s = passes::addGtaoPass(graph, library,
-                                     {graph.importTexture("ao input", *aoInput), setup.projection},
-                                     gtaoSettings(n));
+        auto s = passes::addGtaoPass(
+            graph, library, {graph.importTexture("ao input", *in->aoInput), in->projection},
+            gtaoSettings(n));
         if (!s) return std::unexpected(s.error());
         return s->ao;
       };
@@ -144,7 +114,7 @@ bool measureScene(const Options& o, const std::string& sceneFile, gpu::ShaderLib
   const auto reference = std::find_if(variants.begin(), variants.end(),
                                       [](const Variant& v) { return v.name == "ssao-32"; });
   const double referenceMs = reference != variants.end() ? median(reference->ms) : 0.0;
-  std::printf("%s %dx%d, %d runs, median fenced wall time\n", loaded.name.c_str(), size.x, size.y,
+  std::printf("%s %dx%d, %d runs, median fenced wall time\n", in->name.c_str(), size.x, size.y,
               o.runs);
   for (const Variant& v : variants) {
     const double ms = median(v.ms);

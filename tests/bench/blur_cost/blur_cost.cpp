@@ -35,12 +35,10 @@
 #include "engine/gpu/program.hpp"
 #include "engine/gpu/texture.hpp"
 #include "engine/graph/executor.hpp"
-#include "engine/passes/ao_input.hpp"
 #include "engine/passes/bilateral_blur.hpp"
 #include "engine/passes/ssao.hpp"
 #include "tests/bench/one_pass_graph.hpp"
-#include "tools/bench/camera_choice.hpp"
-#include "tools/bench/gbuffer_capture.hpp"
+#include "tests/bench/scene_ao_input.hpp"
 
 namespace {
 
@@ -66,47 +64,20 @@ using bench::runGraph;
 
 bool measureScene(const Options& o, const std::string& sceneFile, gpu::ShaderLibrary& shaders,
                   graph::Executor& executor) {
-  scene::LoadedScene loaded;
-  if (auto ok =
-          scene::loadScene(std::filesystem::path(FOVEA_SOURCE_DIR) / "assets/scenes" / sceneFile,
-                           FOVEA_BINARY_DIR, loaded);
-      !ok) {
-    std::fprintf(stderr, "%s\n", ok.error().message.c_str());
-    return false;
-  }
   const glm::ivec2 size = o.size;
-  const tools::ViewSetup setup = tools::makeViewSetup(tools::sceneCamera(loaded, 0), size);
-  auto g = tools::captureGBuffer(loaded, setup, shaders, executor);
-  if (!g) {
-    std::fprintf(stderr, "%s\n", g.error().message.c_str());
-    return false;
-  }
-  auto depth = makeTexture("depth", size, gpu::TextureFormat::depth32f);
-  auto normals = makeTexture("normals", size, gpu::TextureFormat::rg16f);
-  auto aoInput = makeTexture("ao input", size, gpu::TextureFormat::rgba32f);
+  auto in = bench::prepareSceneAoInput(sceneFile, size, shaders, executor);
+  if (!in) return false;
   auto raw = makeTexture("raw ao", size, gpu::TextureFormat::r16f);
-  if (!depth || !normals || !aoInput || !raw) return false;
-  depth->upload(std::as_bytes(std::span(g->depth)));
-  normals->upload(std::as_bytes(std::span(g->encodedNormals)));
-  const bool prepared =
-      runGraph(
-          executor, size,
-          [&](graph::RenderGraph& graph) {
-            return passes::addAoInputPass(
-                graph, shaders,
-                {graph.importTexture("depth", *depth), graph.importTexture("normals", *normals),
-                 setup.projection});
-          },
-          aoInput.get()) &&
-      runGraph(
-          executor, size,
-          [&](graph::RenderGraph& graph) -> core::Result<graph::Texture> {
-            auto ssao = passes::addSsaoPass(
-                graph, shaders, {graph.importTexture("ao input", *aoInput), setup.projection}, {});
-            if (!ssao) return std::unexpected(ssao.error());
-            return ssao->ao;
-          },
-          raw.get());
+  if (!raw) return false;
+  const bool prepared = runGraph(
+      executor, size,
+      [&](graph::RenderGraph& graph) -> core::Result<graph::Texture> {
+        auto ssao = passes::addSsaoPass(
+            graph, shaders, {graph.importTexture("ao input", *in->aoInput), in->projection}, {});
+        if (!ssao) return std::unexpected(ssao.error());
+        return ssao->ao;
+      },
+      raw.get());
   if (!prepared) return false;
 
   std::vector<std::unique_ptr<gpu::Texture2D>> outs;
@@ -125,7 +96,7 @@ bool measureScene(const Options& o, const std::string& sceneFile, gpu::ShaderLib
                               auto b = passes::addBilateralBlurPass(
                                   graph, shaders,
                                   {graph.importTexture("raw ao", *raw),
-                                   graph.importTexture("ao input", *aoInput), setup.projection},
+                                   graph.importTexture("ao input", *in->aoInput), in->projection},
                                   blur);
                               if (!b) return std::unexpected(b.error());
                               return b->ao;
@@ -139,7 +110,7 @@ bool measureScene(const Options& o, const std::string& sceneFile, gpu::ShaderLib
                          [&](graph::RenderGraph& graph) -> core::Result<graph::Texture> {
                            auto s = passes::addSsaoPass(
                                graph, shaders,
-                               {graph.importTexture("ao input", *aoInput), setup.projection}, {});
+                               {graph.importTexture("ao input", *in->aoInput), in->projection}, {});
                            if (!s) return std::unexpected(s.error());
                            return s->ao;
                          });
@@ -160,7 +131,7 @@ bool measureScene(const Options& o, const std::string& sceneFile, gpu::ShaderLib
     outs.push_back(makeTexture("variant out", size, gpu::TextureFormat::r16f));
     gpu::Texture2D* out = outs.back().get();
     const gpu::Program* p = *program;
-    p->set("projection", setup.projection);
+    p->set("projection", in->projection);
     p->set("relativeDepthThreshold", blur.relativeDepthThreshold);
     p->set("normalCosThreshold", cosThreshold);
     char name[64];
@@ -168,7 +139,7 @@ bool measureScene(const Options& o, const std::string& sceneFile, gpu::ShaderLib
     variants.push_back({name,
                         [&, p, out, block, group] {
                           glBindTextureUnit(0, raw->id());
-                          glBindTextureUnit(1, aoInput->id());
+                          glBindTextureUnit(1, in->aoInput->id());
                           gpu::bindImage(0, *out, gpu::ImageAccess::write);
                           p->use();
                           gpu::dispatchCovering(size, group * block);
@@ -193,7 +164,7 @@ bool measureScene(const Options& o, const std::string& sceneFile, gpu::ShaderLib
     if (!fb) return false;
     oldFramebuffer.emplace(std::move(*fb));
     const gpu::Program* p = *program;
-    p->set("projection", setup.projection);
+    p->set("projection", in->projection);
     p->set("relativeDepthThreshold", blur.relativeDepthThreshold);
     p->set("normalCosThreshold", cosThreshold);
     variants.push_back({"old fragment blur",
@@ -201,8 +172,8 @@ bool measureScene(const Options& o, const std::string& sceneFile, gpu::ShaderLib
                           oldFramebuffer->bind();
                           glViewport(0, 0, size.x, size.y);
                           glBindTextureUnit(0, raw->id());
-                          glBindTextureUnit(1, depth->id());
-                          glBindTextureUnit(2, normals->id());
+                          glBindTextureUnit(1, in->depth->id());
+                          glBindTextureUnit(2, in->normals->id());
                           p->use();
                           triangle.draw();
                           return true;
@@ -231,9 +202,8 @@ bool measureScene(const Options& o, const std::string& sceneFile, gpu::ShaderLib
   const gpu::Texture2D* referenceOut = o.oldShaders ? variants.back().out : passOut;
   const double referenceMs = median(o.oldShaders ? variants.back().ms : variants[0].ms);
   const std::vector<float> referenceValues = referenceOut->readFloats();
-  std::printf("%s %dx%d, %d runs, median fenced wall time; diff against the %s\n",
-              loaded.name.c_str(), size.x, size.y, o.runs,
-              o.oldShaders ? "old fragment blur" : "blur pass");
+  std::printf("%s %dx%d, %d runs, median fenced wall time; diff against the %s\n", in->name.c_str(),
+              size.x, size.y, o.runs, o.oldShaders ? "old fragment blur" : "blur pass");
   for (const Variant& v : variants) {
     const double ms = median(v.ms);
     std::printf("  %-26s %8.2f ms", v.name.c_str(), ms);
