@@ -32,6 +32,11 @@ core::Result<RenderedFrame> FrameRenderer::render(scene::LoadedScene& scene, con
                                          projection, scene.textured);
   if (!lists) return std::unexpected(lists.error());
   settings.lighting.specular = scene.specular;
+  // The scene's look (exposure, ambient, sky) over the defaults.
+  if (scene.look.exposure) settings.composite.exposure = scene.look.exposure;
+  if (scene.look.autoExposureKey) settings.composite.autoExposure.key = *scene.look.autoExposureKey;
+  if (scene.look.ambient) settings.lighting.ambient = *scene.look.ambient;
+  if (scene.look.skyColor) settings.lighting.skyColor = *scene.look.skyColor;
   // The foveation views show the gaze budget; outside gaze mode they show the
   // AO. Either way the composite shows AO (or is not shown), so the G-buffer
   // writes no albedo or specular for them.

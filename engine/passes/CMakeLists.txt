@@ -10,6 +10,7 @@ target_sources(fovea_engine PRIVATE
   present.cpp
   shader_catalog.cpp
   # deferred pipeline
+  auto_exposure.cpp
   composite.cpp
   deferred_frame.cpp
   gbuffer.cpp

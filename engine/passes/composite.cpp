@@ -42,15 +42,18 @@ std::optional<CompositeView> parseCompositeView(std::string_view name) {
   return std::nullopt;
 }
 
-gpu::ShaderProgramDesc compositeProgram(CompositeView view) {
-  return gpu::fullscreenProgram("composite", "composite.frag",
-                                {{"VIEW", std::to_string(viewDefine(view))}});
+gpu::ShaderProgramDesc compositeProgram(CompositeView view, bool autoExposure) {
+  const bool automatic = view == CompositeView::final && autoExposure;
+  return gpu::fullscreenProgram(
+      "composite", "composite.frag",
+      {{"VIEW", std::to_string(viewDefine(view))}, {"AUTO_EXPOSURE", automatic ? "1" : "0"}});
 }
 
 std::vector<gpu::ShaderProgramDesc> compositeShaderPrograms() {
   std::vector<gpu::ShaderProgramDesc> programs;
   for (CompositeView view : allCompositeViews)
     if (view != CompositeView::aoRaw) programs.push_back(compositeProgram(view));
+  programs.push_back(compositeProgram(CompositeView::final, /*autoExposure=*/true));
   return programs;
 }
 
@@ -72,31 +75,40 @@ core::Result<CompositeOutputs> addCompositePass(graph::RenderGraph& graph,
   }
   if (!source.valid())
     return core::fail("composite: view '", compositeViewName(settings.view), "' needs ", needs);
-  if (!(settings.exposure > 0.0f) || !std::isfinite(settings.exposure))
-    return core::fail("composite: exposure must be a positive number, found ", settings.exposure);
+  const bool automatic = settings.view == CompositeView::final && !settings.exposure;
+  if (settings.exposure && (!(*settings.exposure > 0.0f) || !std::isfinite(*settings.exposure)))
+    return core::fail("composite: exposure must be a positive number, found ", *settings.exposure);
+  if (automatic && !inputs.exposure.valid())
+    return core::fail(
+        "composite: automatic exposure needs the auto-exposure pass's texture "
+        "(CompositeInputs::exposure), or set a fixed exposure");
   if (!(settings.depthScaleM > 0.0f) || !std::isfinite(settings.depthScaleM))
     return core::fail("composite: depth scale must be a positive number of metres, found ",
                       settings.depthScaleM);
-  auto program = shaders.program(compositeProgram(settings.view));
+  auto program = shaders.program(compositeProgram(settings.view, automatic));
   if (!program) return std::unexpected(program.error());
 
   struct Data {
-    graph::Texture source, display;
+    graph::Texture source, exposure, display;
   };
   const auto& data = graph.addPass<Data>(
       "composite",
       [&](graph::PassBuilder& b, Data& d) {
         d.source = b.read(source, {.outputSize = true});  // fetched texel for texel
+        if (automatic) d.exposure = b.read(inputs.exposure);
         d.display = b.write(
             b.create("display", graph::TextureDesc::sameAsOutput(gpu::TextureFormat::rgba8)));
       },
-      [program = *program, settings, near = inputs.nearM](const Data& d, graph::PassResources& r) {
+      [program = *program, exposure = settings.exposure.value_or(1.0f),
+       depthScale = settings.depthScaleM,
+       near = inputs.nearM](const Data& d, graph::PassResources& r) {
         r.framebuffer({d.display}).bind();
         glBindTextureUnit(0, r.texture(d.source).id());
+        if (d.exposure.valid()) glBindTextureUnit(1, r.texture(d.exposure).id());
         program->use();
-        program->set("exposure", settings.exposure);
+        program->set("exposure", exposure);  // unused with AUTO_EXPOSURE
         program->set("nearM", near);
-        program->set("depthScale", settings.depthScaleM);
+        program->set("depthScale", depthScale);
         r.drawFullscreenTriangle();
       });
   return CompositeOutputs{data.display};

@@ -2,9 +2,13 @@
 // The composite pass: the frame's last step, into an RGBA8 image whose values
 // are already sRGB-encoded (write it to a PNG as it is).
 //
-//   final    exponential tone map  t = 1 − exp(−exposure · lit)  per channel,
-//            then the sRGB transfer function. AO is NOT applied here: the
-//            lighting pass applied it (to the ambient term, by default).
+//   final    exposure · lit through the Khronos PBR Neutral tone map
+//            (toneMapNeutral in the shader; hue-preserving, the identity
+//            less a 0.04 offset below 0.76, then a rational shoulder to 1),
+//            then the sRGB transfer function. The exposure is fixed, or
+//            automatic: the auto-exposure pass's 1 × 1 texture
+//            (auto_exposure.hpp). AO is NOT applied here: the lighting pass
+//            applied it (to the ambient term, by default).
 //   ao       AO after the blur, as grey (value × 255, no transfer function)
 //   ao-raw   AO before the blur, likewise
 //   normals  view-space normal as n · 0.5 + 0.5 (no transfer function)
@@ -22,6 +26,7 @@
 #include "engine/core/result.hpp"
 #include "engine/gpu/program.hpp"
 #include "engine/graph/render_graph.hpp"
+#include "engine/passes/auto_exposure.hpp"
 
 namespace fovea::passes {
 
@@ -36,18 +41,22 @@ const char* compositeViewName(CompositeView view);
 std::optional<CompositeView> parseCompositeView(std::string_view name);
 
 struct CompositeInputs {
-  graph::Texture lit;      // final
-  graph::Texture ao;       // ao: after the blur
-  graph::Texture aoRaw;    // ao-raw: before the blur
-  graph::Texture normals;  // RG16F octahedral
-  graph::Texture depth;    // reversed-Z DEPTH32F
-  graph::Texture albedo;   // RGBA8_SRGB
-  float nearM = 0.05f;     // for the depth view
+  graph::Texture lit;       // final
+  graph::Texture ao;        // ao: after the blur
+  graph::Texture aoRaw;     // ao-raw: before the blur
+  graph::Texture normals;   // RG16F octahedral
+  graph::Texture depth;     // reversed-Z DEPTH32F
+  graph::Texture albedo;    // RGBA8_SRGB
+  graph::Texture exposure;  // final with automatic exposure: addAutoExposurePass's 1 × 1
+  float nearM = 0.05f;      // for the depth view
 };
 
 struct CompositeSettings {
   CompositeView view = CompositeView::final;
-  float exposure = 1.0f;
+  // A fixed exposure, or none: automatic (addDeferredFrame adds the pass
+  // and hands its texture in as CompositeInputs::exposure).
+  std::optional<float> exposure;
+  AutoExposureSettings autoExposure;  // without a fixed exposure
   float depthScaleM = 10.0f;
 };
 
@@ -55,7 +64,7 @@ struct CompositeOutputs {
   graph::Texture display;  // RGBA8, sRGB-encoded values
 };
 
-gpu::ShaderProgramDesc compositeProgram(CompositeView view);
+gpu::ShaderProgramDesc compositeProgram(CompositeView view, bool autoExposure = false);
 std::vector<gpu::ShaderProgramDesc> compositeShaderPrograms();
 
 // Errors when the view's input is missing ("view 'ao' needs an AO texture,

@@ -6,6 +6,7 @@ std::vector<gpu::ShaderProgramDesc> deferredShaderPrograms() {
   std::vector<gpu::ShaderProgramDesc> programs = gbufferShaderPrograms();
   for (auto& more : {lightingShaderPrograms(), compositeShaderPrograms()})
     programs.insert(programs.end(), more.begin(), more.end());
+  programs.push_back(autoExposureProgram());
   return programs;
 }
 
@@ -57,6 +58,11 @@ core::Result<DeferredFrameOutputs> addDeferredFrame(graph::RenderGraph& graph,
     if (!added) return std::unexpected(added.error());
     out.lit = added->lit;
     out.lightTiles = added->tiles;
+    if (!settings.composite.exposure) {
+      auto exposure = addAutoExposurePass(graph, shaders, out.lit, settings.composite.autoExposure);
+      if (!exposure) return std::unexpected(exposure.error());
+      out.exposure = *exposure;
+    }
   }
 
   CompositeInputs composite{.lit = out.lit,
@@ -65,6 +71,7 @@ core::Result<DeferredFrameOutputs> addDeferredFrame(graph::RenderGraph& graph,
                             .normals = out.gbuffer.normals,
                             .depth = out.gbuffer.depth,
                             .albedo = out.gbuffer.albedo,
+                            .exposure = out.exposure,
                             .nearM = inputs.projection[3][2]};
   auto display = addCompositePass(graph, shaders, composite, settings.composite);
   if (!display) return std::unexpected(display.error());

@@ -47,6 +47,7 @@ struct DeferredFrameOutputs {
   AoMode effectiveAo = AoMode::off;
   foveation::SampleBudget budget;  // gaze mode
   graph::Texture lit;              // the final view only
+  graph::Texture exposure;         // final view, automatic exposure: 1 × 1 R32F
   LightTiles lightTiles;           // the light-culling pass's lists (counts invalid without it)
   graph::Texture display;          // RGBA8, sRGB-encoded: mark it as output and read it back
 };

@@ -7,6 +7,7 @@ target_sources(fovea_engine PRIVATE
   ssao_reference.cpp
   gtao_reference.cpp
   lighting.cpp
+  auto_exposure.cpp
   composite.cpp
   foveated_metrics.cpp
   fft.cpp

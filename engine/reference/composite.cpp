@@ -8,12 +8,18 @@
 namespace fovea::reference {
 
 glm::dvec3 referenceToneMap(const glm::dvec3& hdr, double exposure) {
-  glm::dvec3 out;
-  for (int c = 0; c < 3; ++c) {
-    const double x = std::isnan(hdr[c]) ? 0.0 : std::max(hdr[c], 0.0);
-    out[c] = -std::expm1(-exposure * x);
-  }
-  return out;
+  // Khronos PBR Neutral, from its specification's formula, in double.
+  constexpr double compressionStart = 0.76, desaturation = 0.15, span = 1.0 - compressionStart;
+  glm::dvec3 x;
+  for (int c = 0; c < 3; ++c)
+    x[c] = std::isnan(hdr[c]) ? 0.0 : std::clamp(exposure * hdr[c], 0.0, 1e20);
+  const double lowest = std::min({x.x, x.y, x.z});
+  x -= lowest < 0.08 ? lowest * (1.0 - 6.25 * lowest) : 0.04;
+  const double peak = std::max({x.x, x.y, x.z});
+  if (peak < compressionStart) return x;
+  const double compressed = 1.0 - span * span / (peak - compressionStart + span);
+  const double towardsWhite = 1.0 - 1.0 / (desaturation * (peak - compressed) + 1.0);
+  return glm::mix(x * (compressed / peak), glm::dvec3(compressed), towardsWhite);
 }
 
 double referenceLinearToSrgb(double linear) {

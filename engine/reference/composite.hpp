@@ -8,7 +8,10 @@
 
 namespace fovea::reference {
 
-// 1 − exp(−exposure · x) per channel; negative and NaN input give 0.
+// The Khronos PBR Neutral tone map of exposure · hdr: the identity less a
+// black offset (x − 6.25x² below 0.08, else 0.04) while the peak channel
+// stays under 0.76, then the peak compressed to 1 − 0.24²/(peak − 0.52) and
+// the colour desaturated towards it. NaN and negative input give 0.
 glm::dvec3 referenceToneMap(const glm::dvec3& hdr, double exposure);
 // IEC 61966-2-1 encoding, input clamped to [0, 1].
 double referenceLinearToSrgb(double linear);

@@ -267,6 +267,54 @@ core::Result<ao::AoChoice> readAo(const JsonObject& o) {
   return choice;
 }
 
+// A finite number or three, each >= 0: radiance.
+core::Result<std::optional<glm::vec3>> radiance(const JsonObject& o, std::string_view key) {
+  std::optional<glm::vec3> rgb;
+  if (auto single = o.number(key); single && *single) {
+    rgb = glm::vec3(static_cast<float>(**single));
+  } else if (!single) {
+    auto triple = o.vec3(key);
+    if (!triple)
+      return o.fail(key, "expected a radiance: a number or [r, g, b], each finite and >= 0");
+    rgb = *triple;
+  }
+  if (rgb && (!glm::all(glm::greaterThanEqual(*rgb, glm::vec3(0.0f))) ||
+              !std::isfinite(rgb->x + rgb->y + rgb->z)))
+    return o.fail(key, "expected a radiance: each of r, g, b finite and >= 0, found [", rgb->x,
+                  ", ", rgb->y, ", ", rgb->z, "]");
+  return rgb;
+}
+
+// "look": {"exposure": E | "auto", "auto_exposure_key": K, "ambient": A,
+// "sky_color": [r, g, b]}.
+core::Result<SceneLook> readLook(const JsonObject& o) {
+  if (auto k = o.checkKeys({"exposure", "auto_exposure_key", "ambient", "sky_color"}); !k)
+    return std::unexpected(k.error());
+  SceneLook look;
+  if (auto fixed = o.number("exposure"); !fixed) {
+    auto text = o.string("exposure");
+    if (!text || !*text || **text != "auto")
+      return o.fail("exposure", "expected a positive finite number or \"auto\"");
+  } else if (*fixed) {
+    if (!(**fixed > 0.0) || !std::isfinite(**fixed) || **fixed > 1e6)
+      return o.fail("exposure", "expected a number in (0, 1e6] or \"auto\", found ", **fixed);
+    look.exposure = static_cast<float>(**fixed);
+  }
+  std::optional<double> key;
+  FOVEA_TRY_ASSIGN(key, o.number("auto_exposure_key"));
+  if (key) {
+    if (!(*key > 0.0) || *key > 1.0)
+      return o.fail("auto_exposure_key",
+                    "expected a number in (0, 1] (0.18 maps the log-average to middle grey), "
+                    "found ",
+                    *key);
+    look.autoExposureKey = static_cast<float>(*key);
+  }
+  FOVEA_TRY_ASSIGN(look.ambient, radiance(o, "ambient"));
+  FOVEA_TRY_ASSIGN(look.skyColor, radiance(o, "sky_color"));
+  return look;
+}
+
 }  // namespace
 
 core::Result<std::filesystem::path> expandScenePath(std::string_view text,
@@ -317,8 +365,9 @@ core::Result<SceneDescription> parseSceneDescription(std::string_view json,
   auto topLevel = JsonObject::from(document, name, "");
   if (!topLevel) return std::unexpected(topLevel.error());
   const JsonObject& o = *topLevel;
-  if (auto k = o.checkKeys({"name", "description", "gltf", "lights", "cameras", "active_camera",
-                            "camera_paths", "display", "default_gaze_px", "features", "ao"});
+  if (auto k =
+          o.checkKeys({"name", "description", "gltf", "lights", "cameras", "active_camera",
+                       "camera_paths", "display", "default_gaze_px", "features", "ao", "look"});
       !k)
     return std::unexpected(k.error());
 
@@ -382,6 +431,9 @@ core::Result<SceneDescription> parseSceneDescription(std::string_view json,
   std::optional<JsonObject> ao;
   FOVEA_TRY_ASSIGN(ao, o.object("ao"));
   if (ao) FOVEA_TRY_ASSIGN(scene.ao, readAo(*ao));
+  std::optional<JsonObject> look;
+  FOVEA_TRY_ASSIGN(look, o.object("look"));
+  if (look) FOVEA_TRY_ASSIGN(scene.look, readLook(*look));
   return scene;
 }
 

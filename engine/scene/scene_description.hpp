@@ -72,6 +72,16 @@ struct SceneFeatures {
   bool specular = false;  // specular term in the lighting pass
 };
 
+// "look": how the frame is exposed and what lights what the lights miss.
+// Each key is optional; what is absent stays the program's default
+// (passes::CompositeSettings, passes::LightingSettings).
+struct SceneLook {
+  std::optional<float> exposure;         // "exposure": a number > 0; "auto" (or absent): automatic
+  std::optional<float> autoExposureKey;  // "auto_exposure_key": in (0, 1]
+  std::optional<glm::vec3> ambient;      // "ambient": radiance, a number or [r, g, b], >= 0
+  std::optional<glm::vec3> skyColor;     // "sky_color": [r, g, b] radiance, >= 0
+};
+
 struct SceneDescription {
   std::string name;
   std::string description;
@@ -86,6 +96,7 @@ struct SceneDescription {
   // "ao": {"estimator", "radius_m", "intensity"}; what is absent stays the
   // program's (passes::applyAoChoice).
   ao::AoChoice ao;
+  SceneLook look;
 };
 
 // `file` names the JSON in messages; its folder (made absolute) is ${scene_dir}

@@ -24,6 +24,7 @@ core::Result<void> loadDescription(const fs::path& file, const fs::path& buildDi
   out.textured = description->features.textured;
   out.specular = description->features.specular;
   out.ao = description->ao;
+  out.look = description->look;
   for (std::size_t i = 0; i < description->cameraPaths.size(); ++i) {
     const CameraPathDescription& path = description->cameraPaths[i];
     const auto& keys = path.keyframes;

@@ -36,6 +36,8 @@ struct LoadedScene {
   bool specular = true;
   // A scene file's "ao" (estimator, radius, intensity); a bare glTF chooses none.
   ao::AoChoice ao;
+  // A scene file's "look" (exposure, ambient, sky); a bare glTF's is empty.
+  SceneLook look;
   bool bareGltf = false;
 };
 

@@ -84,6 +84,12 @@ core::Result<Bench::ViewFrame> Bench::viewFrame(const LoadedScene& loaded, glm::
   // the references take the same radius.
   passes::applyAoChoice(frame.base.ao, loaded.ao);
   frame.base.lighting.specular = loaded.specular;
+  // The scene's look (exposure, ambient, sky) over the defaults.
+  if (loaded.look.exposure) frame.base.composite.exposure = loaded.look.exposure;
+  if (loaded.look.autoExposureKey)
+    frame.base.composite.autoExposure.key = *loaded.look.autoExposureKey;
+  if (loaded.look.ambient) frame.base.lighting.ambient = *loaded.look.ambient;
+  if (loaded.look.skyColor) frame.base.lighting.skyColor = *loaded.look.skyColor;
   auto display = foveation::DisplayGeometry::make(
       loaded.display.widthCm, loaded.display.heightCm, loaded.display.distanceCm,
       loaded.display.resolutionPx, size, "the scene's display");

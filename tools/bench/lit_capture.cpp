@@ -1,6 +1,7 @@
 #include "tools/bench/lit_capture.hpp"
 
 #include "engine/gpu/readback.hpp"
+#include "engine/reference/auto_exposure.hpp"
 #include "engine/render/frame_lists.hpp"
 
 namespace fovea::tools {
@@ -50,7 +51,22 @@ core::Result<reference::LitParts> captureLitParts(LoadedScene& loaded, const Vie
   parts.size = setup.size;
   parts.aoOnAllTerms = settings.lighting.aoOnAllTerms;
   parts.aoIntensity = settings.ao.intensity;
-  parts.exposure = settings.composite.exposure;
+  // One exposure for every method's frame of this view: the fixed one, else
+  // the automatic exposure of the frame lit without AO (the CPU twin of the
+  // auto-exposure pass), so that no method's AO error moves the exposure.
+  if (settings.composite.exposure) {
+    parts.exposure = *settings.composite.exposure;
+  } else {
+    const passes::AutoExposureSettings& a = settings.composite.autoExposure;
+    auto exposure = reference::autoExposure(*all, setup.size,
+                                            {.grid = passes::autoExposureGrid,
+                                             .delta = passes::autoExposureDelta,
+                                             .key = a.key,
+                                             .minExposure = a.minExposure,
+                                             .maxExposure = a.maxExposure});
+    if (!exposure) return std::unexpected(exposure.error());
+    parts.exposure = *exposure;
+  }
   parts.ambient.resize(all->size());
   // Never below 0: ambient · albedo ≥ 0, and the pass's clamp at 65000 and
   // the rounding to half floats are both monotone.

@@ -128,7 +128,6 @@ core::Result<void> render(const Options& o) {
   if (o.scale) foveation.scale = *o.scale;
   if (auto valid = foveation.validate("--nmin/--nmax/--scale"); !valid) return valid;
   const bool showGaze = o.showGaze;
-  if (o.exposure) settings.composite.exposure = static_cast<float>(*o.exposure);
   settings.lighting.aoOnAllTerms = o.aoAllTerms;
   const int warmup = o.warmup;
   const int frames = o.warmup + o.frames;
@@ -140,6 +139,13 @@ core::Result<void> render(const Options& o) {
   // The AO's estimator, radius and intensity: the options, else the scene's.
   passes::applyAoChoice(settings.ao, loaded.ao);
   passes::applyAoChoice(settings.ao, o.aoChoice);
+  // The scene's look (exposure, ambient, sky) over the defaults.
+  if (loaded.look.exposure) settings.composite.exposure = loaded.look.exposure;
+  if (loaded.look.autoExposureKey)
+    settings.composite.autoExposure.key = *loaded.look.autoExposureKey;
+  if (loaded.look.ambient) settings.lighting.ambient = *loaded.look.ambient;
+  if (loaded.look.skyColor) settings.lighting.skyColor = *loaded.look.skyColor;
+  if (o.exposure) settings.composite.exposure = static_cast<float>(*o.exposure);
   // Display geometry and gaze: the options, else the scene's defaults.
   const auto& sceneDisplay = loaded.display;
   auto displayGeometry = foveation::DisplayGeometry::make(
@@ -307,8 +313,11 @@ cli::Run declareRender(CLI::App& app) {
   app.add_flag("--show-gaze", o->showGaze, "mark the gaze on the image");
   cli::addWholeNumber(app, "--samples", o->samples, 1, 64, "full-frame SSAO with N samples");
   app.add_flag("--ao-all-terms", o->aoAllTerms, "AO darkens direct light too, not only ambient");
-  cli::addPositiveNumber(app, "--exposure", o->exposure, 1e6, "the tone mapper's exposure", "E")
-      ->default_str(cli::defaultText(defaults.composite.exposure));
+  cli::addPositiveNumber(app, "--exposure", o->exposure, 1e6,
+                         "a fixed exposure (default: the scene's, else automatic, the "
+                         "log-average luminance)",
+                         "E")
+      ->default_str("auto");
   cli::addWholeNumber(app, "--warmup", o->warmup, 0, 1000,
                       "frames rendered first and not timed (shaders compile on the first)");
   cli::addWholeNumber(app, "--frames", o->frames, 1, 1000,

@@ -33,3 +33,11 @@ add_test(NAME cli_render_times_name_their_frames
                  ${PROJECT_SOURCE_DIR}/assets/scenes/cathedral.json ${CMAKE_BINARY_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/render_timing)
 set_tests_properties(cli_render_times_name_their_frames PROPERTIES LABELS gpu TIMEOUT 120)
+
+# The README's look pictures (docs/images/look_*.png) are what
+# tools/look_pictures.sh renders from this build.
+add_test(NAME readme_look_pictures_are_current
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_look_pictures.sh ${fovea} ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/look_pictures)
+set_tests_properties(readme_look_pictures_are_current PROPERTIES LABELS gpu TIMEOUT 300
+                     PASS_REGULAR_EXPRESSION "the look pictures are current")

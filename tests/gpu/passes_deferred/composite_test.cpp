@@ -10,6 +10,7 @@
 
 #include "engine/graph/executor.hpp"
 #include "engine/passes/deferred_frame.hpp"
+#include "engine/reference/auto_exposure.hpp"
 #include "engine/reference/composite.hpp"
 #include "engine/reference/lighting.hpp"
 #include "engine/scene/camera.hpp"
@@ -46,13 +47,13 @@ class Composite : public ::testing::Test {
     DeferredFrameOutputs out;
   };
 
-  Frame build(CompositeView view, AoMode ao) {
+  Frame build(CompositeView view, AoMode ao, std::optional<float> exposure = 0.7f) {
     Frame frame{std::make_unique<graph::RenderGraph>(glm::ivec2(width, height)), {}};
     DeferredFrameSettings settings;
     settings.ao.mode = ao;
     settings.ao.radiusM = 0.5f;
     settings.composite.view = view;
-    settings.composite.exposure = 0.7f;
+    settings.composite.exposure = exposure;
     auto out = addDeferredFrame(*frame.graph, shaders, scene.gbufferInputs(), lights, settings);
     EXPECT_TRUE(out) << out.error().message;
     if (out) frame.out = *out;
@@ -195,6 +196,99 @@ TEST_F(Composite, FinalImageHasNoNanAndSkyIsBlack) {
   // Top-left corner looks over the tilted floor into the sky.
   const std::uint8_t* corner = &display[(std::size_t(height - 1) * width) * 4];
   EXPECT_EQ(corner[0] + corner[1] + corner[2], 0);
+}
+
+// Automatic exposure: the pass's texel against the CPU twin on the read-back
+// lit image, then the display against the reference encoding at that
+// exposure. The relative tolerance 2e-5: the GPU sums 4096 float logs (each
+// ~1e-7 relative, 12 halvings in the tree) where the CPU sums doubles;
+// measured 1.6e-7 here, and a wrong grid or row order moves it by > 1e-2.
+TEST_F(Composite, AutomaticExposureMatchesTheCpuTwin) {
+  Frame frame = build(CompositeView::final, AoMode::full, std::nullopt);
+  auto& g = *frame.graph;
+  ASSERT_TRUE(frame.out.exposure.valid());
+  g.markOutput(frame.out.display);
+  g.markOutput(frame.out.lit);
+  g.markOutput(frame.out.exposure);
+  ASSERT_TRUE(g.compile(executor.limits()));
+  ASSERT_TRUE(g.execute(executor));
+  const float gpuExposure = g.outputTexture(frame.out.exposure).readFloats()[0];
+  const auto lit = g.outputTexture(frame.out.lit).readFloats(gpu::RowOrder::topFirst);
+  std::vector<glm::vec3> rgb(lit.size() / 4);
+  for (std::size_t i = 0; i < rgb.size(); ++i)
+    rgb[i] = {lit[4 * i], lit[4 * i + 1], lit[4 * i + 2]};
+  auto want = reference::autoExposure(rgb, {width, height});
+  ASSERT_TRUE(want) << want.error().message;
+  std::printf("automatic exposure: GPU %.7g, CPU %.7g, relative difference %.2g\n", gpuExposure,
+              *want, std::abs(gpuExposure / *want - 1.0));
+  EXPECT_NEAR(gpuExposure / *want, 1.0, 2e-5);
+  EXPECT_GT(*want, 0.1);  // the scene is not black: the clamp did not decide it
+  EXPECT_LT(*want, 10.0);
+
+  const auto display = bytesOf(g.outputTexture(frame.out.display));
+  const auto bottomFirst = g.outputTexture(frame.out.lit).readFloats();
+  int worst = 0;
+  for (int i = 0; i < width * height; ++i) {
+    const float* f = &bottomFirst[std::size_t(i) * 4];
+    const glm::dvec3 encoded = reference::compositeFinal({f[0], f[1], f[2]}, gpuExposure);
+    for (int c = 0; c < 3; ++c)
+      worst =
+          std::max(worst, std::abs(int(display[4 * i + c]) - int(reference::toUnorm8(encoded[c]))));
+  }
+  EXPECT_LE(worst, 1);
+}
+
+// Stiff cases of the automatic exposure: a frame of black sky (the
+// log-average is δ, the exposure key/δ = 1800) and a frame of blinding light
+// (the lighting pass's 65000 clamp) both end at the clamp, not at infinity
+// or 0, and the display stays finite: black stays black, white stays white.
+TEST_F(Composite, AutomaticExposureClampsBlackAndBlindingFrames) {
+  struct Case {
+    const char* name;
+    float sun;
+    float wantExposure;
+  };
+  for (const Case c : {Case{"black", 0.0f, 64.0f}, Case{"blinding", 1e9f, 1.0f / 64.0f}}) {
+    lights.directional = {{glm::normalize(glm::vec3(0.2f, -1, -0.5f)), glm::vec3(c.sun)}};
+    lights.points.clear();
+    Frame frame{std::make_unique<graph::RenderGraph>(glm::ivec2(width, height)), {}};
+    DeferredFrameSettings settings;
+    settings.lighting.ambient = glm::vec3(c.sun);
+    settings.lighting.skyColor = glm::vec3(std::min(c.sun, 6e4f));  // the sky blinds too
+    auto out = addDeferredFrame(*frame.graph, shaders, scene.gbufferInputs(), lights, settings);
+    ASSERT_TRUE(out) << out.error().message;
+    frame.graph->markOutput(out->exposure);
+    frame.graph->markOutput(out->display);
+    ASSERT_TRUE(frame.graph->compile(executor.limits()));
+    ASSERT_TRUE(frame.graph->execute(executor));
+    EXPECT_EQ(frame.graph->outputTexture(out->exposure).readFloats()[0], c.wantExposure) << c.name;
+    const auto display = bytesOf(frame.graph->outputTexture(out->display));
+    // The sphere's centre pixel: lit by the sun (or not at all).
+    const std::size_t centre = (std::size_t(height / 2) * width + width / 2) * 4;
+    EXPECT_EQ(int(display[centre]), c.sun > 0 ? 255 : 0) << c.name;
+  }
+}
+
+// The tone map's shape, from its definition: black to black, the identity
+// less the 0.04 offset in the linear part, monotone, white at infinity, and
+// NaN / negative inputs to black.
+TEST(ToneMapNeutral, FollowsItsDefinition) {
+  using reference::referenceToneMap;
+  EXPECT_EQ(referenceToneMap(glm::dvec3(0.0), 1.0), glm::dvec3(0.0));
+  EXPECT_NEAR(referenceToneMap(glm::dvec3(0.5), 1.0).x, 0.46, 1e-12);
+  EXPECT_NEAR(referenceToneMap(glm::dvec3(0.04), 1.0).x, 0.04 - (0.04 - 6.25 * 0.04 * 0.04), 1e-12);
+  double previous = -1.0;
+  for (double x = 0.0; x < 100.0; x += 0.01) {
+    const double y = referenceToneMap(glm::dvec3(x), 1.0).x;
+    EXPECT_GE(y, previous) << x;
+    EXPECT_LT(y, 1.0) << x;
+    previous = y;
+  }
+  EXPECT_NEAR(referenceToneMap(glm::dvec3(1e30), 1.0).x, 1.0, 1e-12);
+  EXPECT_EQ(referenceToneMap(glm::dvec3(std::nan(""), -1.0, 0.0), 1.0), glm::dvec3(0.0));
+  // Hue kept below the shoulder: the ratios of (r, g, b) − offset are the input's.
+  const glm::dvec3 orange = referenceToneMap({0.6, 0.3, 0.1}, 1.0);
+  EXPECT_NEAR((orange.x) / (orange.y), (0.6 - 0.04) / (0.3 - 0.04), 1e-12);
 }
 
 }  // namespace

@@ -162,6 +162,42 @@ TEST(SceneDescription, AoChoosesEstimatorRadiusAndIntensity) {
   EXPECT_FALSE(none->ao.estimator || none->ao.radiusM || none->ao.intensity);
 }
 
+TEST(SceneDescription, LookSetsExposureAmbientAndSky) {
+  auto fixed = parse(R"({"look": {"exposure": 1.5, "ambient": 0.4, "sky_color": [1, 2, 3]}})");
+  ASSERT_TRUE(fixed.has_value()) << fixed.error().message;
+  EXPECT_EQ(fixed->look.exposure, 1.5f);
+  EXPECT_EQ(fixed->look.ambient, glm::vec3(0.4f));  // one number: grey
+  EXPECT_EQ(fixed->look.skyColor, glm::vec3(1, 2, 3));
+  EXPECT_FALSE(fixed->look.autoExposureKey.has_value());
+  auto automatic = parse(R"({"look": {"exposure": "auto", "auto_exposure_key": 0.25}})");
+  ASSERT_TRUE(automatic.has_value()) << automatic.error().message;
+  EXPECT_FALSE(automatic->look.exposure.has_value());  // automatic
+  EXPECT_EQ(automatic->look.autoExposureKey, 0.25f);
+  auto none = parse("{}");
+  ASSERT_TRUE(none.has_value()) << none.error().message;
+  EXPECT_FALSE(none->look.exposure || none->look.autoExposureKey || none->look.ambient ||
+               none->look.skyColor);
+}
+
+TEST(SceneDescription, BadLookValuesNameTheKeyAndWhatIsAllowed) {
+  EXPECT_EQ(errorOf(R"({"look": {"exposure": "bright"}})"),
+            "/scenes/test.json: look.exposure: expected a positive finite number or \"auto\"");
+  EXPECT_THAT(errorOf(R"({"look": {"exposure": 0}})"),
+              AllOf(HasSubstr("look.exposure"), HasSubstr("found 0")));
+  EXPECT_THAT(errorOf(R"({"look": {"exposure": 1e7}})"), HasSubstr("(0, 1e6]"));
+  EXPECT_THAT(errorOf(R"({"look": {"auto_exposure_key": 1.5}})"),
+              AllOf(HasSubstr("look.auto_exposure_key"), HasSubstr("(0, 1]")));
+  EXPECT_EQ(errorOf(R"({"look": {"ambient": [-1, 0, 0]}})"),
+            "/scenes/test.json: look.ambient: expected a radiance: each of r, g, b finite and >= "
+            "0, found [-1, 0, 0]");
+  EXPECT_THAT(errorOf(R"({"look": {"sky_color": "blue"}})"),
+              AllOf(HasSubstr("look.sky_color"), HasSubstr("a number or [r, g, b]")));
+  EXPECT_THAT(errorOf(R"({"look": {"sky_colour": [1, 1, 1]}})"),
+              AllOf(HasSubstr("unknown key"), HasSubstr("sky_colour")));
+  // 1e38 per channel is a float, their sum is not: caught as not finite.
+  EXPECT_THAT(errorOf(R"({"look": {"ambient": [3e38, 3e38, 3e38]}})"), HasSubstr("look.ambient"));
+}
+
 TEST(SceneDescription, BadAoValuesNameTheFileTheKeyAndWhatIsAllowed) {
   EXPECT_EQ(errorOf(R"({"ao": {"estimator": "hbao"}})"),
             "/scenes/test.json: ao.estimator: expected hemisphere or gtao, found \"hbao\"");

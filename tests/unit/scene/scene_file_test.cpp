@@ -126,6 +126,11 @@ TEST(SceneFile, LoadsEveryDocumentedKeyAndPlaceholder) {
   EXPECT_EQ(scene.ao.estimator, ao::AoEstimator::gtao);
   EXPECT_EQ(scene.ao.radiusM, 0.75f);
   EXPECT_EQ(scene.ao.intensity, 2.0f);
+  // look: automatic exposure with its key, ambient and sky.
+  EXPECT_FALSE(scene.look.exposure.has_value());
+  EXPECT_EQ(scene.look.autoExposureKey, 0.2f);
+  EXPECT_EQ(scene.look.ambient, glm::vec3(0.3f, 0.3f, 0.35f));
+  EXPECT_EQ(scene.look.skyColor, glm::vec3(0.5f, 0.7f, 1.0f));
 }
 
 // `fovea render --scene every_key.json` run in the scene's folder: the file
