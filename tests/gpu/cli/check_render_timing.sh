@@ -24,8 +24,8 @@ for pair in "2 3" "1 1" "0 2"; do
   if [ "$rc" -ne 0 ]; then echo "$output"; echo "FAIL: --warmup $warmup --frames $frames: exit $rc"; failed=1; continue; fi
   timed=$(grep -E ' ms( |$)' <<<"$output")
   count=$(grep -cE '^(pass .*|total .*) ms' <<<"$timed")
-  # gbuffer, ao input, ssao, ao blur, light culling, lighting, composite and the total.
-  if [ "$count" -ne 8 ]; then echo "$output"; echo "FAIL: $count timed lines, expected 8"; failed=1; fi
+  # gbuffer, ao input, gtao, ao blur, light culling, lighting, auto exposure, composite and the total.
+  if [ "$count" -ne 9 ]; then echo "$output"; echo "FAIL: $count timed lines, expected 9"; failed=1; fi
   while IFS= read -r line; do
     case "$line" in
       *" ms  $want") ;;

@@ -33,8 +33,9 @@ TEST(DisplayedLuminance, AoDarkensTheAmbientTermOnlyAsTheLightingPassDoes) {
   auto luminance = displayedFrameLuminance(lit, ao, {});
   ASSERT_TRUE(luminance) << luminance.error().message;
   for (int i = 0; i < 2; ++i) {
-    const double hdr = 0.5 * ao[i] + 0.25;       // ambient · AO + direct
-    const double mapped = 1.0 - std::exp(-hdr);  // the composite's tone map
+    const double hdr = 0.5 * ao[i] + 0.25;  // ambient · AO + direct: 0.75 and 0.5
+    // The composite's tone map on grey below its shoulder (0.76): x − 0.04.
+    const double mapped = hdr - 0.04;
     const double encoded = 1.055 * std::pow(mapped, 1.0 / 2.4) - 0.055;
     const int code = static_cast<int>(std::lround(encoded * 255.0));
     EXPECT_NEAR((*luminance)[i], 0.2 + 199.8 * decode(code), 1e-4) << i;
@@ -42,7 +43,7 @@ TEST(DisplayedLuminance, AoDarkensTheAmbientTermOnlyAsTheLightingPassDoes) {
   lit.aoOnAllTerms = true;
   luminance = displayedFrameLuminance(lit, ao, {});
   ASSERT_TRUE(luminance);
-  const double mapped = 1.0 - std::exp(-0.75 * 0.5);
+  const double mapped = 0.75 * 0.5 - 0.04;  // (ambient + direct) · AO, then x − 0.04
   const int code =
       static_cast<int>(std::lround((1.055 * std::pow(mapped, 1.0 / 2.4) - 0.055) * 255.0));
   EXPECT_NEAR((*luminance)[1], 0.2 + 199.8 * decode(code), 1e-4);
