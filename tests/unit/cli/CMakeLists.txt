@@ -87,3 +87,8 @@ cli_refuses(walk_bad_ao_radius "fovea-walk: --ao-radius: expected a positive fin
   ${walk} --ao-radius 0)
 cli_refuses(walk_bad_ao_intensity "fovea-walk: --ao-intensity: expected a finite exponent"
   ${walk} --ao-intensity inf)
+
+# The progress of long runs (tools/bench/progress): redrawn in place on a
+# terminal (a real pty), one line per phase in a file or a pipe.
+fovea_add_gtest(progress_tests LABEL unit
+  SOURCES progress_test.cpp ${PROJECT_SOURCE_DIR}/tools/bench/progress.cpp LIBS util)
