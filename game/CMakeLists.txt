@@ -15,6 +15,7 @@ add_library(fovea_game STATIC
   input_script.cpp
   player_start.cpp
   pooled_percentile.cpp
+  screen_cover.cpp
   screenshot.cpp
   tour_report.cpp
   tour_stage.cpp

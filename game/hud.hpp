@@ -5,9 +5,16 @@
 // and state, debug views, the A/B flip, the screenshot button and the help
 // overlay. It draws straight into the window after the frame's graph has
 // run, so it is in none of the timed passes and in no screenshot.
+//
+// Compact by default, so the picture stays visible: a small font, the
+// frame-time line and graph, one status line and the candles, with every
+// section collapsed under its header (one click opens it; F1 opens them all,
+// or closes them all when all are open; Tab hides the HUD).
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "engine/core/result.hpp"
 #include "engine/foveation/display_geometry.hpp"
@@ -16,6 +23,7 @@
 #include "engine/gpu/timer.hpp"
 #include "engine/passes/deferred_frame.hpp"
 #include "game/frame_renderer.hpp"
+#include "game/screen_cover.hpp"
 
 struct GLFWwindow;
 
@@ -50,13 +58,23 @@ class Hud {
   void draw(HudModel& model);
   void toggleVisible() { visible_ = !visible_; }
   void toggleHelp() { help_ = !help_; }
+  // F1: every section open, or, when they all are, every section closed.
+  void toggleSections() { openAll_ = !allOpen_; }
+  // The windows the latest draw() put on screen, as ImGui placed them.
+  const std::vector<ScreenRect>& drawnWindows() const { return drawn_; }
   // True while a HUD widget has the keyboard (the game then ignores keys).
   bool wantsKeyboard() const;
 
  private:
   Hud() = default;
+  // A section header, collapsed unless opened (by a click or F1).
+  bool section(const char* name);
   bool visible_ = true;
   bool help_ = false;
+  bool allOpen_ = false;         // every section was open in the latest draw
+  std::optional<bool> openAll_;  // F1's request, applied in the next draw
+  bool everyOpen_ = true;        // no section drawn so far in this draw was closed
+  std::vector<ScreenRect> drawn_;
   std::array<float, 180> frameMs_{};
   std::size_t next_ = 0;
 };

@@ -52,6 +52,7 @@ WalkActions WalkInputReader::read(double dtSec) {
   actions.quit = pressed(gpu::Key::Escape);
   actions.toggleHelp = pressed(gpu::Key::H);
   actions.toggleHud = pressed(gpu::Key::Tab);
+  actions.hudSections = pressed(gpu::Key::F1);
   actions.nextAoMode = pressed(gpu::Key::M);
   actions.nextAoEstimator = pressed(gpu::Key::E);
   actions.flipAoMode = pressed(gpu::Key::B);

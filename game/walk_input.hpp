@@ -21,6 +21,7 @@ struct WalkActions {
   bool quit = false;              // Esc
   bool toggleHelp = false;        // H
   bool toggleHud = false;         // Tab
+  bool hudSections = false;       // F1: open or close every HUD section
   bool nextAoMode = false;        // M
   bool nextAoEstimator = false;   // E
   bool flipAoMode = false;        // B

@@ -34,6 +34,7 @@ void applyToggles(const WalkActions& actions, WalkToggles& toggles, Hud& hud, gp
     std::printf("%s", kWalkHelp);
   }
   if (actions.toggleHud) hud.toggleVisible();
+  if (actions.hudSections) hud.toggleSections();
   auto& ao = toggles.settings.ao;
   if (actions.nextAoMode) ao.mode = nextAoMode(ao.mode);
   if (actions.nextAoEstimator) ao.estimator = ao::nextAoEstimator(ao.estimator);

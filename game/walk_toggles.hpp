@@ -1,7 +1,7 @@
 #pragma once
 // What the toggle keys switch, kept from frame to frame: the AO mode, its
 // estimator and its sample budget, the debug view, the gaze cursor, vsync; and the HUD's and
-// the window's own switches (help, HUD, fullscreen).
+// the window's own switches (help, HUD and its sections, fullscreen).
 #include "engine/gpu/window.hpp"
 #include "engine/passes/deferred_frame.hpp"
 #include "game/frame_renderer.hpp"

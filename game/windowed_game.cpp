@@ -20,6 +20,7 @@
 #include "game/hud.hpp"
 #include "game/input_script.hpp"
 #include "game/player_start.hpp"
+#include "game/screen_cover.hpp"
 #include "game/screenshot.hpp"
 #include "game/walk_input.hpp"
 #include "game/walk_toggles.hpp"
@@ -268,7 +269,8 @@ core::Result<bool> WindowedGame::frame() {
   drawHud(*rendered, frameDisplay, screen);
   for (const fs::path& path : requests.windowshots) {
     if (auto saved = saveFramebuffer(screen, path); !saved) return std::unexpected(saved.error());
-    std::printf("windowshot: %s (with the HUD)\n", fs::absolute(path).c_str());
+    std::printf("windowshot: %s (with the HUD: %s)\n", fs::absolute(path).c_str(),
+                describeCover(hud_.drawnWindows(), size).c_str());
   }
   window_.swapBuffers();
   ++rendered_;

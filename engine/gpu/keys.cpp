@@ -35,6 +35,7 @@ const std::map<std::string_view, Key>& nameTable() {
                                                         {"H", Key::H},
                                                         {"P", Key::P},
                                                         {"TAB", Key::Tab},
+                                                        {"F1", Key::F1},
                                                         {"F9", Key::F9},
                                                         {"F11", Key::F11},
                                                         {"ESCAPE", Key::Escape},

@@ -42,6 +42,7 @@ enum class Key {
   P,
   Tab,
   Escape,
+  F1,
   F9,
   F11,
   LeftBracket,

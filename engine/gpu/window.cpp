@@ -55,6 +55,7 @@ int glfwKeyCode(Key key) {
     case Key::P: return GLFW_KEY_P;
     case Key::Tab: return GLFW_KEY_TAB;
     case Key::Escape: return GLFW_KEY_ESCAPE;
+    case Key::F1: return GLFW_KEY_F1;
     case Key::F9: return GLFW_KEY_F9;
     case Key::F11: return GLFW_KEY_F11;
     case Key::LeftBracket: return GLFW_KEY_LEFT_BRACKET;

@@ -13,9 +13,18 @@ add_dependencies(game_window_tests fovea-walk)
 find_program(XVFB_RUN xvfb-run REQUIRED)
 add_test(NAME fovea_walk_under_xvfb
          COMMAND ${XVFB_RUN} --auto-servernum --server-args=-screen\ 0\ 640x480x24
-                 $<TARGET_FILE:game_window_tests>)
+                 $<TARGET_FILE:game_window_tests> --gtest_filter=FoveaWalk.*)
 set_tests_properties(fovea_walk_under_xvfb PROPERTIES LABELS "gpu;window" TIMEOUT 180
                      RESOURCE_LOCK xvfb)  # one virtual X server at a time (tests/gpu/window)
+
+# The HUD's area in a 960x540 window (docs/game.md "HUD"): compact by default
+# and at most a quarter of the window, measured from ImGui's window rectangles
+# and from the pixels it changed; F1 opens every section and closes them again.
+add_test(NAME fovea_walk_hud_area_under_xvfb
+         COMMAND ${XVFB_RUN} --auto-servernum --server-args=-screen\ 0\ 1280x720x24
+                 $<TARGET_FILE:game_window_tests> --gtest_filter=FoveaWalkHud.*)
+set_tests_properties(fovea_walk_hud_area_under_xvfb PROPERTIES LABELS "gpu;window" TIMEOUT 180
+                     RESOURCE_LOCK xvfb)
 
 # The headless tour through EGL: 4 frames of the "tour" path at 96x54, the
 # CSV and the summary with its gaze / full ratios.

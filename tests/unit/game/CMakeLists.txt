@@ -5,6 +5,7 @@ fovea_add_gtest(game_tests LABEL unit SOURCES
   flicker_report_test.cpp
   input_script_test.cpp
   pooled_percentile_test.cpp
+  screen_cover_test.cpp
   tour_report_test.cpp
   walk_options_test.cpp
   walker_test.cpp
