@@ -16,6 +16,14 @@ constexpr float kFontPx = 11.0f;
 constexpr float kItemWidthPx = 150.0f;     // sliders, combos and the frame graph
 constexpr float kHalfItemWidthPx = 90.0f;  // two sliders a row
 
+// Records the current window's rectangle (between Begin and End).
+void recordWindow(std::vector<ScreenRect>& drawn, const char* name) {
+  const ImVec2 pos = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+  drawn.push_back({.name = name,
+                   .minPx = glm::dvec2(pos.x, pos.y),
+                   .maxPx = glm::dvec2(pos.x + size.x, pos.y + size.y)});
+}
+
 }  // namespace
 
 const char* const kWalkHelp =
@@ -60,18 +68,6 @@ Hud::~Hud() {
 }
 
 bool Hud::wantsKeyboard() const { return ImGui::GetIO().WantCaptureKeyboard; }
-
-namespace {
-
-// Records the current window's rectangle (between Begin and End).
-void recordWindow(std::vector<ScreenRect>& drawn, const char* name) {
-  const ImVec2 pos = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
-  drawn.push_back({.name = name,
-                   .minPx = glm::dvec2(pos.x, pos.y),
-                   .maxPx = glm::dvec2(pos.x + size.x, pos.y + size.y)});
-}
-
-}  // namespace
 
 bool Hud::section(const char* name) {
   if (openAll_) ImGui::SetNextItemOpen(*openAll_);
