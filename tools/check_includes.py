@@ -35,6 +35,7 @@ ROOMS = {
     "GLFW/": ["engine/gpu/window"],
     "imgui_impl_glfw": ["game/hud.cpp"],  # Dear ImGui's GLFW backend
     "tiny_gltf": ["engine/scene/gltf"],
+    "stb/": ["engine/scene/gltf_image_loader"],  # image headers read before tinygltf decodes
     "OpenImageIO/": ["engine/image/"],
     "EGL/": ["engine/gpu/headless"],
     "embree": ["engine/reference/"],

@@ -106,11 +106,24 @@ def curves(rows):
     return out
 
 
+def commit(tmp, path):
+    """Moves a finished temporary over `path` durably, as core::commitAtomicFile
+    does: the data is synced before the rename, the folder after it."""
+    with open(tmp, "rb+") as f:
+        os.fsync(f.fileno())
+    os.replace(tmp, path)
+    folder = os.open(os.path.dirname(os.path.abspath(path)), os.O_RDONLY)
+    try:
+        os.fsync(folder)
+    finally:
+        os.close(folder)
+
+
 def save(fig, path):
     """Written whole or not at all: a temporary beside the target, renamed."""
     tmp = path + ".tmp"
     fig.savefig(tmp, dpi=90, format="png")
-    os.replace(tmp, path)
+    commit(tmp, path)
     plt.close(fig)
 
 
@@ -674,7 +687,7 @@ def main():
     path = os.path.join(root, "summary.md")
     with open(path + ".tmp", "w", encoding="utf-8") as f:
         f.write(summary(groups, results, raw_white_spot(root)))
-    os.replace(path + ".tmp", path)
+    commit(path + ".tmp", path)
     if not all(has_jnd(rows) for rows in groups.values()):
         print(f"plot_bench: {JND_NOTE}")
     print(f"plot_bench: wrote {len(written)} plots to {out_dir} and {path}")

@@ -102,7 +102,10 @@ bool OpenGazeDevice::stream(std::stop_token stop, TcpSocket& socket) {
     lastDataSec = now;
     lines.feed(std::string_view(buffer.data(), read->bytes), onLine);
     for (; oversizedSeen < lines.oversizedLines(); ++oversizedSeen)
-      countMalformed(core::concat("a line longer than ", settings_.maxLineBytes, " bytes"));
+      countMalformed(core::concat("a line longer than ", settings_.maxLineBytes,
+                                  " bytes, dropped up to its newline (fovea accepts lines of at "
+                                  "most ",
+                                  settings_.maxLineBytes, " bytes; a record is under 300)"));
   }
   return gotPoint;
 }

@@ -18,6 +18,10 @@ struct OpenGazeSettings {
   std::chrono::milliseconds stallTimeout{1000};  // no bytes for this long: reconnect
   std::chrono::milliseconds backoffMin{50};
   std::chrono::milliseconds backoffMax{2000};
+  // A REC with every field Open Gaze defines is under 300 bytes; a longer
+  // line is counted as malformed as soon as it passes this, and its bytes
+  // are dropped as they arrive, so a line of any length without a newline
+  // never holds more than this in memory.
   std::size_t maxLineBytes = 4096;
   std::size_t queueCapacity = 1024;
   Clock clock = steadyClock();

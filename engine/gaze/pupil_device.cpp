@@ -81,7 +81,11 @@ void PupilDevice::run(std::stop_token stop) {
       if (subPort) {
         zmq::socket_t subscriber(context, zmq::socket_type::sub);
         subscriber.set(zmq::sockopt::linger, 0);
-        subscriber.set(zmq::sockopt::maxmsgsize, int64_t(16) << 20);  // hostile peers
+        // Hostile peers: libzmq reads a frame's declared length first and
+        // drops the connection when it is above this, before allocating (a
+        // frame claiming 4 GB costs nothing); parsePupilMessage then refuses
+        // payloads above kMaxPupilPayloadBytes with a message.
+        subscriber.set(zmq::sockopt::maxmsgsize, int64_t(16) << 20);
         subscriber.set(zmq::sockopt::subscribe, subscription);
         subscriber.connect(endpoint(settings_.host, *subPort));
         setConnected(true);

@@ -23,6 +23,10 @@ struct PupilPoint {
   double confidence = 0.0;
 };
 
+// 1 MiB: a gaze datum is a few hundred bytes and a surface message holds the
+// few gazes since the last world frame. Inside a payload, msgpack lengths
+// (str, bin, array, map) that claim more than is there or more than the
+// unpack limits are refused before anything is allocated.
 constexpr std::size_t kMaxPupilPayloadBytes = 1 << 20;
 
 // The points in one message; an empty list for topics that carry no gaze.

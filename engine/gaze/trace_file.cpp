@@ -163,7 +163,12 @@ core::Result<GazeTrace> parseTrace(std::string_view text, std::string_view sourc
 }
 
 core::Result<GazeTrace> readTraceFile(const std::filesystem::path& path) {
-  auto text = core::readTextFile(path);
+  // 256 MiB: an hour of a 1000 Hz tracker is about 150 MB of trace; the
+  // samples parsed from the largest file take at most 1 GiB (a line is at
+  // least 8 bytes, a sample 32).
+  constexpr std::uintmax_t kMaxTraceFileBytes = std::uintmax_t(256) << 20;
+  auto text = core::readTextFile(path, kMaxTraceFileBytes, "gaze trace",
+                                 "an hour at 1000 Hz is about 150 MB");
   if (!text) return std::unexpected(text.error());
   return parseTrace(*text, path.string());
 }

@@ -155,6 +155,13 @@ core::Result<AccessorLayout> checkAccessorHeader(const Source& source, int index
                       accessor.componentType, " or type ", accessor.type);
   }
   if (accessor.count == 0) return core::fail(source.file, ": ", what, ": count is 0");
+  // Checked before the values are allocated: an accessor without a
+  // bufferView (zeros, then sparse) is not bounded by the file's size.
+  if (accessor.count > kMaxAccessorElements) {
+    return core::fail(source.file, ": ", what, ": declares ", accessor.count,
+                      " elements; fovea accepts at most ", kMaxAccessorElements,
+                      " per accessor (2^24)");
+  }
   return layout;
 }
 
@@ -210,12 +217,16 @@ core::Result<std::vector<T>> readAccessor(const Source& source, int index, int e
   auto layout = checkAccessorHeader(source, index, expectedType, usage, what);
   if (!layout) return std::unexpected(layout.error());
   const tinygltf::Accessor& accessor = source.model.accessors[index];
+  // The byte range is checked before the values are allocated.
+  core::Result<ByteRange> range = ByteRange{};
+  if (accessor.bufferView >= 0) {
+    range = checkedRange(source, what, accessor.bufferView, accessor.byteOffset, accessor.count,
+                         layout->components * layout->componentSize, true);
+    if (!range) return std::unexpected(range.error());
+  }
   // The spec: without a bufferView the values are zeros (then usually sparse).
   std::vector<T> values(accessor.count * layout->components, convert(0.0));
   if (accessor.bufferView >= 0) {
-    auto range = checkedRange(source, what, accessor.bufferView, accessor.byteOffset,
-                              accessor.count, layout->components * layout->componentSize, true);
-    if (!range) return std::unexpected(range.error());
     for (std::size_t i = 0; i < accessor.count; ++i) {
       const unsigned char* element = range->first + i * range->stride;
       for (std::size_t c = 0; c < layout->components; ++c) {

@@ -75,11 +75,13 @@ std::string describe(const char* kind, int index, const std::string& name) {
 core::Result<Source> loadModel(const std::filesystem::path& path) {
   Source source;
   source.file = path.string();
-  auto bytes = core::readTextFile(path);
+  auto bytes = core::readTextFile(path, kMaxGltfFileBytes, "glTF",
+                                  "memory holds the file and tinygltf's copy of its buffers");
   if (!bytes) return std::unexpected(bytes.error());
   if (bytes->empty()) return core::fail(source.file, ": file is empty, expected glTF");
 
   tinygltf::TinyGLTF loader;
+  refuseHugeImages(loader);
   std::string error;
   std::string warning;
   const std::string baseDir = path.parent_path().string();

@@ -25,6 +25,24 @@ struct Source {
 // total length, chunk lengths) before tinygltf sees it.
 core::Result<Source> loadModel(const std::filesystem::path& file);
 
+// The sizes fovea accepts, checked before anything that large is allocated.
+// A .glb or .gltf file: tinygltf takes its size as an unsigned int and copies
+// the binary chunk, so memory is about twice the file; fovea's own assets
+// (cathedral.glb, the baked dragon) are a few MB.
+constexpr std::uintmax_t kMaxGltfFileBytes = std::uintmax_t(1) << 30;
+// One accessor's elements: 2^24 = 16,777,216, 19 times the Stanford dragon's
+// 871,414 vertices; a VEC3 float accessor of that many is 201 MB.
+constexpr std::size_t kMaxAccessorElements = std::size_t(1) << 24;
+// An image: 16384 a side is the smallest GL_MAX_TEXTURE_SIZE GL 4.5 allows,
+// so every driver can hold one; 8192 x 8192 pixels in all is 256 MiB as RGBA8
+// (512 MiB at 16 bits a channel, as stb_image decodes it first).
+constexpr int kMaxImageSidePx = 16384;
+constexpr std::uint64_t kMaxImagePixels = std::uint64_t(8192) * 8192;
+
+// Makes `loader` read each image's header first and refuse one larger than
+// the limits above, before tinygltf's decoder allocates its pixels.
+void refuseHugeImages(tinygltf::TinyGLTF& loader);
+
 // "accessor 3 (\"name\")" and the like, for messages.
 std::string describe(const char* kind, int index, const std::string& name);
 

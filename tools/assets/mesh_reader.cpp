@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -19,6 +20,15 @@ namespace fovea::assets {
 namespace {
 
 constexpr std::int64_t kInvalidIndex = -1;
+
+// The sizes `fovea bake` accepts, checked before OpenMesh or zlib allocate.
+// Elements: 2^25 = 33,554,432 vertices or faces, above the largest scanned
+// models in common use (Stanford's Lucy: 14 million vertices, 28 million
+// triangles); the soup keeps about 60 bytes a face, so 2 GB at the limit.
+constexpr std::size_t kMaxMeshElements = std::size_t(1) << 25;
+// Bytes, of the file and of a .gz's decompressed text: a binary PLY at the
+// element limit (12 bytes a vertex, 13 a triangle) is 0.8 GiB.
+constexpr std::size_t kMaxMeshFileBytes = std::size_t(1) << 30;
 
 // Records every polygon exactly as the file lists it, instead of letting
 // OpenMesh's ImporterT build a halfedge mesh: ImporterT silently drops faces
@@ -88,6 +98,14 @@ core::Result<std::string> gunzip(const std::filesystem::path& path, const std::s
     stream.next_out = reinterpret_cast<Bytef*>(chunk);
     stream.avail_out = sizeof(chunk);
     status = inflate(&stream, Z_NO_FLUSH);
+    // A few bytes of gzip can stand for gigabytes: stop at the limit.
+    if (out.size() + (sizeof(chunk) - stream.avail_out) > kMaxMeshFileBytes) {
+      inflateEnd(&stream);
+      return core::fail(path.string(), ": decompresses to more than ", kMaxMeshFileBytes,
+                        " bytes; fovea accepts at most ", kMaxMeshFileBytes,
+                        " bytes of mesh (a binary PLY of ", kMaxMeshElements,
+                        " vertices and faces fits)");
+    }
     out.append(chunk, sizeof(chunk) - stream.avail_out);
     if (status == Z_BUF_ERROR && stream.avail_in == 0) break;  // input ended early
   }
@@ -118,7 +136,10 @@ DeclaredCounts plyHeaderCounts(const std::string& bytes) {
     std::size_t count = 0;
     words >> keyword;
     if (keyword == "end_header") break;
-    if (keyword != "element" || !(words >> element >> count)) continue;
+    if (keyword != "element" || !(words >> element)) continue;
+    // A count that does not fit 64 bits reads as the largest, which
+    // checkPlausible then refuses, instead of leaving it to OpenMesh.
+    if (!(words >> count)) count = std::numeric_limits<std::size_t>::max();
     if (element == "vertex") counts.vertices = count;
     if (element == "face") counts.faces = count;
   }
@@ -147,7 +168,11 @@ core::Result<DeclaredCounts> offHeaderCounts(const std::filesystem::path& path,
     if (word.find_first_not_of("0123456789") != std::string::npos)
       return core::fail(path.string(), ": OFF header has '", word,
                         "' where a vertex or face count was expected");
-    values[k++] = std::stoull(word);
+    // Beyond 64 bits: the largest count, refused by checkPlausible (stoull would throw).
+    const auto [end, parsed] = std::from_chars(word.data(), word.data() + word.size(), values[k]);
+    if (parsed != std::errc{} || end != word.data() + word.size())
+      values[k] = std::numeric_limits<std::size_t>::max();
+    ++k;
   }
   counts.vertices = values[0];
   counts.faces = values[1];
@@ -159,6 +184,9 @@ core::Result<DeclaredCounts> offHeaderCounts(const std::filesystem::path& path,
 core::Result<void> checkPlausible(const std::filesystem::path& path, const DeclaredCounts& counts,
                                   std::size_t size) {
   const std::size_t vertices = counts.vertices.value_or(0), faces = counts.faces.value_or(0);
+  if (vertices > kMaxMeshElements || faces > kMaxMeshElements)
+    return core::fail(path.string(), ": header declares ", vertices, " vertices and ", faces,
+                      " faces; fovea accepts at most ", kMaxMeshElements, " of each (2^25)");
   if (vertices > size || faces > size || vertices + faces > size)
     return core::fail(path.string(), ": header declares ", vertices, " vertices and ", faces,
                       " faces, more than a file of ", size, " bytes can hold");
@@ -227,7 +255,8 @@ core::Result<MeshSoup> toSoup(const std::filesystem::path& path, const PointStor
 }  // namespace
 
 core::Result<MeshSoup> readMeshFile(const std::filesystem::path& path) {
-  auto bytes = core::readTextFile(path);
+  auto bytes = core::readTextFile(path, kMaxMeshFileBytes, "mesh",
+                                  "a binary PLY of 2^25 vertices and faces fits");
   if (!bytes) return std::unexpected(bytes.error());
 
   std::string name = lowercase(path.filename().string());

@@ -14,7 +14,8 @@ std::atomic<bool> stopRequested{false};
 
 void onInterrupt(int) {
   stopRequested.store(true);
-  std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C ends the process at once
+  std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C (or SIGTERM) ends the process at once
+  std::signal(SIGTERM, SIG_DFL);
 }
 
 }  // namespace
@@ -59,7 +60,10 @@ std::string formatDuration(double seconds) {
   return text;
 }
 
-void installInterruptHandler() { std::signal(SIGINT, onInterrupt); }
+void installInterruptHandler() {
+  std::signal(SIGINT, onInterrupt);
+  std::signal(SIGTERM, onInterrupt);
+}
 bool interrupted() { return stopRequested.load(); }
 
 }  // namespace fovea::tools

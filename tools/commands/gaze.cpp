@@ -1,6 +1,13 @@
 // `fovea gaze --device DEVICE --seconds T [--width W --height H]`: runs a gaze
 // device and the filters at 60 Hz and prints the filtered gaze, one line a
 // frame (`time_s x_px y_px state`), then the fixation/saccade counts and drops.
+//
+// --record FILE keeps the device's samples in memory and writes the trace
+// once, atomically (core::writeFileAtomic), when the run ends: after
+// --seconds, or at the first Ctrl-C or SIGTERM (exit 130 once saved). A
+// kill -9 leaves FILE as it was (the previous recording, or no file); if it
+// lands during the write, a stray FILE.tmp-PID may stay, which the next
+// write of FILE removes.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -12,6 +19,7 @@
 #include "engine/gaze/device_spec.hpp"
 #include "engine/gaze/gaze_tracker.hpp"
 #include "engine/gaze/trace_device.hpp"
+#include "tools/bench/progress.hpp"
 #include "tools/cli.hpp"
 #include "tools/cli_options.hpp"
 
@@ -55,8 +63,9 @@ int runGaze(const Options& o) {
               tracker.device().describe().c_str(), foveation::describe(*display).c_str(),
               o.oneEuro ? " + 1-euro" : "", settings.ivt.thresholdDegPerSec);
   std::printf("# time_s x_px y_px state\n");
-  const int frames = int(o.seconds * 60.0);
-  for (int frame = 1; frame <= frames; ++frame) {
+  const double frames = std::floor(o.seconds * 60.0);  // --seconds may be infinite
+  tools::installInterruptHandler();
+  for (double frame = 1; frame <= frames && !tools::interrupted(); ++frame) {
     const double frameSec = startSec + frame / 60.0;
     std::this_thread::sleep_until(std::chrono::steady_clock::time_point(
         std::chrono::duration_cast<std::chrono::steady_clock::duration>(
@@ -81,6 +90,10 @@ int runGaze(const Options& o) {
       return cli::reportError("gaze", saved.error());
     std::printf("recorded %zu samples to %s\n", recorder->trace().samples.size(),
                 o.record->c_str());
+  }
+  if (tools::interrupted()) {
+    std::printf("interrupted\n");
+    return 130;
   }
   return 0;
 }

@@ -121,3 +121,20 @@ bench_values(catch_missing_gtao_count 1
   broken_gtao_full_counts.csv)
 bench_values(catch_no_corner 1
   "^FAIL: gazes \\['center'\\]: the checks need a centre and a corner gaze" broken_no_corner.csv)
+
+# kill -9 at random moments (seeded, printed) of a tiny two-view bench and of
+# a gaze recording: every file left is the previous whole version or a new
+# whole one, and a run to the end removes the temporaries the kills left
+# (check_kill_leaves_whole_files.py). FOVEA_KILL_SEED=N replays another seed.
+set(kill_check ${CMAKE_CURRENT_SOURCE_DIR}/check_kill_leaves_whole_files.py)
+bench_test(bench_kill_leaves_whole_files TIMEOUT 300 EXIT 0 PASS "^kills left whole files: "
+  COMMAND /usr/bin/python3 ${kill_check} bench $<TARGET_FILE:fovea>
+          ${CMAKE_CURRENT_BINARY_DIR}/kill-bench 18 20 --
+          bench --scene ${cathedral} --cameras 0 --res 16x16,24x16 --gaze center --frames 1
+          --warmup 0 --rays 1 --no-plots --out ${CMAKE_CURRENT_BINARY_DIR}/kill-bench)
+bench_test(gaze_record_kill_leaves_whole_files LABEL unit TIMEOUT 120 EXIT 0
+  PASS "^kills left whole files: "
+  COMMAND /usr/bin/python3 ${kill_check} gaze $<TARGET_FILE:fovea>
+          ${CMAKE_CURRENT_BINARY_DIR}/kill-gaze 18 20 --
+          gaze --device synthetic --rate 20000 --seconds 0.5
+          --record ${CMAKE_CURRENT_BINARY_DIR}/kill-gaze/trace.csv)
