@@ -38,6 +38,8 @@ struct Options {
 };
 
 int runGaze(const Options& o) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // each frame's line reaches a pipe as it happens
+  tools::installInterruptHandler();          // before the first line: a SIGTERM after it saves
   auto display = foveation::DisplayGeometry::parse(o.display, {o.width, o.height}, "--display");
   if (!display) return cli::reportError("gaze", display.error());
   auto spec = gaze::parseGazeDeviceSpec(o.device);
@@ -64,7 +66,6 @@ int runGaze(const Options& o) {
               o.oneEuro ? " + 1-euro" : "", settings.ivt.thresholdDegPerSec);
   std::printf("# time_s x_px y_px state\n");
   const double frames = std::floor(o.seconds * 60.0);  // --seconds may be infinite
-  tools::installInterruptHandler();
   for (double frame = 1; frame <= frames && !tools::interrupted(); ++frame) {
     const double frameSec = startSec + frame / 60.0;
     std::this_thread::sleep_until(std::chrono::steady_clock::time_point(

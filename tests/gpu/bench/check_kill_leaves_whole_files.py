@@ -250,9 +250,15 @@ def main():
         # SIGTERM is a clean stop: the recording so far is saved whole.
         long_run = list(command)
         long_run[long_run.index("--seconds") + 1] = "1000"
-        process = subprocess.Popen(long_run, stdout=log, stderr=subprocess.STDOUT)
-        time.sleep(max(0.5, duration))
+        process = subprocess.Popen(long_run, stdout=subprocess.PIPE, stderr=log, text=True)
+        # The first filtered-gaze line: the frame loop (and its handler) runs.
+        # Then 0.5 s more of recording.
+        for line in process.stdout:
+            if not line.startswith("#"):
+                break
+        time.sleep(0.5)
         process.send_signal(signal.SIGTERM)
+        log.write(process.stdout.read())
         rc = process.wait()
         if rc != 130:
             fail(f"exit {rc} after SIGTERM, expected 130 (interrupted, recording saved)")

@@ -5,4 +5,4 @@
 # (bounded_memory.hpp). Sanitizer builds skip them, saying why.
 fovea_add_gtest(limits_tests LABEL unit
   SOURCES gltf_limits_test.cpp mesh_limits_test.cpp gaze_limits_test.cpp
-  LIBS fovea_assets ZLIB::ZLIB cppzmq msgpackc-cxx)
+  LIBS fovea_assets ZLIB::ZLIB TinyGLTF::TinyGLTF cppzmq msgpackc-cxx)

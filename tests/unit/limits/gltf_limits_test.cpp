@@ -8,6 +8,7 @@
 
 #include "engine/ecs/world.hpp"
 #include "engine/scene/gltf_import.hpp"
+#include "engine/scene/gltf_model.hpp"
 #include "engine/scene/scene_assets.hpp"
 #include "tests/unit/limits/bounded_memory.hpp"
 #include "tests/unit/limits/scratch.hpp"
@@ -64,6 +65,36 @@ std::string pngHeader(std::uint32_t width, std::uint32_t height) {
   return png;
 }
 
+// A whole 2 x 2 RGBA8 PNG: IHDR, one IDAT (each row a filter byte 0 and its
+// pixels), IEND.
+std::string smallPng() {
+  const auto chunk = [](const std::string& kind, const std::string& data) {
+    std::string out;
+    appendU32BigEndian(out, static_cast<std::uint32_t>(data.size()));
+    const std::string body = kind + data;
+    out += body;
+    appendU32BigEndian(
+        out, static_cast<std::uint32_t>(crc32(0, reinterpret_cast<const Bytef*>(body.data()),
+                                              static_cast<uInt>(body.size()))));
+    return out;
+  };
+  std::string header;
+  appendU32BigEndian(header, 2);
+  appendU32BigEndian(header, 2);
+  header += std::string("\x08\x06\x00\x00\x00", 5);
+  // Row 0: red, green; row 1: blue, white (a NUL inside, hence the lengths).
+  const std::string rows(
+      "\x00\xff\x00\x00\xff\x00\xff\x00\xff"
+      "\x00\x00\x00\xff\xff\xff\xff\xff\xff",
+      18);
+  std::string packed(compressBound(static_cast<uLong>(rows.size())), '\0');
+  uLongf packedSize = static_cast<uLongf>(packed.size());
+  compress(reinterpret_cast<Bytef*>(packed.data()), &packedSize,
+           reinterpret_cast<const Bytef*>(rows.data()), static_cast<uLong>(rows.size()));
+  packed.resize(packedSize);
+  return "\x89PNG\r\n\x1a\n" + chunk("IHDR", header) + chunk("IDAT", packed) + chunk("IEND", "");
+}
+
 std::string importError(const std::filesystem::path& file) {
   ecs::World world;
   SceneAssets assets;
@@ -117,6 +148,48 @@ TEST(GltfLimits, Image65536SquaredIsRefusedFromItsHeader) {
   EXPECT_CLEAN_ERROR_UNDER_MEMORY_LIMIT(
       [&] { return importError(file); },
       "image 0 (\"wall\"): declares 65536x65536 pixels; fovea accepts at most 16384 a side");
+}
+
+// A baseline JPEG's start of frame saying 65535 x 65535 (the most its
+// 16-bit fields hold), after an APP0 segment the reader has to step over.
+TEST(GltfLimits, Jpeg65535SquaredIsRefusedFromItsHeader) {
+  const std::string jpeg(
+      "\xFF\xD8"                                                      // start of image
+      "\xFF\xE0\x00\x10JFIF\x00\x01\x01\x00\x00\x01\x00\x01\x00\x00"  // APP0
+      "\xFF\xC0\x00\x11\x08\xFF\xFF\xFF\xFF\x03"                      // SOF0: 8 bits, h, w, 3
+      "\x01\x22\x00\x02\x11\x01\x03\x11\x01",
+      2 + 18 + 10 + 9);
+  const auto file = writeScratch("huge_image_jpeg.glb", glb(R"({"asset": {"version": "2.0"},
+              "buffers": [{"byteLength": )" + std::to_string(jpeg.size()) +
+                                                                R"(}],
+              "bufferViews": [{"buffer": 0, "byteLength": )" + std::to_string(jpeg.size()) +
+                                                                R"(}],
+              "images": [{"bufferView": 0, "mimeType": "image/jpeg"}]})",
+                                                            jpeg));
+  EXPECT_CLEAN_ERROR_UNDER_MEMORY_LIMIT([&] { return importError(file); },
+                                        "image 0: declares 65535x65535 pixels");
+}
+
+// The loader passes an image within the limits on to tinygltf's decoder.
+TEST(GltfLimits, SmallImageStillDecodes) {
+  const std::string png = smallPng();
+  const auto file = writeScratch("small_image.glb", glb(R"({"asset": {"version": "2.0"},
+              "buffers": [{"byteLength": )" + std::to_string(png.size()) +
+                                                            R"(}],
+              "bufferViews": [{"buffer": 0, "byteLength": )" +
+                                                            std::to_string(png.size()) + R"(}],
+              "images": [{"bufferView": 0, "mimeType": "image/png"}]})",
+                                                        png));
+  auto source = gltf::loadModel(file);
+  ASSERT_TRUE(source) << source.error().message;
+  ASSERT_EQ(source->model.images.size(), 1u);
+  const auto& image = source->model.images[0];
+  EXPECT_EQ(image.width, 2);
+  EXPECT_EQ(image.height, 2);
+  ASSERT_EQ(image.image.size(), 16u);
+  EXPECT_EQ(image.image[0], 0xff);  // the first pixel is opaque red
+  EXPECT_EQ(image.image[1], 0x00);
+  EXPECT_EQ(image.image[3], 0xff);
 }
 
 // Within the sides but too many pixels in all (12000 x 12000 = 144 Mpx).
