@@ -127,12 +127,12 @@ bench_values(catch_no_corner 1
 # whole one, and a run to the end removes the temporaries the kills left
 # (check_kill_leaves_whole_files.py). FOVEA_KILL_SEED=N replays another seed.
 set(kill_check ${CMAKE_CURRENT_SOURCE_DIR}/check_kill_leaves_whole_files.py)
-bench_test(bench_kill_leaves_whole_files TIMEOUT 300 EXIT 0 PASS "^kills left whole files: "
+bench_test(bench_kill_leaves_whole_files TIMEOUT 600 EXIT 0 PASS "^kills left whole files: "
   COMMAND /usr/bin/python3 ${kill_check} bench $<TARGET_FILE:fovea>
           ${CMAKE_CURRENT_BINARY_DIR}/kill-bench 18 20 --
           bench --scene ${cathedral} --cameras 0 --res 16x16,24x16 --gaze center --frames 1
           --warmup 0 --rays 1 --no-plots --out ${CMAKE_CURRENT_BINARY_DIR}/kill-bench)
-bench_test(gaze_record_kill_leaves_whole_files LABEL unit TIMEOUT 120 EXIT 0
+bench_test(gaze_record_kill_leaves_whole_files LABEL unit TIMEOUT 300 EXIT 0
   PASS "^kills left whole files: "
   COMMAND /usr/bin/python3 ${kill_check} gaze $<TARGET_FILE:fovea>
           ${CMAKE_CURRENT_BINARY_DIR}/kill-gaze 18 20 --

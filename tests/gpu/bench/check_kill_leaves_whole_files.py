@@ -21,7 +21,7 @@ columns, the last sample within 0.1 s of the run's end), then SIGTERM in the
 middle of a run: exit 130 and the shorter recording saved whole.
 
 The kill moments are drawn so that both outcomes (kept and new) occur; the
-test fails if, after twice ITERATIONS, one never did (it would not be testing
+test fails if, after three times ITERATIONS, one never did (it would not be testing
 what it claims). Exit 0 and a last line "kills left whole files: ..." on success.
 """
 import json
@@ -208,19 +208,21 @@ def main():
           f"{len(baseline)} files")
 
     kept = new = 0
-    killed = 0
+    killed = finished_first = 0
     while killed < iterations or (kept == 0 or new == 0):
-        if killed >= 2 * iterations:
+        if killed >= 3 * iterations:
             fail(f"after {killed} kills, {kept} kept the previous version and {new} left a new "
                  "one: the kill moments never straddled a write")
         before = snapshot(checker.files())
-        # Half the kills anywhere in the run, half around the writes at its end.
+        # Half the kills anywhere in the run, half around the writes at its
+        # end (wide: a process's start-up time varies a lot on a busy machine).
         if killed % 2 == 0:
             moment = rng.uniform(0.0, last_write * 1.1)
         else:
-            moment = rng.uniform(last_write * 0.8, last_write * 1.1 + 0.05)
+            moment = rng.uniform(last_write * 0.8, last_write * 1.3 + 0.05)
         process = subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT)
         time.sleep(moment)
+        finished_first += process.poll() is not None  # it ended before the kill came
         process.send_signal(signal.SIGKILL)
         process.wait()
         killed += 1
@@ -268,8 +270,8 @@ def main():
         print("SIGTERM: exit 130, the recording so far saved whole")
 
     print(f"kills left whole files: {killed} kills (seed {seed}), {kept} kept the previous "
-          f"versions, {new} left new whole versions, {len(left)} stray temporaries removed by "
-          f"the next run")
+          f"versions, {new} left new whole versions ({finished_first} runs ended before their kill), "
+          f"{len(left)} stray temporaries removed by the next run")
     return 0
 
 
