@@ -95,6 +95,17 @@ std::string smallPng() {
   return "\x89PNG\r\n\x1a\n" + chunk("IHDR", header) + chunk("IDAT", packed) + chunk("IEND", "");
 }
 
+// A .glb whose only content is one image of `bytes`, embedded.
+std::string glbWithImage(const std::string& bytes, const std::string& mimeType,
+                         const std::string& name = "") {
+  const std::string size = std::to_string(bytes.size());
+  return glb(R"({"asset": {"version": "2.0"}, "buffers": [{"byteLength": )" + size +
+                 R"(}], "bufferViews": [{"buffer": 0, "byteLength": )" + size +
+                 R"(}], "images": [{"bufferView": 0, "mimeType": ")" + mimeType + "\"" +
+                 (name.empty() ? "" : R"(, "name": ")" + name + "\"") + "}]}",
+             bytes);
+}
+
 std::string importError(const std::filesystem::path& file) {
   ecs::World world;
   SceneAssets assets;
@@ -138,13 +149,7 @@ TEST(GltfLimits, AccessorLargerThanItsBufferViewIsRefusedBeforeAllocating) {
 // header and refuses first.
 TEST(GltfLimits, Image65536SquaredIsRefusedFromItsHeader) {
   const std::string png = pngHeader(65536, 65536);
-  const auto file = writeScratch("huge_image.glb", glb(R"({"asset": {"version": "2.0"},
-              "buffers": [{"byteLength": )" + std::to_string(png.size()) +
-                                                           R"(}],
-              "bufferViews": [{"buffer": 0, "byteLength": )" +
-                                                           std::to_string(png.size()) + R"(}],
-              "images": [{"bufferView": 0, "mimeType": "image/png", "name": "wall"}]})",
-                                                       png));
+  const auto file = writeScratch("huge_image.glb", glbWithImage(png, "image/png", "wall"));
   EXPECT_CLEAN_ERROR_UNDER_MEMORY_LIMIT(
       [&] { return importError(file); },
       "image 0 (\"wall\"): declares 65536x65536 pixels; fovea accepts at most 16384 a side");
@@ -159,13 +164,7 @@ TEST(GltfLimits, Jpeg65535SquaredIsRefusedFromItsHeader) {
       "\xFF\xC0\x00\x11\x08\xFF\xFF\xFF\xFF\x03"                      // SOF0: 8 bits, h, w, 3
       "\x01\x22\x00\x02\x11\x01\x03\x11\x01",
       2 + 18 + 10 + 9);
-  const auto file = writeScratch("huge_image_jpeg.glb", glb(R"({"asset": {"version": "2.0"},
-              "buffers": [{"byteLength": )" + std::to_string(jpeg.size()) +
-                                                                R"(}],
-              "bufferViews": [{"buffer": 0, "byteLength": )" + std::to_string(jpeg.size()) +
-                                                                R"(}],
-              "images": [{"bufferView": 0, "mimeType": "image/jpeg"}]})",
-                                                            jpeg));
+  const auto file = writeScratch("huge_image_jpeg.glb", glbWithImage(jpeg, "image/jpeg"));
   EXPECT_CLEAN_ERROR_UNDER_MEMORY_LIMIT([&] { return importError(file); },
                                         "image 0: declares 65535x65535 pixels");
 }
@@ -173,13 +172,7 @@ TEST(GltfLimits, Jpeg65535SquaredIsRefusedFromItsHeader) {
 // The loader passes an image within the limits on to tinygltf's decoder.
 TEST(GltfLimits, SmallImageStillDecodes) {
   const std::string png = smallPng();
-  const auto file = writeScratch("small_image.glb", glb(R"({"asset": {"version": "2.0"},
-              "buffers": [{"byteLength": )" + std::to_string(png.size()) +
-                                                            R"(}],
-              "bufferViews": [{"buffer": 0, "byteLength": )" +
-                                                            std::to_string(png.size()) + R"(}],
-              "images": [{"bufferView": 0, "mimeType": "image/png"}]})",
-                                                        png));
+  const auto file = writeScratch("small_image.glb", glbWithImage(png, "image/png"));
   auto source = gltf::loadModel(file);
   ASSERT_TRUE(source) << source.error().message;
   ASSERT_EQ(source->model.images.size(), 1u);
@@ -195,13 +188,7 @@ TEST(GltfLimits, SmallImageStillDecodes) {
 // Within the sides but too many pixels in all (12000 x 12000 = 144 Mpx).
 TEST(GltfLimits, ImageOfTooManyPixelsIsRefusedFromItsHeader) {
   const std::string png = pngHeader(12000, 12000);
-  const auto file = writeScratch("wide_image.glb", glb(R"({"asset": {"version": "2.0"},
-              "buffers": [{"byteLength": )" + std::to_string(png.size()) +
-                                                           R"(}],
-              "bufferViews": [{"buffer": 0, "byteLength": )" +
-                                                           std::to_string(png.size()) + R"(}],
-              "images": [{"bufferView": 0, "mimeType": "image/png"}]})",
-                                                       png));
+  const auto file = writeScratch("wide_image.glb", glbWithImage(png, "image/png"));
   EXPECT_CLEAN_ERROR_UNDER_MEMORY_LIMIT([&] { return importError(file); },
                                         "declares 12000x12000 pixels");
 }
