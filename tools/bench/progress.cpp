@@ -60,6 +60,9 @@ std::string formatDuration(double seconds) {
   return text;
 }
 
+// SIGTERM (what `kill` and service managers send) is a request to stop too,
+// so a stopped run still writes what it finished (`fovea gaze --record`
+// saves its recording the same way).
 void installInterruptHandler() {
   std::signal(SIGINT, onInterrupt);
   std::signal(SIGTERM, onInterrupt);

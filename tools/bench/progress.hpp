@@ -1,9 +1,8 @@
 #pragma once
 // A one-line progress bar with the time left, on stderr, for long runs
-// (aoref, bench), and Ctrl-C as a request to stop: the first SIGINT (or
-// SIGTERM, as `kill` and service managers send) sets a flag the loops check,
-// so they finish the row at hand, write what is done and exit; a second one
-// kills as usual. (`fovea gaze --record` saves its recording the same way.)
+// (aoref, bench), and Ctrl-C as a request to stop: the first SIGINT sets a
+// flag the loops check, so they finish the row at hand, write what is done
+// and exit; a second SIGINT kills as usual.
 #include <chrono>
 #include <cstddef>
 #include <string>
