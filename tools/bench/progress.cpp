@@ -14,7 +14,8 @@ std::atomic<bool> stopRequested{false};
 
 void onInterrupt(int) {
   stopRequested.store(true);
-  std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C ends the process at once
+  std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C (or SIGTERM) ends the process at once
+  std::signal(SIGTERM, SIG_DFL);
 }
 
 }  // namespace
@@ -89,7 +90,13 @@ std::string formatDuration(double seconds) {
   return text;
 }
 
-void installInterruptHandler() { std::signal(SIGINT, onInterrupt); }
+// SIGTERM (what `kill` and service managers send) is a request to stop too,
+// so a stopped run still writes what it finished (`fovea gaze --record`
+// saves its recording the same way).
+void installInterruptHandler() {
+  std::signal(SIGINT, onInterrupt);
+  std::signal(SIGTERM, onInterrupt);
+}
 bool interrupted() { return stopRequested.load(); }
 
 }  // namespace fovea::tools
