@@ -2,6 +2,7 @@
 # per-pixel sample budget.
 target_sources(fovea_engine PRIVATE
   display_geometry.cpp
+  fovea_gaze.cpp
   gd_csf.cpp
   sample_budget.cpp)
 # The per-pixel budget must match the GPU bit for bit: no fused multiply-add.

@@ -30,9 +30,7 @@ std::vector<std::string_view> splitCommas(std::string_view text) {
 
 DisplayGeometry DisplayGeometry::paper() { return DisplayGeometry{}; }
 
-core::Result<DisplayGeometry> DisplayGeometry::make(double widthCm, double heightCm,
-                                                    double viewingDistanceCm, glm::ivec2 nativePx,
-                                                    glm::ivec2 renderPx, std::string_view source) {
+core::Result<void> DisplayGeometry::check(std::string_view source) const {
   const struct {
     const char* name;
     double value;
@@ -47,7 +45,15 @@ core::Result<DisplayGeometry> DisplayGeometry::make(double widthCm, double heigh
   if (renderPx.x <= 0 || renderPx.y <= 0)
     return core::fail(source, ": render resolution must be positive, found ", renderPx.x, "x",
                       renderPx.y);
-  return DisplayGeometry{widthCm, heightCm, viewingDistanceCm, nativePx, renderPx};
+  return {};
+}
+
+core::Result<DisplayGeometry> DisplayGeometry::make(double widthCm, double heightCm,
+                                                    double viewingDistanceCm, glm::ivec2 nativePx,
+                                                    glm::ivec2 renderPx, std::string_view source) {
+  const DisplayGeometry display{widthCm, heightCm, viewingDistanceCm, nativePx, renderPx};
+  if (auto checked = display.check(source); !checked) return std::unexpected(checked.error());
+  return display;
 }
 
 core::Result<DisplayGeometry> DisplayGeometry::parse(std::string_view text, glm::ivec2 renderPx,

@@ -34,6 +34,8 @@ struct DisplayGeometry {
 
   // Checks every field (finite, positive); `source` names where the values
   // came from in the error message.
+  core::Result<void> check(std::string_view source = "display geometry") const;
+  // A checked DisplayGeometry (check() on the given values).
   static core::Result<DisplayGeometry> make(double widthCm, double heightCm,
                                             double viewingDistanceCm, glm::ivec2 nativePx,
                                             glm::ivec2 renderPx,

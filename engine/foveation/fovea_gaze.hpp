@@ -3,6 +3,8 @@
 // gaze::GazeTracker (filter + fovea widening) and held as it is by the
 // GD-SSAO node's inputs. Nothing between the tracker and the sample budget
 // copies or renames its fields.
+#include <optional>
+
 #include <glm/vec2.hpp>
 
 namespace fovea::foveation {
@@ -29,5 +31,19 @@ struct FoveaGaze {
   FoveaAdjustment adjustment{};
   bool operator==(const FoveaGaze&) const = default;
 };
+
+// The farthest from the picture's centre, in render pixels, that the renderer
+// takes a gaze at face value. A gaze farther out (corrupt input, or a viewer
+// looking almost 90 degrees away) is moved in along the same direction to
+// this distance: on the paper's display that turns each eye->gaze ray by
+// under 0.01 degrees, while the budget's float arithmetic stays finite (the
+// squares of a 1e30 px gaze overflow float and would give every pixel Nmax).
+inline constexpr double kFarthestGazePx = 1e7;
+
+// The gaze position the renderer may use: nullopt for a position that is not
+// finite (no direction to keep: the renderer treats it as a lost gaze and
+// falls back to full quality); otherwise the position, pulled in to
+// kFarthestGazePx from centrePx when it lies farther.
+std::optional<glm::dvec2> renderableGazePx(glm::dvec2 positionPx, glm::dvec2 centrePx);
 
 }  // namespace fovea::foveation

@@ -123,6 +123,10 @@ core::Result<graph::Texture> addGazeOverlayPass(graph::RenderGraph& graph,
                                                 glm::dvec2 gazePx) {
   auto program = shaders.program(overlayProgram);
   if (!program) return std::unexpected(program.error());
+  // A NaN gaze draws no ring; a far one stays finite in float.
+  const std::optional<glm::dvec2> shownPx =
+      foveation::renderableGazePx(gazePx, glm::dvec2(graph.outputSize()) * 0.5);
+  if (!shownPx) return image;
   return graph
       .addPass<Filter>(
           "gaze overlay",
@@ -131,7 +135,7 @@ core::Result<graph::Texture> addGazeOverlayPass(graph::RenderGraph& graph,
             d.output =
                 b.write(b.create("with gaze", TextureDesc::sameAsOutput(TextureFormat::rgba8)));
           },
-          [program = *program, gazePx](const Filter& d, graph::PassResources& r) {
+          [program = *program, gazePx = *shownPx](const Filter& d, graph::PassResources& r) {
             r.framebuffer({d.output}).bind();
             glBindTextureUnit(0, r.texture(d.input).id());
             const glm::ivec2 size = r.size(d.output);

@@ -24,7 +24,8 @@ core::Result<graph::Texture> addSampleHeatMapPass(graph::RenderGraph& graph,
                                                   int maxSamples);
 core::Result<graph::Texture> addRoiMaskPass(graph::RenderGraph& graph, gpu::ShaderLibrary& shaders,
                                             const foveation::SampleBudget& budget);
-// image: RGBA8 display values; gazePx top-left origin.
+// image: RGBA8 display values; gazePx top-left origin. A gaze that is not a
+// finite position draws nothing: the image comes back as it is.
 core::Result<graph::Texture> addGazeOverlayPass(graph::RenderGraph& graph,
                                                 gpu::ShaderLibrary& shaders, graph::Texture image,
                                                 glm::dvec2 gazePx);

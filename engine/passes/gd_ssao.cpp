@@ -50,16 +50,24 @@ core::Result<GdSsaoOutputs> addGdSsaoPass(graph::RenderGraph& graph, gpu::Shader
                                           const GdSsaoInputs& inputs,
                                           const GdSsaoSettings& settings) {
   GdSsaoOutputs outputs;
-  // A gaze that is not a finite position is an invalid gaze: full quality,
-  // never a NaN in the budget.
+  // A gaze without a finite position is a lost gaze: full quality, never a
+  // NaN in the budget. A finite one far off is pulled in (renderableGazePx).
+  const foveation::DisplayGeometry display = inputs.display.withRenderSize(graph.outputSize());
   const foveation::FoveaGaze& gaze = inputs.gaze;
-  const bool gazeUsable = std::isfinite(gaze.positionPx.x) && std::isfinite(gaze.positionPx.y);
+  const std::optional<glm::dvec2> gazePx =
+      foveation::renderableGazePx(gaze.positionPx, display.centrePx());
   const foveation::FoveaAdjustment& adjustment = gaze.adjustment;
-  const bool fallBack = adjustment.fullQuality || (!gazeUsable && !adjustment.atScreenCentre);
+  const bool fallBack = adjustment.fullQuality || (!gazePx && !adjustment.atScreenCentre);
   outputs.effectiveMode = fallBack && settings.mode == AoMode::gaze ? AoMode::full : settings.mode;
   if (outputs.effectiveMode == AoMode::off) return outputs;
   if (auto valid = settings.foveation.validate("GD-SSAO settings"); !valid)
     return std::unexpected(valid.error());
+  // The display is configuration, not a per-frame reading: a 0 cm screen has
+  // no value to clamp to, so it is refused even while the gaze has fallen
+  // back (the error then shows at once, not when the tracker first sees an eye).
+  if (settings.mode == AoMode::gaze)
+    if (auto valid = display.check("GD-SSAO display"); !valid)
+      return std::unexpected(valid.error());
   if (!(adjustment.scaleMultiplier >= 1.0) || !std::isfinite(adjustment.scaleMultiplier))
     return core::fail("GD-SSAO: scale multiplier ", adjustment.scaleMultiplier,
                       "; expected a finite number >= 1");
@@ -72,10 +80,9 @@ core::Result<GdSsaoOutputs> addGdSsaoPass(graph::RenderGraph& graph, gpu::Shader
   gtao.radiusM = settings.radiusM;
   gtao.sampleCount = settings.foveation.maxSamples;
   if (outputs.effectiveMode == AoMode::gaze) {
-    const foveation::DisplayGeometry display = inputs.display.withRenderSize(graph.outputSize());
     foveation::FoveationSettings foveation = settings.foveation;
     foveation.scale *= adjustment.scaleMultiplier;
-    const glm::dvec2 centre = adjustment.atScreenCentre ? display.centrePx() : gaze.positionPx;
+    const glm::dvec2 centre = adjustment.atScreenCentre ? display.centrePx() : *gazePx;
     outputs.budget = foveation::makeSampleBudget(display, centre, foveation);
     ssao.budget = outputs.budget;
     gtao.budget = outputs.budget;

@@ -250,5 +250,91 @@ TEST_F(GdSsao, ModesFallbacksAndCulling) {
   EXPECT_FALSE(addGdSsaoPass(graph, shaders, bad, {}));
 }
 
+// Issue 18: a gaze at NaN or +-1e30 px and a display of 0 cm never reach a
+// shader. NaN: the gaze is lost (full quality). +-1e30 px: pulled in to
+// foveation::kFarthestGazePx along its direction, so the budget is finite and
+// the GPU's sample map is the far gaze's, checked against the model in double
+// with the gaze at infinity. 0 cm: refused with the field named.
+TEST_F(GdSsao, FarAndNotANumberGazesAndAZeroCmDisplayNeverReachTheShader) {
+  const auto g = test::rayCast(test::boxOnFloorScene(), kSize);
+  auto depth = gpu::Texture2D::create("depth", {kSize.x, kSize.y, gpu::TextureFormat::depth32f});
+  auto normals = gpu::Texture2D::create("normals", {kSize.x, kSize.y, gpu::TextureFormat::rg16f});
+  ASSERT_TRUE(depth && normals);
+  const auto paper = foveation::DisplayGeometry::paper().withRenderSize(kSize);
+  const double limitCpd = foveation::displayLimitCpd(paper);
+  for (const glm::dvec2 direction : {glm::dvec2(1, 0), glm::dvec2(-1, -1)}) {
+    graph::RenderGraph graph(kSize);
+    const GdSsaoInputs inputs{.depth = graph.importTexture("depth", *depth),
+                              .normals = graph.importTexture("normals", *normals),
+                              .projection = g.projection,
+                              .gaze = {.positionPx = 1e30 * direction, .valid = true},
+                              .display = paper};
+    auto far = addGdSsaoPass(graph, shaders, inputs, {});
+    ASSERT_TRUE(far) << far.error().message;
+    ASSERT_EQ(far->effectiveMode, AoMode::gaze);
+    const foveation::SampleBudget& b = far->budget;
+    for (int i = 0; i < 3; ++i) ASSERT_TRUE(std::isfinite(b.gazeCm[i])) << b.gazeCm[i];
+    ASSERT_TRUE(std::isfinite(b.cmPerPx.x) && std::isfinite(b.cmPerPx.y) &&
+                std::isfinite(b.distanceCm));
+    graph.markOutput(far->samples);
+    ASSERT_TRUE(graph.compile(executor.limits()));
+    ASSERT_TRUE(graph.execute(executor));
+    const auto bytes = graph.outputTexture(far->samples).readBytes();
+    ASSERT_EQ(bytes.size(), size_t(kSize.x * kSize.y) * 4);
+    // The eye looks along (direction, 0) at infinity: E is the angle between
+    // that ray and the eye->pixel ray (+y down on screen is -Y in eye space).
+    const glm::dvec3 gazeRay = glm::normalize(glm::dvec3(direction.x, -direction.y, 0.0));
+    int compared = 0, differ = 0, beyond90 = 0;
+    for (int y = 0; y < kSize.y; ++y)
+      for (int x = 0; x < kSize.x; ++x) {
+        std::uint32_t gpu = 0;  // GL rows from the bottom
+        std::memcpy(&gpu, &bytes[(size_t((kSize.y - 1 - y) * kSize.x + x)) * 4], 4);
+        const glm::dvec3 pixelRay = paper.eyeSpacePointCm({x + 0.5, y + 0.5});
+        const double e =
+            std::atan2(glm::length(glm::cross(pixelRay, gazeRay)), glm::dot(pixelRay, gazeRay)) *
+            180.0 / 3.14159265358979323846;
+        if (std::abs(e - 90.0) < 0.1) continue;  // where the shader's "90 deg or more" begins
+        const int expected = e > 90.0 ? 2 : foveation::samplesForEccentricity(e, limitCpd, {});
+        beyond90 += e > 90.0;
+        ++compared;
+        differ += int(gpu) != expected;
+      }
+    std::printf(
+        "gaze at 1e30 px towards (%g, %g): %d of %d px differ from the model at infinity "
+        "(%d px beyond 90 deg)\n",
+        direction.x, direction.y, differ, compared, beyond90);
+    EXPECT_GT(compared, kSize.x * kSize.y / 2);
+    EXPECT_LE(differ, compared / 100) << "the sample map is not the far gaze's";
+  }
+
+  graph::RenderGraph graph(kSize);
+  GdSsaoInputs inputs{.depth = graph.importTexture("depth", *depth),
+                      .normals = graph.importTexture("normals", *normals),
+                      .projection = g.projection,
+                      .gaze = {.positionPx = {std::nan(""), 10.0}, .valid = true},
+                      .display = paper};
+  auto lost = addGdSsaoPass(graph, shaders, inputs, {});
+  ASSERT_TRUE(lost);
+  EXPECT_EQ(lost->effectiveMode, AoMode::full) << "a NaN gaze is a lost gaze";
+  EXPECT_EQ(lost->budget.maxSamples, foveation::SampleBudget{}.maxSamples);
+  EXPECT_EQ(lost->budget.gazeCm, glm::vec3(0.0f)) << "no budget made from it";
+
+  for (const auto& [field, message] :
+       {std::pair{&foveation::DisplayGeometry::widthCm,
+                  "GD-SSAO display: width must be a positive number of cm, found 0"},
+        std::pair{&foveation::DisplayGeometry::viewingDistanceCm,
+                  "GD-SSAO display: viewing distance must be a positive number of cm, found 0"}}) {
+    for (const bool fallback : {false, true}) {
+      inputs.gaze = {.positionPx = {100.0, 50.0}, .valid = true};
+      inputs.gaze.adjustment.fullQuality = fallback;  // refused even while the gaze is lost
+      inputs.display = paper;
+      inputs.display.*field = 0.0;
+      auto refused = addGdSsaoPass(graph, shaders, inputs, {});
+      ASSERT_FALSE(refused);
+      EXPECT_EQ(refused.error().message, message);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace fovea::passes
