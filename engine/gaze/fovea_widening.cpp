@@ -15,18 +15,19 @@ FoveaAdjustment FoveaWidening::update(const Gaze& gaze, double frameTimeSec) {
     current_ = {};
     return current_;
   }
-  if (spell >= settings_.fullQualityAfterSec) {
+  // A lost gaze (the blink hold ran out, or the device lost its tracker) is
+  // stale: the eye may have moved anywhere since, so a fovea widened around
+  // it would still be wrong where the viewer looks. Fall back at once.
+  if (!gaze.valid || spell >= settings_.fullQualityAfterSec) {
     current_ =
         settings_.fallback == GazeFallback::fullQuality
             ? FoveaAdjustment{.scaleMultiplier = 1.0, .fullQuality = true}
             : FoveaAdjustment{.scaleMultiplier = settings_.centreScale, .atScreenCentre = true};
     return current_;
   }
-  // Widen; a fallback already in force stays until a fixation has lasted.
+  // A saccade: widen; a fallback already in force stays until a fixation has lasted.
   if (current_.inFallback()) return current_;
-  current_ = {.scaleMultiplier = gaze.state == GazeState::lost || !gaze.valid
-                                     ? settings_.lostScale
-                                     : settings_.saccadeScale};
+  current_ = {.scaleMultiplier = settings_.saccadeScale};
   return current_;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
-// How the renderer should react to the gaze's state: in a saccade or while
-// the tracker is lost, widen the fovea (multiply the calibration scale s);
-// when that lasts longer than fullQualityAfterSec, fall back: to full quality
+// How the renderer should react to the gaze's state: in a saccade, widen the
+// fovea (multiply the calibration scale s); when the gaze is lost, or not
+// fixating lasts longer than fullQualityAfterSec, fall back: to full quality
 // (default), or to fixed foveation at the screen centre with a wider fovea.
 // A fixation must last returnAfterSec before the narrow fovea returns, so a
 // flaky tracker does not make the picture flip back and forth.
@@ -14,8 +14,7 @@ enum class GazeFallback { fullQuality, centreFoveation };
 
 struct FoveaWideningSettings {
   double saccadeScale = 2.0;         // multiplies s during a saccade
-  double lostScale = 3.0;            // multiplies s while lost (before the fallback)
-  double fullQualityAfterSec = 0.5;  // not fixating for this long: full quality
+  double fullQualityAfterSec = 0.5;  // in saccades for this long: full quality
   double returnAfterSec = 0.1;       // fixating again for this long: back to foveation
   GazeFallback fallback = GazeFallback::fullQuality;
   double centreScale = 3.0;  // multiplies s in the centre-foveation fallback

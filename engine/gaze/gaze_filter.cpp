@@ -32,6 +32,17 @@ void GazeFilter::enterState(GazeState state) {
   gaze_.state = state;
 }
 
+const Gaze& GazeFilter::loseGaze(double frameTimeSec) {
+  gaze_.valid = false;
+  gaze_.velocityDegPerSec = 0.0;
+  enterState(GazeState::lost);
+  sampleState_ = GazeState::lost;
+  ivt_.reset();
+  oneEuro_.reset();
+  gaze_.ageSec = lastValidTimeSec_ ? std::max(0.0, frameTimeSec - *lastValidTimeSec_) : 0.0;
+  return gaze_;
+}
+
 Gaze GazeFilter::update(std::span<const GazeSample> samples, double frameTimeSec) {
   // Pool of the newest run of samples in one state.
   glm::dvec2 poolSum{0.0, 0.0};
@@ -86,15 +97,11 @@ Gaze GazeFilter::update(std::span<const GazeSample> samples, double frameTimeSec
     gaze_.valid = true;
     gaze_.velocityDegPerSec = newestVelocity;
     lastValidTimeSec_ = newestValidSec;
-  } else if (lastValidTimeSec_ && frameTimeSec - *lastValidTimeSec_ <= settings_.holdInvalidSec) {
+  } else if (lastValidTimeSec_ && frameTimeSec - *lastValidTimeSec_ <= settings_.holdInvalidSec &&
+             !(lastTimeSec_ && frameTimeSec - *lastTimeSec_ > settings_.maxSilenceSec)) {
     // Hold the last position through a blink; state and valid stay as they were.
   } else {
-    gaze_.valid = false;
-    gaze_.velocityDegPerSec = 0.0;
-    enterState(GazeState::lost);
-    sampleState_ = GazeState::lost;
-    ivt_.reset();
-    oneEuro_.reset();
+    loseGaze(frameTimeSec);
   }
   gaze_.ageSec = lastValidTimeSec_ ? std::max(0.0, frameTimeSec - *lastValidTimeSec_) : 0.0;
   return gaze_;

@@ -12,7 +12,9 @@
 // 4. optionally the 1-euro filter on fixations; it is reset to the raw
 //    position in saccades so it never lags behind them;
 // 5. no valid sample: hold the last position for holdInvalidSec (a blink),
-//    then the state becomes lost and valid false.
+//    then the state becomes lost and valid false. Trackers keep sending
+//    (invalid) samples through a blink, so no sample at all for
+//    maxSilenceSec is a stalled or dead link: lost at once.
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -30,6 +32,9 @@ struct GazeFilterSettings {
   bool oneEuro = false;
   OneEuroSettings oneEuroSettings;
   double holdInvalidSec = 0.25;  // covers a blink (100-300 ms)
+  // No sample, valid or not, for this long: the tracker went silent. Above
+  // the sample spacing of a 30 Hz tracker and a frame or two of jitter.
+  double maxSilenceSec = 0.1;
 };
 
 struct GazeFilterCounters {
@@ -47,6 +52,9 @@ class GazeFilter {
   // `frameTimeSec` is the steady-clock time of the frame (for ageSec).
   Gaze update(std::span<const GazeSample> samples, double frameTimeSec);
   const Gaze& gaze() const { return gaze_; }
+  // The source is gone (the device lost its tracker): no blink to hold
+  // through, the gaze is lost now. Samples that come later start afresh.
+  const Gaze& loseGaze(double frameTimeSec);
   const GazeFilterCounters& counters() const { return counters_; }
   const GazeFilterSettings& settings() const { return settings_; }
 

@@ -23,7 +23,10 @@ const foveation::FoveaGaze& GazeTracker::update(double frameTimeSec) {
   const core::Stopwatch poll;
   device_->poll(samples_);
   longestPollMs_ = std::max(longestPollMs_, poll.elapsedMs());
-  const Gaze gaze = filter_.update(samples_, frameTimeSec);
+  Gaze gaze = filter_.update(samples_, frameTimeSec);
+  // A device that lost its tracker (connection closed or given up on) will
+  // send nothing to hold a blink for: the gaze is lost this frame.
+  if (!device_->stats().connected) gaze = filter_.loseGaze(frameTimeSec);
   // The filter reports (0, 0) until its first valid sample: rest at the centre until then.
   const bool seen = gaze.valid || gaze.positionPx != glm::dvec2(0.0);
   foveaGaze_ = {.positionPx = seen ? gaze.positionPx : centrePx_,

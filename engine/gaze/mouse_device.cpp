@@ -27,6 +27,7 @@ void MouseGazeDevice::poll(std::vector<GazeSample>& out) {
 GazeDeviceStats MouseGazeDevice::stats() const {
   GazeDeviceStats stats;
   stats.samples = samples_;
+  stats.received = samples_;
   return stats;
 }
 

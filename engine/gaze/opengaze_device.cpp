@@ -11,7 +11,8 @@
 namespace fovea::gaze {
 
 OpenGazeDevice::OpenGazeDevice(OpenGazeSettings settings)
-    : StreamingGazeDevice(settings.queueCapacity), settings_(std::move(settings)) {
+    : StreamingGazeDevice(settings.queueCapacity, settings.clock, settings.waitSlice),
+      settings_(std::move(settings)) {
   start();
 }
 
@@ -55,7 +56,7 @@ bool OpenGazeDevice::stream(std::stop_token stop, TcpSocket& socket) {
   bool gotPoint = false;
   std::size_t oversizedSeen = 0;
   std::uint64_t lineNumber = 0;
-  double lastDataSec = settings_.clock();
+  double lastDataSec = now();
   setConnected(true);
   const auto onLine = [&](std::string_view line) {
     ++lineNumber;
@@ -66,7 +67,7 @@ bool OpenGazeDevice::stream(std::stop_token stop, TcpSocket& socket) {
     if (!point)
       return countMalformed(core::concat("line ", lineNumber, ": ", point.error().message));
     if (!*point) return countIgnored();  // ACK, NACK, CAL, ...: not gaze
-    const double arrival = settings_.clock();
+    const double arrival = now();
     GazeSample sample;
     sample.timeSec = (*point)->trackerTimeSec
                          ? trackerClock.toSteady(*(*point)->trackerTimeSec, arrival)
@@ -80,7 +81,8 @@ bool OpenGazeDevice::stream(std::stop_token stop, TcpSocket& socket) {
     gotPoint = true;
   };
   while (!stop.stop_requested()) {
-    auto read = socket.readSome(buffer, std::chrono::milliseconds(20));
+    beginWait();
+    auto read = socket.readSome(buffer, waitSlice());
     if (!read) {
       core::logWarning(describe(), ": ", read.error().message, "; reconnecting");
       break;
@@ -89,9 +91,9 @@ bool OpenGazeDevice::stream(std::stop_token stop, TcpSocket& socket) {
       core::logInfo(describe(), ": the tracker closed the connection; reconnecting");
       break;
     }
-    const double now = settings_.clock();
+    const double nowSec = now();
     if (read->status == TcpSocket::ReadStatus::timeout) {
-      if (now - lastDataSec > std::chrono::duration<double>(settings_.stallTimeout).count()) {
+      if (nowSec - lastDataSec > std::chrono::duration<double>(settings_.stallTimeout).count()) {
         core::logWarning(describe(), ": no data for ",
                          std::chrono::duration<double>(settings_.stallTimeout).count(),
                          " s; reconnecting");
@@ -99,8 +101,9 @@ bool OpenGazeDevice::stream(std::stop_token stop, TcpSocket& socket) {
       }
       continue;
     }
-    lastDataSec = now;
+    lastDataSec = nowSec;
     lines.feed(std::string_view(buffer.data(), read->bytes), onLine);
+    noteBufferedBytes(lines.peakPendingBytes());
     for (; oversizedSeen < lines.oversizedLines(); ++oversizedSeen)
       countMalformed(core::concat("a line longer than ", settings_.maxLineBytes, " bytes"));
   }

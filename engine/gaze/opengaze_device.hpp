@@ -16,11 +16,14 @@ struct OpenGazeSettings {
   glm::ivec2 screenPx{1280, 720};  // FPOG fractions are scaled by this (a full-screen window)
   std::chrono::milliseconds connectTimeout{1000};
   std::chrono::milliseconds stallTimeout{1000};  // no bytes for this long: reconnect
-  std::chrono::milliseconds backoffMin{50};
-  std::chrono::milliseconds backoffMax{2000};
+  // Between connection attempts: doubling from min to max. A tracker that
+  // comes back must give gaze within 100 ms (issue 18): max plus a frame.
+  std::chrono::milliseconds backoffMin{20};
+  std::chrono::milliseconds backoffMax{50};
+  std::chrono::milliseconds waitSlice{20};  // see StreamingGazeDevice
   std::size_t maxLineBytes = 4096;
   std::size_t queueCapacity = 1024;
-  Clock clock = steadyClock();
+  Clock clock = steadyClock();  // stamps samples, times the stall and the backoff
 };
 
 class OpenGazeDevice final : public StreamingGazeDevice {

@@ -1,5 +1,6 @@
 #include "engine/gaze/opengaze_protocol.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -111,6 +112,7 @@ void LineSplitter::feed(std::string_view bytes,
         discarding_ = true;
       } else {
         pending_ += piece;
+        peakPending_ = std::max(peakPending_, pending_.size());
       }
     }
     if (newline == std::string_view::npos) return;

@@ -48,6 +48,8 @@ class LineSplitter {
   explicit LineSplitter(std::size_t maxLineBytes = 4096) : maxLineBytes_(maxLineBytes) {}
   void feed(std::string_view bytes, const std::function<void(std::string_view)>& onLine);
   std::size_t oversizedLines() const { return oversized_; }
+  // The most bytes ever held for an unfinished line: never above maxLineBytes.
+  std::size_t peakPendingBytes() const { return peakPending_; }
   void reset() {
     pending_.clear();
     discarding_ = false;
@@ -58,6 +60,7 @@ class LineSplitter {
   std::string pending_;
   bool discarding_ = false;  // inside an oversized line, until its '\n'
   std::size_t oversized_ = 0;
+  std::size_t peakPending_ = 0;
 };
 
 }  // namespace fovea::gaze

@@ -13,27 +13,31 @@
 namespace fovea::gaze {
 namespace {
 
+constexpr int kReconnectMs = 10;
+
 std::string endpoint(const std::string& host, int port) {
   return core::concat("tcp://", host, ":", port);
-}
-
-// Polls in short slices so that a stop request ends the wait quickly.
-bool waitReadable(zmq::socket_t& socket, std::stop_token stop, std::chrono::milliseconds timeout) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (!stop.stop_requested()) {
-    zmq::pollitem_t item{socket.handle(), 0, ZMQ_POLLIN, 0};
-    zmq::poll(&item, 1, std::chrono::milliseconds(20));
-    if (item.revents & ZMQ_POLLIN) return true;
-    if (std::chrono::steady_clock::now() >= deadline) return false;
-  }
-  return false;
 }
 
 }  // namespace
 
 PupilDevice::PupilDevice(PupilSettings settings)
-    : StreamingGazeDevice(settings.queueCapacity), settings_(std::move(settings)) {
+    : StreamingGazeDevice(settings.queueCapacity, settings.clock, settings.waitSlice),
+      settings_(std::move(settings)) {
   start();
+}
+
+bool PupilDevice::waitReadable(zmq::socket_t& socket, std::stop_token stop,
+                               std::chrono::milliseconds timeout) {
+  const double deadline = now() + std::chrono::duration<double>(timeout).count();
+  while (!stop.stop_requested()) {
+    beginWait();
+    zmq::pollitem_t item{socket.handle(), 0, ZMQ_POLLIN, 0};
+    zmq::poll(&item, 1, waitSlice());
+    if (item.revents & ZMQ_POLLIN) return true;
+    if (now() >= deadline) return false;
+  }
+  return false;
 }
 
 PupilDevice::~PupilDevice() { stop(); }
@@ -60,6 +64,9 @@ void PupilDevice::run(std::stop_token stop) {
       // attempt uses a new one.
       zmq::socket_t request(context, zmq::socket_type::req);
       request.set(zmq::sockopt::linger, 0);
+      // ZeroMQ retries a refused connection every 100 ms by default: the whole
+      // budget for finding a tracker that came back (issue 18).
+      request.set(zmq::sockopt::reconnect_ivl, kReconnectMs);
       request.connect(endpoint(settings_.host, settings_.port));
       request.send(zmq::str_buffer("SUB_PORT"), zmq::send_flags::dontwait);
       std::optional<int> subPort;
@@ -81,16 +88,17 @@ void PupilDevice::run(std::stop_token stop) {
       if (subPort) {
         zmq::socket_t subscriber(context, zmq::socket_type::sub);
         subscriber.set(zmq::sockopt::linger, 0);
-        subscriber.set(zmq::sockopt::maxmsgsize, int64_t(16) << 20);  // hostile peers
+        subscriber.set(zmq::sockopt::reconnect_ivl, kReconnectMs);
+        subscriber.set(zmq::sockopt::maxmsgsize, settings_.maxMessageBytes);
         subscriber.set(zmq::sockopt::subscribe, subscription);
         subscriber.connect(endpoint(settings_.host, *subPort));
         setConnected(true);
         TrackerClockMapping trackerClock;
-        double lastMessageSec = settings_.clock();
+        double lastMessageSec = now();
         const double stallSec = std::chrono::duration<double>(settings_.stallTimeout).count();
         while (!stop.stop_requested()) {
-          if (!waitReadable(subscriber, stop, std::chrono::milliseconds(20))) {
-            if (settings_.clock() - lastMessageSec > stallSec) break;
+          if (!waitReadable(subscriber, stop, waitSlice())) {
+            if (now() - lastMessageSec > stallSec) break;
             continue;
           }
           std::vector<zmq::message_t> frames;
@@ -100,7 +108,10 @@ void PupilDevice::run(std::stop_token stop) {
             if (!frames.back().more()) break;
           }
           if (frames.empty()) continue;
-          lastMessageSec = settings_.clock();
+          lastMessageSec = now();
+          std::size_t messageBytes = 0;
+          for (const zmq::message_t& part : frames) messageBytes += part.size();
+          noteBufferedBytes(messageBytes);
           if (frames.size() < 2) {
             countMalformed(core::concat("a message of ", frames.size(),
                                         " frame(s), expected [topic, payload]"));
@@ -116,7 +127,7 @@ void PupilDevice::run(std::stop_token stop) {
           }
           if (points->empty()) countIgnored();
           for (const PupilPoint& point : *points) {
-            const double arrival = settings_.clock();
+            const double arrival = now();
             GazeSample sample;
             sample.timeSec = point.trackerTimeSec
                                  ? trackerClock.toSteady(*point.trackerTimeSec, arrival)

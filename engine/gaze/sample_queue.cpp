@@ -8,6 +8,7 @@ SampleQueue::SampleQueue(std::size_t capacity) : ring_(capacity) { assert(capaci
 
 void SampleQueue::push(const GazeSample& sample) {
   std::lock_guard lock(mutex_);
+  ++pushed_;
   if (size_ == ring_.size()) {
     head_ = (head_ + 1) % ring_.size();
     --size_;
@@ -33,6 +34,11 @@ std::uint64_t SampleQueue::dropped() const {
 std::uint64_t SampleQueue::delivered() const {
   std::lock_guard lock(mutex_);
   return delivered_;
+}
+
+std::uint64_t SampleQueue::pushed() const {
+  std::lock_guard lock(mutex_);
+  return pushed_;
 }
 
 }  // namespace fovea::gaze

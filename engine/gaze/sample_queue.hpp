@@ -19,6 +19,7 @@ class SampleQueue {
   void drainInto(std::vector<GazeSample>& out);
   std::uint64_t dropped() const;
   std::uint64_t delivered() const;
+  std::uint64_t pushed() const;  // every push: delivered + dropped + still queued
   std::size_t capacity() const { return ring_.size(); }
 
  private:
@@ -28,6 +29,7 @@ class SampleQueue {
   std::size_t size_ = 0;
   std::uint64_t dropped_ = 0;
   std::uint64_t delivered_ = 0;
+  std::uint64_t pushed_ = 0;
 };
 
 }  // namespace fovea::gaze

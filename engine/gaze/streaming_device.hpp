@@ -19,9 +19,18 @@ class StreamingGazeDevice : public GazeDevice {
  public:
   void poll(std::vector<GazeSample>& out) final { queue_.drainInto(out); }
   GazeDeviceStats stats() const override;
+  // How many times the thread has begun to wait (for input, a reply, a
+  // backoff slice). Every wait is at most one wait slice of real time, and
+  // the thread reads its clock after each, so a test that moves an injected
+  // clock and then sees this grow by 2 knows the thread has acted on the new
+  // time and on what had arrived, and is idle again.
+  std::uint64_t waitsBegun() const { return waits_.load(std::memory_order_acquire); }
 
  protected:
-  explicit StreamingGazeDevice(std::size_t queueCapacity);
+  // `clock` times the stall and backoff deadlines and stamps samples;
+  // `waitSlice` is the longest real time a wait lasts before the thread
+  // looks at its clock and for a stop request again.
+  StreamingGazeDevice(std::size_t queueCapacity, Clock clock, std::chrono::milliseconds waitSlice);
   // Derived constructors call start() last and derived destructors call
   // stop() first: run() uses the derived object's members.
   void start();
@@ -35,7 +44,14 @@ class StreamingGazeDevice : public GazeDevice {
   void countIgnored() { ignored_.fetch_add(1, std::memory_order_relaxed); }
   void countReconnect() { reconnects_.fetch_add(1, std::memory_order_relaxed); }
   void setConnected(bool connected) { connected_.store(connected, std::memory_order_relaxed); }
-  // Sleeps up to `duration`; returns early (false) once a stop is requested.
+  // The input held for an unfinished record or message, for the peak in stats().
+  void noteBufferedBytes(std::size_t bytes);
+  double now() const { return clock_(); }
+  std::chrono::milliseconds waitSlice() const { return waitSlice_; }
+  // Called as the thread begins each wait of at most waitSlice().
+  void beginWait() { waits_.fetch_add(1, std::memory_order_release); }
+  // Sleeps until `duration` has passed on the clock, in waits of at most a
+  // slice; returns early (false) once a stop is requested.
   bool sleepFor(std::stop_token stop, std::chrono::duration<double> duration);
 
  private:
@@ -44,6 +60,10 @@ class StreamingGazeDevice : public GazeDevice {
   std::atomic<std::uint64_t> ignored_{0};
   std::atomic<std::uint64_t> reconnects_{0};
   std::atomic<bool> connected_{false};
+  std::atomic<std::size_t> peakBufferedBytes_{0};
+  std::atomic<std::uint64_t> waits_{0};
+  Clock clock_;
+  std::chrono::milliseconds waitSlice_;
   std::mutex sleepMutex_;
   std::condition_variable_any sleepWake_;
   std::jthread thread_;

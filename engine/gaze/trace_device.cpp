@@ -34,6 +34,7 @@ void TraceReplayDevice::poll(std::vector<GazeSample>& out) {
 GazeDeviceStats TraceReplayDevice::stats() const {
   GazeDeviceStats stats;
   stats.samples = next_;
+  stats.received = next_;
   return stats;
 }
 

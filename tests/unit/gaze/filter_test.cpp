@@ -275,30 +275,38 @@ TEST(GazeTracker, CountsSaccadesOfTheSyntheticObserver) {
 }
 
 TEST(FoveaWidening, WidensThenFallsBackWithHysteresis) {
-  FoveaWidening widening({2.0, 3.0, 0.5, 0.1});
+  FoveaWidening widening({2.0, 0.5, 0.1});
   Gaze fixation{{0, 0}, true, GazeState::fixation, 0, 0};
   Gaze saccade{{0, 0}, true, GazeState::saccade, 100, 0};
-  Gaze lost{{0, 0}, false, GazeState::lost, 0, 1};
   EXPECT_EQ(widening.update(fixation, 0.0), (FoveaAdjustment{1.0, false}));
   EXPECT_EQ(widening.update(saccade, 0.1), (FoveaAdjustment{2.0, false}));
-  EXPECT_EQ(widening.update(lost, 0.2), (FoveaAdjustment{3.0, false}));
-  EXPECT_EQ(widening.update(lost, 0.65), (FoveaAdjustment{1.0, true}));     // 0.5 s not fixating
+  EXPECT_EQ(widening.update(saccade, 0.55), (FoveaAdjustment{2.0, false}));
+  EXPECT_EQ(widening.update(saccade, 0.6), (FoveaAdjustment{1.0, true}));   // 0.5 s not fixating
   EXPECT_EQ(widening.update(fixation, 0.7), (FoveaAdjustment{1.0, true}));  // hysteresis
   EXPECT_EQ(widening.update(fixation, 0.75), (FoveaAdjustment{1.0, true}));
   EXPECT_EQ(widening.update(fixation, 0.81), (FoveaAdjustment{1.0, false}));
 }
 
+TEST(FoveaWidening, ALostGazeFallsBackInTheSameFrame) {
+  FoveaWidening widening({2.0, 0.5, 0.1});
+  Gaze fixation{{0, 0}, true, GazeState::fixation, 0, 0};
+  Gaze lost{{0, 0}, false, GazeState::lost, 0, 1};
+  EXPECT_EQ(widening.update(fixation, 0.0), (FoveaAdjustment{1.0, false}));
+  EXPECT_EQ(widening.update(lost, 1.0 / 60.0), (FoveaAdjustment{1.0, true}));
+  EXPECT_EQ(widening.update(fixation, 2.0 / 60.0), (FoveaAdjustment{1.0, true}));  // hysteresis
+}
+
 TEST(FoveaWidening, CentreFallbackAndAFlakyTrackerDoNotFlip) {
-  FoveaWideningSettings settings{2.0, 3.0, 0.5, 0.1};
+  FoveaWideningSettings settings{2.0, 0.5, 0.1};
   settings.fallback = GazeFallback::centreFoveation;
   settings.centreScale = 4.0;
   FoveaWidening widening(settings);
   Gaze fixation{{0, 0}, true, GazeState::fixation, 0, 0};
   Gaze lost{{0, 0}, false, GazeState::lost, 0, 1};
-  EXPECT_EQ(widening.update(lost, 0.0), (FoveaAdjustment{3.0, false, false}));
+  EXPECT_EQ(widening.update(lost, 0.0), (FoveaAdjustment{4.0, false, true}));
   EXPECT_EQ(widening.update(lost, 0.5), (FoveaAdjustment{4.0, false, true}));
   // The tracker flickers: fixations of 50 ms between losses never bring the
-  // gaze back, and the fallback never drops to the narrower "lost" widening.
+  // gaze back: the fallback stays.
   for (double t = 0.55; t < 2.0; t += 0.1) {
     EXPECT_EQ(widening.update(fixation, t), (FoveaAdjustment{4.0, false, true})) << t;
     EXPECT_EQ(widening.update(lost, t + 0.05), (FoveaAdjustment{4.0, false, true})) << t;

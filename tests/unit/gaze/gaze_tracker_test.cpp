@@ -50,7 +50,7 @@ TEST(GazeTracker, RestsAtTheScreenCentreBeforeTheFirstSample) {
   const foveation::FoveaGaze& waiting = tracker.update(now);
   EXPECT_EQ(waiting.positionPx, display.centrePx());
   EXPECT_FALSE(waiting.valid);
-  EXPECT_GT(waiting.adjustment.scaleMultiplier, 1.0) << "no gaze yet: a widened fovea";
+  EXPECT_TRUE(waiting.adjustment.fullQuality) << "no gaze yet: the fallback";
   now = 1.2;
   EXPECT_EQ(tracker.update(now).positionPx, glm::dvec2(100.0, 200.0));
 }
