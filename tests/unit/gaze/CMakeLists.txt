@@ -8,3 +8,5 @@ fovea_add_gtest(gaze_tests LABEL unit SOURCES
   trace_test.cpp)
 fovea_add_gtest(gaze_network_tests LABEL unit SOURCES opengaze_test.cpp pupil_test.cpp
   LIBS cppzmq msgpackc-cxx)
+fovea_add_gtest(gaze_fault_tests LABEL unit SOURCES tracker_faults_test.cpp
+  LIBS cppzmq msgpackc-cxx)
