@@ -13,6 +13,7 @@
 // through a blink, so silence is a fault, not an eye).
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <memory>
 
 #include <gtest/gtest.h>
@@ -116,241 +117,236 @@ void checkFault(const char* name, const FaultRig& rig, const FaultTimeline& t, b
       static_cast<unsigned long long>(stats.reconnects), rig.settleTimeouts());
 }
 
-// Open Gaze: 1280 x 720 screen fractions (0.25, 0.25) before, (0.75, 0.5) after.
-constexpr glm::dvec2 kOpenGazeBefore{320.0, 180.0}, kOpenGazeAfter{960.0, 360.0};
-
-struct OpenGazeRig {
-  explicit OpenGazeRig(bool refusing = false) : peer(refusing) {
-    OpenGazeSettings settings;
-    settings.port = peer.port();
-    settings.screenPx = display.renderPx;
-    settings.clock = rig.clock();
-    settings.waitSlice = testing::kTestWaitSlice;
-    settings.queueCapacity = 256;
-    auto owned = std::make_unique<OpenGazeDevice>(settings);
+// A fake tracker, the real client of its protocol (made by `makeDevice`
+// with the rig's clock) and a GazeTracker over it, in the frame loop.
+template <class Peer>
+struct TrackerRig {
+  using MakeDevice = std::function<std::unique_ptr<StreamingGazeDevice>(Peer&, Clock)>;
+  TrackerRig(std::unique_ptr<Peer> fake, const MakeDevice& makeDevice, std::size_t cap)
+      : peer(std::move(fake)), bufferCap(cap) {
+    auto owned = makeDevice(*peer, rig.clock());
     device = owned.get();
     tracker = std::make_unique<GazeTracker>(std::move(owned), display);
     rig.attach(*tracker, *device);
-    maxLineBytes = settings.maxLineBytes;
   }
-  const FrameRecord& frame() {
-    return rig.frame([&](double now) { return peer.step(now); });
-  }
+  // 60 Hz frames in which the fake tracker just does its job.
   void frames(int count) {
-    for (int i = 0; i < count; ++i) frame();
+    for (int i = 0; i < count; ++i) rig.frame([&](double now) { return peer->step(now); });
   }
   void coast(double seconds) {
     for (double t = 0.0; t < seconds - 1e-9; t += kCoastStepSec)
-      rig.frame([&](double now) { return peer.step(now); }, kCoastStepSec);
+      rig.frame([&](double now) { return peer->step(now); }, kCoastStepSec);
+  }
+  // 0.5 s of gaze; `inject()` after the tracker's step in the next frame;
+  // `faultSec` of the fault (60 Hz frames for its first 0.5 s and its last
+  // 0.1 s, coasting between; or, `inWallTime`, 60 Hz frames that last their
+  // 1/60 s of wall time too); `recover(now)` before the tracker's step in
+  // the frame after; 0.5 s more.
+  template <class Inject, class Recover>
+  FaultTimeline run(Inject&& inject, double faultSec, Recover&& recover, bool inWallTime = false) {
+    FaultTimeline t;
+    frames(30);
+    t.faultFrame = rig.frameCount();
+    rig.frame([&](double now) {
+      const auto sent = peer->step(now);
+      inject();
+      return sent;
+    });
+    if (inWallTime) {
+      rig.setRealTime(true);
+      frames(int(std::lround(faultSec / kFrameSec)) - 1);
+      rig.setRealTime(false);
+    } else {
+      frames(29);
+      if (faultSec > 0.5 + 1e-9) {
+        coast(faultSec - 0.6);
+        frames(6);
+      }
+    }
+    t.recoveryFrame = rig.frameCount();
+    rig.frame([&](double now) {
+      recover(now);
+      return peer->step(now);
+    });
+    frames(29);
+    return t;
+  }
+  void check(const char* name, const FaultTimeline& t, bool lossIsSilent, glm::dvec2 beforePx,
+             glm::dvec2 afterPx) {
+    checkFault(name, rig, t, lossIsSilent, beforePx, afterPx, rig.takeLongestPollMs(),
+               device->stats(), bufferCap);
   }
   FaultRig rig;
-  testing::SteppedOpenGazePeer peer;
-  OpenGazeDevice* device = nullptr;
+  std::unique_ptr<Peer> peer;
+  StreamingGazeDevice* device = nullptr;
   std::unique_ptr<GazeTracker> tracker;
-  std::size_t maxLineBytes = 0;
+  std::size_t bufferCap;  // what the device may hold of unfinished input
 };
 
+// Open Gaze: 1280 x 720 screen fractions (0.25, 0.25) before, (0.75, 0.5) after.
+constexpr glm::dvec2 kOpenGazeBefore{320.0, 180.0}, kOpenGazeAfter{960.0, 360.0};
+using OpenGazeRig = TrackerRig<testing::SteppedOpenGazePeer>;
+
+std::unique_ptr<OpenGazeRig> openGazeRig(bool refusing = false) {
+  const OpenGazeSettings defaults;
+  return std::make_unique<OpenGazeRig>(
+      std::make_unique<testing::SteppedOpenGazePeer>(refusing),
+      [](testing::SteppedOpenGazePeer& peer, Clock clock) {
+        OpenGazeSettings settings;
+        settings.port = peer.port();
+        settings.screenPx = display.renderPx;
+        settings.clock = std::move(clock);
+        settings.waitSlice = testing::kTestWaitSlice;
+        settings.queueCapacity = 256;
+        return std::make_unique<OpenGazeDevice>(settings);
+      },
+      defaults.maxLineBytes);
+}
+
 TEST(TrackerFaults, OpenGazeKilledMidRecord) {
-  OpenGazeRig r;
-  r.frames(30);
-  FaultTimeline t;
-  t.faultFrame = r.rig.frameCount();
-  r.rig.frame([&](double now) {
-    const auto sent = r.peer.step(now);
-    r.peer.killMidRecord();
-    return sent;
-  });
-  r.frames(29);  // dead: the port refuses for 0.5 s
-  r.peer.lookAt(0.75, 0.5);
-  t.recoveryFrame = r.rig.frameCount();
-  r.rig.frame([&](double now) {
-    r.peer.listen(now, /*clockRestarts=*/true);
-    return r.peer.step(now);
-  });
-  r.frames(30);
-  checkFault("opengaze killed mid-record", r.rig, t, false, kOpenGazeBefore, kOpenGazeAfter,
-             r.rig.takeLongestPollMs(), r.device->stats(), r.maxLineBytes);
+  auto r = openGazeRig();
+  auto& peer = *r->peer;
+  const FaultTimeline t = r->run([&] { peer.killMidRecord(); }, 0.5,  // the port refuses meanwhile
+                                 [&](double now) {
+                                   peer.lookAt(0.75, 0.5);
+                                   peer.listen(now, /*clockRestarts=*/true);
+                                 });
+  r->check("opengaze killed mid-record", t, false, kOpenGazeBefore, kOpenGazeAfter);
 }
 
 TEST(TrackerFaults, OpenGazeStallsWithTheConnectionOpen) {
-  OpenGazeRig r;
-  r.frames(30);
-  FaultTimeline t;
-  t.faultFrame = r.rig.frameCount();
-  r.rig.frame([&](double now) {
-    const auto sent = r.peer.step(now);
-    r.peer.stall(true);
-    return sent;
-  });
-  r.frames(29);  // 2 s without a byte; the client gives up on the connection after 1 s
-  r.coast(1.4);
-  r.frames(6);
-  r.peer.stall(false);
-  r.peer.lookAt(0.75, 0.5);
-  t.recoveryFrame = r.rig.frameCount();
-  r.frames(30);
-  checkFault("opengaze stalled 2 s", r.rig, t, true, kOpenGazeBefore, kOpenGazeAfter,
-             r.rig.takeLongestPollMs(), r.device->stats(), r.maxLineBytes);
+  auto r = openGazeRig();
+  auto& peer = *r->peer;
+  // 2 s without a byte; the client gives up on the connection after 1 s.
+  const FaultTimeline t = r->run([&] { peer.stall(true); }, 2.0,
+                                 [&](double) {
+                                   peer.stall(false);
+                                   peer.lookAt(0.75, 0.5);
+                                 });
+  r->check("opengaze stalled 2 s", t, true, kOpenGazeBefore, kOpenGazeAfter);
 }
 
 TEST(TrackerFaults, OpenGazeFloodsGarbageAtFullSocketSpeed) {
-  OpenGazeRig r;
-  r.frames(30);
-  FaultTimeline t;
-  t.faultFrame = r.rig.frameCount();
-  r.rig.frame([&](double now) {
-    const auto sent = r.peer.step(now);
-    r.peer.startFlood();
-    return sent;
-  });
-  const double floodStart = core::steadySeconds();
-  r.rig.setRealTime(true);
-  r.frames(119);  // 2 s of garbage, in wall time too: the client must keep up with it
-  r.rig.setRealTime(false);
-  r.peer.stopFlood();
-  const double floodWallSec = core::steadySeconds() - floodStart;
-  r.peer.lookAt(0.75, 0.5);
-  t.recoveryFrame = r.rig.frameCount();
-  r.frames(30);
-  const GazeDeviceStats stats = r.device->stats();
+  auto r = openGazeRig();
+  auto& peer = *r->peer;
+  double floodStart = 0.0, floodWallSec = 0.0;
+  // 2 s of garbage in wall time too: the client must keep up with it.
+  const FaultTimeline t = r->run(
+      [&] {
+        peer.startFlood();
+        floodStart = core::steadySeconds();
+      },
+      2.0,
+      [&](double) {
+        peer.stopFlood();
+        floodWallSec = core::steadySeconds() - floodStart;
+        peer.lookAt(0.75, 0.5);
+      },
+      /*inWallTime=*/true);
+  const GazeDeviceStats stats = r->device->stats();
   EXPECT_GT(stats.malformed, 100u);
   EXPECT_TRUE(stats.connected) << "garbage is not a reason to hang up";
   std::printf("opengaze flood: %.1f MB of garbage in %.2f s of wall time\n",
-              double(r.peer.floodBytes()) / 1e6, floodWallSec);
-  checkFault("opengaze garbage flood 2 s", r.rig, t, true, kOpenGazeBefore, kOpenGazeAfter,
-             r.rig.takeLongestPollMs(), stats, r.maxLineBytes);
+              double(peer.floodBytes()) / 1e6, floodWallSec);
+  r->check("opengaze garbage flood 2 s", t, true, kOpenGazeBefore, kOpenGazeAfter);
 }
 
 TEST(TrackerFaults, OpenGazeClockJumpsBackwards) {
-  OpenGazeRig r;
-  r.frames(30);
-  const int jumpFrame = r.rig.frameCount();
-  r.peer.jumpClockBack(100.0);  // a tracker that reset its clock
-  r.frames(30);
-  r.peer.jumpClockBack(0.05);  // and one that stepped back a little (a clock correction)
-  r.frames(30);
+  auto r = openGazeRig();
+  r->frames(30);
+  const int jumpFrame = r->rig.frameCount();
+  r->peer->jumpClockBack(100.0);  // a tracker that reset its clock
+  r->frames(30);
+  r->peer->jumpClockBack(0.05);  // and one that stepped back a little (a clock correction)
+  r->frames(30);
   // No loss at all: every frame keeps the tracker's gaze and the narrow fovea.
-  for (int i = jumpFrame; i < r.rig.frameCount(); ++i) {
-    const FrameRecord& f = r.rig.frames()[size_t(i)];
+  for (int i = jumpFrame; i < r->rig.frameCount(); ++i) {
+    const FrameRecord& f = r->rig.frames()[size_t(i)];
     EXPECT_TRUE(showsGazeAt(kOpenGazeBefore)(f)) << "frame " << i;
     EXPECT_FALSE(inFallback(f)) << "frame " << i;
     EXPECT_GT(f.samples, 0u) << "frame " << i;
   }
-  const GazeTrackerStats stats = r.tracker->stats();
+  const GazeTrackerStats stats = r->tracker->stats();
   EXPECT_EQ(stats.filter.rejectedSamples, 0u) << "samples mapped before ones already seen";
   EXPECT_EQ(stats.filter.losses, 0u);
   std::printf(
       "opengaze clock back 100 s and 50 ms: %llu samples, 0 rejected, 0 losses, longest update "
       "%.3f ms\n",
-      static_cast<unsigned long long>(stats.filter.samples), r.rig.takeLongestPollMs());
+      static_cast<unsigned long long>(stats.filter.samples), r->rig.takeLongestPollMs());
 }
 
 TEST(TrackerFaults, OpenGazePortRefusesThenAccepts10sLater) {
-  OpenGazeRig r(/*refusing=*/true);
-  r.frames(30);  // 10 s of refused connections
-  r.coast(9.0);
-  r.frames(30);
-  for (const FrameRecord& f : r.rig.frames()) {
+  auto r = openGazeRig(/*refusing=*/true);
+  r->frames(30);  // 10 s of refused connections
+  r->coast(9.0);
+  r->frames(30);
+  for (const FrameRecord& f : r->rig.frames()) {
     ASSERT_TRUE(inFallback(f));
     ASSERT_FALSE(f.gaze.valid);
   }
-  r.peer.lookAt(0.75, 0.5);
-  const int recoveryFrame = r.rig.frameCount();
-  r.rig.frame([&](double now) {
-    r.peer.listen(now, /*clockRestarts=*/false);
-    return r.peer.step(now);
+  const int recoveryFrame = r->rig.frameCount();
+  r->rig.frame([&](double now) {
+    r->peer->lookAt(0.75, 0.5);
+    r->peer->listen(now, /*clockRestarts=*/false);
+    return r->peer->step(now);
   });
-  r.frames(30);
-  const auto& frames = r.rig.frames();
-  const int resumedFrame = r.rig.firstFrame(recoveryFrame, showsGazeAt(kOpenGazeAfter));
+  r->frames(30);
+  const auto& frames = r->rig.frames();
+  const int resumedFrame = r->rig.firstFrame(recoveryFrame, showsGazeAt(kOpenGazeAfter));
   ASSERT_GE(resumedFrame, 0);
   const double resumeMs =
       1000.0 * (frames[size_t(resumedFrame)].timeSec - frames[size_t(recoveryFrame)].timeSec);
   EXPECT_LE(resumeMs, 100.0 + 1e-6);
-  const GazeDeviceStats stats = r.device->stats();
+  const GazeDeviceStats stats = r->device->stats();
   std::printf(
       "opengaze port refusing 10 s: %llu attempts, gaze %d frame(s) = %.1f ms after the port "
       "accepts, longest update %.3f ms\n",
       static_cast<unsigned long long>(stats.reconnects), resumedFrame - recoveryFrame, resumeMs,
-      r.rig.takeLongestPollMs());
+      r->rig.takeLongestPollMs());
 }
 
 // Pupil: norm_pos has +y up, so (0.25, 0.25) is (320, 540) and (0.75, 0.5) is (960, 360).
 constexpr glm::dvec2 kPupilBefore{320.0, 540.0}, kPupilAfter{960.0, 360.0};
+using PupilRig = TrackerRig<testing::SteppedPupilPeer>;
 
-struct PupilRig {
-  PupilRig() {
-    PupilSettings settings;
-    settings.port = peer.remotePort();
-    settings.screenPx = display.renderPx;
-    settings.clock = rig.clock();
-    settings.waitSlice = testing::kTestWaitSlice;
-    settings.queueCapacity = 256;
-    auto owned = std::make_unique<PupilDevice>(settings);
-    device = owned.get();
-    tracker = std::make_unique<GazeTracker>(std::move(owned), display);
-    rig.attach(*tracker, *device);
-    maxMessageBytes = std::size_t(settings.maxMessageBytes);
-  }
-  void frames(int count) {
-    for (int i = 0; i < count; ++i) rig.frame([&](double now) { return peer.step(now); });
-  }
-  void coast(double seconds) {
-    for (double t = 0.0; t < seconds - 1e-9; t += kCoastStepSec)
-      rig.frame([&](double now) { return peer.step(now); }, kCoastStepSec);
-  }
-  std::size_t maxMessageBytes = 0;
-  FaultRig rig;
-  testing::SteppedPupilPeer peer;
-  PupilDevice* device = nullptr;
-  std::unique_ptr<GazeTracker> tracker;
-};
+std::unique_ptr<PupilRig> pupilRig() {
+  const PupilSettings defaults;
+  return std::make_unique<PupilRig>(
+      std::make_unique<testing::SteppedPupilPeer>(),
+      [](testing::SteppedPupilPeer& peer, Clock clock) {
+        PupilSettings settings;
+        settings.port = peer.remotePort();
+        settings.screenPx = display.renderPx;
+        settings.clock = std::move(clock);
+        settings.waitSlice = testing::kTestWaitSlice;
+        settings.queueCapacity = 256;
+        return std::make_unique<PupilDevice>(settings);
+      },
+      std::size_t(defaults.maxMessageBytes));
+}
 
 TEST(TrackerFaults, PupilKilled) {
-  PupilRig r;
-  r.frames(30);
-  FaultTimeline t;
-  t.faultFrame = r.rig.frameCount();
-  r.rig.frame([&](double now) {
-    const auto sent = r.peer.step(now);
-    r.peer.kill();
-    return sent;
-  });
+  auto r = pupilRig();
+  auto& peer = *r->peer;
   // Pupil Capture takes seconds to start again; ZeroMQ does not say that the
   // publisher went away, so the client finds out by the 1 s stall timeout.
-  r.frames(29);
-  r.coast(1.4);
-  r.frames(6);
-  r.peer.lookAt(0.75, 0.5);
-  t.recoveryFrame = r.rig.frameCount();
-  r.rig.frame([&](double now) {
-    r.peer.restart(now);
-    return r.peer.step(now);
-  });
-  r.frames(30);
-  checkFault("pupil killed 2 s", r.rig, t, true, kPupilBefore, kPupilAfter,
-             r.rig.takeLongestPollMs(), r.device->stats(), r.maxMessageBytes);
+  const FaultTimeline t = r->run([&] { peer.kill(); }, 2.0,
+                                 [&](double now) {
+                                   peer.lookAt(0.75, 0.5);
+                                   peer.restart(now);
+                                 });
+  r->check("pupil killed 2 s", t, true, kPupilBefore, kPupilAfter);
 }
 
 TEST(TrackerFaults, PupilStallsWithItsSocketsOpen) {
-  PupilRig r;
-  r.frames(30);
-  FaultTimeline t;
-  t.faultFrame = r.rig.frameCount();
-  r.rig.frame([&](double now) {
-    const auto sent = r.peer.step(now);
-    r.peer.stall(true);
-    return sent;
-  });
-  r.frames(29);
-  r.coast(1.4);
-  r.frames(6);
-  r.peer.stall(false);
-  r.peer.lookAt(0.75, 0.5);
-  t.recoveryFrame = r.rig.frameCount();
-  r.frames(30);
-  checkFault("pupil stalled 2 s", r.rig, t, true, kPupilBefore, kPupilAfter,
-             r.rig.takeLongestPollMs(), r.device->stats(), r.maxMessageBytes);
+  auto r = pupilRig();
+  auto& peer = *r->peer;
+  const FaultTimeline t = r->run([&] { peer.stall(true); }, 2.0,
+                                 [&](double) {
+                                   peer.stall(false);
+                                   peer.lookAt(0.75, 0.5);
+                                 });
+  r->check("pupil stalled 2 s", t, true, kPupilBefore, kPupilAfter);
 }
 
 }  // namespace
