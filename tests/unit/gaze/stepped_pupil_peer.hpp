@@ -32,7 +32,7 @@ class SteppedPupilPeer {
 
   // The tracker's turn: answer SUB_PORT requests, note subscribers, publish
   // the gaze due since the last step. ZeroMQ connects in the background in
-  // real time, so while it has no subscriber the step waits up to 30 ms for
+  // real time, so while it has no subscriber the step waits up to 100 ms for
   // a request or a subscription to arrive (the device's sockets retry every
   // 10 ms). Returns the messages published so far after a subscriber joined.
   std::uint64_t step(double now) {
@@ -40,7 +40,7 @@ class SteppedPupilPeer {
       nextRecordSec_ = now;
       return sent_;
     }
-    const double waitUntil = core::steadySeconds() + (subscribed_ ? 0.0 : 0.03);
+    const double waitUntil = core::steadySeconds() + (subscribed_ ? 0.0 : 0.1);
     do {
       zmq::pollitem_t items[] = {{remote_->handle(), 0, ZMQ_POLLIN, 0},
                                  {publisher_->handle(), 0, ZMQ_POLLIN, 0}};
