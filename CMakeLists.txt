@@ -15,14 +15,14 @@ option(FOVEA_BUILD_TESTS "Build the tests" ON)
 include(cmake/FoveaWarnings.cmake)
 include(cmake/FoveaDependencies.cmake)
 
-# Where the engine finds its GLSL sources at run time (overridable with FOVEA_SHADER_DIR).
-set(FOVEA_SHADER_DIR "${CMAKE_CURRENT_SOURCE_DIR}/shaders")
+include(GNUInstallDirs)  # the install layout; engine/core derives share/fovea from bin/ with it
 
 if(FOVEA_BUILD_TESTS)
   enable_testing()  # before any directory that adds tests (tools, examples, game)
 endif()
 
 add_subdirectory(engine)
+include(cmake/FoveaInstall.cmake)  # cmake --install: fovea::engine, headers, shaders, foveaConfig
 add_subdirectory(tools)
 add_subdirectory(examples)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/game/CMakeLists.txt)

@@ -1,8 +1,11 @@
 # Examples of using fovea from another engine; each builds in the default
-# build and runs headless in ctest.
+# build and runs headless in ctest. embed_gdssao also builds as an outside
+# project against an installed fovea (consumer/CMakeLists.txt, the ctest
+# install_embed_gdssao in tests/gpu/install). Here it also checks against the
+# CPU reference, which is not installed.
 add_executable(embed_gdssao embed_gdssao.cpp)
-target_link_libraries(embed_gdssao PRIVATE fovea::engine fovea_warnings)
-target_include_directories(embed_gdssao PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(embed_gdssao PRIVATE fovea::engine fovea::reference fovea_warnings)
+target_compile_definitions(embed_gdssao PRIVATE FOVEA_EXAMPLE_CPU_REFERENCE)
 if(FOVEA_BUILD_TESTS)
   add_test(NAME example_embed_gdssao COMMAND embed_gdssao)
   set_tests_properties(example_embed_gdssao PROPERTIES LABELS gpu TIMEOUT 120)

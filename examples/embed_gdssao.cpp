@@ -5,31 +5,32 @@
 // made here with plain GL calls. It imports both into a fovea render graph,
 // converts them to fovea's conventions (importHostGBuffer), adds only the
 // GD-SSAO node and reads the ambient occlusion back. Then it checks the
-// result and prints what it found: with the paper's hemisphere estimator
-// against the CPU reference, with the horizon-based one (gtao) for a range
-// and for the contact shadow in the wall-floor corner.
+// result and prints what it found: the depth conversion, the AO's range and
+// the contact shadow in the wall-floor corner, and a digest of the raw AO
+// (the install test holds an installed build's digest to the build tree's).
+// Built in fovea's tree it also compares the paper's hemisphere estimator
+// with the CPU reference (engine/reference, which is not installed).
 //
 // Run: build/default/examples/embed_gdssao [--estimator hemisphere|gtao]
 //      (headless: EGL, no window; the default estimator is the engine's,
-//      ao::defaultAoEstimator)
+//      ao::defaultAoEstimator). As an outside project against an installed
+//      fovea: examples/consumer/CMakeLists.txt.
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <string_view>
 #include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "engine/ao/ao_choice.hpp"
+#include "engine/embed_gdssao.hpp"
+
+#ifdef FOVEA_EXAMPLE_CPU_REFERENCE  // examples/CMakeLists.txt, in fovea's build tree only
 #include "engine/ao/ssao_kernel.hpp"
-#include "engine/foveation/sample_budget.hpp"
-#include "engine/gpu/debug.hpp"
-#include "engine/gpu/headless_context.hpp"
-#include "engine/gpu/texture.hpp"
-#include "engine/graph/executor.hpp"
-#include "engine/passes/gd_ssao.hpp"
-#include "engine/passes/host_gbuffer.hpp"
 #include "engine/reference/octahedral.hpp"
 #include "engine/reference/ssao_reference.hpp"
+#endif
 
 using namespace fovea;
 
@@ -81,6 +82,17 @@ GLuint hostTexture(GLenum format, int w, int h, GLenum pixelFormat, GLenum type,
   glTextureStorage2D(name, 1, format, w, h);
   glTextureSubImage2D(name, 0, 0, 0, w, h, pixelFormat, type, data);
   return name;
+}
+
+// FNV-1a over the AO's bytes: equal digests, bit-identical AO.
+std::uint64_t digest(const std::vector<float>& values) {
+  std::uint64_t hash = 14695981039346656037ull;
+  for (float v : values) {
+    unsigned char bytes[sizeof v];
+    std::memcpy(bytes, &v, sizeof v);
+    for (unsigned char b : bytes) hash = (hash ^ b) * 1099511628211ull;
+  }
+  return hash;
 }
 
 // The one flag: --estimator NAME (ao::readAoEstimator says what it accepts).
@@ -160,10 +172,6 @@ int main(int argc, char** argv) {
   // Read back: AO, and the converted G-buffer the SSAO saw.
   const std::vector<float> gpuAo = graph.outputTexture(ao->aoRaw).readFloats();
   const std::vector<float> depth = graph.outputTexture(imported->depth).readFloats();
-  const std::vector<float> encoded = graph.outputTexture(imported->normals).readFloats();
-  std::vector<glm::vec3> normals;
-  for (size_t i = 0; i < encoded.size(); i += 2)
-    normals.push_back(reference::octahedralDecode({encoded[i], encoded[i + 1]}));
 
   // 1. The conversion: reversed depth = near / distance along -z.
   double worstDepth = 0.0;
@@ -175,63 +183,70 @@ int main(int argc, char** argv) {
         std::max(worstDepth, std::abs(depth[size_t(i)] - kNear / distance) / (kNear / distance));
   }
 
-  // 2. The AO. The hemisphere estimator against the CPU reference with the
-  // same per-pixel counts; gtao (no CPU reference here) for its range and
-  // for the contact shadow: darker in the corner than on the open floor.
+  // 2. The AO, for both estimators: within [0, 1] at every pixel, and the
+  // contact shadow: the floor within 0.3 m of the wall darker than the floor
+  // 1.5 m or more from it.
   const auto counts = foveation::sampleCountMap(ao->budget, W, H);  // rows top-down
   std::vector<int> glRowCounts(counts.size());
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x)
       glRowCounts[size_t(y * W + x)] = counts[size_t((H - 1 - y) * W + x)];
-  double worstAo = 0.0, sumSamples = 0.0, sumAo = 0.0;
-  int over = 0;
+  double sumSamples = 0.0, sumAo = 0.0, corner = 0.0, open = 0.0;
+  int outOfRange = 0, cornerCount = 0, openCount = 0;
   for (size_t i = 0; i < gpuAo.size(); ++i) {
     sumSamples += glRowCounts[i];
     sumAo += gpuAo[i];
-    if (!(gpuAo[i] >= 0.0f && gpuAo[i] <= 1.0f)) ++over;  // out of range (or NaN)
+    if (!(gpuAo[i] >= 0.0f && gpuAo[i] <= 1.0f)) ++outOfRange;  // (or NaN)
+    const float toWall = host.floorToWallM[i];
+    if (toWall >= 0.0f && toWall < 0.3f) corner += gpuAo[i], ++cornerCount;
+    if (toWall > 1.5f) open += gpuAo[i], ++openCount;
   }
   const double meanAo = sumAo / gpuAo.size();
-  bool aoOk = meanAo < 0.999;
+  corner /= std::max(cornerCount, 1);
+  open /= std::max(openCount, 1);
+  bool aoOk = meanAo < 0.999 && outOfRange == 0 && cornerCount > 0 && openCount > 0 &&
+              corner < open - 0.05;
+  std::printf(
+      "embed_gdssao: estimator %s; floor AO %.3f in the corner, %.3f in the open; "
+      "%d pixels out of [0, 1]\n",
+      ao::aoEstimatorName(settings.estimator), corner, open, outOfRange);
+
+#ifdef FOVEA_EXAMPLE_CPU_REFERENCE
+  // 3. The hemisphere estimator against the CPU reference with the same
+  // per-pixel counts, on the converted G-buffer the SSAO saw.
   if (settings.estimator == ao::AoEstimator::hemisphere) {
+    const std::vector<float> encoded = graph.outputTexture(imported->normals).readFloats();
+    std::vector<glm::vec3> normals;
+    for (size_t i = 0; i < encoded.size(); i += 2)
+      normals.push_back(reference::octahedralDecode({encoded[i], encoded[i + 1]}));
     const auto kernel = *ao::ssaoKernel(32);
     const passes::SsaoSettings s;
     auto cpu = reference::ssaoReference(
         {{W, H}, depth, normals}, imported->projection, kernel, ao::ssaoRotationNoise(),
         {settings.radiusM, s.biasM, s.biasDepthFactor, 32, glRowCounts});
     if (!cpu) return std::fprintf(stderr, "%s\n", cpu.error().message.c_str()), 1;
+    double worstAo = 0.0;
+    int over = 0;
     for (size_t i = 0; i < gpuAo.size(); ++i) {
       const double diff = std::abs(gpuAo[i] - (*cpu)[i]);
       worstAo = std::max(worstAo, diff);
       over += diff > 1.0 / 255.0;
     }
+    aoOk = aoOk && over <= W * H / 1000;
     std::printf(
-        "embed_gdssao: estimator hemisphere; GPU vs CPU reference: max |diff| %.5f, %d "
-        "pixels over 1/255\n",
-        worstAo, over);
-  } else {
-    // Mean AO of the floor within 0.3 m of the wall against the floor 1.5 m or more from it.
-    double corner = 0.0, open = 0.0;
-    int cornerCount = 0, openCount = 0;
-    for (size_t i = 0; i < gpuAo.size(); ++i) {
-      const float toWall = host.floorToWallM[i];
-      if (toWall >= 0.0f && toWall < 0.3f) corner += gpuAo[i], ++cornerCount;
-      if (toWall > 1.5f) open += gpuAo[i], ++openCount;
-    }
-    corner /= std::max(cornerCount, 1);
-    open /= std::max(openCount, 1);
-    aoOk = aoOk && over == 0 && cornerCount > 0 && openCount > 0 && corner < open - 0.05;
-    std::printf(
-        "embed_gdssao: estimator gtao; floor AO %.3f in the corner, %.3f in the open; "
-        "%d pixels out of [0, 1]\n",
-        corner, open, over);
+        "embed_gdssao: GPU vs CPU reference: max |diff| %.5f, %d pixels over 1/255\n", worstAo,
+        over);
   }
+#endif
   std::printf(
       "embed_gdssao: %dx%d host G-buffer imported; depth conversion worst relative error "
       "%.2e; mean AO %.3f; mean %.1f samples per pixel\n",
       W, H, worstDepth, meanAo, sumSamples / gpuAo.size());
   glDeleteTextures(1, &hostDepth);
   glDeleteTextures(1, &hostNormals);
-  const bool ok = worstDepth < 1e-4 && over <= W * H / 1000 && aoOk;
+  std::printf("embed_gdssao: raw AO digest %016llx\n",
+              static_cast<unsigned long long>(digest(gpuAo)));
+  const bool ok = worstDepth < 1e-4 && aoOk;
   std::printf("%s\n", ok ? "ok" : "FAILED");
   return ok ? 0 : 1;
 }

@@ -25,7 +25,7 @@ add_library(fovea_game STATIC
   walker.cpp
   windowed_game.cpp)
 target_include_directories(fovea_game PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(fovea_game PUBLIC fovea::engine glfw
+target_link_libraries(fovea_game PUBLIC fovea::engine fovea::reference glfw
                                  PRIVATE PkgConfig::IMGUI CLI11::CLI11 fovea_warnings)
 
 add_executable(fovea-walk main.cpp)

@@ -6,7 +6,7 @@ include(GoogleTest)
 function(fovea_add_gtest name)
   cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE fovea::engine fovea_warnings GTest::gtest GTest::gmock
+  target_link_libraries(${name} PRIVATE fovea::engine fovea::reference fovea_warnings GTest::gtest GTest::gmock
                                         ${ARG_LIBS})
   # gpu tests share a main that makes the headless context and fails on GL errors.
   if(ARG_LABEL STREQUAL "gpu")

@@ -5,6 +5,6 @@
 file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)  # shared by render, aoref, bench
 add_executable(fovea main.cpp cli.cpp option_text.cpp ${command_sources} ${bench_sources})
-target_link_libraries(fovea PRIVATE fovea::engine CLI11::CLI11 fovea_warnings)
+target_link_libraries(fovea PRIVATE fovea::engine fovea::reference CLI11::CLI11 fovea_warnings)
 target_include_directories(fovea PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 include(${CMAKE_CURRENT_SOURCE_DIR}/assets/CMakeLists.txt)

@@ -21,4 +21,6 @@ target_sources(fovea_engine PRIVATE
   trace_device.cpp
   trace_file.cpp)
 # ZeroMQ + msgpack stay private to the Pupil client; no header of ours includes them.
-target_link_libraries(fovea_engine PRIVATE cppzmq msgpackc-cxx)
+# msgpack is header-only: nothing of it is linked, so an installed fovea does
+# not ask its users for it; libzmq is linked.
+target_link_libraries(fovea_engine PRIVATE cppzmq $<BUILD_INTERFACE:msgpackc-cxx>)

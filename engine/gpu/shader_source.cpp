@@ -7,6 +7,7 @@
 #include <optional>
 #include <set>
 
+#include "engine/core/data_dir.hpp"
 #include "engine/core/file.hpp"
 
 namespace fovea::gpu {
@@ -293,7 +294,7 @@ const char* shaderStageName(ShaderStage stage) {
 
 std::filesystem::path shaderRoot() {
   if (const char* dir = std::getenv("FOVEA_SHADER_DIR"); dir && *dir) return dir;
-  return FOVEA_DEFAULT_SHADER_DIR;
+  return core::dataDir() / "shaders";
 }
 
 core::Result<PreprocessedShader> preprocessShader(const std::filesystem::path& root,

@@ -56,8 +56,9 @@ struct PreprocessedShader {
 ShaderStage shaderStageFromPath(std::string_view path);
 const char* shaderStageName(ShaderStage stage);
 
-// The root folder of the GLSL sources: $FOVEA_SHADER_DIR if set, else the
-// source tree's shaders/ compiled in.
+// The root folder of the GLSL sources: $FOVEA_SHADER_DIR if set, else
+// core::dataDir()/shaders (the source tree's in the build tree,
+// <prefix>/share/fovea/shaders when installed).
 std::filesystem::path shaderRoot();
 
 // Reads `relativePath` under `root`, resolves includes from root/include,

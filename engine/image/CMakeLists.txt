@@ -1,5 +1,8 @@
-target_sources(fovea_engine PRIVATE
+# fovea::image — image files and metrics; its own library because of
+# OpenImageIO (only in engine/image, DESIGN.md), which a host embedding
+# GD-SSAO does not need. Not installed.
+add_library(fovea_image STATIC
   image_file.cpp
   metrics.cpp)
-# OpenImageIO only in engine/image (DESIGN.md).
-target_link_libraries(fovea_engine PRIVATE PkgConfig::OIIO)
+add_library(fovea::image ALIAS fovea_image)
+target_link_libraries(fovea_image PUBLIC fovea::engine PRIVATE PkgConfig::OIIO fovea_warnings)

@@ -1,5 +1,8 @@
-# CPU references: plain C++ twins of GPU passes, for tests to compare against.
-target_sources(fovea_engine PRIVATE
+# fovea::reference — CPU references: plain C++ twins of GPU passes, for
+# tests, the bench and the tools to compare against. Its own library: the
+# runtime (fovea::engine) never uses it, and it needs Embree and, through
+# fovea::image, OpenImageIO. Not installed.
+add_library(fovea_reference STATIC
   octahedral.cpp
   bilateral_blur_reference.cpp
   converged_ssao.cpp
@@ -16,5 +19,7 @@ target_sources(fovea_engine PRIVATE
   jnd.cpp
   ao_raytrace.cpp
   heightfield_ao.cpp)
+add_library(fovea::reference ALIAS fovea_reference)
 # Embree (ray-traced ground-truth AO) only in engine/reference.
-target_link_libraries(fovea_engine PRIVATE embree)
+target_link_libraries(fovea_reference PUBLIC fovea::image fovea::engine
+                                      PRIVATE embree fovea_warnings)

@@ -23,7 +23,5 @@ target_link_libraries(fovea_engine PRIVATE TinyGLTF::TinyGLTF)
 # The .glb writer (another module owner) adds its sources here.
 include(${CMAKE_CURRENT_LIST_DIR}/gltf_export.cmake OPTIONAL)
 
-# What ${source} stands for in scene files (one source file, so that the
-# rest of the engine's objects do not depend on where the checkout lies).
-set_property(SOURCE scene_description.cpp TARGET_DIRECTORY fovea_engine APPEND PROPERTY
-  COMPILE_DEFINITIONS FOVEA_SCENE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# What ${source} stands for in scene files is core::dataDir(): the checkout
+# in the build tree, <prefix>/share/fovea when installed.

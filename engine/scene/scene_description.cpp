@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "engine/core/data_dir.hpp"
 #include "engine/core/file.hpp"
 #include "engine/scene/scene_json.hpp"
 
@@ -385,7 +386,7 @@ core::Result<SceneDescription> parseSceneDescription(std::string_view json,
   return scene;
 }
 
-std::filesystem::path sourceDir() { return FOVEA_SCENE_SOURCE_DIR; }
+std::filesystem::path sourceDir() { return core::dataDir(); }
 
 core::Result<SceneDescription> loadSceneDescription(const std::filesystem::path& file,
                                                     const std::filesystem::path& buildDir) {

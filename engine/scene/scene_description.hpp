@@ -99,7 +99,8 @@ core::Result<SceneDescription> parseSceneDescription(std::string_view json,
 core::Result<SceneDescription> loadSceneDescription(const std::filesystem::path& file,
                                                     const std::filesystem::path& buildDir);
 
-// The repository fovea was built from (what ${source} stands for).
+// What ${source} stands for: core::dataDir(), the repository fovea was built
+// from (an installed fovea: <prefix>/share/fovea).
 std::filesystem::path sourceDir();
 
 // Expands ${build}, ${source} and ${scene_dir}; a relative result is taken

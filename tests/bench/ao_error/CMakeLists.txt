@@ -7,7 +7,7 @@ add_executable(ao_error ao_error.cpp
   ${PROJECT_SOURCE_DIR}/tools/bench/gbuffer_capture.cpp
   ${PROJECT_SOURCE_DIR}/tools/bench/camera_choice.cpp
   ${PROJECT_SOURCE_DIR}/tools/option_text.cpp)
-target_link_libraries(ao_error PRIVATE fovea::engine fovea_warnings)
+target_link_libraries(ao_error PRIVATE fovea::engine fovea::reference fovea_warnings)
 target_include_directories(ao_error PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(ao_error PRIVATE FOVEA_BINARY_DIR="${CMAKE_BINARY_DIR}"
   FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
