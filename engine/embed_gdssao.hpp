@@ -13,18 +13,18 @@
 //
 // Only the runtime modules: nothing of engine/reference or engine/image
 // (the installed package has neither, and needs no Embree or OpenImageIO).
-#include "engine/ao/ao_choice.hpp"                 // AoEstimator, its names and parser
-#include "engine/core/result.hpp"                  // Result<T>: every call that can fail
-#include "engine/foveation/display_geometry.hpp"   // the viewer's display
-#include "engine/foveation/fovea_gaze.hpp"         // the gaze the node reads
-#include "engine/foveation/sample_budget.hpp"      // N(E) per pixel, on the CPU too
-#include "engine/gaze/gaze_tracker.hpp"            // device + filter -> FoveaGaze per frame
-#include "engine/gpu/context.hpp"                  // gpu::Context, ContextInfo
-#include "engine/gpu/debug.hpp"                    // KHR_debug output
-#include "engine/gpu/headless_context.hpp"         // EGL without a window
-#include "engine/gpu/program.hpp"                  // ShaderLibrary
-#include "engine/gpu/texture.hpp"                  // Texture2D::borrow for the host's textures
-#include "engine/graph/executor.hpp"               // runs a compiled graph
-#include "engine/graph/render_graph.hpp"           // RenderGraph, import, markOutput
-#include "engine/passes/gd_ssao.hpp"               // addGdSsaoPass, GdSsaoSettings
-#include "engine/passes/host_gbuffer.hpp"          // importHostGBuffer
+#include "engine/ao/ao_choice.hpp"                // AoEstimator, its names and parser
+#include "engine/core/result.hpp"                 // Result<T>: every call that can fail
+#include "engine/foveation/display_geometry.hpp"  // the viewer's display
+#include "engine/foveation/fovea_gaze.hpp"        // the gaze the node reads
+#include "engine/foveation/sample_budget.hpp"     // N(E) per pixel, on the CPU too
+#include "engine/gaze/gaze_tracker.hpp"           // device + filter -> FoveaGaze per frame
+#include "engine/gpu/context.hpp"                 // gpu::Context, ContextInfo
+#include "engine/gpu/debug.hpp"                   // KHR_debug output
+#include "engine/gpu/headless_context.hpp"        // EGL without a window
+#include "engine/gpu/program.hpp"                 // ShaderLibrary
+#include "engine/gpu/texture.hpp"                 // Texture2D::borrow for the host's textures
+#include "engine/graph/executor.hpp"              // runs a compiled graph
+#include "engine/graph/render_graph.hpp"          // RenderGraph, import, markOutput
+#include "engine/passes/gd_ssao.hpp"              // addGdSsaoPass, GdSsaoSettings
+#include "engine/passes/host_gbuffer.hpp"         // importHostGBuffer

@@ -204,8 +204,8 @@ int main(int argc, char** argv) {
   const double meanAo = sumAo / gpuAo.size();
   corner /= std::max(cornerCount, 1);
   open /= std::max(openCount, 1);
-  bool aoOk = meanAo < 0.999 && outOfRange == 0 && cornerCount > 0 && openCount > 0 &&
-              corner < open - 0.05;
+  bool aoOk =
+      meanAo < 0.999 && outOfRange == 0 && cornerCount > 0 && openCount > 0 && corner < open - 0.05;
   std::printf(
       "embed_gdssao: estimator %s; floor AO %.3f in the corner, %.3f in the open; "
       "%d pixels out of [0, 1]\n",
@@ -233,9 +233,8 @@ int main(int argc, char** argv) {
       over += diff > 1.0 / 255.0;
     }
     aoOk = aoOk && over <= W * H / 1000;
-    std::printf(
-        "embed_gdssao: GPU vs CPU reference: max |diff| %.5f, %d pixels over 1/255\n", worstAo,
-        over);
+    std::printf("embed_gdssao: GPU vs CPU reference: max |diff| %.5f, %d pixels over 1/255\n",
+                worstAo, over);
   }
 #endif
   std::printf(

@@ -67,7 +67,7 @@ hidden() {
   (cd "$work/run" && unshare --user --map-root-user --mount sh -c '
      mount -t tmpfs tmpfs "$0" || exit 97
      [ -z "$(ls -A "$0")" ] || exit 98
-     shift; exec "$@"' "$src" env -u FOVEA_SHADER_DIR "${shader_env[@]}" "$@")
+     exec "$@"' "$src" env -u FOVEA_SHADER_DIR "${shader_env[@]}" "$@")
 }
 if ! hidden true; then fail "cannot hide the source tree (unshare --user --mount and tmpfs needed)"; fi
 
