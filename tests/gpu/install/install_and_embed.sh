@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# install_and_embed.sh SOURCE_DIR BUILD_DIR IN_TREE_EXAMPLE CMAKE GENERATOR CXX [LAUNCHER]
+# install_and_embed.sh SOURCE_DIR BUILD_DIR IN_TREE_EXAMPLE CMAKE GENERATOR CXX LAUNCHER [CMAKE_ARG...]
+# (LAUNCHER may be empty; the CMAKE_ARGs configure the consumer, e.g. its build type)
 # The install test (ctest install_embed_gdssao):
 #  1. cmake --install BUILD_DIR into a prefix outside the source tree;
 #  2. copies examples/embed_gdssao.cpp and examples/consumer/ out of the tree,
@@ -16,7 +17,9 @@
 #     FOVEA_SHADER_DIR=fovea_SHADER_DIR from the package.
 # The work folder is kept on failure and removed on success.
 set -euo pipefail
-src=$(realpath "$1") build=$2 intree=$3 cmake=$4 generator=$5 cxx=$6 launcher=${7:-}
+src=$(realpath "$1") build=$2 intree=$3 cmake=$4 generator=$5 cxx=$6 launcher=$7
+shift 7
+consumer_args=("$@")
 
 # One folder per build tree, so that ccache hits on a rerun.
 work=${TMPDIR:-/tmp}/fovea-install-test-$(printf %s "$build" | md5sum | cut -c1-12)
@@ -41,7 +44,7 @@ done
 step "2. the consumer project, built outside the tree"
 cp "$src/examples/embed_gdssao.cpp" "$work/project/"
 cp "$src/examples/consumer/CMakeLists.txt" "$work/project/consumer/"
-"$cmake" -S "$work/project/consumer" -B "$work/build" -G "$generator" -DCMAKE_BUILD_TYPE=Release \
+"$cmake" -S "$work/project/consumer" -B "$work/build" -G "$generator" "${consumer_args[@]}" \
   -DCMAKE_CXX_COMPILER="$cxx" ${launcher:+-DCMAKE_CXX_COMPILER_LAUNCHER="$launcher"} \
   -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_INSTALL_PREFIX="$prefix" \
   -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF >"$work/configure.log" 2>&1 ||
