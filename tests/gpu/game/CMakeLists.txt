@@ -2,7 +2,7 @@
 # switching cameras, a minimised (0 x 0) stretch, AO modes, screenshots.
 # The test binary runs fovea-walk itself, then checks the screenshots.
 add_executable(game_window_tests game_window_test.cpp)
-target_link_libraries(game_window_tests PRIVATE fovea::engine fovea_warnings GTest::gtest
+target_link_libraries(game_window_tests PRIVATE fovea::engine fovea::image fovea_warnings GTest::gtest
                                                 GTest::gtest_main)
 target_include_directories(game_window_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(game_window_tests PRIVATE
