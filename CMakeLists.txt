@@ -11,6 +11,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(FOVEA_WERROR "Treat compiler warnings as errors (CI)" OFF)
 option(FOVEA_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(FOVEA_BUILD_TESTS "Build the tests" ON)
+option(FOVEA_FUZZ "Build only the libFuzzer targets (clang-19; the fuzz preset, docs/fuzz.md)" OFF)
 
 include(cmake/FoveaWarnings.cmake)
 include(cmake/FoveaDependencies.cmake)
@@ -20,6 +21,11 @@ set(FOVEA_SHADER_DIR "${CMAKE_CURRENT_SOURCE_DIR}/shaders")
 
 if(FOVEA_BUILD_TESTS)
   enable_testing()  # before any directory that adds tests (tools, examples, game)
+endif()
+
+if(FOVEA_FUZZ)
+  add_subdirectory(tests/fuzz)  # the parsers' engine sources and the fuzz targets, nothing else
+  return()
 endif()
 
 add_subdirectory(engine)

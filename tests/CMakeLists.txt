@@ -22,6 +22,7 @@ function(fovea_add_gtest name)
 endfunction()
 
 add_subdirectory(gpu/support)
+add_subdirectory(fuzz)  # the fuzz targets' replay drivers (docs/fuzz.md)
 
 # Each module's tests live in tests/<kind>/<module>/ (kind: unit, gpu, numerics, bench) with their own CMakeLists.txt.
 file(GLOB test_lists CONFIGURE_DEPENDS

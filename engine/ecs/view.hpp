@@ -29,8 +29,9 @@ class View {
     DeferredChanges::Scope scope(changes_);
     // Choose the loop instantiation in which the driving set is known at
     // compile time, so that the inner loop has no per-component branch on it.
+    // (The fold's value only stops it early; the cast says so to clang's -Wunused-value.)
     [&]<std::size_t... Ds>(std::index_sequence<Ds...>) {
-      ((driver == Ds ? (loop<Ds>(f), true) : false) || ...);
+      static_cast<void>(((driver == Ds ? (loop<Ds>(f), true) : false) || ...));
     }
     (std::index_sequence_for<Ts...>{});
   }

@@ -92,16 +92,13 @@ bool isIdentifier(std::string_view name) {
   });
 }
 
-// Path relative to root in '/' form, or nullopt when it leaves the root.
-std::optional<std::string> insideRoot(const fs::path& root, const fs::path& path) {
-  fs::path relative = path.lexically_normal().lexically_relative(root.lexically_normal());
-  if (relative.empty() || *relative.begin() == "..") return std::nullopt;
-  return relative.generic_string();
-}
-
-bool isRegularFile(const fs::path& path) {
-  std::error_code ec;
-  return fs::is_regular_file(path, ec);
+// `path` lexically normal in '/' form, or nullopt when it leaves the root
+// (absolute, empty, or starting with "..").
+std::optional<std::string> insideRoot(const fs::path& path) {
+  const fs::path normal = path.lexically_normal();
+  if (normal.empty() || normal.is_absolute() || *normal.begin() == ".." || normal == ".")
+    return std::nullopt;
+  return normal.generic_string();
 }
 
 // Expands includes into one text with `#line` directives. Every file gets a
@@ -110,7 +107,7 @@ bool isRegularFile(const fs::path& path) {
 // (include-once).
 class Expander {
  public:
-  explicit Expander(fs::path root) : root_(std::move(root)) {}
+  explicit Expander(const ShaderFiles& files) : files_(files) {}
 
   // Appends `lines` of file `name` from index `first`, expanding includes.
   core::Result<void> expand(const std::string& name, const std::vector<std::string>& lines,
@@ -164,22 +161,22 @@ class Expander {
     const std::string target = argument.substr(1, argument.size() - 2);
 
     // The including file's folder first, then the shared include/ folder.
-    const std::vector<fs::path> candidates = {(root_ / from).parent_path() / target,
-                                              root_ / "include" / target};
-    std::optional<fs::path> found;
+    const std::vector<std::string> candidates = {
+        (fs::path(from).parent_path() / target).lexically_normal().generic_string(),
+        (fs::path("include") / target).lexically_normal().generic_string()};
+    std::optional<std::string> found;
     for (const auto& candidate : candidates)
-      if (isRegularFile(candidate)) {
+      if (files_.isFile(candidate)) {
         found = candidate;
         break;
       }
     if (!found)
       return core::fail(where, "cannot find include \"", target, "\" (searched ",
-                        candidates[0].lexically_normal().string(), ", ",
-                        candidates[1].lexically_normal().string(), ")");
-    auto name = insideRoot(root_, *found);
+                        files_.shown(candidates[0]), ", ", files_.shown(candidates[1]), ")");
+    auto name = insideRoot(*found);
     if (!name)
-      return core::fail(where, "include \"", target, "\" resolves to ", found->string(),
-                        ", expected a file inside the shader root ", root_.string());
+      return core::fail(where, "include \"", target, "\" resolves to ", files_.shown(*found),
+                        ", expected a file inside the shader root ", files_.rootShown());
 
     if (std::find(stack_.begin(), stack_.end(), *name) != stack_.end()) {
       std::string chain;
@@ -192,7 +189,7 @@ class Expander {
       return {};
     }
 
-    auto source = core::readTextFile(*found);
+    auto source = files_.read(*name);
     if (!source) return core::prefixed(source.error(), where);
     names_.push_back(*name);
     const int number = static_cast<int>(names_.size() - 1);
@@ -206,7 +203,7 @@ class Expander {
     return {};
   }
 
-  fs::path root_;
+  const ShaderFiles& files_;
   std::string text_;
   std::vector<std::string> names_;
   std::vector<std::string> stack_;
@@ -296,18 +293,43 @@ std::filesystem::path shaderRoot() {
   return FOVEA_DEFAULT_SHADER_DIR;
 }
 
+bool ShaderDirectory::isFile(const std::string& name) const {
+  std::error_code ec;
+  return fs::is_regular_file(root_ / name, ec);
+}
+
+core::Result<std::string> ShaderDirectory::read(const std::string& name) const {
+  return core::readTextFile(root_ / name);
+}
+
+std::string ShaderDirectory::shown(const std::string& name) const {
+  return (root_ / name).lexically_normal().string();
+}
+
+core::Result<std::string> InMemoryShaderFiles::read(const std::string& name) const {
+  auto it = files_.find(name);
+  if (it == files_.end()) return core::fail(name, ": not found among the shader files in memory");
+  return it->second;
+}
+
 core::Result<PreprocessedShader> preprocessShader(const std::filesystem::path& root,
+                                                  const std::string& relativePath,
+                                                  const std::vector<ShaderDefine>& defines) {
+  return preprocessShader(ShaderDirectory(root), relativePath, defines);
+}
+
+core::Result<PreprocessedShader> preprocessShader(const ShaderFiles& files,
                                                   const std::string& relativePath,
                                                   const std::vector<ShaderDefine>& defines) {
   auto stage = stageForExtension(relativePath);
   if (!stage)
     return core::fail(relativePath, ": unknown shader stage; expected a name ending in .vert, ",
                       ".frag or .comp");
-  auto name = insideRoot(root, root / relativePath);
-  if (!name || fs::path(relativePath).is_absolute())
+  auto name = insideRoot(relativePath);
+  if (!name)
     return core::fail(relativePath, ": expected a path relative to the shader root ",
-                      root.string());
-  auto source = core::readTextFile(root / relativePath);
+                      files.rootShown());
+  auto source = files.read(*name);
   if (!source) return std::unexpected(source.error());
   auto sortedDefines = checkedSortedDefines(*name, defines);
   if (!sortedDefines) return std::unexpected(sortedDefines.error());
@@ -320,7 +342,7 @@ core::Result<PreprocessedShader> preprocessShader(const std::filesystem::path& r
 
   // #version first (dropping any comments before it), then the defines, then
   // a #line that puts the driver back on the line after #version.
-  Expander expander(root);
+  Expander expander(files);
   expander.addName(*name);
   expander.append(isCore ? "#version 450 core\n" : "#version 450\n");
   for (const auto& define : *sortedDefines)

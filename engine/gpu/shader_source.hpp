@@ -4,6 +4,7 @@
 // `#line` mapping so that a compile error cites the original file and line,
 // and variants as sets of `#define`s.
 #include <filesystem>
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -60,10 +61,55 @@ const char* shaderStageName(ShaderStage stage);
 // source tree's shaders/ compiled in.
 std::filesystem::path shaderRoot();
 
-// Reads `relativePath` under `root`, resolves includes from root/include,
-// inserts the defines after `#version` and `#line` directives around every
-// included chunk. Errors name the file and line (missing file or include,
-// include cycle, no `#version 450` first).
+// Where the preprocessor reads shader files. Names are relative to the
+// shader root, '/'-separated and lexically normal ("include/x.glsl"); a name
+// that leaves the root ("../x", "/etc/x") may be asked about but is never
+// used as a shader file.
+class ShaderFiles {
+ public:
+  virtual ~ShaderFiles() = default;
+  virtual bool isFile(const std::string& name) const = 0;
+  virtual core::Result<std::string> read(const std::string& name) const = 0;
+  // How messages show the file (on disk, its path under the root).
+  virtual std::string shown(const std::string& name) const = 0;
+  // How messages show the root.
+  virtual std::string rootShown() const = 0;
+};
+
+// The shader root on disk.
+class ShaderDirectory final : public ShaderFiles {
+ public:
+  explicit ShaderDirectory(std::filesystem::path root) : root_(std::move(root)) {}
+  bool isFile(const std::string& name) const override;
+  core::Result<std::string> read(const std::string& name) const override;
+  std::string shown(const std::string& name) const override;
+  std::string rootShown() const override { return root_.string(); }
+
+ private:
+  std::filesystem::path root_;
+};
+
+// Files held in memory, by name (tests, the fuzzer, generated shaders).
+class InMemoryShaderFiles final : public ShaderFiles {
+ public:
+  void add(std::string name, std::string text) { files_[std::move(name)] = std::move(text); }
+  bool isFile(const std::string& name) const override { return files_.contains(name); }
+  core::Result<std::string> read(const std::string& name) const override;
+  std::string shown(const std::string& name) const override { return name; }
+  std::string rootShown() const override { return "(memory)"; }
+
+ private:
+  std::map<std::string, std::string> files_;
+};
+
+// Reads `relativePath` from `files`, resolves includes (the including file's
+// folder first, then include/), inserts the defines after `#version` and
+// `#line` directives around every included chunk. Errors name the file and
+// line (missing file or include, include cycle, no `#version 450` first).
+core::Result<PreprocessedShader> preprocessShader(const ShaderFiles& files,
+                                                  const std::string& relativePath,
+                                                  const std::vector<ShaderDefine>& defines);
+// The same with the files under `root` on disk.
 core::Result<PreprocessedShader> preprocessShader(const std::filesystem::path& root,
                                                   const std::string& relativePath,
                                                   const std::vector<ShaderDefine>& defines);

@@ -392,15 +392,26 @@ GltfImportResult commit(Plan& plan, ecs::World& world, SceneAssets& assets,
   return result;
 }
 
-}  // namespace
-
-core::Result<GltfImportResult> importGltf(const std::filesystem::path& file, ecs::World& world,
-                                          SceneAssets& assets, const GltfImportOptions& options) {
-  auto source = gltf::loadModel(file);
+// Everything is checked (the plan) before the World or the assets change.
+core::Result<GltfImportResult> importSource(core::Result<gltf::Source> source, ecs::World& world,
+                                            SceneAssets& assets, const GltfImportOptions& options) {
   if (!source) return std::unexpected(source.error());
   auto plan = Planner(*source).run();
   if (!plan) return std::unexpected(plan.error());
   return commit(*plan, world, assets, options, source->model);
+}
+
+}  // namespace
+
+core::Result<GltfImportResult> importGltf(const std::filesystem::path& file, ecs::World& world,
+                                          SceneAssets& assets, const GltfImportOptions& options) {
+  return importSource(gltf::loadModel(file), world, assets, options);
+}
+
+core::Result<GltfImportResult> importGltfFromMemory(std::string_view bytes, const std::string& name,
+                                                    ecs::World& world, SceneAssets& assets,
+                                                    const GltfImportOptions& options) {
+  return importSource(gltf::loadModelFromMemory(bytes, name), world, assets, options);
 }
 
 }  // namespace fovea::scene

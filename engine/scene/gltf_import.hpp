@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "engine/core/result.hpp"
@@ -39,5 +40,11 @@ struct GltfImportResult {
 core::Result<GltfImportResult> importGltf(const std::filesystem::path& file, ecs::World& world,
                                           SceneAssets& assets,
                                           const GltfImportOptions& options = {});
+// The same from a .gltf or .glb in memory (e.g. a download, or a fuzzer's
+// input); `name` stands for the file in messages. External files are not
+// read: buffers and images must be data: URIs or the .glb BIN chunk.
+core::Result<GltfImportResult> importGltfFromMemory(std::string_view bytes, const std::string& name,
+                                                    ecs::World& world, SceneAssets& assets,
+                                                    const GltfImportOptions& options = {});
 
 }  // namespace fovea::scene

@@ -1,6 +1,8 @@
 // Reading a .gltf or .glb file into a tinygltf::Model.
 #include <cstring>
+#include <limits>
 #include <string>
+#include <string_view>
 
 #include "engine/core/file.hpp"
 #include "engine/scene/gltf_model.hpp"
@@ -14,7 +16,7 @@ constexpr std::uint32_t binChunkType = 0x004E4942;   // "BIN\0"
 constexpr std::size_t glbHeaderBytes = 12;
 constexpr std::size_t chunkHeaderBytes = 8;
 
-std::uint32_t readU32(const std::string& bytes, std::size_t offset) {
+std::uint32_t readU32(std::string_view bytes, std::size_t offset) {
   std::uint32_t value;
   std::memcpy(&value, bytes.data() + offset, sizeof value);  // glb is little-endian, so is x86
   return value;
@@ -22,7 +24,7 @@ std::uint32_t readU32(const std::string& bytes, std::size_t offset) {
 
 // The container checks tinygltf does loosely or not at all, with messages
 // that say what was found.
-core::Result<void> checkGlbContainer(const std::string& file, const std::string& bytes) {
+core::Result<void> checkGlbContainer(const std::string& file, std::string_view bytes) {
   if (bytes.size() < glbHeaderBytes + chunkHeaderBytes) {
     return core::fail(file, ": .glb is ", bytes.size(), " bytes, shorter than the ",
                       glbHeaderBytes + chunkHeaderBytes, "-byte header (truncated?)");
@@ -61,8 +63,63 @@ core::Result<void> checkGlbContainer(const std::string& file, const std::string&
   return {};
 }
 
-bool isGlb(const std::filesystem::path& file, const std::string& bytes) {
-  return file.extension() == ".glb" || (bytes.size() >= 4 && readU32(bytes, 0) == glbMagic);
+bool isGlb(const std::string& name, std::string_view bytes) {
+  return std::filesystem::path(name).extension() == ".glb" ||
+         (bytes.size() >= 4 && readU32(bytes, 0) == glbMagic);
+}
+
+// Bytes from memory may not reach into the file system: a buffer or image
+// URI that is not a data: URI fails with this message instead of being read.
+bool refuseExternalFile(std::vector<unsigned char>*, std::string* error, const std::string& uri,
+                        void*) {
+  if (error)
+    *error += "\"" + uri +
+              "\" is an external file; a glTF read from memory may only use data: URIs and the "
+              ".glb BIN chunk\n";
+  return false;
+}
+bool noFileExists(const std::string&, void*) { return false; }
+std::string pathAsGiven(const std::string& path, void*) { return path; }
+bool refuseWrite(std::string*, const std::string&, const std::vector<unsigned char>&, void*) {
+  return false;
+}
+
+core::Result<Source> parseModel(const std::string& name, std::string_view bytes,
+                                const std::string& baseDir, bool fromMemory) {
+  Source source;
+  source.file = name;
+  if (bytes.empty()) return core::fail(source.file, ": file is empty, expected glTF");
+  if (bytes.size() > std::numeric_limits<unsigned int>::max())
+    return core::fail(source.file, ": ", bytes.size(), " bytes, more than tinygltf reads (4 GiB)");
+
+  tinygltf::TinyGLTF loader;
+  if (fromMemory) {
+    loader.SetFsCallbacks({.FileExists = noFileExists,
+                           .ExpandFilePath = pathAsGiven,
+                           .ReadWholeFile = refuseExternalFile,
+                           .WriteWholeFile = refuseWrite,
+                           .user_data = nullptr});
+  }
+  std::string error;
+  std::string warning;
+  bool ok;
+  if (isGlb(name, bytes)) {
+    if (auto checked = checkGlbContainer(source.file, bytes); !checked) {
+      return std::unexpected(checked.error());
+    }
+    ok = loader.LoadBinaryFromMemory(&source.model, &error, &warning,
+                                     reinterpret_cast<const unsigned char*>(bytes.data()),
+                                     static_cast<unsigned int>(bytes.size()), baseDir);
+  } else {
+    ok = loader.LoadASCIIFromString(&source.model, &error, &warning, bytes.data(),
+                                    static_cast<unsigned int>(bytes.size()), baseDir);
+  }
+  if (!warning.empty()) source.warnings.push_back(source.file + ": " + warning);
+  if (!ok) {
+    while (!error.empty() && (error.back() == '\n' || error.back() == ' ')) error.pop_back();
+    return core::fail(source.file, ": ", error.empty() ? "tinygltf could not parse it" : error);
+  }
+  return source;
 }
 
 }  // namespace
@@ -73,34 +130,13 @@ std::string describe(const char* kind, int index, const std::string& name) {
 }
 
 core::Result<Source> loadModel(const std::filesystem::path& path) {
-  Source source;
-  source.file = path.string();
   auto bytes = core::readTextFile(path);
   if (!bytes) return std::unexpected(bytes.error());
-  if (bytes->empty()) return core::fail(source.file, ": file is empty, expected glTF");
+  return parseModel(path.string(), *bytes, path.parent_path().string(), false);
+}
 
-  tinygltf::TinyGLTF loader;
-  std::string error;
-  std::string warning;
-  const std::string baseDir = path.parent_path().string();
-  bool ok;
-  if (isGlb(path, *bytes)) {
-    if (auto checked = checkGlbContainer(source.file, *bytes); !checked) {
-      return std::unexpected(checked.error());
-    }
-    ok = loader.LoadBinaryFromMemory(&source.model, &error, &warning,
-                                     reinterpret_cast<const unsigned char*>(bytes->data()),
-                                     static_cast<unsigned int>(bytes->size()), baseDir);
-  } else {
-    ok = loader.LoadASCIIFromString(&source.model, &error, &warning, bytes->data(),
-                                    static_cast<unsigned int>(bytes->size()), baseDir);
-  }
-  if (!warning.empty()) source.warnings.push_back(source.file + ": " + warning);
-  if (!ok) {
-    while (!error.empty() && (error.back() == '\n' || error.back() == ' ')) error.pop_back();
-    return core::fail(source.file, ": ", error.empty() ? "tinygltf could not parse it" : error);
-  }
-  return source;
+core::Result<Source> loadModelFromMemory(std::string_view bytes, const std::string& name) {
+  return parseModel(name, bytes, "", true);
 }
 
 }  // namespace fovea::scene::gltf

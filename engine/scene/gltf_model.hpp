@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <tiny_gltf.h>
@@ -24,6 +25,10 @@ struct Source {
 // Reads and parses the file; checks the .glb container (magic, version,
 // total length, chunk lengths) before tinygltf sees it.
 core::Result<Source> loadModel(const std::filesystem::path& file);
+// The same from bytes in memory; `name` stands for the file in messages (its
+// extension, or the "glTF" magic, says .glb). Only data: URIs and the .glb
+// BIN chunk are read: an external buffer or image is an error.
+core::Result<Source> loadModelFromMemory(std::string_view bytes, const std::string& name);
 
 // "accessor 3 (\"name\")" and the like, for messages.
 std::string describe(const char* kind, int index, const std::string& name);

@@ -24,16 +24,9 @@ core::Result<void> loadDescription(const fs::path& file, const fs::path& buildDi
   out.textured = description->features.textured;
   out.specular = description->features.specular;
   out.ao = description->ao;
-  for (std::size_t i = 0; i < description->cameraPaths.size(); ++i) {
-    const CameraPathDescription& path = description->cameraPaths[i];
-    const auto& keys = path.keyframes;
-    const bool closed =
-        keys.size() > 2 && glm::distance(keys.front().position, keys.back().position) < 1e-3f;
-    auto made = closed ? anim::CameraPath::create(path.name, keys, {0.0}, anim::PathEnd::loop)
-                       : anim::CameraPath::create(path.name, keys);
-    if (!made) return core::fail(file.string(), ": camera_paths[", i, "]: ", made.error().message);
-    out.paths.push_back(std::move(*made));
-  }
+  auto paths = makeCameraPaths(*description, file);
+  if (!paths) return std::unexpected(paths.error());
+  out.paths = std::move(*paths);
   return {};
 }
 
@@ -47,6 +40,23 @@ core::Result<void> loadBareGltf(const fs::path& file, LoadedScene& out) {
 }
 
 }  // namespace
+
+core::Result<std::vector<anim::CameraPath>> makeCameraPaths(const SceneDescription& scene,
+                                                            const fs::path& sceneFile) {
+  std::vector<anim::CameraPath> paths;
+  for (std::size_t i = 0; i < scene.cameraPaths.size(); ++i) {
+    const CameraPathDescription& path = scene.cameraPaths[i];
+    const auto& keys = path.keyframes;
+    const bool closed =
+        keys.size() > 2 && glm::distance(keys.front().position, keys.back().position) < 1e-3f;
+    auto made = closed ? anim::CameraPath::create(path.name, keys, {0.0}, anim::PathEnd::loop)
+                       : anim::CameraPath::create(path.name, keys);
+    if (!made)
+      return core::fail(sceneFile.string(), ": camera_paths[", i, "]: ", made.error().message);
+    paths.push_back(std::move(*made));
+  }
+  return paths;
+}
 
 fs::path defaultBuildDir() {
   std::error_code error;

@@ -48,6 +48,11 @@ ecs::Entity startCamera(LoadedScene& scene);
 // the executable's.
 std::filesystem::path defaultBuildDir();
 
+// The scene's camera paths; a closed one (last key where the first is)
+// loops. Errors name `sceneFile` and the path's index.
+core::Result<std::vector<anim::CameraPath>> makeCameraPaths(const SceneDescription& scene,
+                                                            const std::filesystem::path& sceneFile);
+
 // A scene description (.json) or a bare .gltf/.glb into `out` (fresh), world
 // transforms and bounds updated. In a scene file ${build} stands for
 // `buildDir`, ${source} for the repository fovea was built from and

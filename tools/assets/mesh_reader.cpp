@@ -7,6 +7,7 @@
 #include <limits>
 #include <optional>
 #include <sstream>
+#include <utility>
 
 #include <zlib.h>
 #include <OpenMesh/Core/IO/MeshIO.hh>
@@ -229,35 +230,38 @@ core::Result<MeshSoup> toSoup(const std::filesystem::path& path, const PointStor
 core::Result<MeshSoup> readMeshFile(const std::filesystem::path& path) {
   auto bytes = core::readTextFile(path);
   if (!bytes) return std::unexpected(bytes.error());
+  return readMeshBytes(path, std::move(*bytes));
+}
 
+core::Result<MeshSoup> readMeshBytes(const std::filesystem::path& path, std::string bytes) {
   std::string name = lowercase(path.filename().string());
   const bool compressed = name.size() > 3 && name.ends_with(".gz");
   if (compressed) {
     name.resize(name.size() - 3);
-    auto inflated = gunzip(path, *bytes);
+    auto inflated = gunzip(path, bytes);
     if (!inflated) return std::unexpected(inflated.error());
-    bytes = std::move(inflated);
+    bytes = std::move(*inflated);
   }
   const std::string extension = std::filesystem::path(name).extension().string();
   if (extension != ".ply" && extension != ".obj" && extension != ".off" && extension != ".stl")
     return core::fail(path.string(), ": extension '", extension,
                       "' is not supported, expected .ply, .obj, .off or .stl (optionally .gz)");
-  if (bytes->empty()) return core::fail(path.string(), ": file is empty");
+  if (bytes.empty()) return core::fail(path.string(), ": file is empty");
 
   DeclaredCounts declared;
   if (extension == ".ply") {
-    if (bytes->rfind("ply", 0) != 0)
+    if (bytes.rfind("ply", 0) != 0)
       return core::fail(path.string(), ": does not start with 'ply', not a PLY file");
-    declared = plyHeaderCounts(*bytes);
+    declared = plyHeaderCounts(bytes);
   } else if (extension == ".off") {
-    auto counts = offHeaderCounts(path, *bytes);
+    auto counts = offHeaderCounts(path, bytes);
     if (!counts) return std::unexpected(counts.error());
     declared = *counts;
   } else if (extension == ".stl") {
-    if (auto ok = checkStlSize(path, *bytes); !ok) return std::unexpected(ok.error());
+    if (auto ok = checkStlSize(path, bytes); !ok) return std::unexpected(ok.error());
   }
 
-  if (auto ok = checkPlausible(path, declared, bytes->size()); !ok)
+  if (auto ok = checkPlausible(path, declared, bytes.size()); !ok)
     return std::unexpected(ok.error());
 
   PointStore store;
@@ -267,7 +271,7 @@ core::Result<MeshSoup> readMeshFile(const std::filesystem::path& path) {
   bool read = false;
   {
     MutedOpenMeshStreams muted;
-    std::istringstream in(*bytes, std::ios::binary);
+    std::istringstream in(bytes, std::ios::binary);
     read = OpenMesh::IO::IOManager().read(in, extension.substr(1), importer, options);
   }
   if (!read)

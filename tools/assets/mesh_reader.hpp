@@ -4,6 +4,7 @@
 // make: the file exists, the element counts its header declares were all
 // read, every index names a vertex, every coordinate is finite.
 #include <filesystem>
+#include <string>
 
 #include "engine/core/result.hpp"
 #include "tools/assets/mesh_soup.hpp"
@@ -11,5 +12,9 @@
 namespace fovea::assets {
 
 core::Result<MeshSoup> readMeshFile(const std::filesystem::path& path);
+// The same for a file's bytes already in memory; `path` names the file in
+// messages and its extension (.ply, .obj, .off, .stl, optionally .gz) says
+// which reader parses them.
+core::Result<MeshSoup> readMeshBytes(const std::filesystem::path& path, std::string bytes);
 
 }  // namespace fovea::assets
