@@ -78,7 +78,9 @@ bool refuseExternalFile(std::vector<unsigned char>*, std::string* error, const s
               ".glb BIN chunk\n";
   return false;
 }
-bool noFileExists(const std::string&, void*) { return false; }
+// Every file "exists", so that tinygltf asks refuseExternalFile, whose
+// message says why it is not read (rather than "File not found").
+bool anyFileExists(const std::string&, void*) { return true; }
 std::string pathAsGiven(const std::string& path, void*) { return path; }
 bool refuseWrite(std::string*, const std::string&, const std::vector<unsigned char>&, void*) {
   return false;
@@ -94,7 +96,7 @@ core::Result<Source> parseModel(const std::string& name, std::string_view bytes,
 
   tinygltf::TinyGLTF loader;
   if (fromMemory) {
-    loader.SetFsCallbacks({.FileExists = noFileExists,
+    loader.SetFsCallbacks({.FileExists = anyFileExists,
                            .ExpandFilePath = pathAsGiven,
                            .ReadWholeFile = refuseExternalFile,
                            .WriteWholeFile = refuseWrite,

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include "engine/core/file.hpp"
 #include "engine/ecs/world.hpp"
 #include "engine/scene/camera.hpp"
 #include "engine/scene/gltf_import.hpp"
@@ -188,6 +189,41 @@ TEST(GltfImport, SharedMeshIsStoredOnce) {
   Imported s;
   importOk("hierarchy.gltf", s);
   EXPECT_EQ(s.assets.meshes.size(), 1u);
+}
+
+}  // namespace
+}  // namespace fovea::scene
+
+namespace fovea::scene {
+namespace {
+
+std::string bytesOf(const std::string& name) {
+  auto bytes = core::readTextFile(dataDir + name);
+  EXPECT_TRUE(bytes) << bytes.error().message;
+  return bytes.value_or("");
+}
+
+TEST(GltfImportFromMemory, GlbBytesImportAsTheFileDoes) {
+  ecs::World world;
+  SceneAssets assets;
+  auto result = importGltfFromMemory(bytesOf("triangle.glb"), "download.glb", world, assets);
+  ASSERT_TRUE(result) << result.error().message;
+  // triangle.glb: one node with one triangle (see BinaryGlb above).
+  EXPECT_EQ(result->nodeCount, 1u);
+  EXPECT_EQ(result->triangleCount, 1u);
+  ASSERT_EQ(assets.meshes.size(), 1u);
+  EXPECT_EQ(assets.meshes[0].vertices.size(), 3u);
+}
+
+TEST(GltfImportFromMemory, ExternalBufferFileIsNotRead) {
+  // hierarchy.gltf's buffer is the file hierarchy.bin beside it.
+  ecs::World world;
+  SceneAssets assets;
+  auto result = importGltfFromMemory(bytesOf("hierarchy.gltf"), "memory.gltf", world, assets);
+  ASSERT_FALSE(result);
+  EXPECT_THAT(result.error().message, HasSubstr("memory.gltf: "));
+  EXPECT_THAT(result.error().message, HasSubstr("\"hierarchy.bin\" is an external file"));
+  EXPECT_TRUE(assets.meshes.empty());
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include <cstdlib>
 
+#include "engine/core/file.hpp"
 #include "engine/gpu/shader_source.hpp"
 #include "tests/unit/shaders/glsl_line_counter.hpp"
 
@@ -223,6 +224,49 @@ TEST(ShaderRoot, EnvironmentOverridesTheCompiledInFolder) {
   EXPECT_EQ(shaderRoot(), std::filesystem::path("/tmp/fovea-shaders-test"));
   ::unsetenv("FOVEA_SHADER_DIR");
   EXPECT_EQ(shaderRoot(), std::filesystem::path(FOVEA_SOURCE_DIR) / "shaders");
+}
+
+}  // namespace
+}  // namespace fovea::gpu
+
+namespace fovea::gpu {
+namespace {
+
+TEST(ShaderPreprocessInMemory, SameTextAsTheFilesOnDisk) {
+  // diamond.frag and its three includes, copied into memory under their names.
+  InMemoryShaderFiles files;
+  for (const char* name :
+       {"diamond.frag", "include/left.glsl", "include/base.glsl", "include/right.glsl"}) {
+    auto text = core::readTextFile(kRoot / name);
+    ASSERT_TRUE(text) << text.error().message;
+    files.add(name, *text);
+  }
+  auto fromMemory = preprocessShader(files, "diamond.frag", {{"N", "4"}});
+  ASSERT_TRUE(fromMemory) << fromMemory.error().message;
+  const PreprocessedShader fromDisk = preprocessed("diamond.frag", {{"N", "4"}});
+  EXPECT_EQ(fromMemory->text, fromDisk.text);
+  EXPECT_EQ(fromMemory->sourceNames, fromDisk.sourceNames);
+}
+
+TEST(ShaderPreprocessInMemory, MissingIncludeNamesBothPlacesSearched) {
+  InMemoryShaderFiles files;
+  files.add("a/main.frag", "#version 450\n#include \"gone.glsl\"\n");
+  auto shader = preprocessShader(files, "a/main.frag", {});
+  ASSERT_FALSE(shader);
+  EXPECT_THAT(shader.error().message,
+              HasSubstr("a/main.frag:2: cannot find include \"gone.glsl\" (searched a/gone.glsl, "
+                        "include/gone.glsl)"));
+}
+
+TEST(ShaderPreprocessInMemory, IncludeLeavingTheRootIsRefused) {
+  InMemoryShaderFiles files;
+  files.add("main.frag", "#version 450\n#include \"../outside.glsl\"\n");
+  files.add("../outside.glsl", "float x;\n");
+  auto shader = preprocessShader(files, "main.frag", {});
+  ASSERT_FALSE(shader);
+  EXPECT_THAT(shader.error().message,
+              HasSubstr("include \"../outside.glsl\" resolves to ../outside.glsl, expected a file "
+                        "inside the shader root (memory)"));
 }
 
 }  // namespace
