@@ -65,10 +65,11 @@ core::Result<MeshData> convertPrimitive(const Source& source, int meshIndex, int
         readAttribute(source, primitive, "NORMAL", TINYGLTF_TYPE_VEC3, where, vertexCount);
     if (!normals) return std::unexpected(normals.error());
     for (std::size_t v = 0; v < vertexCount; ++v) {
-      const glm::vec3 n{(*normals)[3 * v], (*normals)[3 * v + 1], (*normals)[3 * v + 2]};
-      const float length = glm::length(n);
-      // glTF requires unit normals; renormalise what exporters round.
-      data.vertices[v].normal = length > 0.0f ? n / length : glm::vec3(0.0f, 0.0f, 1.0f);
+      const glm::dvec3 n{(*normals)[3 * v], (*normals)[3 * v + 1], (*normals)[3 * v + 2]};
+      // glTF requires unit normals; renormalise what exporters round. In
+      // double: the length of a float vector of 1e20s overflows float.
+      const double length = glm::length(n);
+      data.vertices[v].normal = length > 0.0 ? glm::vec3(n / length) : glm::vec3(0.0f, 0.0f, 1.0f);
     }
   }
   if (primitive.attributes.contains("TEXCOORD_0")) {
