@@ -27,8 +27,20 @@ constexpr std::int64_t kInvalidIndex = -1;
 // count both. Vertices still go into the PointStore through ImporterT.
 class SoupImporter : public OpenMesh::IO::ImporterT<PointStore> {
  public:
-  SoupImporter(PointStore& store, std::vector<std::vector<std::int64_t>>& polygons)
-      : ImporterT(store), polygons_(polygons) {}
+  // `maxElements`: the most vertices, edges or faces the file can hold.
+  SoupImporter(PointStore& store, std::vector<std::vector<std::int64_t>>& polygons,
+               std::size_t maxElements)
+      : ImporterT(store), polygons_(polygons), maxElements_(maxElements) {}
+
+  // OpenMesh reserves what the header it parsed says; where it misparses one
+  // (an OFF header with a "# comment" line gave 8 GB) that is garbage. Every
+  // element takes at least a byte of the file, so reserve no more than that.
+  void reserve(unsigned int nV, unsigned int nE, unsigned int nF) override {
+    const auto capped = [&](unsigned int n) {
+      return static_cast<unsigned int>(std::min<std::size_t>(n, maxElements_));
+    };
+    ImporterT::reserve(capped(nV), capped(nE), capped(nF));
+  }
 
   using ImporterT::add_face;
   OpenMesh::FaceHandle add_face(const VHandles& indices) override {
@@ -47,6 +59,7 @@ class SoupImporter : public OpenMesh::IO::ImporterT<PointStore> {
 
  private:
   std::vector<std::vector<std::int64_t>>& polygons_;
+  std::size_t maxElements_;
 };
 
 // OpenMesh reports problems on its own streams; the pipeline reports them as
@@ -266,7 +279,7 @@ core::Result<MeshSoup> readMeshBytes(const std::filesystem::path& path, std::str
 
   PointStore store;
   std::vector<std::vector<std::int64_t>> polygons;
-  SoupImporter importer(store, polygons);
+  SoupImporter importer(store, polygons, bytes.size());
   OpenMesh::IO::Options options;
   bool read = false;
   {
