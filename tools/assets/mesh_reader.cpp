@@ -154,10 +154,11 @@ core::Result<DeclaredCounts> offHeaderCounts(const std::filesystem::path& path,
   std::size_t values[2] = {0, 0};
   for (int k = 0; k < 2;) {
     if (!(in >> word)) return counts;
-    if (word[0] == '#') {
-      std::getline(in, word);
-      continue;
-    }
+    // OpenMesh's OFF reader does not skip comments: it misreads the counts
+    // and then loops over billions of vertices (found by fuzz_mesh).
+    if (word[0] == '#')
+      return core::fail(path.string(), ": OFF header has a '#' comment before the vertex and ",
+                        "face counts, which OpenMesh's OFF reader cannot skip; remove it");
     if (word.find_first_not_of("0123456789") != std::string::npos)
       return core::fail(path.string(), ": OFF header has '", word,
                         "' where a vertex or face count was expected");
