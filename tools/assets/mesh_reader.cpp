@@ -122,21 +122,26 @@ struct DeclaredCounts {
   std::optional<std::size_t> faces;
 };
 
-DeclaredCounts plyHeaderCounts(const std::string& bytes) {
+// Also requires the end_header line: OpenMesh's PLY reader loops forever on
+// a header that never ends (found by fuzz_mesh).
+core::Result<DeclaredCounts> plyHeaderCounts(const std::filesystem::path& path,
+                                             const std::string& bytes) {
+  constexpr std::size_t kHeaderLimit = 64 * 1024;
   DeclaredCounts counts;
-  std::istringstream in(bytes.substr(0, std::min<std::size_t>(bytes.size(), 64 * 1024)));
+  std::istringstream in(bytes.substr(0, std::min<std::size_t>(bytes.size(), kHeaderLimit)));
   std::string line;
   while (std::getline(in, line)) {
     std::istringstream words(line);
     std::string keyword, element;
     std::size_t count = 0;
     words >> keyword;
-    if (keyword == "end_header") break;
+    if (keyword == "end_header") return counts;
     if (keyword != "element" || !(words >> element >> count)) continue;
     if (element == "vertex") counts.vertices = count;
     if (element == "face") counts.faces = count;
   }
-  return counts;
+  return core::fail(path.string(), ": PLY header has no end_header line in its first ",
+                    kHeaderLimit, " bytes (truncated or not a PLY file)");
 }
 
 // OFF starts with a keyword ending in "OFF" (OFF, COFF, NOFF, STOFF, 4OFF, ...)
@@ -266,7 +271,9 @@ core::Result<MeshSoup> readMeshBytes(const std::filesystem::path& path, std::str
   if (extension == ".ply") {
     if (bytes.rfind("ply", 0) != 0)
       return core::fail(path.string(), ": does not start with 'ply', not a PLY file");
-    declared = plyHeaderCounts(bytes);
+    auto counts = plyHeaderCounts(path, bytes);
+    if (!counts) return std::unexpected(counts.error());
+    declared = *counts;
   } else if (extension == ".off") {
     auto counts = offHeaderCounts(path, bytes);
     if (!counts) return std::unexpected(counts.error());
