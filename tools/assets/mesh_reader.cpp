@@ -122,23 +122,40 @@ struct DeclaredCounts {
   std::optional<std::size_t> faces;
 };
 
-// Also requires the end_header line: OpenMesh's PLY reader loops forever on
-// a header that never ends (found by fuzz_mesh).
+// Also checks each header line's shape and requires end_header: OpenMesh's
+// PLY reader loops forever on a header that never ends, or on an element or
+// property line it cannot parse (both found by fuzz_mesh).
 core::Result<DeclaredCounts> plyHeaderCounts(const std::filesystem::path& path,
                                              const std::string& bytes) {
   constexpr std::size_t kHeaderLimit = 64 * 1024;
   DeclaredCounts counts;
   std::istringstream in(bytes.substr(0, std::min<std::size_t>(bytes.size(), kHeaderLimit)));
   std::string line;
-  while (std::getline(in, line)) {
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const auto fail = [&](const char* expected) {
+      return core::fail(path.string(), ": PLY header line ", number, ": expected ", expected,
+                        ", found \"", line.substr(0, 60), "\"");
+    };
+    if (!std::all_of(line.begin(), line.end(),
+                     [](unsigned char c) { return std::isprint(c) || c == '\t'; }))
+      return fail("printable text");
     std::istringstream words(line);
-    std::string keyword, element;
-    std::size_t count = 0;
+    std::string keyword, name;
     words >> keyword;
     if (keyword == "end_header") return counts;
-    if (keyword != "element" || !(words >> element >> count)) continue;
-    if (element == "vertex") counts.vertices = count;
-    if (element == "face") counts.faces = count;
+    if (keyword == "element") {
+      std::size_t count = 0;
+      if (!(words >> name >> count)) return fail("element NAME COUNT");
+      if (name == "vertex") counts.vertices = count;
+      if (name == "face") counts.faces = count;
+    } else if (keyword == "property") {
+      std::string type;
+      if (!(words >> type >> name)) return fail("property TYPE NAME or property list ...");
+    } else if (keyword != "ply" && keyword != "format" && keyword != "comment" &&
+               keyword != "obj_info") {
+      return fail("ply, format, comment, obj_info, element, property or end_header");
+    }
   }
   return core::fail(path.string(), ": PLY header has no end_header line in its first ",
                     kHeaderLimit, " bytes (truncated or not a PLY file)");
