@@ -191,6 +191,27 @@ core::Result<DeclaredCounts> offHeaderCounts(const std::filesystem::path& path,
   return counts;
 }
 
+// Every face corner starts with its vertex index (v, v/vt, v//vn, v/vt/vn):
+// Debian's OpenMesh is built with assertions, and its OBJ reader aborts the
+// program on a corner such as "/11/" (found by fuzz_mesh).
+core::Result<void> checkObjFaces(const std::filesystem::path& path, const std::string& bytes) {
+  std::istringstream in(bytes);
+  std::string line;
+  for (std::size_t number = 1; std::getline(in, line); ++number) {
+    std::istringstream words(line);
+    std::string keyword, corner;
+    words >> keyword;
+    if (keyword != "f") continue;
+    while (words >> corner) {
+      if (!std::isdigit(static_cast<unsigned char>(corner[0])) && corner[0] != '-')
+        return core::fail(path.string(), ": OBJ line ", number, ": face corner \"",
+                          corner.substr(0, 30),
+                          "\" has no vertex index; expected v, v/vt, v//vn or v/vt/vn");
+    }
+  }
+  return {};
+}
+
 // Every vertex and face takes at least one byte, so larger counts in a header
 // are garbage; OpenMesh would otherwise try to read billions of elements.
 core::Result<void> checkPlausible(const std::filesystem::path& path, const DeclaredCounts& counts,
@@ -295,6 +316,8 @@ core::Result<MeshSoup> readMeshBytes(const std::filesystem::path& path, std::str
     auto counts = offHeaderCounts(path, bytes);
     if (!counts) return std::unexpected(counts.error());
     declared = *counts;
+  } else if (extension == ".obj") {
+    if (auto ok = checkObjFaces(path, bytes); !ok) return std::unexpected(ok.error());
   } else if (extension == ".stl") {
     if (auto ok = checkStlSize(path, bytes); !ok) return std::unexpected(ok.error());
   }
