@@ -8,6 +8,7 @@
 #include <limits>
 #include <optional>
 #include <sstream>
+#include <utility>
 
 #include <zlib.h>
 #include <OpenMesh/Core/IO/MeshIO.hh>
@@ -36,8 +37,20 @@ constexpr std::size_t kMaxMeshFileBytes = std::size_t(1) << 30;
 // count both. Vertices still go into the PointStore through ImporterT.
 class SoupImporter : public OpenMesh::IO::ImporterT<PointStore> {
  public:
-  SoupImporter(PointStore& store, std::vector<std::vector<std::int64_t>>& polygons)
-      : ImporterT(store), polygons_(polygons) {}
+  // `maxElements`: the most vertices, edges or faces the file can hold.
+  SoupImporter(PointStore& store, std::vector<std::vector<std::int64_t>>& polygons,
+               std::size_t maxElements)
+      : ImporterT(store), polygons_(polygons), maxElements_(maxElements) {}
+
+  // OpenMesh reserves what the header it parsed says; where it misparses one
+  // (an OFF header with a "# comment" line gave 8 GB) that is garbage. Every
+  // element takes at least a byte of the file, so reserve no more than that.
+  void reserve(unsigned int nV, unsigned int nE, unsigned int nF) override {
+    const auto capped = [&](unsigned int n) {
+      return static_cast<unsigned int>(std::min<std::size_t>(n, maxElements_));
+    };
+    ImporterT::reserve(capped(nV), capped(nE), capped(nF));
+  }
 
   using ImporterT::add_face;
   OpenMesh::FaceHandle add_face(const VHandles& indices) override {
@@ -56,6 +69,7 @@ class SoupImporter : public OpenMesh::IO::ImporterT<PointStore> {
 
  private:
   std::vector<std::vector<std::int64_t>>& polygons_;
+  std::size_t maxElements_;
 };
 
 // OpenMesh reports problems on its own streams; the pipeline reports them as
@@ -126,24 +140,50 @@ struct DeclaredCounts {
   std::optional<std::size_t> faces;
 };
 
-DeclaredCounts plyHeaderCounts(const std::string& bytes) {
+// Also checks each header line's shape and requires end_header: OpenMesh's
+// PLY reader loops forever on a header that never ends, or on an element or
+// property line it cannot parse (both found by fuzz_mesh).
+core::Result<DeclaredCounts> plyHeaderCounts(const std::filesystem::path& path,
+                                             const std::string& bytes) {
+  constexpr std::size_t kHeaderLimit = 64 * 1024;
   DeclaredCounts counts;
-  std::istringstream in(bytes.substr(0, std::min<std::size_t>(bytes.size(), 64 * 1024)));
+  std::istringstream in(bytes.substr(0, std::min<std::size_t>(bytes.size(), kHeaderLimit)));
   std::string line;
-  while (std::getline(in, line)) {
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const auto fail = [&](const char* expected) {
+      return core::fail(path.string(), ": PLY header line ", number, ": expected ", expected,
+                        ", found \"", line.substr(0, 60), "\"");
+    };
+    if (!std::all_of(line.begin(), line.end(),
+                     [](unsigned char c) { return std::isprint(c) || c == '\t'; }))
+      return fail("printable text");
     std::istringstream words(line);
-    std::string keyword, element;
-    std::size_t count = 0;
+    std::string keyword, name;
     words >> keyword;
-    if (keyword == "end_header") break;
-    if (keyword != "element" || !(words >> element)) continue;
-    // A count that does not fit 64 bits reads as the largest, which
-    // checkPlausible then refuses, instead of leaving it to OpenMesh.
-    if (!(words >> count)) count = std::numeric_limits<std::size_t>::max();
-    if (element == "vertex") counts.vertices = count;
-    if (element == "face") counts.faces = count;
+    if (keyword == "end_header") return counts;
+    if (keyword == "element") {
+      std::string countText;
+      if (!(words >> name >> countText) ||
+          !std::all_of(countText.begin(), countText.end(),
+                       [](unsigned char c) { return std::isdigit(c); }))
+        return fail("element NAME COUNT");
+      // A count that does not fit 64 bits reads as the largest, which
+      // checkPlausible then refuses, instead of leaving it to OpenMesh.
+      std::size_t count = std::numeric_limits<std::size_t>::max();
+      std::istringstream(countText) >> count;
+      if (name == "vertex") counts.vertices = count;
+      if (name == "face") counts.faces = count;
+    } else if (keyword == "property") {
+      std::string type;
+      if (!(words >> type >> name)) return fail("property TYPE NAME or property list ...");
+    } else if (keyword != "ply" && keyword != "format" && keyword != "comment" &&
+               keyword != "obj_info") {
+      return fail("ply, format, comment, obj_info, element, property or end_header");
+    }
   }
-  return counts;
+  return core::fail(path.string(), ": PLY header has no end_header line in its first ",
+                    kHeaderLimit, " bytes (truncated or not a PLY file)");
 }
 
 // OFF starts with a keyword ending in "OFF" (OFF, COFF, NOFF, STOFF, 4OFF, ...)
@@ -161,10 +201,11 @@ core::Result<DeclaredCounts> offHeaderCounts(const std::filesystem::path& path,
   std::size_t values[2] = {0, 0};
   for (int k = 0; k < 2;) {
     if (!(in >> word)) return counts;
-    if (word[0] == '#') {
-      std::getline(in, word);
-      continue;
-    }
+    // OpenMesh's OFF reader does not skip comments: it misreads the counts
+    // and then loops over billions of vertices (found by fuzz_mesh).
+    if (word[0] == '#')
+      return core::fail(path.string(), ": OFF header has a '#' comment before the vertex and ",
+                        "face counts, which OpenMesh's OFF reader cannot skip; remove it");
     if (word.find_first_not_of("0123456789") != std::string::npos)
       return core::fail(path.string(), ": OFF header has '", word,
                         "' where a vertex or face count was expected");
@@ -177,6 +218,27 @@ core::Result<DeclaredCounts> offHeaderCounts(const std::filesystem::path& path,
   counts.vertices = values[0];
   counts.faces = values[1];
   return counts;
+}
+
+// Every face corner starts with its vertex index (v, v/vt, v//vn, v/vt/vn):
+// Debian's OpenMesh is built with assertions, and its OBJ reader aborts the
+// program on a corner such as "/11/" (found by fuzz_mesh).
+core::Result<void> checkObjFaces(const std::filesystem::path& path, const std::string& bytes) {
+  std::istringstream in(bytes);
+  std::string line;
+  for (std::size_t number = 1; std::getline(in, line); ++number) {
+    std::istringstream words(line);
+    std::string keyword, corner;
+    words >> keyword;
+    if (keyword != "f") continue;
+    while (words >> corner) {
+      if (!std::isdigit(static_cast<unsigned char>(corner[0])) && corner[0] != '-')
+        return core::fail(path.string(), ": OBJ line ", number, ": face corner \"",
+                          corner.substr(0, 30),
+                          "\" has no vertex index; expected v, v/vt, v//vn or v/vt/vn");
+    }
+  }
+  return {};
 }
 
 // Every vertex and face takes at least one byte, so larger counts in a header
@@ -258,45 +320,52 @@ core::Result<MeshSoup> readMeshFile(const std::filesystem::path& path) {
   auto bytes = core::readTextFile(path, kMaxMeshFileBytes, "mesh",
                                   "a binary PLY of 2^25 vertices and faces fits");
   if (!bytes) return std::unexpected(bytes.error());
+  return readMeshBytes(path, std::move(*bytes));
+}
 
+core::Result<MeshSoup> readMeshBytes(const std::filesystem::path& path, std::string bytes) {
   std::string name = lowercase(path.filename().string());
   const bool compressed = name.size() > 3 && name.ends_with(".gz");
   if (compressed) {
     name.resize(name.size() - 3);
-    auto inflated = gunzip(path, *bytes);
+    auto inflated = gunzip(path, bytes);
     if (!inflated) return std::unexpected(inflated.error());
-    bytes = std::move(inflated);
+    bytes = std::move(*inflated);
   }
   const std::string extension = std::filesystem::path(name).extension().string();
   if (extension != ".ply" && extension != ".obj" && extension != ".off" && extension != ".stl")
     return core::fail(path.string(), ": extension '", extension,
                       "' is not supported, expected .ply, .obj, .off or .stl (optionally .gz)");
-  if (bytes->empty()) return core::fail(path.string(), ": file is empty");
+  if (bytes.empty()) return core::fail(path.string(), ": file is empty");
 
   DeclaredCounts declared;
   if (extension == ".ply") {
-    if (bytes->rfind("ply", 0) != 0)
+    if (bytes.rfind("ply", 0) != 0)
       return core::fail(path.string(), ": does not start with 'ply', not a PLY file");
-    declared = plyHeaderCounts(*bytes);
-  } else if (extension == ".off") {
-    auto counts = offHeaderCounts(path, *bytes);
+    auto counts = plyHeaderCounts(path, bytes);
     if (!counts) return std::unexpected(counts.error());
     declared = *counts;
+  } else if (extension == ".off") {
+    auto counts = offHeaderCounts(path, bytes);
+    if (!counts) return std::unexpected(counts.error());
+    declared = *counts;
+  } else if (extension == ".obj") {
+    if (auto ok = checkObjFaces(path, bytes); !ok) return std::unexpected(ok.error());
   } else if (extension == ".stl") {
-    if (auto ok = checkStlSize(path, *bytes); !ok) return std::unexpected(ok.error());
+    if (auto ok = checkStlSize(path, bytes); !ok) return std::unexpected(ok.error());
   }
 
-  if (auto ok = checkPlausible(path, declared, bytes->size()); !ok)
+  if (auto ok = checkPlausible(path, declared, bytes.size()); !ok)
     return std::unexpected(ok.error());
 
   PointStore store;
   std::vector<std::vector<std::int64_t>> polygons;
-  SoupImporter importer(store, polygons);
+  SoupImporter importer(store, polygons, bytes.size());
   OpenMesh::IO::Options options;
   bool read = false;
   {
     MutedOpenMeshStreams muted;
-    std::istringstream in(*bytes, std::ios::binary);
+    std::istringstream in(bytes, std::ios::binary);
     read = OpenMesh::IO::IOManager().read(in, extension.substr(1), importer, options);
   }
   if (!read)
