@@ -4,6 +4,7 @@ add_library(fovea_game STATIC
   camera_director.cpp
   cathedral_props.cpp
   collision_mesh.cpp
+  contact_sheet.cpp
   dwell_objective.cpp
   flicker_meter.cpp
   flicker_report.cpp

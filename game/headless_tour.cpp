@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "engine/core/file.hpp"
+#include "game/contact_sheet.hpp"
 #include "game/flicker_tour.hpp"
 #include "game/screenshot.hpp"
 #include "game/tour_report.hpp"
@@ -12,6 +13,28 @@
 namespace fovea::game {
 
 namespace fs = std::filesystem;
+
+// The sheet's tiles are at most this wide, so three columns fit on a screen.
+constexpr int kSheetTileMaxWidth = 640;
+constexpr int kSheetGapPx = 8;
+
+// The contact sheet's gaze and ROI tiles of one frame: gaze-dependent AO and
+// the ROI mask, each with the gaze marked. Rendered on their own executor,
+// outside the timed pair, so the marker costs the timings nothing.
+core::Result<void> addMarkedTiles(TourStage& tour, TourFrame& frame, graph::Executor& executor,
+                                  int shrink, std::vector<image::Image8>& row) {
+  FrameView marked = frame.view;
+  marked.showGaze = true;
+  frame.settings.ao.mode = passes::AoMode::gaze;
+  for (WalkView view : {WalkView::final, WalkView::roi}) {
+    marked.view = view;
+    auto rendered = tour.renderer().render(tour.scene(), marked, frame.settings, executor);
+    if (!rendered)
+      return core::fail("contact sheet, ", walkViewName(view), " view: ", rendered.error().message);
+    row.push_back(shrinkByBoxAverage(readDisplay(*rendered->display), shrink));
+  }
+  return {};
+}
 
 core::Result<void> runHeadlessTour(const WalkOptions& options) {
   if (options.flicker) return runFlickerTour(options);
@@ -22,6 +45,10 @@ core::Result<void> runHeadlessTour(const WalkOptions& options) {
   // belong to exactly one mode.
   graph::Executor fullExecutor(tour.contextInfo());
   graph::Executor gazeExecutor(tour.contextInfo());
+  graph::Executor sheetExecutor(tour.contextInfo());
+  const int shrink = contactSheetShrink(options.size.x, kSheetTileMaxWidth);
+  std::vector<std::vector<image::Image8>> sheetRows;
+  std::string sheetFrames;
 
   std::vector<TourRow> rows;
   std::vector<std::size_t> rowOfExecutedFrame[2];  // [mode] executor frame − 1 → row
@@ -40,6 +67,8 @@ core::Result<void> runHeadlessTour(const WalkOptions& options) {
     const TourFrameTimes& times = started.times;
     const FrameView& view = started.view;
     passes::DeferredFrameSettings& settings = started.settings;
+    const bool sampled = i % options.every == 0 || i == options.frames - 1;
+    std::vector<image::Image8> sheetRow;
     const passes::AoMode order[2][2] = {{passes::AoMode::full, passes::AoMode::gaze},
                                         {passes::AoMode::gaze, passes::AoMode::full}};
     for (passes::AoMode mode : order[i % 2]) {
@@ -58,12 +87,20 @@ core::Result<void> runHeadlessTour(const WalkOptions& options) {
       rowOfExecutedFrame[slot].push_back(rows.size());
       rows.push_back(row);
       collectTimings(slot, executor);
-      if (i % options.every == 0 || i == options.frames - 1) {
+      if (sampled) {
         char name[64];
         std::snprintf(name, sizeof name, "frame_%04d_%s.png", i, passes::aoModeName(mode));
-        if (auto saved = saveDisplay(*frame->display, options.out / name); !saved) return saved;
+        image::Image8 shown = readDisplay(*frame->display);
+        if (auto saved = image::writeImage(options.out / name, shown); !saved) return saved;
+        if (mode == passes::AoMode::full) sheetRow.push_back(shrinkByBoxAverage(shown, shrink));
         ++written;
       }
+    }
+    if (sampled) {
+      if (auto added = addMarkedTiles(tour, started, sheetExecutor, shrink, sheetRow); !added)
+        return core::fail("frame ", i, ": ", added.error().message);
+      sheetRows.push_back(std::move(sheetRow));
+      sheetFrames += (sheetFrames.empty() ? "" : ", ") + std::to_string(i);
     }
   }
 
@@ -82,6 +119,15 @@ core::Result<void> runHeadlessTour(const WalkOptions& options) {
   std::printf("%s", text.c_str());
   std::printf("wrote %d PNG frames, %s and %s\n", written, csv.string().c_str(),
               summaryFile.string().c_str());
+
+  auto sheet = composeContactSheet(sheetRows, kSheetGapPx);
+  if (!sheet) return std::unexpected(sheet.error());
+  const fs::path sheetFile = options.out / "contact_sheet.png";
+  if (auto ok = image::writeImage(sheetFile, *sheet); !ok) return ok;
+  std::printf(
+      "contact sheet: %s (%dx%d; rows: frames %s; columns: full AO | gaze-dependent AO, "
+      "gaze marked | ROI mask, gaze marked)\n",
+      sheetFile.string().c_str(), sheet->width, sheet->height, sheetFrames.c_str());
   return {};
 }
 

@@ -18,14 +18,16 @@ set_tests_properties(fovea_walk_under_xvfb PROPERTIES LABELS "gpu;window" TIMEOU
                      RESOURCE_LOCK xvfb)  # one virtual X server at a time (tests/gpu/window)
 
 # The headless tour through EGL: 4 frames of the "tour" path at 96x54, the
-# CSV and the summary with its gaze / full ratios.
+# CSV, the summary with its gaze / full ratios, and the contact sheet of the
+# sampled frames 0, 2, 3: three rows of three 96x54 tiles with 8 px gaps,
+# 3 * (96 + 8) + 8 = 320 by 3 * (54 + 8) + 8 = 194 (its layout is unit-tested).
 add_test(NAME fovea_walk_headless_tour
          COMMAND fovea-walk --headless --camera tour --gaze synthetic --frames 4 --width 96
                  --height 54 --every 2 --out ${CMAKE_CURRENT_BINARY_DIR}/headless_tour
                  --scene ${PROJECT_SOURCE_DIR}/assets/scenes/cathedral.json
                  --build-dir ${CMAKE_BINARY_DIR})
 set_tests_properties(fovea_walk_headless_tour PROPERTIES LABELS gpu TIMEOUT 120
-  PASS_REGULAR_EXPRESSION "times: median of frames 1.+3 of frames.csv, after 1 warm-up frame.*AO pass: +full [0-9.]+ ms, gaze [0-9.]+ ms, ratio gaze/full [0-9.]+.*wrote 6 PNG frames")
+  PASS_REGULAR_EXPRESSION "times: median of frames 1.+3 of frames.csv, after 1 warm-up frame.*AO pass: +full [0-9.]+ ms, gaze [0-9.]+ ms, ratio gaze/full [0-9.]+.*wrote 6 PNG frames.*contact sheet: [^ ]*/contact_sheet.png \\(320x194; rows: frames 0, 2, 3;")
 
 # The still-camera flicker tour (docs/game.md): 8 frames at 128x72 with full-32
 # and GD-SSAO at s = 1, 1.5, 2. Full-32 must not flicker at all, GD-SSAO's

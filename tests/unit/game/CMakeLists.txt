@@ -1,6 +1,7 @@
 fovea_add_gtest(game_tests LABEL unit SOURCES
   camera_director_test.cpp
   collision_mesh_test.cpp
+  contact_sheet_test.cpp
   dwell_objective_test.cpp
   flicker_report_test.cpp
   input_script_test.cpp
