@@ -79,6 +79,14 @@ deb http://deb.debian.org/debian bookworm-updates main
 deb http://deb.debian.org/debian-security bookworm-security main
 EOF
 cp /etc/resolv.conf "$rootfs/etc/resolv.conf"
+# Certificate authorities this machine trusts locally (a network whose proxy
+# re-signs TLS needs them; usually there are none): copied where Debian keeps
+# local CAs, so ca-certificates adds them when setup.sh installs it.
+if compgen -G "/usr/local/share/ca-certificates/*.crt" >/dev/null; then
+  mkdir -p "$rootfs/usr/local/share/ca-certificates"
+  cp /usr/local/share/ca-certificates/*.crt "$rootfs/usr/local/share/ca-certificates/"
+  echo "fresh_machine.sh: copied this machine's local CA certificates: $(cd /usr/local/share/ca-certificates && echo *.crt)"
+fi
 
 mount_into() {  # mount_into TARGET MOUNT-ARGS...
   local target="$rootfs$1"
