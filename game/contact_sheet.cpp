@@ -47,7 +47,8 @@ core::Result<image::Image8> composeContactSheet(const std::vector<std::vector<im
           tile.channels != first.channels)
         return core::fail("contact sheet: tile (row ", r, ", column ", c, ") is ", tile.width, "x",
                           tile.height, " with ", tile.channels, " channels, expected ", first.width,
-                          "x", first.height, " with ", first.channels, " like the first tile");
+                          "x", first.height, " with ", first.channels,
+                          " channels like the first tile");
       if (tile.pixels.size() != static_cast<std::size_t>(tile.width) * tile.height * tile.channels)
         return core::fail("contact sheet: tile (row ", r, ", column ", c, ") holds ",
                           tile.pixels.size(), " bytes, expected ", tile.width, "x", tile.height,
