@@ -71,6 +71,7 @@ t0="$(now)"
 debootstrap --variant=minbase bookworm "$rootfs" http://deb.debian.org/debian \
   >"$work/debootstrap.log" 2>&1 || { tail -20 "$work/debootstrap.log" >&2; fail "debootstrap failed (log: $work/debootstrap.log)"; }
 bootstrap_s="$(elapsed "$t0" "$(now)")"
+echo "fresh_machine.sh: debootstrap took $bootstrap_s s"
 
 # The sources a Debian 12 installer writes: the release, its updates and security.
 cat >"$rootfs/etc/apt/sources.list" <<'EOF'
@@ -116,6 +117,8 @@ in_chroot() {  # in_chroot PHASE COMMAND: runs COMMAND in the clone, logs it, re
     fail "phase $phase failed after $(elapsed "$t" "$(now)") s (log: $work/$phase.log)"
   fi
   times+=("$phase $(elapsed "$t" "$(now)")")
+  # Said as each phase ends, so a run cut short still tells what it measured.
+  echo "fresh_machine.sh: $phase took ${times[-1]#* } s (load average $(cut -d' ' -f1-3 /proc/loadavg))"
 }
 times=()
 in_chroot setup "tools/setup.sh"
