@@ -39,8 +39,12 @@ TEST(GdCsf, SampleCountsOfThePaperSetup) {
   // n = 1 (the white spot) while fc >= f_d: E <= 134.3858/14.2831 - 3.118 = 6.2906°.
   EXPECT_NEAR(normalizedResolution(6.28, fd, 1.0), 1.0, 1e-12);
   EXPECT_LT(normalizedResolution(6.30, fd, 1.0), 1.0);
-  // N >= 32 while n >= 29.5/30: E <= 134.3858/(0.983333·14.2831) - 3.118 = 6.4497°.
-  EXPECT_NEAR(eccentricityThresholdDeg(32, fd, paper), 6.4497, 1e-3);
+  // N >= 32 while round(2 + 30·n) >= 32, i.e. n >= 29.5/30, i.e. fc(E) >= (59/60)·f_d:
+  // E <= E1·E2/((59/60)·f_d) - E2 = 134.3858/(0.9833333 · 14.283088) - 3.118
+  //    = 134.3858/14.045037 - 3.118 = 9.568206 - 3.118 = 6.450206°,
+  // f_d = 1/(0.0351212° + 0.0348917°) from the pixel angles above. 6.4502 is that
+  // to four decimals (6e-6 off), hence 1e-4; the old hand value 6.4497 was 5e-4 off.
+  EXPECT_NEAR(eccentricityThresholdDeg(32, fd, paper), 6.4502, 1e-4);
   EXPECT_EQ(samplesForEccentricity(6.44, fd, paper), 32);
   EXPECT_EQ(samplesForEccentricity(6.46, fd, paper), 31);
   // At 20°: fc = 134.3858/23.118 = 5.8130, n = 0.40699, N = round(2 + 12.2096) = 14.
