@@ -233,5 +233,5 @@ int main(int argc, char** argv) {
   glDeleteTextures(1, &hostNormals);
   const bool ok = worstDepth < 1e-4 && over <= W * H / 1000 && aoOk;
   std::printf("%s\n", ok ? "ok" : "FAILED");
-  return ok ? 0 : 1;
+  return gpu::exitStatusAfterGlErrors("embed_gdssao", ok ? 0 : 1);
 }

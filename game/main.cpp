@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "engine/core/log.hpp"
+#include "engine/gpu/debug.hpp"
 #include "game/headless_tour.hpp"
 #include "game/walk_options.hpp"
 #include "game/windowed_game.hpp"
@@ -22,9 +23,6 @@ int main(int argc, char** argv) {
   const game::WalkOptions& options = commandLine->options;
   const auto done =
       options.headless ? game::runHeadlessTour(options) : game::runWindowedGame(options);
-  if (!done) {
-    std::fprintf(stderr, "fovea-walk: %s\n", done.error().message.c_str());
-    return 1;
-  }
-  return 0;
+  if (!done) std::fprintf(stderr, "fovea-walk: %s\n", done.error().message.c_str());
+  return gpu::exitStatusAfterGlErrors("fovea-walk", done ? 0 : 1);
 }

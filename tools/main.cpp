@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "engine/gpu/debug.hpp"
 #include "tools/cli.hpp"
 
 namespace {
@@ -77,5 +78,6 @@ int main(int argc, char** argv) {
   const CLI::App* chosen = app.get_subcommands().front();
   if (auto left = checkNothingLeft(*chosen); !left)
     return cli::reportError(chosen->get_name(), left.error());
-  return runs.at(chosen)(cli::commandLine(argc, argv));
+  return gpu::exitStatusAfterGlErrors("fovea " + chosen->get_name(),
+                                      runs.at(chosen)(cli::commandLine(argc, argv)));
 }

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdio>
+#include <cstdlib>
 #include <vector>
 
 #include "engine/core/log.hpp"
@@ -10,6 +12,7 @@ namespace fovea::gpu {
 namespace {
 
 std::atomic<std::uint64_t> errorCount{0};
+std::string firstError;  // with its debug-group path, for exitStatusAfterGlErrors
 DebugErrorHandler errorHandler;
 // GL contexts are used from one thread; the group stack follows that thread.
 thread_local std::vector<std::string> groupStack;
@@ -43,7 +46,7 @@ void GLAPIENTRY onDebugMessage(GLenum source, GLenum type, GLuint id, GLenum sev
     return;
   }
   if (m.isError()) {
-    ++errorCount;
+    if (errorCount++ == 0) firstError = where + ": " + m.text;
     core::logError("GL error", where, ": ", m.text);
     if (errorHandler) errorHandler(m);
   } else if (severity == GL_DEBUG_SEVERITY_HIGH || severity == GL_DEBUG_SEVERITY_MEDIUM) {
@@ -60,6 +63,11 @@ void enableDebugOutput() {
   glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
   glDebugMessageCallback(onDebugMessage, nullptr);
   glDebugMessageControl(GL_DONT_CARE, GL_DONT_CARE, GL_DONT_CARE, 0, nullptr, GL_TRUE);
+  const char* provoke = std::getenv("FOVEA_PROVOKE_GL_ERROR");
+  if (provoke && std::string_view(provoke) == "1") {
+    const DebugGroup group("FOVEA_PROVOKE_GL_ERROR");
+    glBindTexture(GL_TEXTURE_2D, 0xFFFFFFFFu);  // not a name glCreateTextures gave: invalid
+  }
 }
 
 DebugErrorHandler setDebugErrorHandler(DebugErrorHandler handler) {
@@ -69,6 +77,15 @@ DebugErrorHandler setDebugErrorHandler(DebugErrorHandler handler) {
 }
 
 std::uint64_t debugErrorCount() { return errorCount; }
+
+int exitStatusAfterGlErrors(std::string_view program, int status) {
+  const std::uint64_t errors = errorCount;
+  if (errors == 0) return status;
+  std::fprintf(stderr, "%.*s: %llu GL error%s, the first%s\n", static_cast<int>(program.size()),
+               program.data(), static_cast<unsigned long long>(errors), errors == 1 ? "" : "s",
+               firstError.c_str());
+  return status != 0 ? status : 3;
+}
 
 void labelObject(GLenum identifier, GLuint name, std::string_view label) {
   static const GLint maxLength = [] {

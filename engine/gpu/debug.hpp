@@ -23,12 +23,20 @@ struct DebugMessage {
 
 using DebugErrorHandler = std::function<void(const DebugMessage&)>;
 
-// Turns on synchronous debug output with the logging callback.
+// Turns on synchronous debug output with the logging callback. With
+// FOVEA_PROVOKE_GL_ERROR=1 in the environment it then makes one invalid
+// call, so that a ctest can check that a program fails on a GL error.
 void enableDebugOutput();
 // Called for every GL_DEBUG_TYPE_ERROR message (after logging). Returns the previous handler.
 DebugErrorHandler setDebugErrorHandler(DebugErrorHandler handler);
 // Errors seen since start; tests compare before and after.
 std::uint64_t debugErrorCount();
+
+// What a program's main returns once its GL work is done: `status` when no
+// GL error was raised, else `status` or (when that is 0) 3, after printing to stderr how many there
+// were and the first ("fovea: 2 GL errors, the first in [frame/ssao]: ..."). A GL error is a bug in
+// the engine, so the programs fail on one as the gpu tests do, and so do the ctests that run them.
+int exitStatusAfterGlErrors(std::string_view program, int status);
 
 // glObjectLabel with the length the driver allows.
 void labelObject(GLenum identifier, GLuint name, std::string_view label);

@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 
+#include "engine/gpu/debug.hpp"
 #include "engine/gpu/headless_context.hpp"
 #include "engine/image/image_file.hpp"
 #include "engine/passes/ssao.hpp"
@@ -46,6 +47,7 @@ core::Result<void> aoref(Options& o) {
 
   auto context = gpu::createHeadlessContext({});
   if (!context) return std::unexpected(context.error());
+  gpu::enableDebugOutput();  // a GL error fails the run (tools/main.cpp)
   const ViewSetup setup = makeViewSetup(*camera, size);
   gpu::ShaderLibrary shaders;
   graph::Executor executor((*context)->info());

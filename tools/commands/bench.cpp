@@ -20,6 +20,7 @@
 #include <memory>
 #include <string_view>
 
+#include "engine/gpu/debug.hpp"
 #include "engine/gpu/headless_context.hpp"
 #include "engine/gpu/shader_source.hpp"
 #include "engine/passes/gd_ssao.hpp"
@@ -126,6 +127,7 @@ core::Result<int> runBench(const CommandLine& given, const std::string& commandL
   options->command = commandLine;
   auto context = gpu::createHeadlessContext({});
   if (!context) return std::unexpected(context.error());
+  gpu::enableDebugOutput();  // a GL error fails the run (tools/main.cpp)
   std::printf("context: %s\n", gpu::describe((*context)->info()).c_str());
   installInterruptHandler();
   Bench run(*options, **context);

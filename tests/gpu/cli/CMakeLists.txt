@@ -41,3 +41,24 @@ add_test(NAME readme_look_pictures_are_current
                  ${CMAKE_CURRENT_BINARY_DIR}/look_pictures)
 set_tests_properties(readme_look_pictures_are_current PROPERTIES LABELS gpu TIMEOUT 300
                      PASS_REGULAR_EXPRESSION "the look pictures are current")
+
+# A GL error fails the program (exit 3, the count and the first error named;
+# engine/gpu/debug.hpp), so every ctest that runs an executable fails on one:
+# FOVEA_PROVOKE_GL_ERROR=1 makes one invalid call where debug output is
+# turned on. On a debug context (demo-frame, fovea-walk) and on the plain one
+# that aoref and bench create.
+fovea_cli_failure(gl_error_fails_demo_frame
+  "fovea demo-frame: 1 GL error, the first in \\[FOVEA_PROVOKE_GL_ERROR\\]: .*GL_INVALID"
+  ${CMAKE_COMMAND} -E env FOVEA_PROVOKE_GL_ERROR=1
+  ${fovea} demo-frame --size 16x9 --out ${CMAKE_CURRENT_BINARY_DIR}/gl_error.png)
+fovea_cli_failure(gl_error_fails_aoref
+  "fovea aoref: 1 GL error, the first in \\[FOVEA_PROVOKE_GL_ERROR\\]: .*GL_INVALID"
+  ${CMAKE_COMMAND} -E env FOVEA_PROVOKE_GL_ERROR=1
+  ${fovea} aoref --scene ${PROJECT_SOURCE_DIR}/assets/scenes/cathedral.json --res 8x8 --rays 1
+  --build-dir ${CMAKE_BINARY_DIR} --out ${CMAKE_CURRENT_BINARY_DIR}/gl_error.exr)
+fovea_cli_failure(gl_error_fails_fovea_walk
+  "fovea-walk: 1 GL error, the first in \\[FOVEA_PROVOKE_GL_ERROR\\]: .*GL_INVALID"
+  ${CMAKE_COMMAND} -E env FOVEA_PROVOKE_GL_ERROR=1
+  $<TARGET_FILE:fovea-walk> --headless --camera tour --gaze synthetic --frames 1 --width 16
+  --height 9 --out ${CMAKE_CURRENT_BINARY_DIR}/gl_error_tour
+  --scene ${PROJECT_SOURCE_DIR}/assets/scenes/cathedral.json --build-dir ${CMAKE_BINARY_DIR})
