@@ -27,7 +27,10 @@ TEST(BilateralBlur, KeepsDepthEdgesFreeOfHalos) {
   for (std::size_t i = 0; i < raw.size(); ++i)
     worst = std::max(worst, std::abs(double(ao.blurred[i]) - raw[i]));
   std::printf("depth edge: worst change across the edge %.5f\n", worst);
-  EXPECT_LT(worst, 1e-3);
+  // Measured 5e-5: 0.2 stored as R16F (0.19995). No weight across the edge
+  // may move a pixel by more than that rounding, one R16F step at 0.2
+  // (2^-13 = 1.2e-4), the bound.
+  EXPECT_LE(worst, 0x1p-13);
 }
 
 TEST(BilateralBlur, RemovesTheNoisePatternOnASurface) {
@@ -60,7 +63,10 @@ TEST(BilateralBlur, RemovesTheNoisePatternOnASurface) {
   const double before = variance(raw), after = variance(ao.blurred);
   std::printf("4x4 pattern on an oblique floor: variance %.2e before, %.2e after the blur\n",
               before, after);
-  EXPECT_LT(after, before * 1e-3);
+  // Every window holds the whole 4 × 4 tile, so the blurred floor is flat up
+  // to R16F rounding (measured variance 0): at most one step (2^-11 below 1)
+  // apart, a variance ≤ (2^-11)² = 2.4e-7, against 4.5e-2 before.
+  EXPECT_LE(after, 0x1p-22);
 }
 
 TEST(BilateralBlur, KeepsTheCentreWhenEveryNeighbourIsRejected) {

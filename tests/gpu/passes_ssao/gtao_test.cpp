@@ -76,9 +76,11 @@ TEST_P(GtaoMatchesReference, AtEveryPixel) {
       "over 1/255 %.3f%%\n",
       c.name, c.settings.sampleCount, c.settings.falloffFraction, c.settings.thicknessBlend,
       c.settings.frameIndex, d.maxAbs, d.mean, 100.0 * d.shareOver1Of255);
-  // Measured (llvmpipe, Mesa 22.3): no pixel over 1/255, mean ≤ 6e-5, max
-  // 5.3e-4 (R16F's truncation below 1 plus float rounding).
-  EXPECT_LE(d.shareOver1Of255, 0.001);
+  // Measured (llvmpipe, Mesa 22.3, 3 runs alike) over the nine cases: no pixel
+  // over 1/255, max 5.5e-4 (one R16F step below 1, 4.9e-4, plus float
+  // rounding), mean ≤ 4.0e-5. Bounds about 2-4x that: max ≤ 1e-3 (two R16F
+  // steps), mean ≤ 1.5e-4.
+  EXPECT_LE(d.maxAbs, 1e-3);
   EXPECT_LE(d.mean, 1.5e-4);
   // The scene must actually be occluded somewhere, or the match proves little.
   double minAo = 1.0;
@@ -176,7 +178,10 @@ TEST(GtaoStiff, ExtremeRadiiTinyTargetsAndAwayNormals) {
     expectFiniteInUnitRange(ao, "extreme radius");
     const Difference d = compare(ao, cpuGtao(corner, s));
     std::printf("radius %g m: max |gpu-cpu| %.5f, mean %.2e\n", radius, d.maxAbs, d.mean);
-    EXPECT_LE(d.mean, 1e-3) << radius;
+    // Measured: 0 at 1 mm, mean 1.07e-4 and max 5.3e-4 at 100 m; bounds ~3x
+    // and two R16F steps.
+    EXPECT_LE(d.mean, 3e-4) << radius;
+    EXPECT_LE(d.maxAbs, 1e-3) << radius;
     if (radius < 0.01f) {
       for (float v : ao) ASSERT_EQ(v, 1.0f) << "a 1 mm radius covers less than a pixel";
     }
@@ -201,8 +206,10 @@ TEST(GtaoStiff, ExtremeRadiiTinyTargetsAndAwayNormals) {
   const Difference toOriginal = compare(flipped, toDouble(harness.runGtao(corner, {})));
   std::printf("normals facing away: mean |gpu-cpu| %.2e; against unflipped max %.5f, mean %.2e\n",
               toReference.mean, toOriginal.maxAbs, toOriginal.mean);
-  EXPECT_LE(toReference.mean, 2e-4);
-  EXPECT_LE(toOriginal.mean, 1e-3);
+  // Measured: 3.9e-5 against the reference, 1.0e-5 against the unflipped
+  // image; bounds 3-4x.
+  EXPECT_LE(toReference.mean, 1.2e-4);
+  EXPECT_LE(toOriginal.mean, 4e-5);
 }
 
 // A pole one pixel wide in front of a wall: the thickness blend lets its
@@ -232,10 +239,12 @@ TEST(GtaoStiff, OnePixelPoleAndTheThicknessBlend) {
   const Difference d = compare(b, cpuGtao(g, thin));
   std::printf("pole with thickness blend: max |gpu-cpu| %.5f, mean %.2e, over 1/255 %.3f%%\n",
               d.maxAbs, d.mean, 100.0 * d.shareOver1Of255);
-  // A one-pixel pole puts steps on its edges, where float and double floor
-  // to different texels: measured 0.65 % of pixels over 1/255, mean 1.06e-3.
-  EXPECT_LE(d.shareOver1Of255, 0.015);
-  EXPECT_LE(d.mean, 2.5e-3);
+  // A one-pixel pole puts steps on its edges, where float and double could
+  // floor to different texels (0.65 % of pixels over 1/255 and a mean of
+  // 1.06e-3 before the decoded AO input). Measured now: none over 1/255, max
+  // 5.1e-4 (one R16F step), mean 2.7e-5; bounds two R16F steps and ~4x.
+  EXPECT_LE(d.maxAbs, 1e-3);
+  EXPECT_LE(d.mean, 1e-4);
 }
 
 TEST(GtaoSettingsCheck, BadSettingsAreClearErrors) {

@@ -65,12 +65,20 @@ TEST(SsaoAnalytic, AConcaveEdgeDarkensMirrorPixelsEqually) {
       0.5 * (blockMean(blocksX / 2 - 1, size.y / 8) + blockMean(blocksX / 2, size.y / 8));
   const double farAway = blockMean(0, size.y / 8);
   std::printf(
-      "concave edge: block mean AO at the edge %.3f, at the screen side %.3f, worst "
+      "concave edge: block mean AO at the edge %.4f, at the screen side %.6f, worst "
       "mirror difference %.4f\n",
       atEdge, farAway, worst);
-  EXPECT_LT(atEdge, 0.95);   // the edge darkens
-  EXPECT_GT(farAway, 0.99);  // 1.4 m from the edge with a 0.5 m radius: open
-  EXPECT_LT(worst, 0.03);
+  // The edge darkens (measured 0.933, 3 runs alike: a darkening of 0.067),
+  // by at least 3/4 of that: < 1 − 0.75·0.067 = 0.95. It cannot fall to 0.5:
+  // only at the edge itself does the other wall hide half the hemisphere,
+  // and these blocks lie 0.5-7.5 pixels from it.
+  EXPECT_LT(atEdge, 0.95);
+  EXPECT_GT(atEdge, 0.5);
+  // 1.4 m from the edge with a 0.5 m radius, no sample reaches the other
+  // wall: a plane, exactly open (as the facing wall above; measured 1).
+  EXPECT_EQ(farAway, 1.0);
+  // Measured 0.0010; the bound 4x.
+  EXPECT_LT(worst, 4e-3);
 }
 
 // A floor seen obliquely runs off every screen edge; samples that leave the
@@ -91,8 +99,9 @@ TEST(SsaoAnalytic, NoDarkBorderWhereSamplesLeaveTheScreen) {
             std::min(border, static_cast<double>(ao.raw[static_cast<std::size_t>(y * 96 + x)]));
   std::printf("oblique floor: min AO on the 2-pixel border %.4f, anywhere %.4f\n", border,
               minOf(ao.raw));
-  EXPECT_GE(border, 0.98);
-  EXPECT_GE(minOf(ao.raw), 0.98);
+  // A plane occludes nothing: exactly 1 (measured), as the facing wall.
+  EXPECT_EQ(border, 1.0);
+  EXPECT_EQ(minOf(ao.raw), 1.0);
 }
 
 TEST(SsaoAnalytic, MoreSamplesComeCloserToTheSixtyFourSampleResult) {
@@ -132,8 +141,11 @@ TEST(SsaoStiff, NearPlaneAtOneMillimetre) {
   expectFiniteInUnitRange(ao.raw, "raw");
   expectFiniteInUnitRange(ao.blurred, "blurred");
   const Difference d = compare(ao.raw, cpuSsao(g, {}));
-  std::printf("near plane 1 mm: over 1/255 %.3f%%, mean %.2e\n", 100 * d.shareOver1Of255, d.mean);
-  EXPECT_LE(d.shareOver1Of255, 0.001);
+  std::printf("near plane 1 mm: over 1/255 %.3f%%, mean %.2e, max %.2e\n", 100 * d.shareOver1Of255,
+              d.mean, d.maxAbs);
+  // Measured: none over 1/255, mean 0; a bound of two R16F steps below 1
+  // for any pixel (the GPU's half-float output against double).
+  EXPECT_LE(d.maxAbs, 1e-3);
 }
 
 // Near 0.001, floor 1.7 m below the eye, out to the horizon: reversed-Z depth
@@ -158,11 +170,12 @@ TEST(SsaoStiff, GrazingFloorToTenThousandMetresAndSkyStayOpen) {
     }
   std::printf("grazing floor to %.0f m: min raw AO %.4f, min blurred AO %.4f\n", farthest,
               minOf(ao.raw), minOf(ao.blurred));
-  // Issue 4: AO >= 0.98 everywhere. Comparing against the texel centre's depth
-  // gave 0.9375 raw (2 of 32 samples self-occluded near grazing); against the
-  // texel's tangent plane it is 1.0.
-  EXPECT_GE(minOf(ao.raw), 0.98);
-  EXPECT_GE(minOf(ao.blurred), 0.98);
+  // Issue 4 asked for AO >= 0.98 everywhere. Comparing against the texel
+  // centre's depth gave 0.9375 raw (2 of 32 samples self-occluded near
+  // grazing); against the texel's tangent plane it is exactly 1 (measured),
+  // a plane however grazing, as GTAO's.
+  EXPECT_EQ(minOf(ao.raw), 1.0);
+  EXPECT_EQ(minOf(ao.blurred), 1.0);
 }
 
 TEST(SsaoStiff, WallAtGrazingNormalsAndCorruptTexels) {

@@ -244,7 +244,17 @@ TEST(GazeFilter, LatencyAddedToAStepIsMeasured) {
   // Not timing asserts: these are simulated times, exact for this input.
   // Pooling since the state change must not be slower than the plain mean.
   EXPECT_LE(pooledMs, paperMs + 1e-9);
-  EXPECT_LT(euroMs, 100.0);  // the 1-euro filter lets the step through
+  // From the filter's definition: the first sample after the step moves the
+  // eye 10 deg in 4 ms (2500 deg/s, far over I-VT's 30 deg/s), so it starts
+  // a saccade; pooling restarts with it and the 1-euro filter is reset to
+  // the new pool's position. The frame that first holds a sample after the
+  // step therefore shows the new place, as the newest raw sample does:
+  // pooling since the state change and the 1-euro filter add nothing
+  // (measured 8.96 ms for all three). That frame comes at most one sample
+  // period and one frame after the step: 1000·(1/250 + 1/60) = 20.67 ms.
+  EXPECT_NEAR(pooledMs, raw, 1e-9);
+  EXPECT_NEAR(euroMs, raw, 1e-9);
+  EXPECT_LE(raw, 1000.0 * (1.0 / 250.0 + 1.0 / 60.0));
 }
 
 TEST(GazeTracker, CountsSaccadesOfTheSyntheticObserver) {
