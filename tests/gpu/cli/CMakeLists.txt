@@ -59,6 +59,6 @@ fovea_cli_failure(gl_error_fails_aoref
 fovea_cli_failure(gl_error_fails_fovea_walk
   "fovea-walk: 1 GL error, the first in \\[FOVEA_PROVOKE_GL_ERROR\\]: .*GL_INVALID"
   ${CMAKE_COMMAND} -E env FOVEA_PROVOKE_GL_ERROR=1
-  $<TARGET_FILE:fovea-walk> --headless --camera tour --gaze synthetic --frames 1 --width 16
-  --height 9 --out ${CMAKE_CURRENT_BINARY_DIR}/gl_error_tour
+  $<TARGET_FILE:fovea-walk> --headless --camera tour --gaze synthetic --frames 1 --width 32
+  --height 18 --out ${CMAKE_CURRENT_BINARY_DIR}/gl_error_tour
   --scene ${PROJECT_SOURCE_DIR}/assets/scenes/cathedral.json --build-dir ${CMAKE_BINARY_DIR})
