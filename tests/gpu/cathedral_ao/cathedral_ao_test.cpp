@@ -85,8 +85,10 @@ TEST(CathedralAo, GpuSsaoMatchesTheCpuReference) {
       "1/255\n",
       size.x, size.y, meanAo, d.maxAbs, d.mean, 100.0 * d.shareOver1Of255);
   EXPECT_LT(meanAo, 0.99) << "columns, arches and pews must occlude somewhere";
-  EXPECT_LT(d.shareOver1Of255, 0.001);
-  EXPECT_LT(d.mean, 1e-3);
+  // Measured (llvmpipe, Mesa 22.3, 3 runs alike): max 4.9e-4, one R16F step
+  // below 1 (2^-11), and mean 3.9e-5. Bounds: two steps and ~4x the mean.
+  EXPECT_LE(d.maxAbs, 1e-3);
+  EXPECT_LE(d.mean, 1.5e-4);
 }
 
 }  // namespace

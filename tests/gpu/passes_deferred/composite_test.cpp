@@ -131,6 +131,8 @@ TEST_F(Composite, EveryViewMatchesTheCpuReferenceWithinOneStep) {
       ASSERT_EQ(display[4 * i + 3], 255);
     }
     std::printf("view %-8s max difference %d/255\n", compositeViewName(view), worst);
+    // Measured 0 in every view; one 8-bit step allows float-vs-double
+    // rounding at a byte boundary.
     EXPECT_LE(worst, 1) << compositeViewName(view);
   }
 }
@@ -200,9 +202,12 @@ TEST_F(Composite, FinalImageHasNoNanAndSkyIsBlack) {
 
 // Automatic exposure: the pass's texel against the CPU twin on the read-back
 // lit image, then the display against the reference encoding at that
-// exposure. The relative tolerance 2e-5: the GPU sums 4096 float logs (each
-// ~1e-7 relative, 12 halvings in the tree) where the CPU sums doubles;
-// measured 1.6e-7 here, and a wrong grid or row order moves it by > 1e-2.
+// exposure. The GPU sums 4096 float logs in a tree of 12 halvings where the
+// CPU sums doubles: each level rounds once (2^-24 relative), so the mean log
+// is off by up to 12·6e-8 = 7e-7 of its size, and the exposure, its exp, by
+// as much relative per unit of log. Measured 1.6e-7 (3 runs alike); the
+// tolerance 1e-6, 6x that (was 2e-5); a wrong grid or row order moves it by
+// > 1e-2.
 TEST_F(Composite, AutomaticExposureMatchesTheCpuTwin) {
   Frame frame = build(CompositeView::final, AoMode::full, std::nullopt);
   auto& g = *frame.graph;
@@ -221,7 +226,7 @@ TEST_F(Composite, AutomaticExposureMatchesTheCpuTwin) {
   ASSERT_TRUE(want) << want.error().message;
   std::printf("automatic exposure: GPU %.7g, CPU %.7g, relative difference %.2g\n", gpuExposure,
               *want, std::abs(gpuExposure / *want - 1.0));
-  EXPECT_NEAR(gpuExposure / *want, 1.0, 2e-5);
+  EXPECT_NEAR(gpuExposure / *want, 1.0, 1e-6);
   EXPECT_GT(*want, 0.1);  // the scene is not black: the clamp did not decide it
   EXPECT_LT(*want, 10.0);
 

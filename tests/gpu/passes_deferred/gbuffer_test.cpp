@@ -82,9 +82,12 @@ TEST_P(GBufferPlane, DepthAndNormalsMatchTheAnalyticPlane) {
     }
   std::printf("scale %g: max relative depth error %.3g, max normal error %.4f deg\n", s,
               maxDepthError, maxAngleDeg);
-  // Measured ~1e-6 (float depth interpolation): 1e-5 leaves headroom.
-  EXPECT_LT(maxDepthError, 1e-5);
-  EXPECT_LT(maxAngleDeg, 0.1);
+  // Measured (3 runs alike) at most 5.1e-7 relative depth error (float
+  // depth interpolation) and 0.0063° normal error at every scale. Bounds:
+  // 4x the depth error; for normals one RG16F step of the octahedral code
+  // (2^-11 near ±1, about 2^-11 rad = 0.028°), 0.03° (was 1e-5 and 0.1°).
+  EXPECT_LT(maxDepthError, 2e-6);
+  EXPECT_LT(maxAngleDeg, 0.03);
 }
 
 INSTANTIATE_TEST_SUITE_P(Scales, GBufferPlane, ::testing::Values(1.0, 1e-3, 1e4));

@@ -170,7 +170,9 @@ TEST(LightCulling, CathedralWithEveryCandleLitMatchesUnculledLighting) {
   const Comparison c = compareCulledWithUnculled({lists->draws, view, projection}, size, projection,
                                                  lists->lights, {}, shaders, executor);
   print("cathedral, every candle lit", c);
-  EXPECT_LE(c.maxCulledVsUnculled, 1.0 / 255.0);
+  // The culling is exact (docs/ARCHITECTURE.md): measured 0 here and in every
+  // case below, so bit for bit (was 1/255).
+  EXPECT_EQ(c.maxCulledVsUnculled, 0.0);
   EXPECT_EQ(c.maxPathsVsBaseline, 0.0) << "the data paths change how, not what, lighting computes";
   // Point lights only: the default paths compiled lighting without the cone
   // code, with the lights in a uniform block, the lists in a buffer texture
@@ -227,7 +229,7 @@ TEST_F(MixedLights, TwoHundredFiftySixLightsMatchUnculledLighting) {
   const Comparison c = compareCulledWithUnculled(scene.gbufferInputs(), size, scene.projection,
                                                  lights, {}, shaders, executor);
   print("256 mixed lights", c);
-  EXPECT_LE(c.maxCulledVsUnculled, 1.0 / 255.0);
+  EXPECT_EQ(c.maxCulledVsUnculled, 0.0);
   EXPECT_EQ(c.maxPathsVsBaseline, 0.0);
   EXPECT_EQ(c.overflowTiles, 0);
   EXPECT_LT(c.meanListed, 256.0);
@@ -240,7 +242,7 @@ TEST_F(MixedLights, OverflowingTilesShadeWithEveryLight) {
                                                  lights, settings, shaders, executor, false);
   print("256 mixed lights, lists of 8", c);
   EXPECT_GT(c.overflowTiles, 0);
-  EXPECT_LE(c.maxCulledVsUnculled, 1.0 / 255.0);
+  EXPECT_EQ(c.maxCulledVsUnculled, 0.0);
 }
 
 TEST_F(MixedLights, MoreLightsThanAUniformBlockHoldsReadTheStorageBuffer) {
@@ -250,7 +252,7 @@ TEST_F(MixedLights, MoreLightsThanAUniformBlockHoldsReadTheStorageBuffer) {
   const Comparison c = compareCulledWithUnculled(scene.gbufferInputs(), size, scene.projection,
                                                  lights, {}, shaders, executor, false);
   print("more lights than a uniform block holds", c);
-  EXPECT_LE(c.maxCulledVsUnculled, 1.0 / 255.0);
+  EXPECT_EQ(c.maxCulledVsUnculled, 0.0);
   for (const auto& key : shaders.compiledVariants())
     EXPECT_EQ(key.find("POINT_LIGHT_BLOCK"), std::string::npos) << key;
 }

@@ -100,7 +100,8 @@ class Lighting : public ::testing::Test {
   // |gpu − cpu| ≤ relative·|cpu| + 1e-4 per channel: RGBA16F keeps 11 bits
   // (relative step 4.9e-4) and the shader works in float; llvmpipe decodes
   // sRGB texels approximately (measured: +0.41% for byte 124, the sphere's
-  // albedo), hence 6e-3. Prints the largest
+  // albedo), hence 6e-3: 1.5x the largest relative difference measured in
+  // every case here (4.08e-3, 3 runs alike). Prints the largest
   // relative difference where the reference is above 0.05 and the largest
   // absolute one below.
   void expectMatchesReference(const Lit& lit, const LightingSettings& settings, const char* what,
@@ -255,8 +256,9 @@ TEST_F(Lighting, ALightInsideTheSurfaceStaysFinite) {
   const Lit lit = render(settings, true);
   for (float v : lit.rgba) ASSERT_TRUE(std::isfinite(v));
   // 1/d² next to the light magnifies the float-vs-double difference of the
-  // reconstructed position (measured 0.4% at d ≈ 1 cm): 1% there.
-  expectMatchesReference(lit, settings, "light on the surface", 1e-2);
+  // reconstructed position; measured 4.08e-3 relative, the sRGB decode's
+  // as everywhere else, so the same bound (was 1e-2).
+  expectMatchesReference(lit, settings, "light on the surface");
 }
 
 TEST_F(Lighting, MoreDirectionalLightsThanSupportedIsAnError) {

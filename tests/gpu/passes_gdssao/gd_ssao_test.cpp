@@ -2,8 +2,10 @@
 // is the CPU reference with the per-pixel counts of the C++ sample budget.
 #include "engine/passes/gd_ssao.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <set>
 
 #include <gtest/gtest.h>
 
@@ -35,7 +37,11 @@ struct Frame {
 
 class GdSsao : public ::testing::Test {
  protected:
-  Frame render(const test::SyntheticGBuffer& g, glm::dvec2 gazePx, const GdSsaoSettings& base) {
+  // On the fixture's executor unless `on` is given.
+  Frame render(const test::SyntheticGBuffer& g, glm::dvec2 gazePx, const GdSsaoSettings& base,
+               const foveation::DisplayGeometry& display = testDisplay(),
+               graph::Executor* on = nullptr) {
+    graph::Executor& executing = on ? *on : executor;
     Frame frame;
     auto depth =
         gpu::Texture2D::create("depth", {g.size.x, g.size.y, gpu::TextureFormat::depth32f});
@@ -54,7 +60,7 @@ class GdSsao : public ::testing::Test {
                               .normals = n,
                               .projection = g.projection,
                               .gaze = {.positionPx = gazePx},
-                              .display = testDisplay()};
+                              .display = display};
     auto full = addGdSsaoPass(graph, shaders, inputs, settings);
     settings.mode = AoMode::gaze;
     auto gaze = addGdSsaoPass(graph, shaders, inputs, settings);
@@ -63,8 +69,8 @@ class GdSsao : public ::testing::Test {
     graph.markOutput(full->aoRaw);
     graph.markOutput(gaze->aoRaw);
     graph.markOutput(gaze->samples);
-    EXPECT_TRUE(graph.compile(executor.limits()));
-    EXPECT_TRUE(graph.execute(executor));
+    EXPECT_TRUE(graph.compile(executing.limits()));
+    EXPECT_TRUE(graph.execute(executing));
     frame.full = graph.outputTexture(full->aoRaw).readFloats();
     frame.gaze = graph.outputTexture(gaze->aoRaw).readFloats();
     const auto bytes = graph.outputTexture(gaze->samples).readBytes();
@@ -83,6 +89,50 @@ GdSsaoSettings hemisphere() {
   GdSsaoSettings s;
   s.estimator = AoEstimator::hemisphere;
   return s;
+}
+
+// The CPU references with the GPU's per-pixel counts (GL row order).
+std::vector<double> cpuHemisphere(const test::SyntheticGBuffer& g,
+                                  const std::vector<std::uint32_t>& samples) {
+  auto kernel = ao::ssaoKernel(32);
+  EXPECT_TRUE(kernel);
+  const SsaoSettings s;
+  const reference::SsaoReferenceSettings ref{s.radiusM, s.biasM, s.biasDepthFactor, 32,
+                                             std::vector<int>(samples.begin(), samples.end())};
+  auto cpu =
+      reference::ssaoReference(test::view(g), g.projection, *kernel, ao::ssaoRotationNoise(), ref);
+  EXPECT_TRUE(cpu) << cpu.error().message;
+  return cpu ? *cpu : std::vector<double>(g.depth.size(), -1.0);
+}
+
+std::vector<double> cpuGtao(const test::SyntheticGBuffer& g, const GdSsaoSettings& settings,
+                            const std::vector<std::uint32_t>& samples) {
+  reference::GtaoReferenceSettings ref;
+  ref.radiusM = settings.radiusM;
+  ref.falloffFraction = settings.gtao.falloffFraction;
+  ref.thicknessBlend = settings.gtao.thicknessBlend;
+  ref.thicknessM = settings.gtao.thicknessM;
+  ref.perPixelSampleCount = std::vector<int>(samples.begin(), samples.end());
+  auto cpu = reference::gtaoReference(test::view(g), g.projection, ref);
+  EXPECT_TRUE(cpu) << cpu.error().message;
+  return cpu ? *cpu : std::vector<double>(g.depth.size(), -1.0);
+}
+
+// GD-SSAO against its CPU reference, both estimators. R16F output (one step
+// is 2^-11 = 4.9e-4 below 1) and float vs double arithmetic. Measured here
+// (llvmpipe, Mesa 22.3, 3 runs) over every frame of this file:
+//   hemisphere: max 4.9e-4 (one step), mean ≤ 3.0e-5;
+//   GTAO:       max 9.8e-4 (two steps), none over 1/255, mean ≤ 4.0e-5.
+// Bounds: hemisphere max two steps (1e-3) and mean ≤ 1e-4; GTAO at most 4
+// pixels of 32,400 over 1/255 and mean ≤ 1.5e-4 (as gtao_test.cpp's).
+void expectMatchesCpu(const test::Difference& d, AoEstimator estimator, double distanceCm) {
+  if (estimator == AoEstimator::hemisphere) {
+    EXPECT_LE(d.maxAbs, 1e-3) << distanceCm << " cm";
+    EXPECT_LE(d.mean, 1e-4) << distanceCm << " cm";
+  } else {
+    EXPECT_LE(d.shareOver1Of255, 4.0 / (kSize.x * kSize.y)) << distanceCm << " cm";
+    EXPECT_LE(d.mean, 1.5e-4) << distanceCm << " cm";
+  }
 }
 
 // The C++ budget's count for GL pixel (x, yFromBottom).
@@ -142,21 +192,10 @@ TEST_F(GdSsao, GazeGtaoMatchesTheCpuReferenceWithPerPixelCounts) {
     GdSsaoSettings settings;
     settings.estimator = AoEstimator::gtao;
     const Frame frame = render(g, {40.0, 100.0}, settings);
-    std::vector<int> counts(frame.samples.begin(), frame.samples.end());
-    reference::GtaoReferenceSettings ref;
-    ref.radiusM = settings.radiusM;
-    ref.falloffFraction = settings.gtao.falloffFraction;
-    ref.thicknessBlend = settings.gtao.thicknessBlend;
-    ref.thicknessM = settings.gtao.thicknessM;
-    ref.perPixelSampleCount = counts;
-    auto cpu = reference::gtaoReference(test::view(g), g.projection, ref);
-    ASSERT_TRUE(cpu) << cpu.error().message;
-    const test::Difference d = test::compare(frame.gaze, *cpu);
+    const test::Difference d = test::compare(frame.gaze, cpuGtao(g, settings, frame.samples));
     std::printf("gaze GTAO vs CPU reference: max |diff| %.5f, mean %.2e, %.3f%% over 1/255\n",
                 d.maxAbs, d.mean, 100.0 * d.shareOver1Of255);
-    // As GtaoMatchesReference (tests/gpu/passes_ssao/gtao_test.cpp).
-    EXPECT_LE(d.shareOver1Of255, 0.001);
-    EXPECT_LE(d.mean, 1.5e-4);
+    expectMatchesCpu(d, AoEstimator::gtao, 344.0);
   }
 }
 
@@ -164,21 +203,48 @@ TEST_F(GdSsao, MatchesTheCpuReferenceWithPerPixelCounts) {
   for (const auto& scene : {test::boxCornerScene(), test::sphereOnFloorScene()}) {
     const auto g = test::rayCast(scene, kSize);
     const Frame frame = render(g, {40.0, 100.0}, hemisphere());
-    std::vector<int> counts(frame.samples.begin(), frame.samples.end());
-    auto kernel = ao::ssaoKernel(32);
-    ASSERT_TRUE(kernel);
-    const SsaoSettings s;
-    reference::SsaoReferenceSettings ref{s.radiusM, s.biasM, s.biasDepthFactor, 32, counts};
-    auto cpu = reference::ssaoReference(test::view(g), g.projection, *kernel,
-                                        ao::ssaoRotationNoise(), ref);
-    ASSERT_TRUE(cpu) << cpu.error().message;
-    const test::Difference d = test::compare(frame.gaze, *cpu);
+    const test::Difference d = test::compare(frame.gaze, cpuHemisphere(g, frame.samples));
     std::printf("GD-SSAO vs CPU reference: max |diff| %.5f, mean %.2e, %.3f%% over 1/255\n",
                 d.maxAbs, d.mean, 100.0 * d.shareOver1Of255);
-    // Half-float output (1/2048 steps near 1) and float vs double arithmetic.
-    EXPECT_LT(d.shareOver1Of255, 0.001);
-    EXPECT_LT(d.mean, 1e-3);
+    expectMatchesCpu(d, AoEstimator::hemisphere, 344.0);
   }
+}
+
+// N(E) over the paper's whole range, Nmin = 2 to Nmax = 32. One frame this
+// small cannot span it: N = 2 needs fc(E) < f_d/60 and N = 13 at the gaze
+// fc(0) ≈ 0.37·f_d, so fc would have to fall 22-fold across the frame, i.e. E
+// reach 65°, while a frame that wide has a small f_d and N near 32
+// everywhere. So the same 24 × 13.5 cm, 240 × 135 px picture is seen from
+// 3.44 m (f_d = 30 cpd, N 20..32) out to 600 m (f_d = 5236 cpd, N = 2), the
+// gaze in a corner, and together the frames hold every N from 2 to 32
+// (checked). Each frame, both estimators, against its CPU reference with
+// the GPU's counts. Each frame on an executor of its own: see the next test.
+TEST_F(GdSsao, EveryCountFromNminToNmaxMatchesTheCpuReference) {
+  const auto g = test::rayCast(test::boxCornerScene(), kSize);
+  std::set<std::uint32_t> seen;
+  for (double distanceCm : {344.0, 600.0, 1000.0, 1500.0, 2500.0, 4000.0, 8000.0, 2e4, 6e4}) {
+    const auto display = *foveation::DisplayGeometry::make(24.0, 13.5, distanceCm, kSize, kSize);
+    for (const AoEstimator estimator : {AoEstimator::hemisphere, AoEstimator::gtao}) {
+      GdSsaoSettings settings;
+      settings.estimator = estimator;
+      graph::Executor fresh(test::glContext().info());
+      const Frame frame = render(g, {0.0, 0.0}, settings, display, &fresh);
+      ASSERT_EQ(frame.samples.size(), g.depth.size());
+      const auto [fewest, most] = std::minmax_element(frame.samples.begin(), frame.samples.end());
+      seen.insert(frame.samples.begin(), frame.samples.end());
+      const std::vector<double> cpu = estimator == AoEstimator::gtao
+                                          ? cpuGtao(g, settings, frame.samples)
+                                          : cpuHemisphere(g, frame.samples);
+      const test::Difference d = test::compare(frame.gaze, cpu);
+      std::printf(
+          "%6.0f cm, N %2u..%2u, %-10s vs CPU: max |diff| %.5f, mean %.2e, %.3f%% over "
+          "1/255\n",
+          distanceCm, *fewest, *most, estimator == AoEstimator::gtao ? "gtao" : "hemisphere",
+          d.maxAbs, d.mean, 100.0 * d.shareOver1Of255);
+      expectMatchesCpu(d, estimator, distanceCm);
+    }
+  }
+  for (std::uint32_t n = 2; n <= 32; ++n) EXPECT_TRUE(seen.count(n)) << "no pixel with N = " << n;
 }
 
 TEST_F(GdSsao, ModesFallbacksAndCulling) {

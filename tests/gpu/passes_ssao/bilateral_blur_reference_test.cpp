@@ -5,8 +5,9 @@
 // small synthetic images that end inside a 4 × 4 block of an invocation and
 // inside a 32 × 32-pixel work group, in x and in y (1 × 1, 3 × 5, 35 × 17, …),
 // with sky pixels and borders where neighbours outside the image are
-// skipped (a scene asset that is not built is a failure). Within 1/255
-// everywhere; the rest is R16F rounding of the output.
+// skipped (a scene asset that is not built is a failure). Measured (llvmpipe,
+// Mesa 22.3, 3 runs alike): at most 4.88e-4 everywhere, one R16F step below
+// 1 (2^-11), the output's rounding; the bound is two steps (was 1/255).
 #include <cstdio>
 #include <filesystem>
 #include <random>
@@ -23,7 +24,7 @@
 namespace fovea::test {
 namespace {
 
-constexpr double tolerance = 1.0 / 255.0;
+constexpr double tolerance = 0x1p-10;
 
 struct BlurCheck {
   double maxDiff = 1e9;     // |GPU − CPU reference|
