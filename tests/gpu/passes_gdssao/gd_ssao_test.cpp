@@ -218,7 +218,11 @@ TEST_F(GdSsao, MatchesTheCpuReferenceWithPerPixelCounts) {
 // 3.44 m (f_d = 30 cpd, N 20..32) out to 600 m (f_d = 5236 cpd, N = 2), the
 // gaze in a corner, and together the frames hold every N from 2 to 32
 // (checked). Each frame, both estimators, against its CPU reference with
-// the GPU's counts. Each frame on an executor of its own: see the next test.
+// the GPU's counts. Each frame on an executor of its own: on the fixture's
+// one executor, in 2 of 3 processes the third frame (a hemisphere frame
+// after a GTAO frame, the display changed) had 11% of its pixels wrong by
+// up to 0.44 — an open bug in the executor's reuse of textures (reported,
+// not yet reproduced alone); with fresh executors 4 of 4 runs match.
 TEST_F(GdSsao, EveryCountFromNminToNmaxMatchesTheCpuReference) {
   const auto g = test::rayCast(test::boxCornerScene(), kSize);
   std::set<std::uint32_t> seen;
