@@ -221,8 +221,8 @@ TEST_F(GdSsao, MatchesTheCpuReferenceWithPerPixelCounts) {
 // the GPU's counts. Each frame on an executor of its own: on the fixture's
 // one executor, in 2 of 3 processes the third frame (a hemisphere frame
 // after a GTAO frame, the display changed) had 11% of its pixels wrong by
-// up to 0.44 — an open bug in the executor's reuse of textures (reported,
-// not yet reproduced alone); with fresh executors 4 of 4 runs match.
+// up to 0.44: an open bug, reported, its cause not yet found (not
+// reproduced by three such frames alone); with fresh executors 4 of 4 runs match.
 TEST_F(GdSsao, EveryCountFromNminToNmaxMatchesTheCpuReference) {
   const auto g = test::rayCast(test::boxCornerScene(), kSize);
   std::set<std::uint32_t> seen;
