@@ -247,5 +247,5 @@ int main(int argc, char** argv) {
               static_cast<unsigned long long>(digest(gpuAo)));
   const bool ok = worstDepth < 1e-4 && aoOk;
   std::printf("%s\n", ok ? "ok" : "FAILED");
-  return ok ? 0 : 1;
+  return gpu::exitStatusAfterGlErrors("embed_gdssao", ok ? 0 : 1);
 }
