@@ -67,12 +67,16 @@ echo "no file under $prefix or $work/build names it"
 hidden() {
   local shader_env=()
   case "$1" in FOVEA_SHADER_DIR=*) shader_env=("$1"); shift ;; esac
-  (cd "$work/run" && unshare --user --map-root-user --mount sh -c '
+  # Root (CI, a fresh machine's chroot) needs only a mount namespace; a chroot
+  # may not create user namespaces, so --user is for everyone else.
+  local isolate=(unshare --mount)
+  [ "$(id -u)" -eq 0 ] || isolate=(unshare --user --map-root-user --mount)
+  (cd "$work/run" && "${isolate[@]}" sh -c '
      mount -t tmpfs tmpfs "$0" || exit 97
      [ -z "$(ls -A "$0")" ] || exit 98
      exec "$@"' "$src" env -u FOVEA_SHADER_DIR "${shader_env[@]}" "$@")
 }
-if ! hidden true; then fail "cannot hide the source tree (unshare --user --mount and tmpfs needed)"; fi
+if ! hidden true; then fail "cannot hide the source tree (unshare --mount as root, else --user --mount, and tmpfs needed)"; fi
 
 step "4. the installed program, source tree hidden, against the build tree's"
 for estimator in hemisphere gtao; do
