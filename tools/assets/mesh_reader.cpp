@@ -8,6 +8,7 @@
 #include <limits>
 #include <optional>
 #include <sstream>
+#include <string_view>
 #include <utility>
 
 #include <zlib.h>
@@ -186,23 +187,53 @@ core::Result<DeclaredCounts> plyHeaderCounts(const std::filesystem::path& path,
                     kHeaderLimit, " bytes (truncated or not a PLY file)");
 }
 
-// OFF starts with a keyword ending in "OFF" (OFF, COFF, NOFF, STOFF, 4OFF, ...)
-// and, for plain ASCII OFF, the vertex and face counts.
+// OFF's first line is its keyword alone: [ST][C][N][4][n]OFF, optionally
+// followed by BINARY. The vertex and face counts follow on the next lines.
+// Only the shapes OpenMesh's OFF reader reads correctly pass: a first word
+// that merely ends in "OFF" ("\x12OFF"), counts on the keyword line, or a
+// comment before the counts each made it misread the counts and loop for
+// seconds (found by fuzz_mesh).
 core::Result<DeclaredCounts> offHeaderCounts(const std::filesystem::path& path,
                                              const std::string& bytes) {
-  DeclaredCounts counts;
-  std::istringstream in(bytes.substr(0, std::min<std::size_t>(bytes.size(), 64 * 1024)));
-  std::string keyword;
-  in >> keyword;
-  if (keyword.size() < 3 || keyword.compare(keyword.size() - 3, 3, "OFF") != 0)
-    return core::fail(path.string(), ": does not start with an OFF keyword, not an OFF file");
-  if (keyword != "OFF") return counts;  // variants with colours, normals or dimensions
+  const std::string head = bytes.substr(0, std::min<std::size_t>(bytes.size(), 64 * 1024));
+  const std::size_t lineEnd = std::min(head.find('\n'), head.size());
+  std::istringstream keywordLine(head.substr(0, lineEnd));
+  std::string keyword, rest;
+  keywordLine >> keyword;
+  keywordLine >> rest;
+  std::size_t at = 0;
+  const auto take = [&](std::string_view prefix) {
+    if (keyword.compare(at, prefix.size(), prefix) != 0) return false;
+    at += prefix.size();
+    return true;
+  };
+  take("ST");
+  take("C");
+  take("N");
+  const bool extraDimensions = take("4") | take("n");
+  if (head.empty() || std::isspace(static_cast<unsigned char>(head[0])) ||
+      keyword.compare(at, std::string::npos, "OFF") != 0)
+    return core::fail(path.string(),
+                      ": does not start with an OFF keyword ([ST][C][N]OFF at the start of the "
+                      "first line), not an OFF file");
+  if (extraDimensions)
+    return core::fail(path.string(), ": '", keyword,
+                      "' declares vertices of more than 3 dimensions, which fovea cannot bake");
+  if (rest == "BINARY")
+    return core::fail(path.string(),
+                      ": binary OFF is not supported; convert it to ASCII OFF or PLY");
+  if (!rest.empty())
+    return core::fail(path.string(), ": OFF keyword line has '", rest, "' after '", keyword,
+                      "'; the vertex and face counts go on the next line");
+
+  std::istringstream in(head.substr(lineEnd));
   std::string word;
   std::size_t values[2] = {0, 0};
   for (int k = 0; k < 2;) {
-    if (!(in >> word)) return counts;
+    if (!(in >> word))
+      return core::fail(path.string(), ": OFF header ends before its vertex and face counts");
     // OpenMesh's OFF reader does not skip comments: it misreads the counts
-    // and then loops over billions of vertices (found by fuzz_mesh).
+    // and then loops over billions of vertices.
     if (word[0] == '#')
       return core::fail(path.string(), ": OFF header has a '#' comment before the vertex and ",
                         "face counts, which OpenMesh's OFF reader cannot skip; remove it");
@@ -215,6 +246,7 @@ core::Result<DeclaredCounts> offHeaderCounts(const std::filesystem::path& path,
       values[k] = std::numeric_limits<std::size_t>::max();
     ++k;
   }
+  DeclaredCounts counts;
   counts.vertices = values[0];
   counts.faces = values[1];
   return counts;

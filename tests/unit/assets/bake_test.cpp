@@ -179,6 +179,35 @@ TEST_F(BakeTest, GarbageInputsAreErrors) {
   EXPECT_THAT(unsupported.error().message, HasSubstr("extension '.xyz' is not supported"));
 }
 
+// OFF's keyword line: the variants OpenMesh reads pass with their colours;
+// every other shape is refused by name (each made OpenMesh misread the
+// counts: 0 vertices read, or a loop of seconds).
+TEST_F(BakeTest, OffKeywordLineIsCheckedBeforeOpenMesh) {
+  const std::string body = "4 4 6\n0 0 0 9 9 9 9\n1 0 0 9 9 9 9\n0 1 0 9 9 9 9\n0 0 1 9 9 9 9\n"
+                           "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+  auto colours = readMeshFile(write("colours.off", "COFF\r\n" + body));
+  ASSERT_TRUE(colours) << colours.error().message;
+  EXPECT_EQ(colours->positions.size(), 4u);
+  EXPECT_EQ(colours->polygons.size(), 4u);
+
+  const std::pair<const char*, const char*> refused[] = {
+      {"\x12OFF\n4 4 6\n", "does not start with an OFF keyword"},
+      {" OFF\n4 4 6\n", "does not start with an OFF keyword"},
+      {"XOFF\n4 4 6\n", "does not start with an OFF keyword"},
+      {"OFF 4 4 6\n", "the vertex and face counts go on the next line"},
+      {"4OFF\n4 4 6\n", "more than 3 dimensions"},
+      {"OFF BINARY\n", "binary OFF is not supported"},
+      {"NOFF\n# made by hand\n4 4 6\n", "'#' comment before the vertex and face counts"},
+      {"OFF\n", "ends before its vertex and face counts"},
+  };
+  for (const auto& [header, expected] : refused) {
+    auto result = readMeshFile(write("refused.off", header));
+    ASSERT_FALSE(result) << header;
+    EXPECT_THAT(result.error().message, HasSubstr("refused.off: "));
+    EXPECT_THAT(result.error().message, HasSubstr(expected)) << header;
+  }
+}
+
 TEST_F(BakeTest, IndexPastTheVerticesAndNanAreErrors) {
   auto mesh = testing::icosphere(1);
   mesh.faces[5] = {0, 1, 9999};
