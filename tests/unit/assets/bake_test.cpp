@@ -183,8 +183,9 @@ TEST_F(BakeTest, GarbageInputsAreErrors) {
 // every other shape is refused by name (each made OpenMesh misread the
 // counts: 0 vertices read, or a loop of seconds).
 TEST_F(BakeTest, OffKeywordLineIsCheckedBeforeOpenMesh) {
-  const std::string body = "4 4 6\n0 0 0 9 9 9 9\n1 0 0 9 9 9 9\n0 1 0 9 9 9 9\n0 0 1 9 9 9 9\n"
-                           "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+  const std::string body =
+      "4 4 6\n0 0 0 9 9 9 9\n1 0 0 9 9 9 9\n0 1 0 9 9 9 9\n0 0 1 9 9 9 9\n"
+      "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
   auto colours = readMeshFile(write("colours.off", "COFF\r\n" + body));
   ASSERT_TRUE(colours) << colours.error().message;
   EXPECT_EQ(colours->positions.size(), 4u);
