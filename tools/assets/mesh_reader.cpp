@@ -210,7 +210,8 @@ core::Result<DeclaredCounts> offHeaderCounts(const std::filesystem::path& path,
   take("ST");
   take("C");
   take("N");
-  const bool extraDimensions = take("4") | take("n");
+  const bool fourDimensions = take("4");
+  const bool extraDimensions = take("n") || fourDimensions;
   if (head.empty() || std::isspace(static_cast<unsigned char>(head[0])) ||
       keyword.compare(at, std::string::npos, "OFF") != 0)
     return core::fail(path.string(),

@@ -1,6 +1,7 @@
 // The render graph on the headless context: real passes, real textures,
 // pixels compared with values computed on the CPU.
 #include <cstring>
+#include <span>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -135,6 +136,47 @@ TEST_F(GraphExecute, WritingAnImportedTextureMakesItTheOutput) {
   EXPECT_EQ(graph.compiled().order.size(), 2u);
   ASSERT_TRUE(graph.execute(executor));
   expectCombinedPattern(readUints(*external), 16, 16);
+}
+
+// A host that deletes its target and makes a new one (a new display, a
+// resize) often gets the same GL name back. The executor's framebuffer over
+// the old texture still holds the old storage: it must not be reused for the
+// new texture, or the frame draws where no one reads.
+TEST_F(GraphExecute, ANewImportedTextureUnderAReusedNameGetsItsOwnFramebuffer) {
+  bool nameReused = false;
+  for (int round = 0; round < 3; ++round) {
+    GLuint firstName = 0;
+    {
+      auto first = gpu::Texture2D::create("first target", {16, 16, TextureFormat::r32ui});
+      ASSERT_TRUE(first);
+      firstName = first->id();
+      RenderGraph graph({16, 16});
+      addCombine(graph, addFill(graph), graph.importTexture("result", *first));
+      ASSERT_TRUE(graph.compile(executor.limits()));
+      ASSERT_TRUE(graph.execute(executor));
+      expectCombinedPattern(readUints(*first), 16, 16);
+    }
+    auto second = gpu::Texture2D::create("second target", {16, 16, TextureFormat::r32ui});
+    ASSERT_TRUE(second);
+    nameReused = nameReused || second->id() == firstName;
+    const std::vector<std::uint32_t> zeros(16 * 16, 0u);
+    second->upload(std::as_bytes(std::span(zeros)));
+    RenderGraph graph({16, 16});
+    addCombine(graph, addFill(graph), graph.importTexture("result", *second));
+    ASSERT_TRUE(graph.compile(executor.limits()));
+    ASSERT_TRUE(graph.execute(executor));
+    expectCombinedPattern(readUints(*second), 16, 16);
+  }
+  // The case this test is about; without a reused name it proved nothing.
+  EXPECT_TRUE(nameReused) << "the driver never reused a deleted texture's name";
+  // Framebuffers over the deleted targets go once unused (retainFrames frames).
+  for (int i = 0; i < 5; ++i) {
+    RenderGraph graph({16, 16});
+    graph.markOutput(addCombine(graph, addFill(graph)));
+    ASSERT_TRUE(graph.compile(executor.limits()));
+    ASSERT_TRUE(graph.execute(executor));
+  }
+  EXPECT_EQ(executor.framebufferCount(), 2u);
 }
 
 TEST_F(GraphExecute, CulledPassTexturesAreNeverAllocated) {
