@@ -21,7 +21,7 @@ if(FOVEA_FUZZ)
   # most of the fuzz build's time and add GL, OpenImageIO and Embree).
   set(engine ${PROJECT_SOURCE_DIR}/engine)
   add_library(fovea_fuzz_rooms STATIC
-    ${engine}/core/file.cpp ${engine}/core/log.cpp
+    ${engine}/core/file.cpp ${engine}/core/log.cpp ${engine}/core/data_dir_source_tree.cpp
     ${engine}/ecs/world.cpp
     ${engine}/anim/camera_path.cpp ${engine}/anim/camera_pose.cpp
     ${engine}/anim/centripetal_spline.cpp ${engine}/anim/speed_profile.cpp
@@ -33,7 +33,8 @@ if(FOVEA_FUZZ)
     ${engine}/scene/aabb.cpp ${engine}/scene/camera.cpp ${engine}/scene/material.cpp
     ${engine}/scene/mesh_data.cpp ${engine}/scene/mesh_renderer.cpp ${engine}/scene/transform.cpp
     ${engine}/scene/gltf_accessor.cpp ${engine}/scene/gltf_import.cpp
-    ${engine}/scene/gltf_load.cpp ${engine}/scene/gltf_material.cpp
+    ${engine}/scene/gltf_image_loader.cpp ${engine}/scene/gltf_load.cpp
+    ${engine}/scene/gltf_material.cpp
     ${engine}/scene/gltf_primitive.cpp ${engine}/scene/scene_description.cpp
     ${engine}/scene/scene_file.cpp ${engine}/scene/scene_instantiate.cpp
     ${engine}/scene/scene_json.cpp
@@ -41,13 +42,12 @@ if(FOVEA_FUZZ)
     ${PROJECT_SOURCE_DIR}/tools/assets/mesh_cleaning.cpp)
   target_include_directories(fovea_fuzz_rooms PUBLIC ${PROJECT_SOURCE_DIR})
   target_compile_definitions(fovea_fuzz_rooms PUBLIC
-    GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL
-    FOVEA_DEFAULT_SHADER_DIR="${FOVEA_SHADER_DIR}")
-  set_property(SOURCE ${engine}/scene/scene_description.cpp APPEND PROPERTY
-    COMPILE_DEFINITIONS FOVEA_SCENE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
+  set_property(SOURCE ${engine}/core/data_dir_source_tree.cpp APPEND PROPERTY
+    COMPILE_DEFINITIONS FOVEA_SOURCE_TREE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(fovea_fuzz_rooms
     PUBLIC glm::glm nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF msgpackc-cxx
-           OpenMeshCore OpenMeshTools ZLIB::ZLIB Threads::Threads
+           OpenMeshCore OpenMeshTools ZLIB::ZLIB Threads::Threads stb
     PRIVATE fovea_warnings)
 
   foreach(target ${fovea_fuzz_targets})
