@@ -96,6 +96,11 @@ mount_into() {  # mount_into TARGET MOUNT-ARGS...
   mount "$@" "$target"
   mounted+=("$target")
 }
+# The chroot's root made a mount point of its own, as / is on a real machine:
+# `unshare --mount` (the install test hides the source tree with it) makes /
+# private first, which fails where / is only a directory ("cannot change root
+# filesystem propagation").
+mount_into / --bind "$rootfs"
 mount_into /proc -t proc proc
 mount_into /sys --bind /sys
 mount_into /dev --bind /dev

@@ -1,5 +1,6 @@
 #include "engine/gpu/texture.hpp"
 
+#include <atomic>
 #include <cassert>
 
 #include "engine/gpu/debug.hpp"
@@ -51,7 +52,10 @@ Texture2D Texture2D::borrow(GLuint name, const std::string& label, const Texture
 }
 
 Texture2D::Texture2D(GLuint name, const std::string& label, const TextureDesc2D& desc)
-    : handle_(name), desc_(desc), label_(label) {}
+    : handle_(name), desc_(desc), label_(label) {
+  static std::atomic<std::uint64_t> nextSerial{1};
+  serial_ = nextSerial++;
+}
 
 Texture2D::Texture2D(Texture2D&&) noexcept = default;
 Texture2D& Texture2D::operator=(Texture2D&&) noexcept = default;

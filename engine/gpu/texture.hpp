@@ -41,6 +41,10 @@ class Texture2D {
   ~Texture2D();
 
   GLuint id() const { return handle_ ? handle_.get() : borrowed_; }
+  // Unique to this texture object in the process, never reused: GL may hand
+  // a deleted texture's name to a new one, so caches keyed by id() could
+  // mistake the new texture for the old.
+  std::uint64_t serial() const { return serial_; }
   int width() const { return desc_.width; }
   int height() const { return desc_.height; }
   TextureFormat format() const { return desc_.format; }
@@ -62,6 +66,7 @@ class Texture2D {
   TextureDesc2D desc_;
   std::string label_;
   GLuint borrowed_ = 0;  // a name owned elsewhere (borrow())
+  std::uint64_t serial_ = 0;
 };
 
 GLint maxTextureSize();

@@ -1,6 +1,5 @@
 #include "engine/graph/executor.hpp"
 
-#include <algorithm>
 #include <cassert>
 
 namespace fovea::graph {
@@ -9,31 +8,32 @@ Executor::Executor(const gpu::ContextInfo& context, std::optional<gpu::TimingMod
     : timer_(gpu::chooseTimingMode(context, forced)), maxTextureSize_(context.maxTextureSize) {}
 
 void Executor::beginFrame() {
-  const std::vector<GLuint> freed = pool_.beginFrame();
-  if (freed.empty()) return;
+  pool_.beginFrame();
+  const std::uint64_t frame = pool_.frame();
   std::erase_if(framebuffers_, [&](const auto& entry) {
-    return std::any_of(entry.first.begin(), entry.first.end(), [&](GLuint name) {
-      return std::find(freed.begin(), freed.end(), name) != freed.end();
-    });
+    return frame - entry.second.lastUsedFrame > static_cast<std::uint64_t>(pool_.retainFrames());
   });
 }
 
 const gpu::Framebuffer& Executor::framebuffer(const std::vector<const gpu::Texture2D*>& colors,
                                               const gpu::Texture2D* depth) {
-  std::vector<GLuint> key;
+  std::vector<std::uint64_t> key;
   std::string label = "fbo:";
   for (const auto* color : colors) {
-    key.push_back(color->id());
+    key.push_back(color->serial());
     label += " " + color->label();
   }
-  key.push_back(depth ? depth->id() : 0);  // 0 separates "no depth" from a colour list
+  key.push_back(depth ? depth->serial() : 0);  // 0 (no texture's serial) separates "no depth"
   if (depth) label += " depth " + depth->label();
   auto it = framebuffers_.find(key);
-  if (it != framebuffers_.end()) return it->second;
-  auto created = gpu::Framebuffer::create(label, colors, depth);
-  // The graph only hands passes textures it sized itself; a mismatch is a pass bug.
-  assert(created && "framebuffer over graph textures failed");
-  return framebuffers_.emplace(key, std::move(*created)).first->second;
+  if (it == framebuffers_.end()) {
+    auto created = gpu::Framebuffer::create(label, colors, depth);
+    // The graph only hands passes textures it sized itself; a mismatch is a pass bug.
+    assert(created && "framebuffer over graph textures failed");
+    it = framebuffers_.emplace(key, CachedFramebuffer{std::move(*created), 0}).first;
+  }
+  it->second.lastUsedFrame = pool_.frame();
+  return it->second.framebuffer;
 }
 
 }  // namespace fovea::graph

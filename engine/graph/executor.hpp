@@ -2,6 +2,7 @@
 // What outlives a frame's RenderGraph: the texture pool, framebuffers over
 // pooled textures, the pass timer (GPU timer queries finish frames later) and
 // the one fullscreen triangle every fullscreen pass draws.
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <vector>
@@ -37,9 +38,15 @@ class Executor {
   gpu::PassTimer timer_;
   int maxTextureSize_;
   gpu::FullscreenTriangle triangle_;
-  // Keyed by attachment names; entries over freed textures are dropped
-  // because GL reuses texture names.
-  std::map<std::vector<GLuint>, gpu::Framebuffer> framebuffers_;
+  // Keyed by the attachments' serials, not their GL names: a host's new
+  // texture may get a deleted one's name, and a framebuffer still holds the
+  // deleted texture's storage. An entry unused for as long as the pool keeps
+  // an unused texture is dropped, which frees that storage too.
+  struct CachedFramebuffer {
+    gpu::Framebuffer framebuffer;
+    std::uint64_t lastUsedFrame = 0;
+  };
+  std::map<std::vector<std::uint64_t>, CachedFramebuffer> framebuffers_;
 };
 
 }  // namespace fovea::graph

@@ -2,16 +2,12 @@
 
 namespace fovea::graph {
 
-std::vector<GLuint> TexturePool::beginFrame() {
+void TexturePool::beginFrame() {
   ++frame_;
-  std::vector<GLuint> freed;
   std::erase_if(entries_, [&](Entry& entry) {
     entry.inUse = false;
-    if (frame_ - entry.lastUsedFrame <= static_cast<std::uint64_t>(retainFrames_)) return false;
-    freed.push_back(entry.texture->id());
-    return true;
+    return frame_ - entry.lastUsedFrame > static_cast<std::uint64_t>(retainFrames_);
   });
-  return freed;
 }
 
 core::Result<gpu::Texture2D*> TexturePool::acquire(const ResolvedTextureDesc& desc,

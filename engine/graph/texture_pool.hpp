@@ -16,14 +16,15 @@ class TexturePool {
  public:
   explicit TexturePool(int retainFrames = 3) : retainFrames_(retainFrames) {}
 
-  // Starts a frame: releases last frame's textures, frees those unused for
-  // retainFrames frames, and returns the GL names it freed.
-  std::vector<GLuint> beginFrame();
+  // Starts a frame: releases last frame's textures and frees those unused
+  // for retainFrames frames.
+  void beginFrame();
   // A texture of this descriptor that no one else holds this frame.
   core::Result<gpu::Texture2D*> acquire(const ResolvedTextureDesc& desc, const std::string& label);
 
   std::size_t size() const { return entries_.size(); }
   std::uint64_t frame() const { return frame_; }
+  int retainFrames() const { return retainFrames_; }
 
  private:
   struct Entry {

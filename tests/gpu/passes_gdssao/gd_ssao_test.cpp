@@ -6,14 +6,10 @@
 #include <cmath>
 #include <cstring>
 #include <set>
-#include <sstream>
-#include <cfenv>
-#include <xmmintrin.h>
 
 #include <gtest/gtest.h>
 
 #include "engine/ao/ssao_kernel.hpp"
-#include "engine/ao/view_position.hpp"
 #include "engine/gpu/texture.hpp"
 #include "engine/graph/executor.hpp"
 #include "engine/reference/gtao_reference.hpp"
@@ -41,11 +37,8 @@ struct Frame {
 
 class GdSsao : public ::testing::Test {
  protected:
-  // On the fixture's executor unless `on` is given.
   Frame render(const test::SyntheticGBuffer& g, glm::dvec2 gazePx, const GdSsaoSettings& base,
-               const foveation::DisplayGeometry& display = testDisplay(),
-               graph::Executor* on = nullptr) {
-    graph::Executor& executing = on ? *on : executor;
+               const foveation::DisplayGeometry& display = testDisplay()) {
     Frame frame;
     auto depth =
         gpu::Texture2D::create("depth", {g.size.x, g.size.y, gpu::TextureFormat::depth32f});
@@ -73,8 +66,8 @@ class GdSsao : public ::testing::Test {
     graph.markOutput(full->aoRaw);
     graph.markOutput(gaze->aoRaw);
     graph.markOutput(gaze->samples);
-    EXPECT_TRUE(graph.compile(executing.limits()));
-    EXPECT_TRUE(graph.execute(executing));
+    EXPECT_TRUE(graph.compile(executor.limits()));
+    EXPECT_TRUE(graph.execute(executor));
     frame.full = graph.outputTexture(full->aoRaw).readFloats();
     frame.gaze = graph.outputTexture(gaze->aoRaw).readFloats();
     const auto bytes = graph.outputTexture(gaze->samples).readBytes();
@@ -101,8 +94,9 @@ std::vector<double> cpuHemisphere(const test::SyntheticGBuffer& g,
   auto kernel = ao::ssaoKernel(32);
   EXPECT_TRUE(kernel);
   const SsaoSettings s;
-  const reference::SsaoReferenceSettings ref{s.radiusM, s.biasM, s.biasDepthFactor, 32,
-                                             std::vector<int>(samples.begin(), samples.end())};
+  // The settings hold a span: the counts must outlive the call.
+  const std::vector<int> counts(samples.begin(), samples.end());
+  const reference::SsaoReferenceSettings ref{s.radiusM, s.biasM, s.biasDepthFactor, 32, counts};
   auto cpu =
       reference::ssaoReference(test::view(g), g.projection, *kernel, ao::ssaoRotationNoise(), ref);
   EXPECT_TRUE(cpu) << cpu.error().message;
@@ -116,7 +110,8 @@ std::vector<double> cpuGtao(const test::SyntheticGBuffer& g, const GdSsaoSetting
   ref.falloffFraction = settings.gtao.falloffFraction;
   ref.thicknessBlend = settings.gtao.thicknessBlend;
   ref.thicknessM = settings.gtao.thicknessM;
-  ref.perPixelSampleCount = std::vector<int>(samples.begin(), samples.end());
+  const std::vector<int> counts(samples.begin(), samples.end());  // outlives the span below
+  ref.perPixelSampleCount = counts;
   auto cpu = reference::gtaoReference(test::view(g), g.projection, ref);
   EXPECT_TRUE(cpu) << cpu.error().message;
   return cpu ? *cpu : std::vector<double>(g.depth.size(), -1.0);
@@ -222,11 +217,7 @@ TEST_F(GdSsao, MatchesTheCpuReferenceWithPerPixelCounts) {
 // 3.44 m (f_d = 30 cpd, N 20..32) out to 600 m (f_d = 5236 cpd, N = 2), the
 // gaze in a corner, and together the frames hold every N from 2 to 32
 // (checked). Each frame, both estimators, against its CPU reference with
-// the GPU's counts. Each frame on an executor of its own: on the fixture's
-// one executor, in 2 of 3 processes the third frame (a hemisphere frame
-// after a GTAO frame, the display changed) had 11% of its pixels wrong by
-// up to 0.44: an open bug, reported, its cause not yet found (not
-// reproduced by three such frames alone); with fresh executors 4 of 4 runs match.
+// the GPU's counts, all on the fixture's one executor.
 TEST_F(GdSsao, EveryCountFromNminToNmaxMatchesTheCpuReference) {
   const auto g = test::rayCast(test::boxCornerScene(), kSize);
   std::set<std::uint32_t> seen;
@@ -235,8 +226,7 @@ TEST_F(GdSsao, EveryCountFromNminToNmaxMatchesTheCpuReference) {
     for (const AoEstimator estimator : {AoEstimator::hemisphere, AoEstimator::gtao}) {
       GdSsaoSettings settings;
       settings.estimator = estimator;
-      graph::Executor fresh(test::glContext().info());
-      const Frame frame = render(g, {0.0, 0.0}, settings, display, std::getenv("SHARED_EXEC") ? nullptr : &fresh);
+      const Frame frame = render(g, {0.0, 0.0}, settings, display);
       ASSERT_EQ(frame.samples.size(), g.depth.size());
       const auto [fewest, most] = std::minmax_element(frame.samples.begin(), frame.samples.end());
       seen.insert(frame.samples.begin(), frame.samples.end());
@@ -410,111 +400,5 @@ TEST_F(GdSsao, FarAndNotANumberGazesAndAZeroCmDisplayNeverReachTheShader) {
   }
 }
 
-}  // namespace
-}  // namespace fovea::passes
-namespace fovea::passes {
-namespace {
-TEST_F(GdSsao, ScratchSharedExecutor) {
-  const auto g = test::rayCast(test::boxCornerScene(), kSize);
-  const test::SyntheticGBuffer g0 = g;
-  const char* seq = std::getenv("SEQ");  // e.g. "344h,344g,600h"
-  std::string s = seq ? seq : "344h,344g,600h";
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    const double cm = std::stod(item.substr(0, item.size() - 1));
-    const AoEstimator est = item.back() == 'g' ? AoEstimator::gtao : AoEstimator::hemisphere;
-    const auto display = *foveation::DisplayGeometry::make(24.0, 13.5, cm, kSize, kSize);
-    GdSsaoSettings settings;
-    settings.estimator = est;
-    const Frame frame = render(g, {0.0, 0.0}, settings, display);
-    const unsigned mxcsrAtCpu = _mm_getcsr();
-    const std::vector<double> cpu = est == AoEstimator::gtao ? cpuGtao(g, settings, frame.samples)
-                                                             : cpuHemisphere(g, frame.samples);
-    const test::Difference d = test::compare(frame.gaze, cpu);
-    const test::Difference df = test::compare(frame.full, std::vector<double>(frame.full.begin(), frame.full.end()));
-    std::printf("%s: gaze max %.4f share %.3f%%  pool %zu fbos %zu\n", item.c_str(), d.maxAbs,
-                100 * d.shareOver1Of255, executor.pool().size(), executor.framebufferCount());
-    (void)df;
-    int badN = 0;
-    for (int y = 0; y < kSize.y; ++y)
-      for (int x = 0; x < kSize.x; ++x) {
-        const auto want = foveation::sampleCountAt(frame.gazeOutputs.budget, x, kSize.y - 1 - y);
-        if (frame.samples[static_cast<size_t>(y * kSize.x + x)] != static_cast<std::uint32_t>(want)) ++badN;
-      }
-    const std::vector<double> again = est == AoEstimator::gtao ? cpuGtao(g, settings, frame.samples)
-                                                             : cpuHemisphere(g, frame.samples);
-    const std::vector<double> fresh = est == AoEstimator::gtao ? cpuGtao(g0, settings, frame.samples)
-                                                             : cpuHemisphere(g0, frame.samples);
-    int againDiff = 0, freshDiff = 0, gDiff = 0;
-    for (size_t k = 0; k < cpu.size(); ++k) { againDiff += again[k] != cpu[k]; freshDiff += fresh[k] != cpu[k]; }
-    for (size_t k = 0; k < g.depth.size(); ++k) gDiff += g.depth[k] != g0.depth[k];
-    const auto& bb = frame.gazeOutputs.budget;
-    {
-      auto kk = *ao::ssaoKernel(32);
-      double ks = 0; for (auto& v : kk) ks += v.x * 1.1 + v.y * 1.3 + v.z * 1.7;
-      auto nn = ao::ssaoRotationNoise();
-      double ns = 0; for (auto& v : nn) ns += v.x * 1.1 + v.y * 1.3;
-      static std::vector<std::uint32_t> s0 = frame.samples;
-      int sd = 0; for (size_t k = 0; k < s0.size(); ++k) sd += s0[k] != frame.samples[k];
-      const auto withS0 = cpuHemisphere(g, s0);
-      const auto v = test::view(g);
-      double vs = 0; for (size_t k = 0; k < v.depth.size(); ++k) vs += v.depth[k] + v.normals[k].x * 0.5 + v.normals[k].y * 0.25 + v.normals[k].z * 0.125;
-      unsigned short cw; __asm__ volatile("fnstcw %0" : "=m"(cw));
-      const int round = std::fegetround();
-      std::fenv_t saved; std::fegetenv(&saved);
-      std::fesetenv(FE_DFL_ENV);
-      const double dfl = cpuHemisphere(g, s0)[2160];
-      std::fesetenv(&saved);
-      {
-        const SsaoSettings unusedSettings;
-        auto proj = *ao::reversedZProjection(g.projection);
-        const glm::dmat4 clipFromView(g.projection);
-        const int x = 2160 % 240, y = 2160 / 240;
-        const double depth = g.depth[2160];
-        const glm::dvec3 position = ao::viewPositionFromDepth({x, y}, g.size, depth, proj);
-        std::printf("  depth %.9g pos %.9g %.9g %.9g xScale %.9g yScale %.9g\n", depth, position.x, position.y, position.z, proj.xScale, proj.yScale);
-        glm::dvec4 clip = clipFromView * glm::dvec4(position + glm::dvec3(0.1, 0.1, -0.1), 1.0);
-        std::printf("  clip %.9g %.9g %.9g %.9g\n", clip.x, clip.y, clip.z, clip.w);
-        (void)unusedSettings;
-      }
-      std::printf("  x87cw %04x round %d  cpuH with default fenv %.4f\n", cw, round, dfl);
-      std::printf("  kernel %.17g noise %.17g samples vs frame0 %d cpuH(s0)2160 %.4f view %.17g\n", ks, ns, sd, withS0[2160], vs);
-    }
-    std::printf("  N2160 %u cpu2160 %.4f gpu2160 %.4f gazeCm %.4f %.4f %.4f scale %.4f min %d max %d dist %.2f lim %.3f\n", frame.samples[2160], cpu[2160], frame.gaze[2160], bb.gazeCm.x, bb.gazeCm.y, bb.gazeCm.z, bb.scale, bb.minSamples, bb.maxSamples, bb.distanceCm, bb.displayLimitCpd);
-    std::printf("  samples differing: %d; mxcsr %08x; cpu again differs %d, with g copy %d, g.depth changed %d\n", badN, mxcsrAtCpu, againDiff, freshDiff, gDiff);
-    static std::vector<std::vector<float>> prevGaze, prevFull;
-    int shown = 0;
-    for (size_t i = 0; i < cpu.size() && shown < 6; ++i)
-      if (std::abs(frame.gaze[i] - cpu[i]) > 0.01) {
-        std::printf("  px %zu (x %zu y %zu): gpu %.4f cpu %.4f full %.4f N %u", i, i % 240, i / 240,
-                    frame.gaze[i], cpu[i], frame.full[i], frame.samples[i]);
-        for (auto& pg : prevGaze) std::printf(" prevG %.4f", pg[i]);
-        for (auto& pf : prevFull) std::printf(" prevF %.4f", pf[i]);
-        std::printf("\n");
-        ++shown;
-      }
-    prevGaze.push_back(frame.gaze);
-    prevFull.push_back(frame.full);
-  }
-}
-}  // namespace
-}  // namespace fovea::passes
-namespace fovea::passes {
-namespace {
-TEST_F(GdSsao, ScratchCpuOnly) {
-  const auto g = test::rayCast(test::boxCornerScene(), kSize);
-  const auto display = *foveation::DisplayGeometry::make(24.0, 13.5, 344.0, kSize, kSize);
-  GdSsaoSettings settings;
-  const Frame frame = render(g, {0.0, 0.0}, settings, display);
-  std::vector<double> first = cpuHemisphere(g, frame.samples);
-  for (int i = 0; i < 6; ++i) {
-    auto gt = cpuGtao(g, settings, frame.samples);
-    auto h = cpuHemisphere(g, frame.samples);
-    int diff = 0;
-    for (size_t k = 0; k < h.size(); ++k) diff += h[k] != first[k];
-    std::printf("round %d: hemisphere differs from round 0 at %d pixels; px2160 %.4f\n", i, diff, h[2160]);
-  }
-}
 }  // namespace
 }  // namespace fovea::passes
