@@ -148,6 +148,7 @@ core::Result<DeclaredCounts> plyHeaderCounts(const std::filesystem::path& path,
                                              const std::string& bytes) {
   constexpr std::size_t kHeaderLimit = 64 * 1024;
   DeclaredCounts counts;
+  bool sawFormat = false;
   std::istringstream in(bytes.substr(0, std::min<std::size_t>(bytes.size(), kHeaderLimit)));
   std::string line;
   for (int number = 1; std::getline(in, line); ++number) {
@@ -162,8 +163,22 @@ core::Result<DeclaredCounts> plyHeaderCounts(const std::filesystem::path& path,
     std::istringstream words(line);
     std::string keyword, name;
     words >> keyword;
-    if (keyword == "end_header") return counts;
-    if (keyword == "element") {
+    if (keyword == "end_header") {
+      // OpenMesh loops on a header without a format line or without vertices
+      // (found by fuzz_mesh: a mangled format line and no element lines).
+      if (!sawFormat) return fail("a format line before end_header");
+      if (!counts.vertices) return fail("an element vertex line before end_header");
+      return counts;
+    }
+    if (keyword == "format") {
+      std::string encoding, version, extra;
+      if (sawFormat || !(words >> encoding >> version) || (words >> extra) ||
+          (encoding != "ascii" && encoding != "binary_little_endian" &&
+           encoding != "binary_big_endian") ||
+          version != "1.0")
+        return fail("one \"format ascii|binary_little_endian|binary_big_endian 1.0\"");
+      sawFormat = true;
+    } else if (keyword == "element") {
       std::string countText;
       if (!(words >> name >> countText) ||
           !std::all_of(countText.begin(), countText.end(),
@@ -178,8 +193,7 @@ core::Result<DeclaredCounts> plyHeaderCounts(const std::filesystem::path& path,
     } else if (keyword == "property") {
       std::string type;
       if (!(words >> type >> name)) return fail("property TYPE NAME or property list ...");
-    } else if (keyword != "ply" && keyword != "format" && keyword != "comment" &&
-               keyword != "obj_info") {
+    } else if (keyword != "ply" && keyword != "comment" && keyword != "obj_info") {
       return fail("ply, format, comment, obj_info, element, property or end_header");
     }
   }

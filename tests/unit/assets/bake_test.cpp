@@ -209,6 +209,26 @@ TEST_F(BakeTest, OffKeywordLineIsCheckedBeforeOpenMesh) {
   }
 }
 
+// PLY headers OpenMesh's reader loops on are refused by line.
+TEST_F(BakeTest, PlyHeaderWithoutAValidFormatOrVerticesIsRefused) {
+  const std::string faces = "element face 1\nproperty list uchar int vertex_indices\n";
+  const std::pair<std::string, const char*> refused[] = {
+      {"ply\nformat binary_little_endian erty list uchar int vertex_indices\nend_header\n",
+       "line 2: expected one \"format ascii|binary_little_endian|binary_big_endian 1.0\""},
+      {"ply\nformat ascii 2.0\n" + faces + "end_header\n", "line 2: expected one \"format"},
+      {"ply\nformat ascii 1.0\nformat ascii 1.0\n", "line 3: expected one \"format"},
+      {"ply\n" + faces + "end_header\n", "expected a format line before end_header"},
+      {"ply\nformat ascii 1.0\n" + faces + "end_header\n",
+       "expected an element vertex line before end_header"},
+  };
+  for (const auto& [header, expected] : refused) {
+    auto result = readMeshFile(write("refused.ply", header + "3 0 1 2\n"));
+    ASSERT_FALSE(result) << header;
+    EXPECT_THAT(result.error().message, HasSubstr("refused.ply: PLY header "));
+    EXPECT_THAT(result.error().message, HasSubstr(expected)) << header;
+  }
+}
+
 TEST_F(BakeTest, IndexPastTheVerticesAndNanAreErrors) {
   auto mesh = testing::icosphere(1);
   mesh.faces[5] = {0, 1, 9999};
