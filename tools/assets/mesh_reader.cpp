@@ -2,13 +2,11 @@
 
 #include <algorithm>
 #include <cctype>
-#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <optional>
 #include <sstream>
-#include <string_view>
 #include <utility>
 
 #include <zlib.h>
@@ -16,6 +14,7 @@
 #include <OpenMesh/Core/IO/importer/ImporterT.hh>
 
 #include "engine/core/file.hpp"
+#include "tools/assets/off_reader.hpp"
 #include "tools/assets/openmesh_types.hpp"
 
 namespace fovea::assets {
@@ -201,72 +200,6 @@ core::Result<DeclaredCounts> plyHeaderCounts(const std::filesystem::path& path,
                     kHeaderLimit, " bytes (truncated or not a PLY file)");
 }
 
-// OFF's first line is its keyword alone: [ST][C][N][4][n]OFF, optionally
-// followed by BINARY. The vertex and face counts follow on the next lines.
-// Only the shapes OpenMesh's OFF reader reads correctly pass: a first word
-// that merely ends in "OFF" ("\x12OFF"), counts on the keyword line, or a
-// comment before the counts each made it misread the counts and loop for
-// seconds (found by fuzz_mesh).
-core::Result<DeclaredCounts> offHeaderCounts(const std::filesystem::path& path,
-                                             const std::string& bytes) {
-  const std::string head = bytes.substr(0, std::min<std::size_t>(bytes.size(), 64 * 1024));
-  const std::size_t lineEnd = std::min(head.find('\n'), head.size());
-  std::istringstream keywordLine(head.substr(0, lineEnd));
-  std::string keyword, rest;
-  keywordLine >> keyword;
-  keywordLine >> rest;
-  std::size_t at = 0;
-  const auto take = [&](std::string_view prefix) {
-    if (keyword.compare(at, prefix.size(), prefix) != 0) return false;
-    at += prefix.size();
-    return true;
-  };
-  take("ST");
-  take("C");
-  take("N");
-  const bool fourDimensions = take("4");
-  const bool extraDimensions = take("n") || fourDimensions;
-  if (head.empty() || std::isspace(static_cast<unsigned char>(head[0])) ||
-      keyword.compare(at, std::string::npos, "OFF") != 0)
-    return core::fail(path.string(),
-                      ": does not start with an OFF keyword ([ST][C][N]OFF at the start of the "
-                      "first line), not an OFF file");
-  if (extraDimensions)
-    return core::fail(path.string(), ": '", keyword,
-                      "' declares vertices of more than 3 dimensions, which fovea cannot bake");
-  if (rest == "BINARY")
-    return core::fail(path.string(),
-                      ": binary OFF is not supported; convert it to ASCII OFF or PLY");
-  if (!rest.empty())
-    return core::fail(path.string(), ": OFF keyword line has '", rest, "' after '", keyword,
-                      "'; the vertex and face counts go on the next line");
-
-  std::istringstream in(head.substr(lineEnd));
-  std::string word;
-  std::size_t values[2] = {0, 0};
-  for (int k = 0; k < 2;) {
-    if (!(in >> word))
-      return core::fail(path.string(), ": OFF header ends before its vertex and face counts");
-    // OpenMesh's OFF reader does not skip comments: it misreads the counts
-    // and then loops over billions of vertices.
-    if (word[0] == '#')
-      return core::fail(path.string(), ": OFF header has a '#' comment before the vertex and ",
-                        "face counts, which OpenMesh's OFF reader cannot skip; remove it");
-    if (word.find_first_not_of("0123456789") != std::string::npos)
-      return core::fail(path.string(), ": OFF header has '", word,
-                        "' where a vertex or face count was expected");
-    // Beyond 64 bits: the largest count, refused by checkPlausible (stoull would throw).
-    const auto [end, parsed] = std::from_chars(word.data(), word.data() + word.size(), values[k]);
-    if (parsed != std::errc{} || end != word.data() + word.size())
-      values[k] = std::numeric_limits<std::size_t>::max();
-    ++k;
-  }
-  DeclaredCounts counts;
-  counts.vertices = values[0];
-  counts.faces = values[1];
-  return counts;
-}
-
 // Every face corner starts with its vertex index (v, v/vt, v//vn, v/vt/vn):
 // Debian's OpenMesh is built with assertions, and its OBJ reader aborts the
 // program on a corner such as "/11/" (found by fuzz_mesh).
@@ -393,9 +326,9 @@ core::Result<MeshSoup> readMeshBytes(const std::filesystem::path& path, std::str
     if (!counts) return std::unexpected(counts.error());
     declared = *counts;
   } else if (extension == ".off") {
-    auto counts = offHeaderCounts(path, bytes);
+    auto counts = readOffHeader(path, bytes);
     if (!counts) return std::unexpected(counts.error());
-    declared = *counts;
+    declared = {counts->vertices, counts->faces};
   } else if (extension == ".obj") {
     if (auto ok = checkObjFaces(path, bytes); !ok) return std::unexpected(ok.error());
   } else if (extension == ".stl") {
@@ -410,7 +343,11 @@ core::Result<MeshSoup> readMeshBytes(const std::filesystem::path& path, std::str
   SoupImporter importer(store, polygons, bytes.size());
   OpenMesh::IO::Options options;
   bool read = false;
-  {
+  if (extension == ".off") {
+    if (auto ok = readOffBody(path, bytes, store, polygons); !ok)
+      return std::unexpected(ok.error());
+    read = true;
+  } else {
     MutedOpenMeshStreams muted;
     std::istringstream in(bytes, std::ios::binary);
     read = OpenMesh::IO::IOManager().read(in, extension.substr(1), importer, options);

@@ -1,8 +1,8 @@
 #pragma once
 // Reading PLY, OBJ, OFF and STL files (optionally gzip-compressed, `.ply.gz`)
-// through OpenMesh's readers into a MeshSoup, with checks OpenMesh does not
-// make: the file exists, the element counts its header declares were all
-// read, every index names a vertex, every coordinate is finite.
+// into a MeshSoup, through OpenMesh's readers (OFF: fovea's own,
+// off_reader.hpp), with checks OpenMesh does not make: the file exists, the element counts its
+// header declares were all read, every index names a vertex, every coordinate is finite.
 #include <filesystem>
 #include <string>
 

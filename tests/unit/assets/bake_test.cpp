@@ -179,33 +179,46 @@ TEST_F(BakeTest, GarbageInputsAreErrors) {
   EXPECT_THAT(unsupported.error().message, HasSubstr("extension '.xyz' is not supported"));
 }
 
-// OFF's keyword line: the variants OpenMesh reads pass with their colours;
-// every other shape is refused by name (each made OpenMesh misread the
-// counts: 0 vertices read, or a loop of seconds).
-TEST_F(BakeTest, OffKeywordLineIsCheckedBeforeOpenMesh) {
+// fovea's OFF reader (off_reader.hpp): the variants, comments and counts on
+// the keyword line pass; every malformed record is refused by line (each of
+// these made OpenMesh's reader misread the counts: 0 vertices read, or a
+// loop of seconds).
+TEST_F(BakeTest, OffFilesAreReadOrRefusedByLine) {
   const std::string body =
-      "4 4 6\n0 0 0 9 9 9 9\n1 0 0 9 9 9 9\n0 1 0 9 9 9 9\n0 0 1 9 9 9 9\n"
-      "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
-  auto colours = readMeshFile(write("colours.off", "COFF\r\n" + body));
-  ASSERT_TRUE(colours) << colours.error().message;
-  EXPECT_EQ(colours->positions.size(), 4u);
-  EXPECT_EQ(colours->polygons.size(), 4u);
+      "0 0 0 9 9 9 9\n1 0 0 9 9 9 9\n0 1 0 9 9 9 9\n0 0 1 9 9 9 9\n"
+      "3 0 2 1\n3 0 1 3\n3 0 3 2  # a comment\n3 1 2 3 0.5 0.5 0.5\n";
+  for (const std::string header :
+       {"COFF\r\n4 4 6\n", "# made by hand\nNOFF\n# counts\n4 4 6\n", "COFF 4 4\n"}) {
+    auto read = readMeshFile(write("read.off", header + body));
+    ASSERT_TRUE(read) << header << read.error().message;
+    EXPECT_EQ(read->positions.size(), 4u);
+    EXPECT_EQ(read->polygons.size(), 4u);
+    EXPECT_EQ(read->positions[1], glm::dvec3(1, 0, 0));
+  }
 
-  const std::pair<const char*, const char*> refused[] = {
-      {"\x12OFF\n4 4 6\n", "does not start with an OFF keyword"},
-      {" OFF\n4 4 6\n", "does not start with an OFF keyword"},
-      {"XOFF\n4 4 6\n", "does not start with an OFF keyword"},
-      {"OFF 4 4 6\n", "the vertex and face counts go on the next line"},
+  const std::pair<std::string, const char*> refused[] = {
+      {"\x12OFF\n4 4 6\n", "line 1: '\x12OFF' is not an OFF keyword"},
+      {"XOFF\n4 4 6\n", "is not an OFF keyword"},
       {"4OFF\n4 4 6\n", "more than 3 dimensions"},
       {"OFF BINARY\n", "binary OFF is not supported"},
-      {"NOFF\n# made by hand\n4 4 6\n", "'#' comment before the vertex and face counts"},
       {"OFF\n", "ends before its vertex and face counts"},
+      {"OFF\n4 x 6\n", "line 2: expected the vertex, face and edge counts"},
+      {"OFF\n4\n", "found only one number"},
+      {"OFF\n4 4 6\n0 0 0\n1 0\n", "line 4: vertex 1 needs three numbers"},
+      {"OFF\n4 41\n3 \n3 0 2 3\n 6\n0 0 0\n1 0 0\n01 0\n0 0 1\n-3 \n3 0 2 3\n",
+       "line 3: vertex 0 needs three numbers"},
+      {"OFF\n3 1\n0 0 0\n1 0 0\n0 1 0\n-3 0 1 2\n", "line 6: face 0 starts with '-3'"},
+      {"OFF\n3 1\n0 0 0\n1 0 0\n0 1 0\n4 0 1 2\n", "(the line has 3 more words)"},
+      {"OFF\n3 1\n0 0 0\n1 0 0\n0 1 0\n3 0 1 x\n", "face 0 corner 2 is 'x'"},
+      {"OFF\n3 2\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "file ends after 1 of its 2 faces"},
+      {"OFF\n3 1\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 0 1 2\n", "line 7: more records than"},
+      {"OFF\n3 1\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n", "refers to vertex 7"},
   };
-  for (const auto& [header, expected] : refused) {
-    auto result = readMeshFile(write("refused.off", header));
-    ASSERT_FALSE(result) << header;
+  for (const auto& [text, expected] : refused) {
+    auto result = readMeshFile(write("refused.off", text));
+    ASSERT_FALSE(result) << text;
     EXPECT_THAT(result.error().message, HasSubstr("refused.off: "));
-    EXPECT_THAT(result.error().message, HasSubstr(expected)) << header;
+    EXPECT_THAT(result.error().message, HasSubstr(expected)) << text;
   }
 }
 

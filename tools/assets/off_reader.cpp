@@ -1,0 +1,146 @@
+#include "tools/assets/off_reader.hpp"
+
+#include <cctype>
+#include <charconv>
+#include <limits>
+#include <string_view>
+
+namespace fovea::assets {
+namespace {
+
+// The lines of an OFF file as words, "#" comments cut off, blank lines skipped.
+class OffLines {
+ public:
+  explicit OffLines(const std::string& bytes) : bytes_(bytes) {}
+
+  // The next non-blank line's words; false at the end of the file.
+  bool next(std::vector<std::string_view>& words) {
+    words.clear();
+    while (words.empty() && at_ < bytes_.size()) {
+      const std::size_t end = std::min(bytes_.find('\n', at_), bytes_.size());
+      std::string_view line(bytes_.data() + at_, end - at_);
+      at_ = end + 1;
+      ++number_;
+      line = line.substr(0, line.find('#'));
+      std::size_t i = 0;
+      while (i < line.size()) {
+        while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i]))) ++i;
+        const std::size_t start = i;
+        while (i < line.size() && !std::isspace(static_cast<unsigned char>(line[i]))) ++i;
+        if (i > start) words.push_back(line.substr(start, i - start));
+      }
+    }
+    return !words.empty();
+  }
+  std::size_t number() const { return number_; }
+
+ private:
+  const std::string& bytes_;
+  std::size_t at_ = 0;
+  std::size_t number_ = 0;
+};
+
+template <typename T>
+bool parseWhole(std::string_view word, T& value) {
+  const auto [end, error] = std::from_chars(word.data(), word.data() + word.size(), value);
+  return error == std::errc{} && end == word.data() + word.size();
+}
+
+core::Result<OffCounts> parseHeader(const std::filesystem::path& path, OffLines& lines) {
+  std::vector<std::string_view> words;
+  if (!lines.next(words)) return core::fail(path.string(), ": file holds no OFF keyword");
+  const std::string_view keyword = words[0];
+  std::string_view rest = keyword;
+  const auto take = [&](std::string_view prefix) {
+    if (!rest.starts_with(prefix)) return false;
+    rest.remove_prefix(prefix.size());
+    return true;
+  };
+  take("ST");
+  take("C");
+  take("N");
+  const bool fourDimensions = take("4");
+  const bool extraDimensions = take("n") || fourDimensions;
+  if (rest != "OFF")
+    return core::fail(path.string(), ": line ", lines.number(), ": '", keyword.substr(0, 30),
+                      "' is not an OFF keyword ([ST][C][N]OFF), not an OFF file");
+  if (extraDimensions)
+    return core::fail(path.string(), ": '", keyword,
+                      "' declares vertices of more than 3 dimensions, which fovea cannot bake");
+  words.erase(words.begin());
+  if (!words.empty() && words[0] == "BINARY")
+    return core::fail(path.string(),
+                      ": binary OFF is not supported; convert it to ASCII OFF or PLY");
+  if (words.empty() && !lines.next(words))
+    return core::fail(path.string(), ": OFF header ends before its vertex and face counts");
+
+  // A count beyond 64 bits reads as the largest, which the limits refuse.
+  OffCounts counts;
+  std::size_t* targets[] = {&counts.vertices, &counts.faces};
+  for (std::size_t k = 0; k < words.size(); ++k) {
+    std::size_t value = 0;
+    const bool digits = words[k].find_first_not_of("0123456789") == std::string_view::npos;
+    if (!digits || words.size() > 3)
+      return core::fail(path.string(), ": line ", lines.number(),
+                        ": expected the vertex, face and edge counts (2 or 3 whole numbers), "
+                        "found '",
+                        words[k].substr(0, 30), "'");
+    if (!parseWhole(words[k], value)) value = std::numeric_limits<std::size_t>::max();
+    if (k < 2) *targets[k] = value;
+  }
+  if (words.size() < 2)
+    return core::fail(path.string(), ": line ", lines.number(),
+                      ": expected the vertex and face counts, found only one number");
+  return counts;
+}
+
+}  // namespace
+
+core::Result<OffCounts> readOffHeader(const std::filesystem::path& path, const std::string& bytes) {
+  OffLines lines(bytes);
+  return parseHeader(path, lines);
+}
+
+core::Result<void> readOffBody(const std::filesystem::path& path, const std::string& bytes,
+                               PointStore& store,
+                               std::vector<std::vector<std::int64_t>>& polygons) {
+  OffLines lines(bytes);
+  auto counts = parseHeader(path, lines);
+  if (!counts) return std::unexpected(counts.error());
+  std::vector<std::string_view> words;
+  const auto ended = [&](const char* what, std::size_t read, std::size_t declared) {
+    return core::fail(path.string(), ": file ends after ", read, " of its ", declared, " ", what,
+                      " (truncated)");
+  };
+  for (std::size_t v = 0; v < counts->vertices; ++v) {
+    if (!lines.next(words)) return ended("vertices", v, counts->vertices);
+    PointStore::Point p;
+    for (int axis = 0; axis < 3; ++axis)
+      if (axis >= static_cast<int>(words.size()) ||
+          !parseWhole(words[static_cast<std::size_t>(axis)], p[axis]))
+        return core::fail(path.string(), ": line ", lines.number(), ": vertex ", v,
+                          " needs three numbers x y z first");
+    store.add_vertex(p);
+  }
+  for (std::size_t f = 0; f < counts->faces; ++f) {
+    if (!lines.next(words)) return ended("faces", f, counts->faces);
+    std::size_t corners = 0;
+    if (!parseWhole(words[0], corners) || corners < 3 || corners > words.size() - 1)
+      return core::fail(path.string(), ": line ", lines.number(), ": face ", f, " starts with '",
+                        words[0].substr(0, 30), "'; expected its vertex count K >= 3, then K ",
+                        "indices (the line has ", words.size() - 1, " more words)");
+    std::vector<std::int64_t> polygon(corners);
+    for (std::size_t c = 0; c < corners; ++c)
+      if (!parseWhole(words[c + 1], polygon[c]))
+        return core::fail(path.string(), ": line ", lines.number(), ": face ", f, " corner ", c,
+                          " is '", words[c + 1].substr(0, 30), "', expected a vertex index");
+    polygons.push_back(std::move(polygon));
+  }
+  if (lines.next(words))
+    return core::fail(path.string(), ": line ", lines.number(), ": more records than the ",
+                      counts->vertices, " vertices and ", counts->faces,
+                      " faces the header declares");
+  return {};
+}
+
+}  // namespace fovea::assets
