@@ -1,6 +1,7 @@
 # Foveation model: display geometry and eccentricity, the GD-CSF and the
 # per-pixel sample budget.
 target_sources(fovea_engine PRIVATE
+  ao_rate_tiles.cpp
   display_geometry.cpp
   fovea_gaze.cpp
   gd_csf.cpp

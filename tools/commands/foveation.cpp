@@ -4,11 +4,14 @@
 // samples per pixel for the gaze at the centre and at each corner, at
 // 1280x720, 1920x1080 and 3840x2160 on the same physical display.
 // --gaze X,Y (in 1920x1080 display pixels, like the paper's Fig. 4) adds a row.
+// Each size also prints the ideal work ratio of multi-rate AO (issue 16,
+// engine/foveation/ao_rate_tiles.hpp) beside the paper's.
 #include <cmath>
 #include <cstdio>
 #include <memory>
 #include <optional>
 
+#include "engine/foveation/ao_rate_tiles.hpp"
 #include "engine/foveation/display_geometry.hpp"
 #include "engine/foveation/gd_csf.hpp"
 #include "engine/foveation/sample_budget.hpp"
@@ -74,8 +77,13 @@ core::Result<void> run(Options& o) {
     for (const glm::dvec2 gaze :
          {s * 0.5, glm::dvec2(0, 0), glm::dvec2(s.x, 0), glm::dvec2(0, s.y), s})
       std::printf(" %8.2f", meanSamples(display, gaze, settings));
-    std::printf("   ideal %.2fx at the centre\n",
-                settings.maxSamples / meanSamples(display, s * 0.5, settings));
+    // The spatial work of multi-rate AO (issue 16): N(E) per pixel over the
+    // square of its tile's rate, beside the paper's N(E), both against Nmax.
+    const foveation::AoRateWork work =
+        foveation::aoRateWork(foveation::makeSampleBudget(display, s * 0.5, settings),
+                              foveation::classifyAoRateTiles(display, s * 0.5, settings.scale));
+    std::printf("   ideal %.2fx at the centre, multi-rate %.2fx\n",
+                work.fullSamples / work.paperSamples, work.fullSamples / work.multiRateSamples);
     if (o.gaze) {
       const glm::dvec2 gaze = *o.gaze * s / glm::dvec2(1920.0, 1080.0);
       std::printf("%10s gaze (%.0f, %.0f): mean %.2f samples per pixel\n", "", gaze.x, gaze.y,
@@ -83,6 +91,10 @@ core::Result<void> run(Options& o) {
     }
   }
   std::printf("columns: mean samples per pixel with the gaze at the centre and at each corner\n");
+  std::printf(
+      "ideal: Nmax over the mean N(E) (the paper); multi-rate: Nmax over the mean N(E)/rate^2, "
+      "rate 1, 2, 4 per %dx%d tile from s*fc(E) against f_d/2, f_d/4 (spatial work alone)\n",
+      foveation::kAoRateTileSizePx, foveation::kAoRateTileSizePx);
   return {};
 }
 
