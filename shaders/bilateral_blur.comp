@@ -22,8 +22,15 @@
 // rolled and then indexes the arrays per lane (5.7× slower). No shared
 // memory either: llvmpipe reads it one lane at a time, while texelFetch is a
 // vector gather (docs/ssao.md).
+//
+// With AO_RATE defined (multi-rate AO, ao_rate_tiles.glsl) the raw AO and
+// the output are the grid of that rate, and each sample's depth, normal and
+// view position are those of the render pixel it stands for (at rate 1 the
+// pixel itself: the output equals this program without AO_RATE). A block
+// none of whose samples the tiles compute at this rate stores nothing.
 #version 450 core
 #include "ao_input.glsl"
+#include "ao_rate_tiles.glsl"
 #include "view_position.glsl"
 
 #ifndef BLOCK_WIDTH
@@ -43,6 +50,12 @@ layout(local_size_x = GROUP_WIDTH, local_size_y = GROUP_HEIGHT) in;
 layout(binding = 0) uniform sampler2D rawAo;    // R16F
 layout(binding = 1) uniform sampler2D aoInput;  // RGBA32F (view normal, view z; 0 for sky)
 layout(binding = 0, r16f) uniform writeonly image2D blurredAo;
+#ifdef AO_RATE
+layout(binding = 2) uniform usampler2D aoRateTiles;
+#define SOURCE_PIXEL(q) aoRateRepresentative(q, AO_RATE, fullSize)
+#else
+#define SOURCE_PIXEL(q) (q)
+#endif
 
 uniform mat4 projection;
 uniform float relativeDepthThreshold;  // plane distance / view depth giving weight 0
@@ -93,9 +106,9 @@ const int windowSize = windowWidth * (BLOCK_HEIGHT + 3);
     const int k = (j) * windowWidth + (i);                      \
     const ivec2 q = origin + ivec2((i) - 2, (j) - 2);           \
     const ivec2 c = clamp(q, ivec2(0), size - 1);               \
-    texel[k] = texelFetch(aoInput, c, 0);                       \
+    texel[k] = texelFetch(aoInput, SOURCE_PIXEL(c), 0);         \
     ao[k] = texelFetch(rawAo, c, 0).r;                          \
-    position[k] = viewPositionFromViewZ(q, vec2(size), texel[k].w, projection);         \
+    position[k] = viewPositionFromViewZ(SOURCE_PIXEL(q), vec2(fullSize), texel[k].w, projection); \
     used[k] = q == c && !isSkyTexel(texel[k]);                  \
   }
 #define LOAD_ROW(j)                                                                    \
@@ -137,8 +150,24 @@ const int windowSize = windowWidth * (BLOCK_HEIGHT + 3);
 
 void main() {
   const ivec2 origin = ivec2(gl_GlobalInvocationID.xy) * ivec2(BLOCK_WIDTH, BLOCK_HEIGHT);
-  const ivec2 size = textureSize(aoInput, 0);
+  const ivec2 fullSize = textureSize(aoInput, 0);
+#ifdef AO_RATE
+  const ivec2 size = textureSize(rawAo, 0);
   if (any(greaterThanEqual(origin, size))) return;
+  // The block spans at most 16 render pixels a side, so its corners' tiles
+  // are every tile it touches.
+  const ivec2 last = min(origin + ivec2(BLOCK_WIDTH - 1, BLOCK_HEIGHT - 1), size - 1);
+  if (!(aoRateComputedIn(aoRateTileCode(aoRateTiles, SOURCE_PIXEL(origin), fullSize.y), AO_RATE) ||
+        aoRateComputedIn(aoRateTileCode(aoRateTiles, SOURCE_PIXEL(last), fullSize.y), AO_RATE) ||
+        aoRateComputedIn(aoRateTileCode(aoRateTiles, SOURCE_PIXEL(ivec2(origin.x, last.y)),
+                                        fullSize.y), AO_RATE) ||
+        aoRateComputedIn(aoRateTileCode(aoRateTiles, SOURCE_PIXEL(ivec2(last.x, origin.y)),
+                                        fullSize.y), AO_RATE)))
+    return;
+#else
+  const ivec2 size = fullSize;
+  if (any(greaterThanEqual(origin, size))) return;
+#endif
   vec4 texel[windowSize];  // view normal, view z
   vec3 position[windowSize];
   float ao[windowSize];

@@ -7,8 +7,16 @@
 // One program for full-frame and gaze-dependent SSAO: the per-pixel count
 // comes from the frame's sample budget (foveation.glsl), uniform in full mode.
 // Each sample costs one fetch of the decoded AO input (ao_input.glsl).
+//
+// With AO_RATE defined (1, 2 or 4: multi-rate AO, ao_rate_tiles.glsl) the
+// output is the grid of that rate: each fragment is one sample standing for
+// a render pixel, whose depth, normal and budget it uses, with the 4 × 4
+// noise indexed by the sample's own position (at rate 1 the pixel's, so the
+// output equals this program without AO_RATE). Where the tiles do not compute
+// this rate the fragment writes 1 and stops.
 #version 450 core
 #include "ao_input.glsl"
+#include "ao_rate_tiles.glsl"
 #include "foveation.glsl"
 
 layout(binding = 0) uniform sampler2D aoInput;  // RGBA32F: view normal, view z (0: sky)
@@ -33,9 +41,22 @@ void tangentFrame(vec3 n, out vec3 t, out vec3 b) {
   b = vec3(c, s + n.y * n.y * a, -n.y);
 }
 
+#ifdef AO_RATE
+layout(binding = 1) uniform usampler2D aoRateTiles;
+#endif
+
 void main() {
-  ivec2 pixel = ivec2(gl_FragCoord.xy);
+  ivec2 samplePixel = ivec2(gl_FragCoord.xy);
   vec2 size = vec2(textureSize(aoInput, 0));
+#ifdef AO_RATE
+  ivec2 pixel = aoRateRepresentative(samplePixel, AO_RATE, ivec2(size));
+  if (!aoRateComputedIn(aoRateTileCode(aoRateTiles, pixel, int(size.y)), AO_RATE)) {
+    ambientOcclusion = 1.0;
+    return;
+  }
+#else
+  ivec2 pixel = samplePixel;
+#endif
   vec4 centre = texelFetch(aoInput, pixel, 0);
   if (isSkyTexel(centre)) {
     ambientOcclusion = 1.0;
@@ -49,7 +70,7 @@ void main() {
 
   vec3 tangent, bitangent;
   tangentFrame(normal, tangent, bitangent);
-  vec2 rotation = ssaoNoise[(pixel.y & 3) * 4 + (pixel.x & 3)];
+  vec2 rotation = ssaoNoise[(samplePixel.y & 3) * 4 + (samplePixel.x & 3)];
   vec3 t = rotation.x * tangent + rotation.y * bitangent;
   vec3 b = -rotation.y * tangent + rotation.x * bitangent;
 

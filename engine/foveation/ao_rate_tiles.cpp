@@ -113,11 +113,18 @@ std::vector<std::uint32_t> aoRateTileCodes(const AoRateTiles& tiles) {
     for (int tx = 0; tx < n.x; ++tx) {
       const int rate = tiles.rateOfTile(tx, ty);
       std::uint32_t code = static_cast<std::uint32_t>(std::countr_zero(unsigned(rate)));
+      code |= 4u << std::countr_zero(unsigned(rate));
+      int neighbour = 0;
       for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx) {
+          if (dx == 0 && dy == 0) continue;
+          const int k = neighbour++;
           const int x = tx + dx, y = ty + dy;
           if (x < 0 || y < 0 || x >= n.x || y >= n.y) continue;
-          code |= 4u << std::countr_zero(unsigned(tiles.rateOfTile(x, y)));
+          const int other = tiles.rateOfTile(x, y);
+          code |= 4u << std::countr_zero(unsigned(other));
+          if (other == kAoRateFull) code |= 1u << (8 + k);
+          if (other == kAoRateHalf) code |= 1u << (16 + k);
         }
       codes[static_cast<std::size_t>(ty) * n.x + tx] = code;
     }

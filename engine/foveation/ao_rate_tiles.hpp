@@ -69,13 +69,20 @@ AoRateTiles classifyAoRateTiles(const DisplayGeometry& display, std::optional<gl
 // Every tile `rate` (for tests and for uniform alternatives).
 AoRateTiles uniformAoRateTiles(glm::ivec2 targetPx, int rate, int tileSizePx = kAoRateTileSizePx);
 
-// What the GPU reads per tile (passes/multirate_ao): bits 0-1 hold log2 of
-// the tile's own rate; bit 2 + log2(r) is set when rate r must be computed
-// in this tile: it is the tile's own rate or one of its 8 neighbours'. A
-// sample's blur and upsampling reach at most 2.5 samples of rate r
-// (10 render pixels at quarter rate) beyond the pixels that use it, less than
-// one tile, so computing each rate over its tiles and their neighbours gives
-// every pixel all the samples it reads.
+// What the GPU reads per tile (passes/multirate_ao, shaders/include/
+// ao_rate_tiles.glsl):
+//   bits 0-1   log2 of the tile's own rate;
+//   bits 2-4   bit 2 + log2(r) set when rate r is computed in this tile: it
+//              is the tile's own rate or one of its 8 neighbours'. A sample's
+//              blur and upsampling reach at most 2.5 samples of rate r (10
+//              render pixels at quarter rate) beyond the pixels that use it,
+//              less than one tile, so computing each rate over its tiles and
+//              their neighbours gives every pixel all the samples it reads;
+//   bits 8-15  neighbour k is full rate, bits 16-23 neighbour k is half
+//              rate, k = 0..7 over (dx, dy) in row order, dy down:
+//              (-1,-1) (0,-1) (1,-1) (-1,0) (1,0) (-1,1) (0,1) (1,1). A
+//              coarser tile blends towards a finer neighbour's AO near it,
+//              so the rate changes without a step.
 std::vector<std::uint32_t> aoRateTileCodes(const AoRateTiles& tiles);
 
 // The spatial work of the AO estimator in samples per frame (the blur and

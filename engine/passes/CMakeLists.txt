@@ -1,11 +1,13 @@
 target_sources(fovea_engine PRIVATE
   ao_input.cpp
+  ao_upsample.cpp
   bilateral_blur.cpp
   demo_frame.cpp
   ssao.cpp
   foveation_views.cpp
   gd_ssao.cpp
   gtao.cpp
+  multirate_ao.cpp
   host_gbuffer.cpp
   present.cpp
   shader_catalog.cpp

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <string>
 
 #include "engine/ao/view_position.hpp"
@@ -24,16 +25,25 @@ const gpu::ShaderProgramDesc blurProgram{
                 {"GROUP_WIDTH", std::to_string(groupSize.x)},
                 {"GROUP_HEIGHT", std::to_string(groupSize.y)}}};
 
-}  // namespace
+gpu::ShaderProgramDesc blurProgramFor(std::optional<int> rate) {
+  gpu::ShaderProgramDesc program = blurProgram;
+  if (rate) {
+    program.name += " rate " + std::to_string(*rate);
+    program.defines.push_back({"AO_RATE", std::to_string(*rate)});
+  }
+  return program;
+}
 
-std::vector<gpu::ShaderProgramDesc> bilateralBlurShaderPrograms() { return {blurProgram}; }
-
-core::Result<BilateralBlurOutputs> addBilateralBlurPass(graph::RenderGraph& graph,
-                                                        gpu::ShaderLibrary& shaders,
-                                                        const BilateralBlurInputs& inputs,
-                                                        const BilateralBlurSettings& settings) {
+core::Result<BilateralBlurOutputs> addBlurPassOnGrid(graph::RenderGraph& graph,
+                                                     gpu::ShaderLibrary& shaders,
+                                                     const BilateralBlurInputs& inputs,
+                                                     const BilateralBlurSettings& settings,
+                                                     const std::optional<AoRateGrid>& grid) {
   if (!inputs.ao.valid() || !inputs.aoInput.valid())
     return core::fail("bilateral blur needs the raw AO and the decoded AO input textures");
+  if (grid)
+    if (auto ok = checkAoRateGrid(*grid, "multi-rate blur"); !ok)
+      return std::unexpected(ok.error());
   if (!(settings.relativeDepthThreshold > 0.0f) || !std::isfinite(settings.relativeDepthThreshold))
     return core::fail("bilateral blur depth threshold ", settings.relativeDepthThreshold,
                       " is not a positive finite number");
@@ -42,27 +52,39 @@ core::Result<BilateralBlurOutputs> addBilateralBlurPass(graph::RenderGraph& grap
                       " deg is outside [1, 180]");
   if (auto p = ao::reversedZProjection(inputs.projection); !p)
     return core::prefixed(p.error(), "bilateral blur: ");
-  auto program = shaders.program(blurProgram);
+  auto program =
+      shaders.program(blurProgramFor(grid ? std::optional<int>(grid->rate) : std::nullopt));
   if (!program) return std::unexpected(program.error());
 
   const float cosThreshold = static_cast<float>(
       std::cos(static_cast<double>(settings.normalThresholdDeg) * std::numbers::pi / 180.0));
   struct BlurData {
-    graph::Texture raw, aoInput, ao;
+    graph::Texture raw, aoInput, tiles, ao;
   };
+  const std::string suffix = grid ? " rate " + std::to_string(grid->rate) : "";
   const auto& data = graph.addPass<BlurData>(
-      "ao blur",
+      "ao blur" + suffix,
       [&](graph::PassBuilder& b, BlurData& d) {
-        d.raw = b.read(inputs.ao, {.outputSize = true});
+        d.raw = b.read(inputs.ao, {.outputSize = !grid});
         d.aoInput =
             b.read(inputs.aoInput, {.format = gpu::TextureFormat::rgba32f, .outputSize = true});
-        d.ao = b.write(b.create("ao", graph::TextureDesc::sameAsOutput(gpu::TextureFormat::r16f)));
+        graph::TextureDesc desc = graph::TextureDesc::sameAsOutput(gpu::TextureFormat::r16f);
+        if (grid) {
+          d.tiles = b.read(grid->tiles, {.format = gpu::TextureFormat::r32ui, .outputSize = false});
+          const glm::ivec2 size = aoRateGridSize(graph.outputSize(), grid->rate);
+          desc = graph::TextureDesc::absolute(gpu::TextureFormat::r16f, size.x, size.y);
+        }
+        d.ao = b.write(b.create("ao" + suffix, desc));
       },
-      [program = *program, projection = inputs.projection, settings, cosThreshold](
-          const BlurData& d, graph::PassResources& r) {
+      [program = *program, projection = inputs.projection, settings, cosThreshold,
+       tileSizePx = grid ? grid->tileSizePx : 0](const BlurData& d, graph::PassResources& r) {
         const glm::ivec2 size = r.size(d.ao);
         glBindTextureUnit(0, r.texture(d.raw).id());
         glBindTextureUnit(1, r.texture(d.aoInput).id());
+        if (d.tiles.valid()) {
+          glBindTextureUnit(2, r.texture(d.tiles).id());
+          program->set("aoRateTileSizePx", tileSizePx);
+        }
         gpu::bindImage(0, r.texture(d.ao), gpu::ImageAccess::write);
         program->set("projection", projection);
         program->set("relativeDepthThreshold", settings.relativeDepthThreshold);
@@ -71,6 +93,27 @@ core::Result<BilateralBlurOutputs> addBilateralBlurPass(graph::RenderGraph& grap
         gpu::dispatchCovering(size, groupSize * blockSize);
       });
   return BilateralBlurOutputs{data.ao};
+}
+
+}  // namespace
+
+std::vector<gpu::ShaderProgramDesc> bilateralBlurShaderPrograms() { return {blurProgram}; }
+
+gpu::ShaderProgramDesc bilateralBlurProgramAtRate(int rate) { return blurProgramFor(rate); }
+
+core::Result<BilateralBlurOutputs> addBilateralBlurPass(graph::RenderGraph& graph,
+                                                        gpu::ShaderLibrary& shaders,
+                                                        const BilateralBlurInputs& inputs,
+                                                        const BilateralBlurSettings& settings) {
+  return addBlurPassOnGrid(graph, shaders, inputs, settings, std::nullopt);
+}
+
+core::Result<BilateralBlurOutputs> addBilateralBlurPassAtRate(graph::RenderGraph& graph,
+                                                              gpu::ShaderLibrary& shaders,
+                                                              const BilateralBlurInputs& inputs,
+                                                              const BilateralBlurSettings& settings,
+                                                              const AoRateGrid& grid) {
+  return addBlurPassOnGrid(graph, shaders, inputs, settings, grid);
 }
 
 }  // namespace fovea::passes

@@ -10,6 +10,7 @@
 #include "engine/core/result.hpp"
 #include "engine/gpu/program.hpp"
 #include "engine/graph/render_graph.hpp"
+#include "engine/passes/ao_rate_grid.hpp"
 
 namespace fovea::passes {
 
@@ -36,5 +37,17 @@ core::Result<BilateralBlurOutputs> addBilateralBlurPass(graph::RenderGraph& grap
                                                         gpu::ShaderLibrary& shaders,
                                                         const BilateralBlurInputs& inputs,
                                                         const BilateralBlurSettings& settings = {});
+
+// Multi-rate AO (passes/multirate_ao.hpp): the same blur on one rate's grid
+// (inputs.ao from addSsaoPassAtRate with the same grid; the AO input at the
+// render size), each sample with its render pixel's depth and normal, over
+// the blocks whose samples the tiles compute at that rate (the others are
+// left unwritten). Named "ao blur rate N"; its output "ao rate N".
+gpu::ShaderProgramDesc bilateralBlurProgramAtRate(int rate);
+core::Result<BilateralBlurOutputs> addBilateralBlurPassAtRate(graph::RenderGraph& graph,
+                                                              gpu::ShaderLibrary& shaders,
+                                                              const BilateralBlurInputs& inputs,
+                                                              const BilateralBlurSettings& settings,
+                                                              const AoRateGrid& grid);
 
 }  // namespace fovea::passes

@@ -19,6 +19,8 @@ const gpu::ShaderProgramDesc heatMapProgram =
     gpu::fullscreenProgram("sample_heatmap", "foveation/sample_heatmap.frag");
 const gpu::ShaderProgramDesc roiProgram =
     gpu::fullscreenProgram("roi_mask", "foveation/roi_mask.frag");
+const gpu::ShaderProgramDesc rateTilesProgram =
+    gpu::fullscreenProgram("ao_rate_tiles", "foveation/ao_rate_tiles.frag");
 const gpu::ShaderProgramDesc overlayProgram =
     gpu::fullscreenProgram("gaze_overlay", "foveation/gaze_overlay.frag");
 
@@ -43,7 +45,7 @@ struct Filter {
 }  // namespace
 
 std::vector<gpu::ShaderProgramDesc> foveationViewShaderPrograms() {
-  return {countMapProgram, heatMapProgram, roiProgram, overlayProgram};
+  return {countMapProgram, heatMapProgram, roiProgram, rateTilesProgram, overlayProgram};
 }
 
 core::Result<graph::Texture> addSampleCountMapPass(graph::RenderGraph& graph,
@@ -112,6 +114,30 @@ core::Result<graph::Texture> addRoiMaskPass(graph::RenderGraph& graph, gpu::Shad
             r.framebuffer({d.output}).bind();
             setFoveationUniforms(*program, budget);
             program->set("heightPx", static_cast<float>(r.size(d.output).y));
+            program->use();
+            r.drawFullscreenTriangle();
+          })
+      .output;
+}
+
+core::Result<graph::Texture> addAoRateTileViewPass(graph::RenderGraph& graph,
+                                                   gpu::ShaderLibrary& shaders,
+                                                   graph::Texture rateTiles, int tileSizePx) {
+  auto program = shaders.program(rateTilesProgram);
+  if (!program) return std::unexpected(program.error());
+  return graph
+      .addPass<Filter>(
+          "ao rate view",
+          [&](graph::PassBuilder& b, Filter& d) {
+            d.input = b.read(rateTiles, {.format = TextureFormat::r32ui, .outputSize = false});
+            d.output =
+                b.write(b.create("ao rate view", TextureDesc::sameAsOutput(TextureFormat::rgba8)));
+          },
+          [program = *program, tileSizePx](const Filter& d, graph::PassResources& r) {
+            r.framebuffer({d.output}).bind();
+            glBindTextureUnit(0, r.texture(d.input).id());
+            program->set("heightPx", r.size(d.output).y);
+            program->set("aoRateTileSizePx", tileSizePx);
             program->use();
             r.drawFullscreenTriangle();
           })

@@ -24,6 +24,11 @@ core::Result<graph::Texture> addSampleHeatMapPass(graph::RenderGraph& graph,
                                                   int maxSamples);
 core::Result<graph::Texture> addRoiMaskPass(graph::RenderGraph& graph, gpu::ShaderLibrary& shaders,
                                             const foveation::SampleBudget& budget);
+// Multi-rate AO's rate per tile (RGBA8; full red, half yellow, quarter
+// blue) from MultiRateAoOutputs::tiles.
+core::Result<graph::Texture> addAoRateTileViewPass(graph::RenderGraph& graph,
+                                                   gpu::ShaderLibrary& shaders,
+                                                   graph::Texture rateTiles, int tileSizePx);
 // image: RGBA8 display values; gazePx top-left origin. A gaze that is not a
 // finite position draws nothing: the image comes back as it is.
 core::Result<graph::Texture> addGazeOverlayPass(graph::RenderGraph& graph,

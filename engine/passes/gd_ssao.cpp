@@ -46,20 +46,18 @@ std::optional<double> aoChainMs(const gpu::FrameTimings& timings) {
   return sum;
 }
 
-core::Result<GdSsaoOutputs> addGdSsaoPass(graph::RenderGraph& graph, gpu::ShaderLibrary& shaders,
-                                          const GdSsaoInputs& inputs,
-                                          const GdSsaoSettings& settings) {
-  GdSsaoOutputs outputs;
+core::Result<AoGazeBudget> resolveAoGazeBudget(const foveation::DisplayGeometry& display,
+                                               const foveation::FoveaGaze& gaze,
+                                               const GdSsaoSettings& settings) {
+  AoGazeBudget resolved;
   // A gaze without a finite position is a lost gaze: full quality, never a
   // NaN in the budget. A finite one far off is pulled in (renderableGazePx).
-  const foveation::DisplayGeometry display = inputs.display.withRenderSize(graph.outputSize());
-  const foveation::FoveaGaze& gaze = inputs.gaze;
   const std::optional<glm::dvec2> gazePx =
       foveation::renderableGazePx(gaze.positionPx, display.centrePx());
   const foveation::FoveaAdjustment& adjustment = gaze.adjustment;
   const bool fallBack = adjustment.fullQuality || (!gazePx && !adjustment.atScreenCentre);
-  outputs.effectiveMode = fallBack && settings.mode == AoMode::gaze ? AoMode::full : settings.mode;
-  if (outputs.effectiveMode == AoMode::off) return outputs;
+  resolved.effectiveMode = fallBack && settings.mode == AoMode::gaze ? AoMode::full : settings.mode;
+  if (resolved.effectiveMode == AoMode::off) return resolved;
   if (auto valid = settings.foveation.validate("GD-SSAO settings"); !valid)
     return std::unexpected(valid.error());
   // The display is configuration, not a per-frame reading: a 0 cm screen has
@@ -71,6 +69,25 @@ core::Result<GdSsaoOutputs> addGdSsaoPass(graph::RenderGraph& graph, gpu::Shader
   if (!(adjustment.scaleMultiplier >= 1.0) || !std::isfinite(adjustment.scaleMultiplier))
     return core::fail("GD-SSAO: scale multiplier ", adjustment.scaleMultiplier,
                       "; expected a finite number >= 1");
+  if (resolved.effectiveMode == AoMode::gaze) {
+    foveation::FoveationSettings foveation = settings.foveation;
+    foveation.scale *= adjustment.scaleMultiplier;
+    resolved.gazePx = adjustment.atScreenCentre ? display.centrePx() : *gazePx;
+    resolved.scale = foveation.scale;
+    resolved.budget = foveation::makeSampleBudget(display, resolved.gazePx, foveation);
+  }
+  return resolved;
+}
+
+core::Result<GdSsaoOutputs> addGdSsaoPass(graph::RenderGraph& graph, gpu::ShaderLibrary& shaders,
+                                          const GdSsaoInputs& inputs,
+                                          const GdSsaoSettings& settings) {
+  GdSsaoOutputs outputs;
+  const foveation::DisplayGeometry display = inputs.display.withRenderSize(graph.outputSize());
+  auto resolved = resolveAoGazeBudget(display, inputs.gaze, settings);
+  if (!resolved) return std::unexpected(resolved.error());
+  outputs.effectiveMode = resolved->effectiveMode;
+  if (outputs.effectiveMode == AoMode::off) return outputs;
 
   SsaoSettings ssao = settings.ssao;
   ssao.radiusM = settings.radiusM;
@@ -79,11 +96,8 @@ core::Result<GdSsaoOutputs> addGdSsaoPass(graph::RenderGraph& graph, gpu::Shader
   GtaoSettings gtao = settings.gtao;
   gtao.radiusM = settings.radiusM;
   gtao.sampleCount = settings.foveation.maxSamples;
-  if (outputs.effectiveMode == AoMode::gaze) {
-    foveation::FoveationSettings foveation = settings.foveation;
-    foveation.scale *= adjustment.scaleMultiplier;
-    const glm::dvec2 centre = adjustment.atScreenCentre ? display.centrePx() : *gazePx;
-    outputs.budget = foveation::makeSampleBudget(display, centre, foveation);
+  if (resolved->budget) {
+    outputs.budget = *resolved->budget;
     ssao.budget = outputs.budget;
     gtao.budget = outputs.budget;
     auto samples = addSampleCountMapPass(graph, shaders, outputs.budget);

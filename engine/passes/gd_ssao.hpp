@@ -95,6 +95,21 @@ std::optional<double> aoEstimatorMs(const gpu::FrameTimings& timings);
 // the scene's choice, then the command line's.
 void applyAoChoice(GdSsaoSettings& settings, const ao::AoChoice& choice);
 
+// What a frame's gaze makes of the settings: the mode in force after the
+// full-quality fallback, and in gaze mode the budget and the gaze point it
+// was made for (the screen centre under the centre fallback). Checks the
+// settings, the display (gaze mode) and the gaze's scale multiplier.
+// `display` must have the render size. Shared by the multi-rate node.
+struct AoGazeBudget {
+  AoMode effectiveMode = AoMode::off;
+  std::optional<foveation::SampleBudget> budget;  // gaze mode only
+  glm::dvec2 gazePx{0.0};                         // what the budget was made for
+  double scale = 1.0;                             // s with the gaze's widening
+};
+core::Result<AoGazeBudget> resolveAoGazeBudget(const foveation::DisplayGeometry& display,
+                                               const foveation::FoveaGaze& gaze,
+                                               const GdSsaoSettings& settings);
+
 core::Result<GdSsaoOutputs> addGdSsaoPass(graph::RenderGraph& graph, gpu::ShaderLibrary& shaders,
                                           const GdSsaoInputs& inputs,
                                           const GdSsaoSettings& settings);

@@ -6,6 +6,7 @@
 #include "engine/passes/gd_ssao.hpp"
 #include "engine/passes/gtao.hpp"
 #include "engine/passes/host_gbuffer.hpp"
+#include "engine/passes/multirate_ao.hpp"
 #include "engine/passes/ssao.hpp"
 
 namespace fovea::passes {
@@ -17,9 +18,10 @@ std::vector<gpu::ShaderProgramDesc> declaredShaderPrograms() {
     programs.insert(programs.end(), more.begin(), more.end());
   };
   append(demoFrameShaderPrograms());
-  append(ssaoShaderPrograms());      // the AO input, ssao and its bilateral blur
-  append({gtaoProgram()});           // the horizon-based estimator
-  append(deferredShaderPrograms());  // gbuffer (by targets), lighting, light culling, composite
+  append(ssaoShaderPrograms());         // the AO input, ssao and its bilateral blur
+  append({gtaoProgram()});              // the horizon-based estimator
+  append(multiRateAoShaderPrograms());  // SSAO and blur per rate, the upsampling
+  append(deferredShaderPrograms());     // gbuffer (by targets), lighting, light culling, composite
   append(foveationViewShaderPrograms());
   append(hostGBufferShaderPrograms());
   // The render-graph gpu tests' pattern passes (tests/gpu/graph).

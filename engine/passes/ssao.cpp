@@ -3,6 +3,7 @@
 #include <cmath>
 #include <memory>
 #include <span>
+#include <string>
 
 #include "engine/ao/ssao_kernel.hpp"
 #include "engine/ao/view_position.hpp"
@@ -82,13 +83,19 @@ void setFoveationUniforms(const gpu::Program& program, const foveation::SampleBu
   program.set("foveaTan2Thresholds[0]", std::span<const float>(budget.tan2Thresholds));
 }
 
-core::Result<SsaoOutputs> addSsaoPass(graph::RenderGraph& graph, gpu::ShaderLibrary& shaders,
-                                      const SsaoInputs& inputs, const SsaoSettings& settings) {
+namespace {
+
+core::Result<SsaoOutputs> addSsaoPassOnGrid(graph::RenderGraph& graph, gpu::ShaderLibrary& shaders,
+                                            const SsaoInputs& inputs, const SsaoSettings& settings,
+                                            const std::optional<AoRateGrid>& grid) {
   if (!inputs.aoInput.valid()) return core::fail("SSAO needs the decoded AO input texture");
+  if (grid)
+    if (auto ok = checkAoRateGrid(*grid, "multi-rate SSAO"); !ok)
+      return std::unexpected(ok.error());
   if (auto ok = checkSettings(settings); !ok) return core::prefixed(ok.error(), "");
   if (auto p = ao::reversedZProjection(inputs.projection); !p)
     return core::prefixed(p.error(), "SSAO: ");
-  auto program = shaders.program(ssaoProgram());
+  auto program = shaders.program(grid ? ssaoProgramAtRate(grid->rate) : ssaoProgram());
   if (!program) return std::unexpected(program.error());
 
   auto state = std::make_shared<SsaoState>();
@@ -102,25 +109,55 @@ core::Result<SsaoOutputs> addSsaoPass(graph::RenderGraph& graph, gpu::ShaderLibr
       settings.budget ? *settings.budget : foveation::uniformSampleBudget(settings.sampleCount);
 
   struct SsaoData {
-    graph::Texture aoInput, ao;
+    graph::Texture aoInput, tiles, ao;
   };
+  const std::string suffix = grid ? " rate " + std::to_string(grid->rate) : "";
   const auto& data = graph.addPass<SsaoData>(
-      "ssao",
+      "ssao" + suffix,
       [&](graph::PassBuilder& b, SsaoData& d) {
-        // The AO is sized as the output and samples its input texel for texel.
+        // The input is read texel for texel; the AO is sized as the output
+        // (or its rate's grid).
         d.aoInput =
             b.read(inputs.aoInput, {.format = gpu::TextureFormat::rgba32f, .outputSize = true});
-        d.ao =
-            b.write(b.create("ao raw", graph::TextureDesc::sameAsOutput(gpu::TextureFormat::r16f)));
+        graph::TextureDesc desc = graph::TextureDesc::sameAsOutput(gpu::TextureFormat::r16f);
+        if (grid) {
+          d.tiles = b.read(grid->tiles, {.format = gpu::TextureFormat::r32ui, .outputSize = false});
+          const glm::ivec2 size = aoRateGridSize(graph.outputSize(), grid->rate);
+          desc = graph::TextureDesc::absolute(gpu::TextureFormat::r16f, size.x, size.y);
+        }
+        d.ao = b.write(b.create("ao raw" + suffix, desc));
       },
-      [state](const SsaoData& d, graph::PassResources& r) {
+      [state, tileSizePx = grid ? grid->tileSizePx : 0](const SsaoData& d,
+                                                        graph::PassResources& r) {
         r.framebuffer({d.ao}).bind();
         glBindTextureUnit(0, r.texture(d.aoInput).id());
+        if (d.tiles.valid()) {
+          glBindTextureUnit(1, r.texture(d.tiles).id());
+          state->program->set("aoRateTileSizePx", tileSizePx);
+        }
         uploadUniforms(*state);
         state->program->use();
         r.drawFullscreenTriangle();
       });
   return SsaoOutputs{data.ao};
+}
+
+}  // namespace
+
+gpu::ShaderProgramDesc ssaoProgramAtRate(int rate) {
+  return gpu::fullscreenProgram("ssao rate " + std::to_string(rate), "ssao.frag",
+                                {{"AO_RATE", std::to_string(rate)}});
+}
+
+core::Result<SsaoOutputs> addSsaoPass(graph::RenderGraph& graph, gpu::ShaderLibrary& shaders,
+                                      const SsaoInputs& inputs, const SsaoSettings& settings) {
+  return addSsaoPassOnGrid(graph, shaders, inputs, settings, std::nullopt);
+}
+
+core::Result<SsaoOutputs> addSsaoPassAtRate(graph::RenderGraph& graph, gpu::ShaderLibrary& shaders,
+                                            const SsaoInputs& inputs, const SsaoSettings& settings,
+                                            const AoRateGrid& grid) {
+  return addSsaoPassOnGrid(graph, shaders, inputs, settings, grid);
 }
 
 }  // namespace fovea::passes

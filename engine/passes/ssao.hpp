@@ -17,6 +17,7 @@
 #include "engine/foveation/sample_budget.hpp"
 #include "engine/gpu/program.hpp"
 #include "engine/graph/render_graph.hpp"
+#include "engine/passes/ao_rate_grid.hpp"
 
 namespace fovea::passes {
 
@@ -53,5 +54,13 @@ void setFoveationUniforms(const gpu::Program& program, const foveation::SampleBu
 // an empty input handle, or a shader that does not compile.
 core::Result<SsaoOutputs> addSsaoPass(graph::RenderGraph& graph, gpu::ShaderLibrary& shaders,
                                       const SsaoInputs& inputs, const SsaoSettings& settings);
+
+// Multi-rate AO (passes/multirate_ao.hpp): SSAO on one rate's grid
+// (ao_rate_grid.hpp); where the tiles do not compute `rate` a sample is 1.
+gpu::ShaderProgramDesc ssaoProgramAtRate(int rate);
+// Named "ssao rate N"; its output "ao raw rate N".
+core::Result<SsaoOutputs> addSsaoPassAtRate(graph::RenderGraph& graph, gpu::ShaderLibrary& shaders,
+                                            const SsaoInputs& inputs, const SsaoSettings& settings,
+                                            const AoRateGrid& grid);
 
 }  // namespace fovea::passes

@@ -175,12 +175,21 @@ TEST(AoRateTiles, TileCodesMarkEachRateOverItsTilesAndTheirNeighbours) {
   const std::vector<std::uint32_t> codes = aoRateTileCodes(tiles);
   auto code = [&](int x, int y) { return codes[static_cast<std::size_t>(y) * 4 + x]; };
   constexpr std::uint32_t full = 4, half = 8, quarter = 16;
-  EXPECT_EQ(code(1, 1), 0u | full | half);
-  EXPECT_EQ(code(0, 0), 1u | full | half);
-  EXPECT_EQ(code(3, 0), 1u | half);
-  EXPECT_EQ(code(2, 2), 1u | full | half | quarter);
-  EXPECT_EQ(code(3, 2), 2u | half | quarter);
-  EXPECT_EQ(code(3, 1), 1u | half | quarter);
+  // Neighbour k's bit: k counts (dx, dy) in row order, dy down, (0, 0) left out.
+  auto fullNeighbour = [](int k) { return 1u << (8 + k); };
+  auto halfNeighbour = [](int k) { return 1u << (16 + k); };
+  EXPECT_EQ(code(1, 1), 0u | full | half | halfNeighbour(0) | halfNeighbour(1) | halfNeighbour(2) |
+                            halfNeighbour(3) | halfNeighbour(4) | halfNeighbour(5) |
+                            halfNeighbour(6) | halfNeighbour(7));
+  EXPECT_EQ(code(0, 0), 1u | full | half | halfNeighbour(4) | halfNeighbour(6) | fullNeighbour(7));
+  EXPECT_EQ(code(3, 0), 1u | half | halfNeighbour(3) | halfNeighbour(5) | halfNeighbour(6));
+  EXPECT_EQ(code(2, 2), 1u | full | half | quarter | fullNeighbour(0) | halfNeighbour(1) |
+                            halfNeighbour(2) | halfNeighbour(3) | 0u);
+  // (3, 2): left (2, 2) is half, up (3, 1) half, up-left (2, 1) half.
+  EXPECT_EQ(code(3, 2),
+            2u | half | quarter | halfNeighbour(0) | halfNeighbour(1) | halfNeighbour(3));
+  EXPECT_EQ(code(3, 1), 1u | half | quarter | halfNeighbour(0) | halfNeighbour(1) |
+                            halfNeighbour(3) | halfNeighbour(5));  // (3, 2) below is quarter
 }
 
 TEST(AoRateTiles, WorkIsTheBudgetOverTheRateSquared) {
