@@ -12,7 +12,7 @@
 namespace fovea::passes {
 
 gpu::ShaderProgramDesc aoUpsampleProgram() {
-  return gpu::fullscreenProgram("ao upsample", "ao_upsample.frag");
+  return gpu::fullscreenProgram("ao_upsample", "ao_upsample.frag");
 }
 
 core::Result<graph::Texture> addAoUpsamplePass(graph::RenderGraph& graph,

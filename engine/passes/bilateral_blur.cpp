@@ -28,7 +28,7 @@ const gpu::ShaderProgramDesc blurProgram{
 gpu::ShaderProgramDesc blurProgramFor(std::optional<int> rate) {
   gpu::ShaderProgramDesc program = blurProgram;
   if (rate) {
-    program.name += " rate " + std::to_string(*rate);
+    program.name += "_rate_" + std::to_string(*rate);
     program.defines.push_back({"AO_RATE", std::to_string(*rate)});
   }
   return program;

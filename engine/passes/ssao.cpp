@@ -145,7 +145,7 @@ core::Result<SsaoOutputs> addSsaoPassOnGrid(graph::RenderGraph& graph, gpu::Shad
 }  // namespace
 
 gpu::ShaderProgramDesc ssaoProgramAtRate(int rate) {
-  return gpu::fullscreenProgram("ssao rate " + std::to_string(rate), "ssao.frag",
+  return gpu::fullscreenProgram("ssao_rate_" + std::to_string(rate), "ssao.frag",
                                 {{"AO_RATE", std::to_string(rate)}});
 }
 
