@@ -1,18 +1,23 @@
-// Multi-rate AO's last step (passes/ao_upsample.hpp): the blurred AO of each
-// pixel's tile rate at full resolution. A full-rate tile copies its pixel
-// from the full-rate AO. A half- or quarter-rate pixel takes the 2 × 2
-// samples of its rate's grid whose render pixels (ao_rate_tiles.glsl)
-// bracket it, weighted bilinearly by position and, as the bilateral blur
-// does, by each sample's distance from the pixel's tangent plane (relative
-// to the pixel's view depth) and by the angle between their normals (joint
-// bilateral upsampling): a sample across a depth edge weighs nothing, so
-// the AO of one surface does not bleed onto another. Where all four are
-// rejected the pixel takes the sample nearest its tangent plane among the
-// 3 × 3 around them. Sky is 1. Within half a tile of a finer neighbour tile
-// the AO blends into the finer rate's (see main), so rates meet without a step.
+// Multi-rate AO's last step (passes/ao_upsample.hpp): the AO at the render
+// size, drawn tile by tile (ao_rate_tile_quads.vert) with the variant of the
+// tiles' rate (AO_RATE 1, 2 or 4). A full-rate tile copies the full-rate
+// AO. A half- or quarter-rate pixel takes the 2 × 2 blurred samples of its
+// rate's grid around it, weighted bilinearly by position and, as the
+// bilateral blur does, by each sample's distance from the pixel's tangent
+// plane (relative to the pixel's view depth) and the angle between their
+// normals (joint bilateral upsampling): a sample across a depth edge weighs
+// nothing, so one surface's AO does not bleed onto another. Where all four
+// are rejected the pixel takes the sample nearest its tangent plane among
+// samples that bracket it. Sky is 1. With BLEND (tiles next to a finer
+// tile) the AO blends linearly, over half a tile, into the finer rate's near
+// that tile, so rates meet without a step.
 #version 450 core
 #include "ao_input.glsl"
 #include "ao_rate_tiles.glsl"
+
+#ifndef AO_RATE
+#define AO_RATE 2
+#endif
 
 layout(binding = 0) uniform sampler2D aoInput;  // RGBA32F: view normal, view z (0: sky)
 layout(binding = 1) uniform usampler2D aoRateTiles;
@@ -53,9 +58,7 @@ void addSample(inout Upsampling u, sampler2D lowAo, int rate, ivec2 s, ivec2 siz
   u.weights += w;
 }
 
-// The AO at `pixel` from rate `rate`'s grid: its 2 × 2 blurred samples by
-// position; where all four are rejected, the one of the 3 × 3 around them
-// nearest the pixel's tangent plane (those bracket the pixel's own place).
+// The AO at `pixel` from rate `rate`'s grid of blurred samples.
 float upsample(sampler2D lowAo, int rate, ivec2 pixel, ivec2 size, vec4 centre) {
   Upsampling u;
   u.position = aoViewPosition(pixel, centre.w);
@@ -65,12 +68,13 @@ float upsample(sampler2D lowAo, int rate, ivec2 pixel, ivec2 size, vec4 centre) 
   u.weights = 0.0;
   u.nearestDistance = 3.4e38;
   u.nearestAo = 1.0;
-  // The blur's window [k − 2, k + 1] centres blurred sample k half a sample
-  // before sample k: at render position rate·k + 0.5 (ao_rate_tiles.glsl
-  // puts sample k at rate·k + rate/2 + 0.5). Full-rate tiles show the blur's
-  // half-pixel shift too, so pixel p reads position p (not p + 0.5): t is
-  // that position on the grid of blurred samples.
-  const vec2 t = (vec2(pixel) - 0.5) / float(rate);
+  // Sample k's pixel centre is at rate·k + offset + 0.5 (ao_rate_tiles.glsl);
+  // the blur's window [k − 2, k + 1] centres blurred sample k half a sample
+  // before it. Full-rate tiles show the blur's half-pixel shift too, so pixel
+  // p reads position p (not p + 0.5): t is that position on the grid of
+  // blurred samples.
+  const vec2 offset = vec2(aoRateSampleOffset(rate, size));
+  const vec2 t = (vec2(pixel) - offset - 0.5) / float(rate) + 0.5;
   const ivec2 first = ivec2(floor(t));
   const vec2 f = t - vec2(first);
   addSample(u, lowAo, rate, first, size, (1.0 - f.x) * (1.0 - f.y));
@@ -78,9 +82,16 @@ float upsample(sampler2D lowAo, int rate, ivec2 pixel, ivec2 size, vec4 centre) 
   addSample(u, lowAo, rate, first + ivec2(0, 1), size, (1.0 - f.x) * f.y);
   addSample(u, lowAo, rate, first + ivec2(1, 1), size, f.x * f.y);
   if (u.weights > 1e-6) return u.sum / u.weights;
-  for (int j = -1; j < 2; ++j)
-    for (int i = -1; i < 2; ++i)
-      if (i < 0 || j < 0) addSample(u, lowAo, rate, first + ivec2(i, j), size, 0.0);
+  // At half rate the pixels of samples first and first + 1 lie on either
+  // side of the pixel (or on it); at quarter rate both may lie past it, so
+  // the samples whose pixels bracket it join the search for the nearest.
+  if (rate == 4) {
+    const ivec2 bracket = ivec2(floor((vec2(pixel) - offset) / float(rate)));
+    addSample(u, lowAo, rate, bracket, size, 0.0);
+    addSample(u, lowAo, rate, bracket + ivec2(1, 0), size, 0.0);
+    addSample(u, lowAo, rate, bracket + ivec2(0, 1), size, 0.0);
+    addSample(u, lowAo, rate, bracket + ivec2(1, 1), size, 0.0);
+  }
   return u.nearestAo;
 }
 
@@ -106,31 +117,34 @@ float distanceToNeighbours(uint neighbours, vec2 inTile, float tileSize) {
 
 void main() {
   const ivec2 pixel = ivec2(gl_FragCoord.xy);
+#if AO_RATE == 1
+  ambientOcclusion = texelFetch(fullRateAo, pixel, 0).r;
+#else
   const ivec2 size = textureSize(aoInput, 0);
-  const uint code = aoRateTileCode(aoRateTiles, pixel, size.y);
-  const int rate = aoRateOfCode(code);
-  if (rate == 1) {
-    ambientOcclusion = texelFetch(fullRateAo, pixel, 0).r;
-    return;
-  }
   const vec4 centre = texelFetch(aoInput, pixel, 0);
   if (isSkyTexel(centre)) {
     ambientOcclusion = 1.0;
     return;
   }
-  float ao = rate == 2 ? upsample(halfRateAo, 2, pixel, size, centre)
-                       : upsample(quarterRateAo, 4, pixel, size, centre);
-  // Near a finer neighbour tile the AO blends linearly, over half a tile,
-  // into that rate's AO (computed here too: this tile neighbours it), so a
-  // rate boundary is no step: first towards half rate, then towards full.
+#if AO_RATE == 2
+  float ao = upsample(halfRateAo, 2, pixel, size, centre);
+#else
+  float ao = upsample(quarterRateAo, 4, pixel, size, centre);
+#endif
+#ifdef BLEND
+  // First towards half rate (for a quarter-rate tile), then towards full.
+  const uint code = aoRateTileCode(aoRateTiles, pixel, size.y);
   const float tileSize = float(aoRateTileSizePx);
   const float blendPx = 0.5 * tileSize;
   const vec2 inTile = vec2(ivec2(pixel.x, size.y - 1 - pixel.y) % aoRateTileSizePx) + 0.5;
-  if (rate == 4) {
-    const float d = distanceToNeighbours((code >> 16) & 0xffu, inTile, tileSize);
-    if (d < blendPx) ao = mix(upsample(halfRateAo, 2, pixel, size, centre), ao, d / blendPx);
-  }
-  const float d = distanceToNeighbours((code >> 8) & 0xffu, inTile, tileSize);
-  if (d < blendPx) ao = mix(texelFetch(fullRateAo, pixel, 0).r, ao, d / blendPx);
+#if AO_RATE == 4
+  const float toHalf = distanceToNeighbours((code >> 16) & 0xffu, inTile, tileSize);
+  if (toHalf < blendPx)
+    ao = mix(upsample(halfRateAo, 2, pixel, size, centre), ao, toHalf / blendPx);
+#endif
+  const float toFull = distanceToNeighbours((code >> 8) & 0xffu, inTile, tileSize);
+  if (toFull < blendPx) ao = mix(texelFetch(fullRateAo, pixel, 0).r, ao, toFull / blendPx);
+#endif
   ambientOcclusion = ao;
+#endif
 }

@@ -26,8 +26,10 @@
 // With AO_RATE defined (multi-rate AO, ao_rate_tiles.glsl) the raw AO and
 // the output are the grid of that rate, and each sample's depth, normal and
 // view position are those of the render pixel it stands for (at rate 1 the
-// pixel itself: the output equals this program without AO_RATE). A block
-// none of whose samples the tiles compute at this rate stores nothing.
+// pixel itself: the output equals this program without AO_RATE). Each work
+// group blurs the samples of one listed tile, one block per invocation (no
+// loop: llvmpipe would keep the window's arrays in memory); samples of
+// unlisted tiles are left unwritten.
 #version 450 core
 #include "ao_input.glsl"
 #include "ao_rate_tiles.glsl"
@@ -51,7 +53,8 @@ layout(binding = 0) uniform sampler2D rawAo;    // R16F
 layout(binding = 1) uniform sampler2D aoInput;  // RGBA32F (view normal, view z; 0 for sky)
 layout(binding = 0, r16f) uniform writeonly image2D blurredAo;
 #ifdef AO_RATE
-layout(binding = 2) uniform usampler2D aoRateTiles;
+layout(binding = 2) uniform usampler2D aoRateTileList;
+uniform int aoRateTileListCount;
 #define SOURCE_PIXEL(q) aoRateRepresentative(q, AO_RATE, fullSize)
 #else
 #define SOURCE_PIXEL(q) (q)
@@ -148,26 +151,8 @@ const int windowSize = windowWidth * (BLOCK_HEIGHT + 3);
 #define OUTPUT_ROW(by) \
   OUTPUT(0, by) IF_COLUMN_1(OUTPUT(1, by)) IF_COLUMN_2(OUTPUT(2, by)) IF_COLUMN_3(OUTPUT(3, by))
 
-void main() {
-  const ivec2 origin = ivec2(gl_GlobalInvocationID.xy) * ivec2(BLOCK_WIDTH, BLOCK_HEIGHT);
-  const ivec2 fullSize = textureSize(aoInput, 0);
-#ifdef AO_RATE
-  const ivec2 size = textureSize(rawAo, 0);
-  if (any(greaterThanEqual(origin, size))) return;
-  // The block spans at most 16 render pixels a side, so its corners' tiles
-  // are every tile it touches.
-  const ivec2 last = min(origin + ivec2(BLOCK_WIDTH - 1, BLOCK_HEIGHT - 1), size - 1);
-  if (!(aoRateComputedIn(aoRateTileCode(aoRateTiles, SOURCE_PIXEL(origin), fullSize.y), AO_RATE) ||
-        aoRateComputedIn(aoRateTileCode(aoRateTiles, SOURCE_PIXEL(last), fullSize.y), AO_RATE) ||
-        aoRateComputedIn(aoRateTileCode(aoRateTiles, SOURCE_PIXEL(ivec2(origin.x, last.y)),
-                                        fullSize.y), AO_RATE) ||
-        aoRateComputedIn(aoRateTileCode(aoRateTiles, SOURCE_PIXEL(ivec2(last.x, origin.y)),
-                                        fullSize.y), AO_RATE)))
-    return;
-#else
-  const ivec2 size = fullSize;
-  if (any(greaterThanEqual(origin, size))) return;
-#endif
+// The block of outputs at `origin` of a `size` grid (the AO input is fullSize).
+void blurBlock(const ivec2 origin, const ivec2 size, const ivec2 fullSize) {
   vec4 texel[windowSize];  // view normal, view z
   vec3 position[windowSize];
   float ao[windowSize];
@@ -175,4 +160,26 @@ void main() {
   LOAD_ROW(0) LOAD_ROW(1) LOAD_ROW(2) LOAD_ROW(3)
   IF_ROW_1(LOAD_ROW(4)) IF_ROW_2(LOAD_ROW(5)) IF_ROW_3(LOAD_ROW(6))
   OUTPUT_ROW(0) IF_ROW_1(OUTPUT_ROW(1)) IF_ROW_2(OUTPUT_ROW(2)) IF_ROW_3(OUTPUT_ROW(3))
+}
+
+void main() {
+  const ivec2 fullSize = textureSize(aoInput, 0);
+#ifdef AO_RATE
+  const ivec2 size = textureSize(rawAo, 0);
+  // One work group per listed tile, one block per invocation: the group
+  // covers the tile's (tile size / rate)² samples exactly (fewer in a
+  // partial tile at the image's border).
+  const int index = int(gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x);
+  if (index >= aoRateTileListCount) return;
+  ivec2 lo, hi;
+  aoRateTileSamples(aoRateListedTile(aoRateTileList, index), AO_RATE, fullSize, lo, hi);
+  const ivec2 origin = lo + ivec2(gl_LocalInvocationID.xy) * ivec2(BLOCK_WIDTH, BLOCK_HEIGHT);
+  if (any(greaterThanEqual(origin, hi))) return;
+  blurBlock(origin, size, fullSize);
+#else
+  const ivec2 origin = ivec2(gl_GlobalInvocationID.xy) * ivec2(BLOCK_WIDTH, BLOCK_HEIGHT);
+  const ivec2 size = fullSize;
+  if (any(greaterThanEqual(origin, size))) return;
+  blurBlock(origin, size, fullSize);
+#endif
 }

@@ -9,11 +9,11 @@
 // Each sample costs one fetch of the decoded AO input (ao_input.glsl).
 //
 // With AO_RATE defined (1, 2 or 4: multi-rate AO, ao_rate_tiles.glsl) the
-// output is the grid of that rate: each fragment is one sample standing for
-// a render pixel, whose depth, normal and budget it uses, with the 4 × 4
-// noise indexed by the sample's own position (at rate 1 the pixel's, so the
-// output equals this program without AO_RATE). Where the tiles do not compute
-// this rate the fragment writes 1 and stops.
+// output is the grid of that rate, drawn tile by tile (ao_rate_tile_quads.vert):
+// each fragment is one sample standing for a render pixel, whose depth,
+// normal and budget it uses, with the 4 × 4 noise indexed by the sample's
+// own position (at rate 1 the pixel's, so the output equals this program
+// without AO_RATE).
 #version 450 core
 #include "ao_input.glsl"
 #include "ao_rate_tiles.glsl"
@@ -41,19 +41,11 @@ void tangentFrame(vec3 n, out vec3 t, out vec3 b) {
   b = vec3(c, s + n.y * n.y * a, -n.y);
 }
 
-#ifdef AO_RATE
-layout(binding = 1) uniform usampler2D aoRateTiles;
-#endif
-
 void main() {
   ivec2 samplePixel = ivec2(gl_FragCoord.xy);
   vec2 size = vec2(textureSize(aoInput, 0));
 #ifdef AO_RATE
   ivec2 pixel = aoRateRepresentative(samplePixel, AO_RATE, ivec2(size));
-  if (!aoRateComputedIn(aoRateTileCode(aoRateTiles, pixel, int(size.y)), AO_RATE)) {
-    ambientOcclusion = 1.0;
-    return;
-  }
 #else
   ivec2 pixel = samplePixel;
 #endif

@@ -73,11 +73,13 @@ AoRateTiles uniformAoRateTiles(glm::ivec2 targetPx, int rate, int tileSizePx = k
 // ao_rate_tiles.glsl):
 //   bits 0-1   log2 of the tile's own rate;
 //   bits 2-4   bit 2 + log2(r) set when rate r is computed in this tile: it
-//              is the tile's own rate or one of its 8 neighbours'. A sample's
-//              blur and upsampling reach at most 2.5 samples of rate r (10
-//              render pixels at quarter rate) beyond the pixels that use it,
-//              less than one tile, so computing each rate over its tiles and
-//              their neighbours gives every pixel all the samples it reads;
+//              is the tile's own rate or one of its 8 neighbours'. What a
+//              pixel of rate r reads lies within 3 samples of rate r (the
+//              upsampling's 2 x 2, the blur's window of 2 behind: 12 render
+//              pixels at quarter rate) and a coarser tile blends into a
+//              finer neighbour's AO only within half a tile of it, so
+//              computing each rate over its tiles and their neighbours gives
+//              every pixel all the samples it reads;
 //   bits 8-15  neighbour k is full rate, bits 16-23 neighbour k is half
 //              rate, k = 0..7 over (dx, dy) in row order, dy down:
 //              (-1,-1) (0,-1) (1,-1) (-1,0) (1,0) (-1,1) (0,1) (1,1). A

@@ -1,21 +1,45 @@
 #pragma once
 // One rate's sample grid in multi-rate AO (passes/multirate_ao.hpp): at rate
 // r (1, 2 or 4) ceil(size / r) samples, sample (i, j) standing for render
-// pixel (r·i + r/2, r·j + r/2) clamped into the image (GL rows), and the
-// tiles that say where each rate is computed (shaders/include/ao_rate_tiles.glsl).
+// pixel (r·i + r/2, r·j + r/2) clamped into the image (GL rows); the tiles'
+// codes, and the lists of tiles each pass draws or dispatches over
+// (shaders/include/ao_rate_tiles.glsl).
+#include <array>
 #include <string_view>
 
 #include <glm/glm.hpp>
 
 #include "engine/core/result.hpp"
+#include "engine/gpu/program.hpp"
 #include "engine/graph/render_graph.hpp"
 
 namespace fovea::passes {
 
-struct AoRateGrid {
-  graph::Texture tiles;  // R32UI, one foveation::aoRateTileCodes code per tile
-  int rate = 1;          // render pixels per sample along each axis: 1, 2 or 4
+// Texels a row of the tile-list texture (the 7680 × 4320 target's 129,600
+// tiles fit 127 rows).
+inline constexpr int kAoRateTileListWidth = 1024;
+
+// A run of entries in the tile-list texture.
+struct AoRateTileList {
+  int offset = 0;
+  int count = 0;
+};
+
+// What addAoRateTilesPass uploads. Index 0, 1, 2: rate 1, 2, 4.
+struct AoRateTileTextures {
+  graph::Texture codes;  // R32UI, one foveation::aoRateTileCodes code per tile
+  graph::Texture lists;  // R32UI, kAoRateTileListWidth wide: tx | ty << 16 per entry
   int tileSizePx = 16;
+  std::array<AoRateTileList, 3> computed{};  // tiles that compute the rate
+  std::array<AoRateTileList, 3> plain{};     // tiles of the rate with no finer neighbour
+  std::array<AoRateTileList, 3> blended{};   // tiles of the rate next to a finer tile
+};
+
+struct AoRateGrid {
+  AoRateTileTextures tiles;
+  int rate = 1;  // render pixels per sample along each axis: 1, 2 or 4
+  // The tiles this pass covers: tiles.computed[log2(rate)].
+  AoRateTileList list() const { return tiles.computed[rate == 1 ? 0 : rate == 2 ? 1 : 2]; }
 };
 
 inline glm::ivec2 aoRateGridSize(glm::ivec2 targetPx, int rate) {
@@ -23,13 +47,23 @@ inline glm::ivec2 aoRateGridSize(glm::ivec2 targetPx, int rate) {
 }
 
 inline core::Result<void> checkAoRateGrid(const AoRateGrid& grid, std::string_view pass) {
-  if (!grid.tiles.valid()) return core::fail(pass, " needs the rate tiles texture");
+  if (!grid.tiles.codes.valid() || !grid.tiles.lists.valid())
+    return core::fail(pass, " needs the rate tiles' textures");
   if (grid.rate != 1 && grid.rate != 2 && grid.rate != 4)
     return core::fail(pass, ": rate ", grid.rate, "; expected 1, 2 or 4");
-  if (grid.tileSizePx < 12 || grid.tileSizePx % 4 != 0)
-    return core::fail(pass, ": tile size ", grid.tileSizePx,
-                      " px; expected a multiple of 4, at least 12");
+  // Whole 4 × 4 blocks of quarter-rate samples per tile (the blur's groups).
+  if (grid.tiles.tileSizePx < 16 || grid.tiles.tileSizePx % 16 != 0)
+    return core::fail(pass, ": tile size ", grid.tiles.tileSizePx,
+                      " px; expected a multiple of 16");
   return {};
+}
+
+// The uniforms of ao_rate_tiles.glsl's tile lists, for `list`.
+inline void setAoRateTileListUniforms(const gpu::Program& program, int tileSizePx,
+                                      AoRateTileList list) {
+  program.set("aoRateTileSizePx", tileSizePx);
+  program.set("aoRateTileListWidth", kAoRateTileListWidth);
+  program.set("aoRateTileListOffset", list.offset);
 }
 
 }  // namespace fovea::passes

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
+#include <vector>
 
 #include "engine/ao/view_position.hpp"
 #include "engine/gpu/framebuffer.hpp"
@@ -11,21 +13,28 @@
 
 namespace fovea::passes {
 
-gpu::ShaderProgramDesc aoUpsampleProgram() {
-  return gpu::fullscreenProgram("ao_upsample", "ao_upsample.frag");
+gpu::ShaderProgramDesc aoUpsampleProgram(int rate, bool blend) {
+  gpu::ShaderProgramDesc program{.name = "ao_upsample_rate_" + std::to_string(rate),
+                                 .vertexPath = "ao_rate_tile_quads.vert",
+                                 .fragmentPath = "ao_upsample.frag",
+                                 .computePath = "",
+                                 .defines = {{"AO_RATE", std::to_string(rate)}}};
+  if (blend) {
+    program.name += "_blend";
+    program.defines.push_back({"BLEND", "1"});
+  }
+  return program;
 }
 
 core::Result<graph::Texture> addAoUpsamplePass(graph::RenderGraph& graph,
                                                gpu::ShaderLibrary& shaders,
                                                const AoUpsampleInputs& inputs,
                                                const BilateralBlurSettings& settings) {
-  if (!inputs.aoInput.valid() || !inputs.tiles.valid())
+  if (!inputs.aoInput.valid() || !inputs.tiles.codes.valid() || !inputs.tiles.lists.valid())
     return core::fail("AO upsampling needs the decoded AO input and the rate tiles");
   if (!inputs.fullRate.valid() && !inputs.halfRate.valid() && !inputs.quarterRate.valid())
     return core::fail("AO upsampling needs the AO of at least one rate");
-  if (auto ok = checkAoRateGrid({.tiles = inputs.tiles, .rate = 1, .tileSizePx = inputs.tileSizePx},
-                                "AO upsampling");
-      !ok)
+  if (auto ok = checkAoRateGrid({.tiles = inputs.tiles, .rate = 1}, "AO upsampling"); !ok)
     return std::unexpected(ok.error());
   if (!(settings.relativeDepthThreshold > 0.0f) || !std::isfinite(settings.relativeDepthThreshold))
     return core::fail("AO upsampling depth threshold ", settings.relativeDepthThreshold,
@@ -35,20 +44,37 @@ core::Result<graph::Texture> addAoUpsamplePass(graph::RenderGraph& graph,
                       " deg is outside [1, 180]");
   if (auto p = ao::reversedZProjection(inputs.projection); !p)
     return core::prefixed(p.error(), "AO upsampling: ");
-  auto program = shaders.program(aoUpsampleProgram());
-  if (!program) return std::unexpected(program.error());
+  // The draws: each rate's plain tiles, then those that blend.
+  struct Draw {
+    const gpu::Program* program;
+    AoRateTileList list;
+  };
+  std::vector<Draw> draws;
+  const graph::Texture* rateAo[3] = {&inputs.fullRate, &inputs.halfRate, &inputs.quarterRate};
+  for (int level = 0; level < 3; ++level)
+    for (bool blend : {false, true}) {
+      const AoRateTileList list = blend ? inputs.tiles.blended[static_cast<std::size_t>(level)]
+                                        : inputs.tiles.plain[static_cast<std::size_t>(level)];
+      if (list.count == 0) continue;
+      if (!rateAo[level]->valid())
+        return core::fail("AO upsampling: tiles of rate ", 1 << level, " but no AO of that rate");
+      auto program = shaders.program(aoUpsampleProgram(1 << level, blend));
+      if (!program) return std::unexpected(program.error());
+      draws.push_back({*program, list});
+    }
 
   const float cosThreshold = static_cast<float>(
       std::cos(static_cast<double>(settings.normalThresholdDeg) * std::numbers::pi / 180.0));
   struct UpsampleData {
-    graph::Texture aoInput, tiles, full, half, quarter, ao;
+    graph::Texture aoInput, codes, lists, full, half, quarter, ao;
   };
   const auto& data = graph.addPass<UpsampleData>(
       "ao upsample",
       [&](graph::PassBuilder& b, UpsampleData& d) {
         d.aoInput =
             b.read(inputs.aoInput, {.format = gpu::TextureFormat::rgba32f, .outputSize = true});
-        d.tiles = b.read(inputs.tiles, {.format = gpu::TextureFormat::r32ui, .outputSize = false});
+        d.codes = b.read(inputs.tiles.codes, {.format = gpu::TextureFormat::r32ui});
+        d.lists = b.read(inputs.tiles.lists, {.format = gpu::TextureFormat::r32ui});
         const graph::TextureNeeds r16f{.format = gpu::TextureFormat::r16f, .outputSize = false};
         if (inputs.fullRate.valid())
           d.full =
@@ -57,21 +83,28 @@ core::Result<graph::Texture> addAoUpsamplePass(graph::RenderGraph& graph,
         if (inputs.quarterRate.valid()) d.quarter = b.read(inputs.quarterRate, r16f);
         d.ao = b.write(b.create("ao", graph::TextureDesc::sameAsOutput(gpu::TextureFormat::r16f)));
       },
-      [program = *program, projection = inputs.projection, settings, cosThreshold,
-       tileSizePx = inputs.tileSizePx](const UpsampleData& d, graph::PassResources& r) {
+      [draws, projection = inputs.projection, settings, cosThreshold,
+       tileSizePx = inputs.tiles.tileSizePx](const UpsampleData& d, graph::PassResources& r) {
         r.framebuffer({d.ao}).bind();
         glBindTextureUnit(0, r.texture(d.aoInput).id());
-        glBindTextureUnit(1, r.texture(d.tiles).id());
+        glBindTextureUnit(1, r.texture(d.codes).id());
         // A rate no tile has is never read; its unit is left empty.
         glBindTextureUnit(2, d.full.valid() ? r.texture(d.full).id() : 0);
         glBindTextureUnit(3, d.half.valid() ? r.texture(d.half).id() : 0);
         glBindTextureUnit(4, d.quarter.valid() ? r.texture(d.quarter).id() : 0);
-        setAoInputUniforms(*program, projection, r.size(d.ao));
-        program->set("aoRateTileSizePx", tileSizePx);
-        program->set("relativeDepthThreshold", settings.relativeDepthThreshold);
-        program->set("normalCosThreshold", cosThreshold);
-        program->use();
-        r.drawFullscreenTriangle();
+        glBindTextureUnit(7, r.texture(d.lists).id());
+        const glm::ivec2 size = r.size(d.ao);
+        for (const Draw& draw : draws) {
+          const gpu::Program& program = *draw.program;
+          setAoInputUniforms(program, projection, size);
+          setAoRateTileListUniforms(program, tileSizePx, draw.list);
+          program.set("aoRateGridRate", 1);
+          program.set("aoRateRenderSizePx", size);
+          program.set("relativeDepthThreshold", settings.relativeDepthThreshold);
+          program.set("normalCosThreshold", cosThreshold);
+          program.use();
+          r.drawInstances(6, draw.list.count);
+        }
       });
   return data.ao;
 }

@@ -1,5 +1,6 @@
 #include "engine/passes/bilateral_blur.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -25,11 +26,19 @@ const gpu::ShaderProgramDesc blurProgram{
                 {"GROUP_WIDTH", std::to_string(groupSize.x)},
                 {"GROUP_HEIGHT", std::to_string(groupSize.y)}}};
 
-gpu::ShaderProgramDesc blurProgramFor(std::optional<int> rate) {
+// At a rate, one work group per listed tile: tile size / rate samples a
+// side, one 4 × 4 block per invocation (checkAoRateGrid: the tile size is a
+// multiple of 16).
+gpu::ShaderProgramDesc blurProgramFor(std::optional<int> rate, int tileSizePx) {
   gpu::ShaderProgramDesc program = blurProgram;
   if (rate) {
+    const std::string group = std::to_string(tileSizePx / (*rate * blockSize.x));
     program.name += "_rate_" + std::to_string(*rate);
-    program.defines.push_back({"AO_RATE", std::to_string(*rate)});
+    program.defines = {{"BLOCK_WIDTH", std::to_string(blockSize.x)},
+                       {"BLOCK_HEIGHT", std::to_string(blockSize.y)},
+                       {"GROUP_WIDTH", group},
+                       {"GROUP_HEIGHT", group},
+                       {"AO_RATE", std::to_string(*rate)}};
   }
   return program;
 }
@@ -53,13 +62,13 @@ core::Result<BilateralBlurOutputs> addBlurPassOnGrid(graph::RenderGraph& graph,
   if (auto p = ao::reversedZProjection(inputs.projection); !p)
     return core::prefixed(p.error(), "bilateral blur: ");
   auto program =
-      shaders.program(blurProgramFor(grid ? std::optional<int>(grid->rate) : std::nullopt));
+      shaders.program(grid ? blurProgramFor(grid->rate, grid->tiles.tileSizePx) : blurProgram);
   if (!program) return std::unexpected(program.error());
 
   const float cosThreshold = static_cast<float>(
       std::cos(static_cast<double>(settings.normalThresholdDeg) * std::numbers::pi / 180.0));
   struct BlurData {
-    graph::Texture raw, aoInput, tiles, ao;
+    graph::Texture raw, aoInput, lists, ao;
   };
   const std::string suffix = grid ? " rate " + std::to_string(grid->rate) : "";
   const auto& data = graph.addPass<BlurData>(
@@ -70,27 +79,34 @@ core::Result<BilateralBlurOutputs> addBlurPassOnGrid(graph::RenderGraph& graph,
             b.read(inputs.aoInput, {.format = gpu::TextureFormat::rgba32f, .outputSize = true});
         graph::TextureDesc desc = graph::TextureDesc::sameAsOutput(gpu::TextureFormat::r16f);
         if (grid) {
-          d.tiles = b.read(grid->tiles, {.format = gpu::TextureFormat::r32ui, .outputSize = false});
+          d.lists = b.read(grid->tiles.lists, {.format = gpu::TextureFormat::r32ui});
           const glm::ivec2 size = aoRateGridSize(graph.outputSize(), grid->rate);
           desc = graph::TextureDesc::absolute(gpu::TextureFormat::r16f, size.x, size.y);
         }
         d.ao = b.write(b.create("ao" + suffix, desc));
       },
-      [program = *program, projection = inputs.projection, settings, cosThreshold,
-       tileSizePx = grid ? grid->tileSizePx : 0](const BlurData& d, graph::PassResources& r) {
+      [program = *program, projection = inputs.projection, settings, cosThreshold, grid](
+          const BlurData& d, graph::PassResources& r) {
         const glm::ivec2 size = r.size(d.ao);
         glBindTextureUnit(0, r.texture(d.raw).id());
         glBindTextureUnit(1, r.texture(d.aoInput).id());
-        if (d.tiles.valid()) {
-          glBindTextureUnit(2, r.texture(d.tiles).id());
-          program->set("aoRateTileSizePx", tileSizePx);
-        }
         gpu::bindImage(0, r.texture(d.ao), gpu::ImageAccess::write);
         program->set("projection", projection);
         program->set("relativeDepthThreshold", settings.relativeDepthThreshold);
         program->set("normalCosThreshold", cosThreshold);
         program->use();
-        gpu::dispatchCovering(size, groupSize * blockSize);
+        if (!grid) {
+          gpu::dispatchCovering(size, groupSize * blockSize);
+          return;
+        }
+        // One work group per listed tile, in rows of at most 65535 groups.
+        const AoRateTileList list = grid->list();
+        glBindTextureUnit(2, r.texture(d.lists).id());
+        setAoRateTileListUniforms(*program, grid->tiles.tileSizePx, list);
+        program->set("aoRateTileListCount", list.count);
+        const int columns = std::min(list.count, 65535);
+        glDispatchCompute(static_cast<GLuint>(columns),
+                          static_cast<GLuint>((list.count + columns - 1) / columns), 1);
       });
   return BilateralBlurOutputs{data.ao};
 }
@@ -99,7 +115,9 @@ core::Result<BilateralBlurOutputs> addBlurPassOnGrid(graph::RenderGraph& graph,
 
 std::vector<gpu::ShaderProgramDesc> bilateralBlurShaderPrograms() { return {blurProgram}; }
 
-gpu::ShaderProgramDesc bilateralBlurProgramAtRate(int rate) { return blurProgramFor(rate); }
+gpu::ShaderProgramDesc bilateralBlurProgramAtRate(int rate, int tileSizePx) {
+  return blurProgramFor(rate, tileSizePx);
+}
 
 core::Result<BilateralBlurOutputs> addBilateralBlurPass(graph::RenderGraph& graph,
                                                         gpu::ShaderLibrary& shaders,

@@ -43,7 +43,7 @@ core::Result<BilateralBlurOutputs> addBilateralBlurPass(graph::RenderGraph& grap
 // render size), each sample with its render pixel's depth and normal, over
 // the blocks whose samples the tiles compute at that rate (the others are
 // left unwritten). Named "ao blur rate N"; its output "ao rate N".
-gpu::ShaderProgramDesc bilateralBlurProgramAtRate(int rate);
+gpu::ShaderProgramDesc bilateralBlurProgramAtRate(int rate, int tileSizePx = 16);
 core::Result<BilateralBlurOutputs> addBilateralBlurPassAtRate(graph::RenderGraph& graph,
                                                               gpu::ShaderLibrary& shaders,
                                                               const BilateralBlurInputs& inputs,

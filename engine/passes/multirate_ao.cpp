@@ -1,5 +1,6 @@
 #include "engine/passes/multirate_ao.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <memory>
 #include <string>
@@ -32,26 +33,77 @@ core::Result<void> checkTiles(const foveation::AoRateTiles& tiles, glm::ivec2 ou
 
 }  // namespace
 
-graph::Texture addAoRateTilesPass(graph::RenderGraph& graph, const foveation::AoRateTiles& tiles) {
-  auto codes = std::make_shared<const std::vector<std::uint32_t>>(aoRateTileCodes(tiles));
-  struct TilesData {
-    graph::Texture tiles;
+namespace {
+
+// The lists of AoRateTileTextures, concatenated: per rate the tiles that
+// compute it, then per rate its own tiles without and with a finer neighbour.
+struct TileLists {
+  std::vector<std::uint32_t> entries;
+  std::array<AoRateTileList, 3> computed{}, plain{}, blended{};
+};
+
+TileLists makeTileLists(const foveation::AoRateTiles& tiles,
+                        const std::vector<std::uint32_t>& codes) {
+  TileLists lists;
+  auto append = [&](AoRateTileList& list, auto&& wanted) {
+    list.offset = static_cast<int>(lists.entries.size());
+    for (int ty = 0; ty < tiles.tileCount.y; ++ty)
+      for (int tx = 0; tx < tiles.tileCount.x; ++tx)
+        if (wanted(codes[static_cast<std::size_t>(ty) * tiles.tileCount.x + tx]))
+          lists.entries.push_back(static_cast<std::uint32_t>(tx) | static_cast<std::uint32_t>(ty)
+                                                                       << 16);
+    list.count = static_cast<int>(lists.entries.size()) - list.offset;
   };
-  return graph
-      .addPass<TilesData>(
-          "ao rate tiles",
-          [&](graph::PassBuilder& b, TilesData& d) {
-            d.tiles = b.write(b.create("ao rate tiles", graph::TextureDesc::absolute(
-                                                            gpu::TextureFormat::r32ui,
-                                                            tiles.tileCount.x, tiles.tileCount.y)));
-          },
-          [codes](const TilesData& d, graph::PassResources& r) {
-            // Rows top first, as the shaders index them (ao_rate_tiles.glsl).
-            const glm::ivec2 size = r.size(d.tiles);
-            glTextureSubImage2D(r.texture(d.tiles).id(), 0, 0, 0, size.x, size.y, GL_RED_INTEGER,
-                                GL_UNSIGNED_INT, codes->data());
-          })
-      .tiles;
+  for (std::uint32_t level = 0; level < 3; ++level)
+    append(lists.computed[level], [&](std::uint32_t code) { return (code & (4u << level)) != 0; });
+  for (std::uint32_t level = 0; level < 3; ++level) {
+    // A finer neighbour: a full one (bits 8-15) or, for quarter, a half one (16-23).
+    const std::uint32_t finer = level == 0 ? 0u : level == 1 ? 0xff00u : 0xffff00u;
+    append(lists.plain[level],
+           [&](std::uint32_t code) { return (code & 3u) == level && (code & finer) == 0; });
+    append(lists.blended[level],
+           [&](std::uint32_t code) { return (code & 3u) == level && (code & finer) != 0; });
+  }
+  return lists;
+}
+
+}  // namespace
+
+AoRateTileTextures addAoRateTilesPass(graph::RenderGraph& graph,
+                                      const foveation::AoRateTiles& tiles) {
+  auto codes = std::make_shared<const std::vector<std::uint32_t>>(aoRateTileCodes(tiles));
+  auto lists = std::make_shared<TileLists>(makeTileLists(tiles, *codes));
+  const int rows = std::max(1, static_cast<int>((lists->entries.size() + kAoRateTileListWidth - 1) /
+                                                kAoRateTileListWidth));
+  lists->entries.resize(static_cast<std::size_t>(rows) * kAoRateTileListWidth, 0u);
+  struct TilesData {
+    graph::Texture codes, lists;
+  };
+  const auto& data = graph.addPass<TilesData>(
+      "ao rate tiles",
+      [&](graph::PassBuilder& b, TilesData& d) {
+        d.codes = b.write(b.create(
+            "ao rate tiles", graph::TextureDesc::absolute(gpu::TextureFormat::r32ui,
+                                                          tiles.tileCount.x, tiles.tileCount.y)));
+        d.lists = b.write(b.create(
+            "ao rate tile lists",
+            graph::TextureDesc::absolute(gpu::TextureFormat::r32ui, kAoRateTileListWidth, rows)));
+      },
+      [codes, lists](const TilesData& d, graph::PassResources& r) {
+        // Rows top first, as the shaders index them (ao_rate_tiles.glsl).
+        const glm::ivec2 size = r.size(d.codes);
+        glTextureSubImage2D(r.texture(d.codes).id(), 0, 0, 0, size.x, size.y, GL_RED_INTEGER,
+                            GL_UNSIGNED_INT, codes->data());
+        const glm::ivec2 listSize = r.size(d.lists);
+        glTextureSubImage2D(r.texture(d.lists).id(), 0, 0, 0, listSize.x, listSize.y,
+                            GL_RED_INTEGER, GL_UNSIGNED_INT, lists->entries.data());
+      });
+  return {.codes = data.codes,
+          .lists = data.lists,
+          .tileSizePx = tiles.tileSizePx,
+          .computed = lists->computed,
+          .plain = lists->plain,
+          .blended = lists->blended};
 }
 
 std::optional<double> multiRateAoChainMs(const gpu::FrameTimings& timings) {
@@ -75,7 +127,9 @@ std::vector<gpu::ShaderProgramDesc> multiRateAoShaderPrograms() {
     programs.push_back(ssaoProgramAtRate(rate));
     programs.push_back(bilateralBlurProgramAtRate(rate));
   }
-  programs.push_back(aoUpsampleProgram());
+  for (int rate : kRates)
+    for (bool blend : {false, true})
+      if (rate > 1 || !blend) programs.push_back(aoUpsampleProgram(rate, blend));
   return programs;
 }
 
@@ -93,9 +147,10 @@ core::Result<MultiRateAoOutputs> addMultiRateAoPass(graph::RenderGraph& graph,
   if (base.estimator != AoEstimator::hemisphere)
     return core::fail("multi-rate AO: estimator ", aoEstimatorName(base.estimator),
                       "; only the hemisphere estimator runs at multiple rates");
-  if (settings.tileSizePx < 12 || settings.tileSizePx % 4 != 0)
+  if (settings.tileSizePx < 16 || settings.tileSizePx % 16 != 0)
     return core::fail("multi-rate AO: tile size ", settings.tileSizePx,
-                      " px; expected a multiple of 4, at least 12");
+                      " px; expected a multiple of 16 (whole 4 x 4 blocks of quarter-rate "
+                      "samples)");
 
   if (settings.tiles) {
     if (auto ok = checkTiles(*settings.tiles, graph.outputSize(), settings.tileSizePx); !ok)
@@ -127,7 +182,7 @@ core::Result<MultiRateAoOutputs> addMultiRateAoPass(graph::RenderGraph& graph,
   for (std::size_t i = 0; i < kRates.size(); ++i) {
     const int rate = kRates[i];
     if (outputs.rateTiles.countTiles(rate) == 0) continue;
-    const AoRateGrid grid{.tiles = outputs.tiles, .rate = rate, .tileSizePx = settings.tileSizePx};
+    const AoRateGrid grid{.tiles = outputs.tiles, .rate = rate};
     auto raw = addSsaoPassAtRate(
         graph, shaders, {.aoInput = *aoInput, .projection = inputs.projection}, ssao, grid);
     if (!raw) return std::unexpected(raw.error());
@@ -142,7 +197,6 @@ core::Result<MultiRateAoOutputs> addMultiRateAoPass(graph::RenderGraph& graph,
   auto ao = addAoUpsamplePass(graph, shaders,
                               {.aoInput = *aoInput,
                                .tiles = outputs.tiles,
-                               .tileSizePx = settings.tileSizePx,
                                .fullRate = outputs.blurred[0],
                                .halfRate = outputs.blurred[1],
                                .quarterRate = outputs.blurred[2],

@@ -21,6 +21,7 @@
 
 #include "engine/foveation/ao_rate_tiles.hpp"
 #include "engine/gpu/timer.hpp"
+#include "engine/passes/ao_rate_grid.hpp"
 #include "engine/passes/gd_ssao.hpp"
 
 namespace fovea::passes {
@@ -39,9 +40,9 @@ struct MultiRateAoSettings {
 };
 
 struct MultiRateAoOutputs {
-  graph::Texture ao;       // R16F at the render size; invalid when mode is off
-  graph::Texture aoInput;  // the decoded AO input (addAoInputPass)
-  graph::Texture tiles;    // R32UI tile codes (the rate view reads them)
+  graph::Texture ao;         // R16F at the render size; invalid when mode is off
+  graph::Texture aoInput;    // the decoded AO input (addAoInputPass)
+  AoRateTileTextures tiles;  // the tile codes (the rate view reads them) and lists
   // Per rate (index 0, 1, 2 for rates 1, 2, 4): the raw and blurred AO on
   // its grid; invalid where no tile computes that rate.
   std::array<graph::Texture, 3> raw, blurred;
@@ -50,9 +51,11 @@ struct MultiRateAoOutputs {
   foveation::SampleBudget budget;  // gaze mode: the budget the samples used
 };
 
-// The tiles' codes (foveation::aoRateTileCodes) as an R32UI graph texture
-// of tileCount texels, uploaded when the pass "ao rate tiles" runs.
-graph::Texture addAoRateTilesPass(graph::RenderGraph& graph, const foveation::AoRateTiles& tiles);
+// The tiles' codes (foveation::aoRateTileCodes, tileCount texels) and the
+// lists of tiles each pass covers, as R32UI graph textures uploaded when the
+// pass "ao rate tiles" runs.
+AoRateTileTextures addAoRateTilesPass(graph::RenderGraph& graph,
+                                      const foveation::AoRateTiles& tiles);
 
 // The node's passes' time in a frame, summed ("ao rate tiles", "ao input",
 // each rate's SSAO and blur, "ao upsample"); none when it ran none of them.

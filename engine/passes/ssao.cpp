@@ -109,7 +109,7 @@ core::Result<SsaoOutputs> addSsaoPassOnGrid(graph::RenderGraph& graph, gpu::Shad
       settings.budget ? *settings.budget : foveation::uniformSampleBudget(settings.sampleCount);
 
   struct SsaoData {
-    graph::Texture aoInput, tiles, ao;
+    graph::Texture aoInput, codes, lists, ao;
   };
   const std::string suffix = grid ? " rate " + std::to_string(grid->rate) : "";
   const auto& data = graph.addPass<SsaoData>(
@@ -121,23 +121,27 @@ core::Result<SsaoOutputs> addSsaoPassOnGrid(graph::RenderGraph& graph, gpu::Shad
             b.read(inputs.aoInput, {.format = gpu::TextureFormat::rgba32f, .outputSize = true});
         graph::TextureDesc desc = graph::TextureDesc::sameAsOutput(gpu::TextureFormat::r16f);
         if (grid) {
-          d.tiles = b.read(grid->tiles, {.format = gpu::TextureFormat::r32ui, .outputSize = false});
+          d.lists = b.read(grid->tiles.lists, {.format = gpu::TextureFormat::r32ui});
           const glm::ivec2 size = aoRateGridSize(graph.outputSize(), grid->rate);
           desc = graph::TextureDesc::absolute(gpu::TextureFormat::r16f, size.x, size.y);
         }
         d.ao = b.write(b.create("ao raw" + suffix, desc));
       },
-      [state, tileSizePx = grid ? grid->tileSizePx : 0](const SsaoData& d,
-                                                        graph::PassResources& r) {
+      [state, grid](const SsaoData& d, graph::PassResources& r) {
         r.framebuffer({d.ao}).bind();
         glBindTextureUnit(0, r.texture(d.aoInput).id());
-        if (d.tiles.valid()) {
-          glBindTextureUnit(1, r.texture(d.tiles).id());
-          state->program->set("aoRateTileSizePx", tileSizePx);
-        }
         uploadUniforms(*state);
         state->program->use();
-        r.drawFullscreenTriangle();
+        if (!grid) {
+          r.drawFullscreenTriangle();
+          return;
+        }
+        // One quad per listed tile (shaders/ao_rate_tile_quads.vert).
+        glBindTextureUnit(7, r.texture(d.lists).id());
+        setAoRateTileListUniforms(*state->program, grid->tiles.tileSizePx, grid->list());
+        state->program->set("aoRateGridRate", grid->rate);
+        state->program->set("aoRateRenderSizePx", state->size);
+        r.drawInstances(6, grid->list().count);
       });
   return SsaoOutputs{data.ao};
 }
@@ -145,8 +149,11 @@ core::Result<SsaoOutputs> addSsaoPassOnGrid(graph::RenderGraph& graph, gpu::Shad
 }  // namespace
 
 gpu::ShaderProgramDesc ssaoProgramAtRate(int rate) {
-  return gpu::fullscreenProgram("ssao_rate_" + std::to_string(rate), "ssao.frag",
-                                {{"AO_RATE", std::to_string(rate)}});
+  return {.name = "ssao_rate_" + std::to_string(rate),
+          .vertexPath = "ao_rate_tile_quads.vert",
+          .fragmentPath = "ssao.frag",
+          .computePath = "",
+          .defines = {{"AO_RATE", std::to_string(rate)}}};
 }
 
 core::Result<SsaoOutputs> addSsaoPass(graph::RenderGraph& graph, gpu::ShaderLibrary& shaders,

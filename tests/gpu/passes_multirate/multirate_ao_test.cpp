@@ -65,6 +65,14 @@ struct Frame {
   MultiRateAoOutputs outputs;
 };
 
+// The render pixel (GL rows) sample (i, j) of `rate` stands for, as
+// ao_rate_tiles.glsl places it: columns from the left, rows from the top.
+glm::ivec2 samplePixel(glm::ivec2 sample, int rate) {
+  const int rows = (kSize.y + rate - 1) / rate;
+  const glm::ivec2 offset(rate / 2, kSize.y - 1 - rate * (rows - 1) - rate / 2);
+  return glm::clamp(sample * rate + offset, glm::ivec2(0), kSize - 1);
+}
+
 // The rate of GL pixel (x, y) under `tiles` (rows top first).
 int rateAtGlPixel(const foveation::AoRateTiles& tiles, int x, int y) {
   return tiles.rateAtPixel(x, tiles.targetPx.y - 1 - y);
@@ -174,9 +182,9 @@ std::vector<double> cpuSsaoWithRotation(const test::SyntheticGBuffer& g, glm::ve
 }
 
 TEST_F(MultiRateAo, EachRatesSamplesAreTheCpuReferenceAtTheirPixels) {
-  // A sample of rate r at (i, j) is SSAO at pixel (r·i + r/2, r·j + r/2)
-  // with that pixel's N(E) and the rotation of the sample's own place in the
-  // 4 × 4 noise tile.
+  // A sample of rate r at (i, j) is SSAO at the pixel it stands for
+  // (samplePixel) with that pixel's N(E) and the rotation of the sample's own
+  // place in the 4 × 4 noise tile.
   const auto g = test::rayCast(test::boxCornerScene(), kSize);
   const foveation::AoRateTiles tiles = bandedTiles(kSize);
   const Frame frame = render(g, {40.0, 100.0}, multiRate(tiles));
@@ -197,13 +205,12 @@ TEST_F(MultiRateAo, EachRatesSamplesAreTheCpuReferenceAtTheirPixels) {
     int compared = 0, skipped = 0;
     for (int j = 0; j < grid.y; ++j)
       for (int i = 0; i < grid.x; ++i) {
-        const glm::ivec2 p = glm::min(glm::ivec2(i, j) * rate + rate / 2, kSize - 1);
+        const glm::ivec2 p = samplePixel({i, j}, rate);
         const int tileX = p.x / 16, tileY = (kSize.y - 1 - p.y) / 16;
         const std::uint32_t code = codes[static_cast<std::size_t>(tileY) * 15 + tileX];
         const float gpu = frame.raw[level][static_cast<std::size_t>(j) * grid.x + i];
         if (!(code & (4u << level))) {
-          ++skipped;
-          ASSERT_EQ(gpu, 1.0f) << "rate " << rate << " sample (" << i << ", " << j << ")";
+          ++skipped;  // not drawn: the texture holds whatever it held
           continue;
         }
         const double want = cpu[static_cast<std::size_t>((j & 3) * 4 + (i & 3))]
@@ -354,7 +361,7 @@ TEST_F(MultiRateAo, UpsamplingDoesNotBleedAcrossDepthEdges) {
     for (int j = 0; j < grid.y; ++j)
       for (int i = 0; i < grid.x; ++i)
         values[static_cast<std::size_t>(j) * grid.x + i] =
-            onBox(glm::min(glm::ivec2(i, j) * rate + rate / 2, kSize - 1)) ? 0.25f : 0.75f;
+            onBox(samplePixel({i, j}, rate)) ? 0.25f : 0.75f;
     auto texture = gpu::Texture2D::create("low ao", {grid.x, grid.y, gpu::TextureFormat::r16f});
     ASSERT_TRUE(texture);
     texture->upload(std::as_bytes(std::span(values)));
@@ -369,7 +376,6 @@ TEST_F(MultiRateAo, UpsamplingDoesNotBleedAcrossDepthEdges) {
   auto ao = addAoUpsamplePass(graph, shaders,
                               {.aoInput = *aoInput,
                                .tiles = addAoRateTilesPass(graph, tiles),
-                               .tileSizePx = 16,
                                .fullRate = graph.importTexture("full", *lowAo[0]),
                                .halfRate = graph.importTexture("half", *lowAo[1]),
                                .quarterRate = graph.importTexture("quarter", *lowAo[2]),
