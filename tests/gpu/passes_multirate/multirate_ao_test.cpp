@@ -16,6 +16,7 @@
 #include "engine/graph/executor.hpp"
 #include "engine/passes/ao_input.hpp"
 #include "engine/passes/ao_upsample.hpp"
+#include "engine/passes/foveation_views.hpp"
 #include "engine/reference/ssao_reference.hpp"
 #include "tests/gpu/passes_ssao/ssao_scenes.hpp"
 #include "tests/gpu/passes_ssao/ssao_test_harness.hpp"
@@ -439,6 +440,32 @@ TEST_F(MultiRateAo, SettingsAndTilesAreChecked) {
   ASSERT_TRUE(fallback);
   EXPECT_EQ(fallback->effectiveMode, AoMode::full);
   EXPECT_EQ(fallback->rateTiles.countTiles(1), 16);
+}
+
+TEST_F(MultiRateAo, RateViewColoursEachTileByItsRate) {
+  const foveation::AoRateTiles tiles = bandedTiles(kSize);
+  graph::RenderGraph graph(kSize);
+  auto view = addAoRateTileViewPass(graph, shaders, addAoRateTilesPass(graph, tiles).codes, 16);
+  ASSERT_TRUE(view) << view.error().message;
+  graph.markOutput(*view);
+  ASSERT_TRUE(graph.compile(executor.limits()));
+  ASSERT_TRUE(graph.execute(executor));
+  const std::vector<std::byte> rgba = graph.outputTexture(*view).readBytes(gpu::RowOrder::topFirst);
+  ASSERT_EQ(rgba.size(), static_cast<std::size_t>(kSize.x * kSize.y * 4));
+  // Inside each tile (off its border line): red full, yellow half, blue quarter.
+  for (int ty = 0; ty < tiles.tileCount.y; ++ty)
+    for (int tx = 0; tx < tiles.tileCount.x; ++tx) {
+      const int x = tx * 16 + 5, y = std::min(ty * 16 + 5, kSize.y - 1);
+      const std::size_t i = (static_cast<std::size_t>(y) * kSize.x + x) * 4;
+      const int r = int(rgba[i]), g = int(rgba[i + 1]), b = int(rgba[i + 2]);
+      const int rate = tiles.rateOfTile(tx, ty);
+      const bool red = r > 150 && g < 100 && b<100, yellow = r> 150 && g > 150 &&
+                       b<100, blue = b> 150 && r < 100;
+      EXPECT_TRUE(rate == 1   ? red
+                  : rate == 2 ? yellow
+                              : blue)
+          << "tile (" << tx << ", " << ty << ") rate " << rate << ": " << r << " " << g << " " << b;
+    }
 }
 
 }  // namespace
