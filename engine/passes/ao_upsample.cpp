@@ -36,12 +36,8 @@ core::Result<graph::Texture> addAoUpsamplePass(graph::RenderGraph& graph,
     return core::fail("AO upsampling needs the AO of at least one rate");
   if (auto ok = checkAoRateGrid({.tiles = inputs.tiles, .rate = 1}, "AO upsampling"); !ok)
     return std::unexpected(ok.error());
-  if (!(settings.relativeDepthThreshold > 0.0f) || !std::isfinite(settings.relativeDepthThreshold))
-    return core::fail("AO upsampling depth threshold ", settings.relativeDepthThreshold,
-                      " is not a positive finite number");
-  if (!(settings.normalThresholdDeg >= 1.0f && settings.normalThresholdDeg <= 180.0f))
-    return core::fail("AO upsampling normal threshold ", settings.normalThresholdDeg,
-                      " deg is outside [1, 180]");
+  if (auto ok = checkBilateralBlurSettings(settings, "AO upsampling"); !ok)
+    return std::unexpected(ok.error());
   if (auto p = ao::reversedZProjection(inputs.projection); !p)
     return core::prefixed(p.error(), "AO upsampling: ");
   // The draws: each rate's plain tiles, then those that blend.

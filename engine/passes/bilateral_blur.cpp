@@ -53,12 +53,8 @@ core::Result<BilateralBlurOutputs> addBlurPassOnGrid(graph::RenderGraph& graph,
   if (grid)
     if (auto ok = checkAoRateGrid(*grid, "multi-rate blur"); !ok)
       return std::unexpected(ok.error());
-  if (!(settings.relativeDepthThreshold > 0.0f) || !std::isfinite(settings.relativeDepthThreshold))
-    return core::fail("bilateral blur depth threshold ", settings.relativeDepthThreshold,
-                      " is not a positive finite number");
-  if (!(settings.normalThresholdDeg >= 1.0f && settings.normalThresholdDeg <= 180.0f))
-    return core::fail("bilateral blur normal threshold ", settings.normalThresholdDeg,
-                      " deg is outside [1, 180]");
+  if (auto ok = checkBilateralBlurSettings(settings, "bilateral blur"); !ok)
+    return std::unexpected(ok.error());
   if (auto p = ao::reversedZProjection(inputs.projection); !p)
     return core::prefixed(p.error(), "bilateral blur: ");
   auto program =
@@ -114,6 +110,17 @@ core::Result<BilateralBlurOutputs> addBlurPassOnGrid(graph::RenderGraph& graph,
 }  // namespace
 
 std::vector<gpu::ShaderProgramDesc> bilateralBlurShaderPrograms() { return {blurProgram}; }
+
+core::Result<void> checkBilateralBlurSettings(const BilateralBlurSettings& settings,
+                                              std::string_view pass) {
+  if (!(settings.relativeDepthThreshold > 0.0f) || !std::isfinite(settings.relativeDepthThreshold))
+    return core::fail(pass, " depth threshold ", settings.relativeDepthThreshold,
+                      " is not a positive finite number");
+  if (!(settings.normalThresholdDeg >= 1.0f && settings.normalThresholdDeg <= 180.0f))
+    return core::fail(pass, " normal threshold ", settings.normalThresholdDeg,
+                      " deg is outside [1, 180]");
+  return {};
+}
 
 gpu::ShaderProgramDesc bilateralBlurProgramAtRate(int rate, int tileSizePx) {
   return blurProgramFor(rate, tileSizePx);

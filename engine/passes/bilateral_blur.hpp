@@ -3,6 +3,7 @@
 // without halos across depth edges (shaders/bilateral_blur.comp, docs/ssao.md).
 // It reads the decoded AO input (passes/ao_input.hpp): one RGBA32F texel per
 // neighbour instead of a depth and an octahedral normal to decode.
+#include <string_view>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -32,6 +33,11 @@ struct BilateralBlurOutputs {
 };
 
 std::vector<gpu::ShaderProgramDesc> bilateralBlurShaderPrograms();
+
+// The thresholds' checks (the AO upsampling uses the same); `pass` names
+// the pass in the message.
+core::Result<void> checkBilateralBlurSettings(const BilateralBlurSettings& settings,
+                                              std::string_view pass);
 
 core::Result<BilateralBlurOutputs> addBilateralBlurPass(graph::RenderGraph& graph,
                                                         gpu::ShaderLibrary& shaders,
