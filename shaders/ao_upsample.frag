@@ -1,5 +1,5 @@
 // Multi-rate AO's last step (passes/ao_upsample.hpp): the AO at the render
-// size, drawn tile by tile (ao_rate_tile_quads.vert) with the variant of the
+// size, drawn over runs of tiles (scissored fullscreen triangles) with the variant of the
 // tiles' rate (AO_RATE 1, 2 or 4). A full-rate tile copies the full-rate
 // AO. A half- or quarter-rate pixel takes the 2 × 2 blurred samples of its
 // rate's grid around it, weighted bilinearly by position and, as the

@@ -27,9 +27,9 @@
 // the output are the grid of that rate, and each sample's depth, normal and
 // view position are those of the render pixel it stands for (at rate 1 the
 // pixel itself: the output equals this program without AO_RATE). Each work
-// group blurs the samples of one listed tile, one block per invocation (no
-// loop: llvmpipe would keep the window's arrays in memory); samples of
-// unlisted tiles are left unwritten.
+// invocation blurs one 4 × 4 block of a listed tile (no loop: llvmpipe would
+// keep the window's arrays in memory); samples of unlisted tiles are left
+// unwritten.
 #version 450 core
 #include "ao_input.glsl"
 #include "ao_rate_tiles.glsl"
@@ -166,14 +166,19 @@ void main() {
   const ivec2 fullSize = textureSize(aoInput, 0);
 #ifdef AO_RATE
   const ivec2 size = textureSize(rawAo, 0);
-  // One work group per listed tile, one block per invocation: the group
-  // covers the tile's (tile size / rate)² samples exactly (fewer in a
-  // partial tile at the image's border).
-  const int index = int(gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x);
+  // One invocation per 4 × 4 block of a listed tile, TILE_BLOCKS_SIDE² of
+  // them a tile (fewer samples in a partial tile at the image's border).
+  const int tileBlocks = TILE_BLOCKS_SIDE * TILE_BLOCKS_SIDE;
+  const int invocation =
+      int(gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x) * GROUP_WIDTH +
+      int(gl_LocalInvocationID.x);
+  const int index = invocation / tileBlocks;
   if (index >= aoRateTileListCount) return;
+  const int block = invocation - index * tileBlocks;
   ivec2 lo, hi;
   aoRateTileSamples(aoRateListedTile(aoRateTileList, index), AO_RATE, fullSize, lo, hi);
-  const ivec2 origin = lo + ivec2(gl_LocalInvocationID.xy) * ivec2(BLOCK_WIDTH, BLOCK_HEIGHT);
+  const ivec2 origin = lo + ivec2(block % TILE_BLOCKS_SIDE, block / TILE_BLOCKS_SIDE) *
+                                ivec2(BLOCK_WIDTH, BLOCK_HEIGHT);
   if (any(greaterThanEqual(origin, hi))) return;
   blurBlock(origin, size, fullSize);
 #else

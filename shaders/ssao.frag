@@ -9,7 +9,7 @@
 // Each sample costs one fetch of the decoded AO input (ao_input.glsl).
 //
 // With AO_RATE defined (1, 2 or 4: multi-rate AO, ao_rate_tiles.glsl) the
-// output is the grid of that rate, drawn tile by tile (ao_rate_tile_quads.vert):
+// output is the grid of that rate, drawn over runs of tiles (scissored):
 // each fragment is one sample standing for a render pixel, whose depth,
 // normal and budget it uses, with the 4 × 4 noise indexed by the sample's
 // own position (at rate 1 the pixel's, so the output equals this program

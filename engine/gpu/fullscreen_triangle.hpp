@@ -12,13 +12,6 @@ class FullscreenTriangle {
     vao_.bind();
     glDrawArrays(GL_TRIANGLES, 0, 3);
   }
-  // `instances` × `vertices` vertices from the same attribute-less vertex
-  // array: for vertex shaders that place their triangles from gl_VertexID
-  // and gl_InstanceID (multi-rate AO's tile quads).
-  void drawInstances(int vertices, int instances) const {
-    vao_.bind();
-    glDrawArraysInstanced(GL_TRIANGLES, 0, vertices, instances);
-  }
 
  private:
   VertexArray vao_;

@@ -421,10 +421,6 @@ glm::ivec2 PassResources::outputSize() const { return graph_.outputSize_; }
 
 void PassResources::drawFullscreenTriangle() const { executor_.fullscreenTriangle().draw(); }
 
-void PassResources::drawInstances(int vertices, int instances) const {
-  executor_.fullscreenTriangle().drawInstances(vertices, instances);
-}
-
 const gpu::Framebuffer& PassResources::framebuffer(const std::vector<Texture>& colors,
                                                    Texture depth) {
   if (colors.size() == 1 && !depth.valid()) {

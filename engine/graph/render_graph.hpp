@@ -100,9 +100,6 @@ class PassResources {
   glm::ivec2 outputSize() const;
   // Draws the Executor's covering triangle (shaders/fullscreen.vert) into the bound framebuffer.
   void drawFullscreenTriangle() const;
-  // Draws `instances` × `vertices` attribute-less vertices (the vertex
-  // shader places them from gl_VertexID and gl_InstanceID).
-  void drawInstances(int vertices, int instances) const;
 
  private:
   friend class RenderGraph;

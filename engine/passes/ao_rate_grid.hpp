@@ -6,6 +6,7 @@
 // (shaders/include/ao_rate_tiles.glsl).
 #include <array>
 #include <string_view>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -25,22 +26,43 @@ struct AoRateTileList {
   int count = 0;
 };
 
+// Tiles firstTile.x .. firstTile.x + count - 1 of tile row firstTile.y
+// (rows from the top): what a fragment pass draws as one scissored
+// fullscreen triangle. Not a quad per tile: llvmpipe shades the 4 × 4 blocks
+// a quad's diagonal crosses twice, and small triangles cost setup each.
+struct AoRateTileRun {
+  glm::ivec2 firstTile{0};
+  int count = 0;
+};
+using AoRateTileRuns = std::vector<AoRateTileRun>;
+
 // What addAoRateTilesPass uploads. Index 0, 1, 2: rate 1, 2, 4.
 struct AoRateTileTextures {
   graph::Texture codes;  // R32UI, one foveation::aoRateTileCodes code per tile
   graph::Texture lists;  // R32UI, kAoRateTileListWidth wide: tx | ty << 16 per entry
   int tileSizePx = 16;
   std::array<AoRateTileList, 3> computed{};  // tiles that compute the rate
-  std::array<AoRateTileList, 3> plain{};     // tiles of the rate with no finer neighbour
-  std::array<AoRateTileList, 3> blended{};   // tiles of the rate next to a finer tile
+  // The same tiles as runs (fragment passes), and the tiles of each rate
+  // with no finer neighbour and next to one (the upsampling's variants).
+  std::array<AoRateTileRuns, 3> computedRuns{}, plainRuns{}, blendedRuns{};
 };
 
 struct AoRateGrid {
   AoRateTileTextures tiles;
   int rate = 1;  // render pixels per sample along each axis: 1, 2 or 4
-  // The tiles this pass covers: tiles.computed[log2(rate)].
-  AoRateTileList list() const { return tiles.computed[rate == 1 ? 0 : rate == 2 ? 1 : 2]; }
+  int level() const { return rate == 1 ? 0 : rate == 2 ? 1 : 2; }
+  // The tiles this pass covers.
+  AoRateTileList list() const { return tiles.computed[static_cast<std::size_t>(level())]; }
+  const AoRateTileRuns& runs() const {
+    return tiles.computedRuns[static_cast<std::size_t>(level())];
+  }
 };
+
+// Draws the bound program's fullscreen triangle once per run, scissored to
+// the run's samples on the grid of `rate` (the bound framebuffer's), then
+// turns the scissor test off again.
+void drawAoRateTileRuns(const graph::PassResources& resources, const AoRateTileRuns& runs, int rate,
+                        glm::ivec2 renderSizePx, int tileSizePx);
 
 inline glm::ivec2 aoRateGridSize(glm::ivec2 targetPx, int rate) {
   return (targetPx + (rate - 1)) / rate;

@@ -14,11 +14,9 @@
 namespace fovea::passes {
 
 gpu::ShaderProgramDesc aoUpsampleProgram(int rate, bool blend) {
-  gpu::ShaderProgramDesc program{.name = "ao_upsample_rate_" + std::to_string(rate),
-                                 .vertexPath = "ao_rate_tile_quads.vert",
-                                 .fragmentPath = "ao_upsample.frag",
-                                 .computePath = "",
-                                 .defines = {{"AO_RATE", std::to_string(rate)}}};
+  gpu::ShaderProgramDesc program =
+      gpu::fullscreenProgram("ao_upsample_rate_" + std::to_string(rate), "ao_upsample.frag",
+                             {{"AO_RATE", std::to_string(rate)}});
   if (blend) {
     program.name += "_blend";
     program.defines.push_back({"BLEND", "1"});
@@ -43,26 +41,26 @@ core::Result<graph::Texture> addAoUpsamplePass(graph::RenderGraph& graph,
   // The draws: each rate's plain tiles, then those that blend.
   struct Draw {
     const gpu::Program* program;
-    AoRateTileList list;
+    AoRateTileRuns runs;  // copied: the execute callback outlives the inputs
   };
   std::vector<Draw> draws;
   const graph::Texture* rateAo[3] = {&inputs.fullRate, &inputs.halfRate, &inputs.quarterRate};
   for (int level = 0; level < 3; ++level)
     for (bool blend : {false, true}) {
-      const AoRateTileList list = blend ? inputs.tiles.blended[static_cast<std::size_t>(level)]
-                                        : inputs.tiles.plain[static_cast<std::size_t>(level)];
-      if (list.count == 0) continue;
+      const AoRateTileRuns& runs = blend ? inputs.tiles.blendedRuns[static_cast<std::size_t>(level)]
+                                         : inputs.tiles.plainRuns[static_cast<std::size_t>(level)];
+      if (runs.empty()) continue;
       if (!rateAo[level]->valid())
         return core::fail("AO upsampling: tiles of rate ", 1 << level, " but no AO of that rate");
       auto program = shaders.program(aoUpsampleProgram(1 << level, blend));
       if (!program) return std::unexpected(program.error());
-      draws.push_back({*program, list});
+      draws.push_back({*program, runs});
     }
 
   const float cosThreshold = static_cast<float>(
       std::cos(static_cast<double>(settings.normalThresholdDeg) * std::numbers::pi / 180.0));
   struct UpsampleData {
-    graph::Texture aoInput, codes, lists, full, half, quarter, ao;
+    graph::Texture aoInput, codes, full, half, quarter, ao;
   };
   const auto& data = graph.addPass<UpsampleData>(
       "ao upsample",
@@ -70,7 +68,6 @@ core::Result<graph::Texture> addAoUpsamplePass(graph::RenderGraph& graph,
         d.aoInput =
             b.read(inputs.aoInput, {.format = gpu::TextureFormat::rgba32f, .outputSize = true});
         d.codes = b.read(inputs.tiles.codes, {.format = gpu::TextureFormat::r32ui});
-        d.lists = b.read(inputs.tiles.lists, {.format = gpu::TextureFormat::r32ui});
         const graph::TextureNeeds r16f{.format = gpu::TextureFormat::r16f, .outputSize = false};
         if (inputs.fullRate.valid())
           d.full =
@@ -88,18 +85,15 @@ core::Result<graph::Texture> addAoUpsamplePass(graph::RenderGraph& graph,
         glBindTextureUnit(2, d.full.valid() ? r.texture(d.full).id() : 0);
         glBindTextureUnit(3, d.half.valid() ? r.texture(d.half).id() : 0);
         glBindTextureUnit(4, d.quarter.valid() ? r.texture(d.quarter).id() : 0);
-        glBindTextureUnit(7, r.texture(d.lists).id());
         const glm::ivec2 size = r.size(d.ao);
         for (const Draw& draw : draws) {
           const gpu::Program& program = *draw.program;
           setAoInputUniforms(program, projection, size);
-          setAoRateTileListUniforms(program, tileSizePx, draw.list);
-          program.set("aoRateGridRate", 1);
-          program.set("aoRateRenderSizePx", size);
+          program.set("aoRateTileSizePx", tileSizePx);
           program.set("relativeDepthThreshold", settings.relativeDepthThreshold);
           program.set("normalCosThreshold", cosThreshold);
           program.use();
-          r.drawInstances(6, draw.list.count);
+          drawAoRateTileRuns(r, draw.runs, 1, size, tileSizePx);
         }
       });
   return data.ao;

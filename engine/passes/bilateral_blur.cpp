@@ -26,18 +26,27 @@ const gpu::ShaderProgramDesc blurProgram{
                 {"GROUP_WIDTH", std::to_string(groupSize.x)},
                 {"GROUP_HEIGHT", std::to_string(groupSize.y)}}};
 
-// At a rate, one work group per listed tile: tile size / rate samples a
-// side, one 4 × 4 block per invocation (checkAoRateGrid: the tile size is a
-// multiple of 16).
+// At a rate: one 4 × 4 block of a listed tile per invocation (a tile has
+// (tile size / 4·rate)² of them; checkAoRateGrid: the size is a multiple of
+// 16), in work groups of 16 invocations, filled with several tiles at half
+// and quarter rate (llvmpipe runs 8 invocations at once: a group of 4 or 1
+// would leave lanes idle).
+constexpr int kRateGroupInvocations = 16;
+
+int blocksPerTile(int rate, int tileSizePx) {
+  const int side = tileSizePx / (rate * blockSize.x);
+  return side * side;
+}
+
 gpu::ShaderProgramDesc blurProgramFor(std::optional<int> rate, int tileSizePx) {
   gpu::ShaderProgramDesc program = blurProgram;
   if (rate) {
-    const std::string group = std::to_string(tileSizePx / (*rate * blockSize.x));
     program.name += "_rate_" + std::to_string(*rate);
     program.defines = {{"BLOCK_WIDTH", std::to_string(blockSize.x)},
                        {"BLOCK_HEIGHT", std::to_string(blockSize.y)},
-                       {"GROUP_WIDTH", group},
-                       {"GROUP_HEIGHT", group},
+                       {"GROUP_WIDTH", std::to_string(kRateGroupInvocations)},
+                       {"GROUP_HEIGHT", "1"},
+                       {"TILE_BLOCKS_SIDE", std::to_string(tileSizePx / (*rate * blockSize.x))},
                        {"AO_RATE", std::to_string(*rate)}};
   }
   return program;
@@ -95,14 +104,19 @@ core::Result<BilateralBlurOutputs> addBlurPassOnGrid(graph::RenderGraph& graph,
           gpu::dispatchCovering(size, groupSize * blockSize);
           return;
         }
-        // One work group per listed tile, in rows of at most 65535 groups.
+        // One invocation per block of the listed tiles, in rows of at most
+        // 65535 groups.
         const AoRateTileList list = grid->list();
         glBindTextureUnit(2, r.texture(d.lists).id());
         setAoRateTileListUniforms(*program, grid->tiles.tileSizePx, list);
         program->set("aoRateTileListCount", list.count);
-        const int columns = std::min(list.count, 65535);
+        const long long invocations =
+            static_cast<long long>(list.count) * blocksPerTile(grid->rate, grid->tiles.tileSizePx);
+        const int groups =
+            static_cast<int>((invocations + kRateGroupInvocations - 1) / kRateGroupInvocations);
+        const int columns = std::min(groups, 65535);
         glDispatchCompute(static_cast<GLuint>(columns),
-                          static_cast<GLuint>((list.count + columns - 1) / columns), 1);
+                          static_cast<GLuint>((groups + columns - 1) / columns), 1);
       });
   return BilateralBlurOutputs{data.ao};
 }

@@ -35,12 +35,32 @@ core::Result<void> checkTiles(const foveation::AoRateTiles& tiles, glm::ivec2 ou
 
 namespace {
 
-// The lists of AoRateTileTextures, concatenated: per rate the tiles that
-// compute it, then per rate its own tiles without and with a finer neighbour.
+// What AoRateTileTextures holds: per rate the tiles that compute it (a list
+// for the blur's work groups, runs for the SSAO's draws) and the runs of its
+// own tiles without and with a finer neighbour (the upsampling's draws).
 struct TileLists {
   std::vector<std::uint32_t> entries;
-  std::array<AoRateTileList, 3> computed{}, plain{}, blended{};
+  std::array<AoRateTileList, 3> computed{};
+  std::array<AoRateTileRuns, 3> computedRuns{}, plainRuns{}, blendedRuns{};
 };
+
+// The tiles whose code `wanted` takes, as runs along each tile row.
+template <class Wanted>
+AoRateTileRuns tileRuns(const foveation::AoRateTiles& tiles,
+                        const std::vector<std::uint32_t>& codes, Wanted&& wanted) {
+  AoRateTileRuns runs;
+  for (int ty = 0; ty < tiles.tileCount.y; ++ty)
+    for (int tx = 0; tx < tiles.tileCount.x; ++tx) {
+      if (!wanted(codes[static_cast<std::size_t>(ty) * tiles.tileCount.x + tx])) continue;
+      if (!runs.empty() && runs.back().firstTile.y == ty &&
+          runs.back().firstTile.x + runs.back().count == tx) {
+        ++runs.back().count;
+      } else {
+        runs.push_back({.firstTile = {tx, ty}, .count = 1});
+      }
+    }
+  return runs;
+}
 
 TileLists makeTileLists(const foveation::AoRateTiles& tiles,
                         const std::vector<std::uint32_t>& codes) {
@@ -54,15 +74,18 @@ TileLists makeTileLists(const foveation::AoRateTiles& tiles,
                                                                        << 16);
     list.count = static_cast<int>(lists.entries.size()) - list.offset;
   };
-  for (std::uint32_t level = 0; level < 3; ++level)
-    append(lists.computed[level], [&](std::uint32_t code) { return (code & (4u << level)) != 0; });
   for (std::uint32_t level = 0; level < 3; ++level) {
+    auto computes = [&](std::uint32_t code) { return (code & (4u << level)) != 0; };
+    append(lists.computed[level], computes);
+    lists.computedRuns[level] = tileRuns(tiles, codes, computes);
     // A finer neighbour: a full one (bits 8-15) or, for quarter, a half one (16-23).
     const std::uint32_t finer = level == 0 ? 0u : level == 1 ? 0xff00u : 0xffff00u;
-    append(lists.plain[level],
-           [&](std::uint32_t code) { return (code & 3u) == level && (code & finer) == 0; });
-    append(lists.blended[level],
-           [&](std::uint32_t code) { return (code & 3u) == level && (code & finer) != 0; });
+    lists.plainRuns[level] = tileRuns(tiles, codes, [&](std::uint32_t code) {
+      return (code & 3u) == level && (code & finer) == 0;
+    });
+    lists.blendedRuns[level] = tileRuns(tiles, codes, [&](std::uint32_t code) {
+      return (code & 3u) == level && (code & finer) != 0;
+    });
   }
   return lists;
 }
@@ -102,8 +125,9 @@ AoRateTileTextures addAoRateTilesPass(graph::RenderGraph& graph,
           .lists = data.lists,
           .tileSizePx = tiles.tileSizePx,
           .computed = lists->computed,
-          .plain = lists->plain,
-          .blended = lists->blended};
+          .computedRuns = lists->computedRuns,
+          .plainRuns = lists->plainRuns,
+          .blendedRuns = lists->blendedRuns};
 }
 
 std::optional<double> multiRateAoChainMs(const gpu::FrameTimings& timings) {

@@ -109,7 +109,7 @@ core::Result<SsaoOutputs> addSsaoPassOnGrid(graph::RenderGraph& graph, gpu::Shad
       settings.budget ? *settings.budget : foveation::uniformSampleBudget(settings.sampleCount);
 
   struct SsaoData {
-    graph::Texture aoInput, codes, lists, ao;
+    graph::Texture aoInput, ao;
   };
   const std::string suffix = grid ? " rate " + std::to_string(grid->rate) : "";
   const auto& data = graph.addPass<SsaoData>(
@@ -121,7 +121,6 @@ core::Result<SsaoOutputs> addSsaoPassOnGrid(graph::RenderGraph& graph, gpu::Shad
             b.read(inputs.aoInput, {.format = gpu::TextureFormat::rgba32f, .outputSize = true});
         graph::TextureDesc desc = graph::TextureDesc::sameAsOutput(gpu::TextureFormat::r16f);
         if (grid) {
-          d.lists = b.read(grid->tiles.lists, {.format = gpu::TextureFormat::r32ui});
           const glm::ivec2 size = aoRateGridSize(graph.outputSize(), grid->rate);
           desc = graph::TextureDesc::absolute(gpu::TextureFormat::r16f, size.x, size.y);
         }
@@ -136,12 +135,8 @@ core::Result<SsaoOutputs> addSsaoPassOnGrid(graph::RenderGraph& graph, gpu::Shad
           r.drawFullscreenTriangle();
           return;
         }
-        // One quad per listed tile (shaders/ao_rate_tile_quads.vert).
-        glBindTextureUnit(7, r.texture(d.lists).id());
-        setAoRateTileListUniforms(*state->program, grid->tiles.tileSizePx, grid->list());
-        state->program->set("aoRateGridRate", grid->rate);
-        state->program->set("aoRateRenderSizePx", state->size);
-        r.drawInstances(6, grid->list().count);
+        // Only the runs of tiles that compute this rate.
+        drawAoRateTileRuns(r, grid->runs(), grid->rate, state->size, grid->tiles.tileSizePx);
       });
   return SsaoOutputs{data.ao};
 }
@@ -149,11 +144,8 @@ core::Result<SsaoOutputs> addSsaoPassOnGrid(graph::RenderGraph& graph, gpu::Shad
 }  // namespace
 
 gpu::ShaderProgramDesc ssaoProgramAtRate(int rate) {
-  return {.name = "ssao_rate_" + std::to_string(rate),
-          .vertexPath = "ao_rate_tile_quads.vert",
-          .fragmentPath = "ssao.frag",
-          .computePath = "",
-          .defines = {{"AO_RATE", std::to_string(rate)}}};
+  return gpu::fullscreenProgram("ssao_rate_" + std::to_string(rate), "ssao.frag",
+                                {{"AO_RATE", std::to_string(rate)}});
 }
 
 core::Result<SsaoOutputs> addSsaoPass(graph::RenderGraph& graph, gpu::ShaderLibrary& shaders,

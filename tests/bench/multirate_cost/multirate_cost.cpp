@@ -45,7 +45,16 @@ struct Variant {
   std::function<core::Result<graph::Texture>(graph::RenderGraph&)> add;
   std::unique_ptr<graph::Executor> executor;
   std::vector<double> ms{};
+  std::vector<double> estimatorMs{};  // per run: the passes named "ssao…" (fenced timer)
 };
+
+// The estimator's share of a frame: every pass whose name begins "ssao".
+double estimatorMs(const gpu::FrameTimings& timings) {
+  double sum = 0.0;
+  for (const auto& pass : timings.passes)
+    if (pass.name.rfind("ssao", 0) == 0) sum += pass.milliseconds;
+  return sum;
+}
 
 double median(std::vector<double> v) {
   std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
@@ -101,6 +110,7 @@ bool measure(const Options& o, const std::string& sceneFile, glm::ivec2 size,
       if (!bench::runGraph(*v.executor, size, v.add)) return false;
       glFinish();
       v.ms.push_back(msSince(start));
+      v.estimatorMs.push_back(estimatorMs(v.executor->timings()));
     }
   // The classification alone, as addMultiRateAoPass runs it per frame.
   std::vector<double> classifyMs;
@@ -115,11 +125,17 @@ bool measure(const Options& o, const std::string& sceneFile, glm::ivec2 size,
       tiles);
 
   const double fullMs = median(variants[0].ms);
-  std::printf("%s %dx%d, gaze at the centre, %d runs: median fenced wall time of the AO chain\n",
-              in->name.c_str(), size.x, size.y, o.runs);
+  const double fullEstimatorMs = median(variants[0].estimatorMs);
+  std::printf(
+      "%s %dx%d, gaze at the centre, %d runs: median fenced wall time of the AO chain; "
+      "the estimator's passes alone (fenced pass timer)\n",
+      in->name.c_str(), size.x, size.y, o.runs);
   for (const Variant& v : variants) {
-    const double ms = median(v.ms);
-    std::printf("  %-16s %8.2f ms   full-32 / this %5.2fx\n", v.name.c_str(), ms, fullMs / ms);
+    const double ms = median(v.ms), estimator = median(v.estimatorMs);
+    std::printf(
+        "  %-16s chain %8.2f ms, full-32 / this %5.2fx; estimator %8.2f ms, full-32 / "
+        "this %5.2fx\n",
+        v.name.c_str(), ms, fullMs / ms, estimator, fullEstimatorMs / estimator);
   }
   std::printf(
       "  ideal (spatial work): gaze %.2fx, multi-rate %.2fx; tiles %d full, %d half, %d "
