@@ -22,8 +22,17 @@
 // rolled and then indexes the arrays per lane (5.7× slower). No shared
 // memory either: llvmpipe reads it one lane at a time, while texelFetch is a
 // vector gather (docs/ssao.md).
+//
+// With AO_RATE defined (multi-rate AO, ao_rate_tiles.glsl) the raw AO and
+// the output are the grid of that rate, and each sample's depth, normal and
+// view position are those of the render pixel it stands for (at rate 1 the
+// pixel itself: the output equals this program without AO_RATE). Each work
+// invocation blurs one 4 × 4 block of a listed tile (no loop: llvmpipe would
+// keep the window's arrays in memory); samples of unlisted tiles are left
+// unwritten.
 #version 450 core
 #include "ao_input.glsl"
+#include "ao_rate_tiles.glsl"
 #include "view_position.glsl"
 
 #ifndef BLOCK_WIDTH
@@ -43,6 +52,13 @@ layout(local_size_x = GROUP_WIDTH, local_size_y = GROUP_HEIGHT) in;
 layout(binding = 0) uniform sampler2D rawAo;    // R16F
 layout(binding = 1) uniform sampler2D aoInput;  // RGBA32F (view normal, view z; 0 for sky)
 layout(binding = 0, r16f) uniform writeonly image2D blurredAo;
+#ifdef AO_RATE
+layout(binding = 2) uniform usampler2D aoRateTileList;
+uniform int aoRateTileListCount;
+#define SOURCE_PIXEL(q) aoRateRepresentative(q, AO_RATE, fullSize)
+#else
+#define SOURCE_PIXEL(q) (q)
+#endif
 
 uniform mat4 projection;
 uniform float relativeDepthThreshold;  // plane distance / view depth giving weight 0
@@ -93,9 +109,9 @@ const int windowSize = windowWidth * (BLOCK_HEIGHT + 3);
     const int k = (j) * windowWidth + (i);                      \
     const ivec2 q = origin + ivec2((i) - 2, (j) - 2);           \
     const ivec2 c = clamp(q, ivec2(0), size - 1);               \
-    texel[k] = texelFetch(aoInput, c, 0);                       \
+    texel[k] = texelFetch(aoInput, SOURCE_PIXEL(c), 0);         \
     ao[k] = texelFetch(rawAo, c, 0).r;                          \
-    position[k] = viewPositionFromViewZ(q, vec2(size), texel[k].w, projection);         \
+    position[k] = viewPositionFromViewZ(SOURCE_PIXEL(q), vec2(fullSize), texel[k].w, projection); \
     used[k] = q == c && !isSkyTexel(texel[k]);                  \
   }
 #define LOAD_ROW(j)                                                                    \
@@ -135,10 +151,8 @@ const int windowSize = windowWidth * (BLOCK_HEIGHT + 3);
 #define OUTPUT_ROW(by) \
   OUTPUT(0, by) IF_COLUMN_1(OUTPUT(1, by)) IF_COLUMN_2(OUTPUT(2, by)) IF_COLUMN_3(OUTPUT(3, by))
 
-void main() {
-  const ivec2 origin = ivec2(gl_GlobalInvocationID.xy) * ivec2(BLOCK_WIDTH, BLOCK_HEIGHT);
-  const ivec2 size = textureSize(aoInput, 0);
-  if (any(greaterThanEqual(origin, size))) return;
+// The block of outputs at `origin` of a `size` grid (the AO input is fullSize).
+void blurBlock(const ivec2 origin, const ivec2 size, const ivec2 fullSize) {
   vec4 texel[windowSize];  // view normal, view z
   vec3 position[windowSize];
   float ao[windowSize];
@@ -146,4 +160,31 @@ void main() {
   LOAD_ROW(0) LOAD_ROW(1) LOAD_ROW(2) LOAD_ROW(3)
   IF_ROW_1(LOAD_ROW(4)) IF_ROW_2(LOAD_ROW(5)) IF_ROW_3(LOAD_ROW(6))
   OUTPUT_ROW(0) IF_ROW_1(OUTPUT_ROW(1)) IF_ROW_2(OUTPUT_ROW(2)) IF_ROW_3(OUTPUT_ROW(3))
+}
+
+void main() {
+  const ivec2 fullSize = textureSize(aoInput, 0);
+#ifdef AO_RATE
+  const ivec2 size = textureSize(rawAo, 0);
+  // One invocation per 4 × 4 block of a listed tile, TILE_BLOCKS_SIDE² of
+  // them a tile (fewer samples in a partial tile at the image's border).
+  const int tileBlocks = TILE_BLOCKS_SIDE * TILE_BLOCKS_SIDE;
+  const int invocation =
+      int(gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x) * GROUP_WIDTH +
+      int(gl_LocalInvocationID.x);
+  const int index = invocation / tileBlocks;
+  if (index >= aoRateTileListCount) return;
+  const int block = invocation - index * tileBlocks;
+  ivec2 lo, hi;
+  aoRateTileSamples(aoRateListedTile(aoRateTileList, index), AO_RATE, fullSize, lo, hi);
+  const ivec2 origin = lo + ivec2(block % TILE_BLOCKS_SIDE, block / TILE_BLOCKS_SIDE) *
+                                ivec2(BLOCK_WIDTH, BLOCK_HEIGHT);
+  if (any(greaterThanEqual(origin, hi))) return;
+  blurBlock(origin, size, fullSize);
+#else
+  const ivec2 origin = ivec2(gl_GlobalInvocationID.xy) * ivec2(BLOCK_WIDTH, BLOCK_HEIGHT);
+  const ivec2 size = fullSize;
+  if (any(greaterThanEqual(origin, size))) return;
+  blurBlock(origin, size, fullSize);
+#endif
 }

@@ -1,0 +1,234 @@
+#include "engine/passes/multirate_ao.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <memory>
+#include <string>
+
+#include "engine/gpu/texture.hpp"
+#include "engine/passes/ao_input.hpp"
+#include "engine/passes/ao_upsample.hpp"
+
+namespace fovea::passes {
+namespace {
+
+constexpr std::array<int, 3> kRates{foveation::kAoRateFull, foveation::kAoRateHalf,
+                                    foveation::kAoRateQuarter};
+
+core::Result<void> checkTiles(const foveation::AoRateTiles& tiles, glm::ivec2 outputSize,
+                              int tileSizePx) {
+  const glm::ivec2 expected = (outputSize + (tileSizePx - 1)) / tileSizePx;
+  if (tiles.targetPx != outputSize || tiles.tileSizePx != tileSizePx ||
+      tiles.tileCount != expected ||
+      tiles.rates.size() != static_cast<std::size_t>(expected.x) * expected.y)
+    return core::fail("multi-rate AO: the given tiles cover ", tiles.targetPx.x, "x",
+                      tiles.targetPx.y, " px in ", tiles.tileSizePx,
+                      " px tiles; the graph renders ", outputSize.x, "x", outputSize.y, " in ",
+                      tileSizePx, " px tiles");
+  for (std::uint8_t rate : tiles.rates)
+    if (rate != 1 && rate != 2 && rate != 4)
+      return core::fail("multi-rate AO: a tile has rate ", int(rate), "; expected 1, 2 or 4");
+  return {};
+}
+
+}  // namespace
+
+namespace {
+
+// What AoRateTileTextures holds: per rate the tiles that compute it (a list
+// for the blur's work groups, runs for the SSAO's draws) and the runs of its
+// own tiles without and with a finer neighbour (the upsampling's draws).
+struct TileLists {
+  std::vector<std::uint32_t> entries;
+  std::array<AoRateTileList, 3> computed{};
+  std::array<AoRateTileRuns, 3> computedRuns{}, plainRuns{}, blendedRuns{};
+};
+
+// The tiles whose code `wanted` takes, as runs along each tile row.
+template <class Wanted>
+AoRateTileRuns tileRuns(const foveation::AoRateTiles& tiles,
+                        const std::vector<std::uint32_t>& codes, Wanted&& wanted) {
+  AoRateTileRuns runs;
+  for (int ty = 0; ty < tiles.tileCount.y; ++ty)
+    for (int tx = 0; tx < tiles.tileCount.x; ++tx) {
+      if (!wanted(codes[static_cast<std::size_t>(ty) * tiles.tileCount.x + tx])) continue;
+      if (!runs.empty() && runs.back().firstTile.y == ty &&
+          runs.back().firstTile.x + runs.back().count == tx) {
+        ++runs.back().count;
+      } else {
+        runs.push_back({.firstTile = {tx, ty}, .count = 1});
+      }
+    }
+  return runs;
+}
+
+TileLists makeTileLists(const foveation::AoRateTiles& tiles,
+                        const std::vector<std::uint32_t>& codes) {
+  TileLists lists;
+  auto append = [&](AoRateTileList& list, auto&& wanted) {
+    list.offset = static_cast<int>(lists.entries.size());
+    for (int ty = 0; ty < tiles.tileCount.y; ++ty)
+      for (int tx = 0; tx < tiles.tileCount.x; ++tx)
+        if (wanted(codes[static_cast<std::size_t>(ty) * tiles.tileCount.x + tx]))
+          lists.entries.push_back(static_cast<std::uint32_t>(tx) | static_cast<std::uint32_t>(ty)
+                                                                       << 16);
+    list.count = static_cast<int>(lists.entries.size()) - list.offset;
+  };
+  for (std::uint32_t level = 0; level < 3; ++level) {
+    auto computes = [&](std::uint32_t code) { return (code & (4u << level)) != 0; };
+    append(lists.computed[level], computes);
+    lists.computedRuns[level] = tileRuns(tiles, codes, computes);
+    // A finer neighbour: a full one (bits 8-15) or, for quarter, a half one (16-23).
+    const std::uint32_t finer = level == 0 ? 0u : level == 1 ? 0xff00u : 0xffff00u;
+    lists.plainRuns[level] = tileRuns(tiles, codes, [&](std::uint32_t code) {
+      return (code & 3u) == level && (code & finer) == 0;
+    });
+    lists.blendedRuns[level] = tileRuns(tiles, codes, [&](std::uint32_t code) {
+      return (code & 3u) == level && (code & finer) != 0;
+    });
+  }
+  return lists;
+}
+
+}  // namespace
+
+AoRateTileTextures addAoRateTilesPass(graph::RenderGraph& graph,
+                                      const foveation::AoRateTiles& tiles) {
+  auto codes = std::make_shared<const std::vector<std::uint32_t>>(aoRateTileCodes(tiles));
+  auto lists = std::make_shared<TileLists>(makeTileLists(tiles, *codes));
+  const int rows = std::max(1, static_cast<int>((lists->entries.size() + kAoRateTileListWidth - 1) /
+                                                kAoRateTileListWidth));
+  lists->entries.resize(static_cast<std::size_t>(rows) * kAoRateTileListWidth, 0u);
+  struct TilesData {
+    graph::Texture codes, lists;
+  };
+  const auto& data = graph.addPass<TilesData>(
+      "ao rate tiles",
+      [&](graph::PassBuilder& b, TilesData& d) {
+        d.codes = b.write(b.create(
+            "ao rate tiles", graph::TextureDesc::absolute(gpu::TextureFormat::r32ui,
+                                                          tiles.tileCount.x, tiles.tileCount.y)));
+        d.lists = b.write(b.create(
+            "ao rate tile lists",
+            graph::TextureDesc::absolute(gpu::TextureFormat::r32ui, kAoRateTileListWidth, rows)));
+      },
+      [codes, lists](const TilesData& d, graph::PassResources& r) {
+        // Rows top first, as the shaders index them (ao_rate_tiles.glsl).
+        const glm::ivec2 size = r.size(d.codes);
+        glTextureSubImage2D(r.texture(d.codes).id(), 0, 0, 0, size.x, size.y, GL_RED_INTEGER,
+                            GL_UNSIGNED_INT, codes->data());
+        const glm::ivec2 listSize = r.size(d.lists);
+        glTextureSubImage2D(r.texture(d.lists).id(), 0, 0, 0, listSize.x, listSize.y,
+                            GL_RED_INTEGER, GL_UNSIGNED_INT, lists->entries.data());
+      });
+  return {.codes = data.codes,
+          .lists = data.lists,
+          .tileSizePx = tiles.tileSizePx,
+          .computed = lists->computed,
+          .computedRuns = lists->computedRuns,
+          .plainRuns = lists->plainRuns,
+          .blendedRuns = lists->blendedRuns};
+}
+
+std::optional<double> multiRateAoChainMs(const gpu::FrameTimings& timings) {
+  std::optional<double> sum;
+  auto add = [&](const std::string& pass) {
+    if (auto ms = timings.passMs(pass)) sum = sum.value_or(0.0) + *ms;
+  };
+  add("ao rate tiles");
+  add("ao input");
+  for (int rate : kRates) {
+    add("ssao rate " + std::to_string(rate));
+    add("ao blur rate " + std::to_string(rate));
+  }
+  add("ao upsample");
+  return sum;
+}
+
+std::vector<gpu::ShaderProgramDesc> multiRateAoShaderPrograms() {
+  std::vector<gpu::ShaderProgramDesc> programs;
+  for (int rate : kRates) {
+    programs.push_back(ssaoProgramAtRate(rate));
+    programs.push_back(bilateralBlurProgramAtRate(rate));
+  }
+  for (int rate : kRates)
+    for (bool blend : {false, true})
+      if (rate > 1 || !blend) programs.push_back(aoUpsampleProgram(rate, blend));
+  return programs;
+}
+
+core::Result<MultiRateAoOutputs> addMultiRateAoPass(graph::RenderGraph& graph,
+                                                    gpu::ShaderLibrary& shaders,
+                                                    const GdSsaoInputs& inputs,
+                                                    const MultiRateAoSettings& settings) {
+  MultiRateAoOutputs outputs;
+  const GdSsaoSettings& base = settings.ao;
+  const foveation::DisplayGeometry display = inputs.display.withRenderSize(graph.outputSize());
+  auto resolved = resolveAoGazeBudget(display, inputs.gaze, base);
+  if (!resolved) return core::prefixed(resolved.error(), "multi-rate AO: ");
+  outputs.effectiveMode = resolved->effectiveMode;
+  if (outputs.effectiveMode == AoMode::off) return outputs;
+  if (base.estimator != AoEstimator::hemisphere)
+    return core::fail("multi-rate AO: estimator ", aoEstimatorName(base.estimator),
+                      "; only the hemisphere estimator runs at multiple rates");
+  if (settings.tileSizePx < 16 || settings.tileSizePx % 16 != 0)
+    return core::fail("multi-rate AO: tile size ", settings.tileSizePx,
+                      " px; expected a multiple of 16 (whole 4 x 4 blocks of quarter-rate "
+                      "samples)");
+
+  if (settings.tiles) {
+    if (auto ok = checkTiles(*settings.tiles, graph.outputSize(), settings.tileSizePx); !ok)
+      return std::unexpected(ok.error());
+    outputs.rateTiles = *settings.tiles;
+  } else if (resolved->budget) {
+    outputs.rateTiles = foveation::classifyAoRateTiles(display, resolved->gazePx, resolved->scale,
+                                                       settings.tileSizePx);
+  } else {
+    outputs.rateTiles = foveation::uniformAoRateTiles(graph.outputSize(), foveation::kAoRateFull,
+                                                      settings.tileSizePx);
+  }
+  outputs.tiles = addAoRateTilesPass(graph, outputs.rateTiles);
+
+  SsaoSettings ssao = base.ssao;
+  ssao.radiusM = base.radiusM;
+  ssao.kernelSize = base.foveation.maxSamples;  // as in addGdSsaoPass: one kernel
+  ssao.sampleCount = base.foveation.maxSamples;
+  if (resolved->budget) {
+    outputs.budget = *resolved->budget;
+    ssao.budget = outputs.budget;
+  }
+
+  auto aoInput = addAoInputPass(
+      graph, shaders,
+      {.depth = inputs.depth, .normals = inputs.normals, .projection = inputs.projection});
+  if (!aoInput) return std::unexpected(aoInput.error());
+  outputs.aoInput = *aoInput;
+  for (std::size_t i = 0; i < kRates.size(); ++i) {
+    const int rate = kRates[i];
+    if (outputs.rateTiles.countTiles(rate) == 0) continue;
+    const AoRateGrid grid{.tiles = outputs.tiles, .rate = rate};
+    auto raw = addSsaoPassAtRate(
+        graph, shaders, {.aoInput = *aoInput, .projection = inputs.projection}, ssao, grid);
+    if (!raw) return std::unexpected(raw.error());
+    outputs.raw[i] = outputs.blurred[i] = raw->ao;
+    if (!base.blur) continue;
+    auto blurred = addBilateralBlurPassAtRate(
+        graph, shaders, {.ao = raw->ao, .aoInput = *aoInput, .projection = inputs.projection},
+        base.blurSettings, grid);
+    if (!blurred) return std::unexpected(blurred.error());
+    outputs.blurred[i] = blurred->ao;
+  }
+  auto ao = addAoUpsamplePass(graph, shaders,
+                              {.aoInput = *aoInput,
+                               .tiles = outputs.tiles,
+                               .fullRate = outputs.blurred[0],
+                               .halfRate = outputs.blurred[1],
+                               .quarterRate = outputs.blurred[2],
+                               .projection = inputs.projection},
+                              base.blurSettings);
+  if (!ao) return std::unexpected(ao.error());
+  outputs.ao = *ao;
+  return outputs;
+}
+
+}  // namespace fovea::passes
