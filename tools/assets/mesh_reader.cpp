@@ -140,6 +140,14 @@ struct DeclaredCounts {
   std::optional<std::size_t> faces;
 };
 
+bool isPlyScalarType(const std::string& type) {
+  for (const char* known :
+       {"char", "uchar", "short", "ushort", "int", "uint", "float", "double", "int8", "uint8",
+        "int16", "uint16", "int32", "uint32", "float32", "float64"})
+    if (type == known) return true;
+  return false;
+}
+
 // Also checks each header line's shape and requires end_header: OpenMesh's
 // PLY reader loops forever on a header that never ends, or on an element or
 // property line it cannot parse (both found by fuzz_mesh).
@@ -147,7 +155,7 @@ core::Result<DeclaredCounts> plyHeaderCounts(const std::filesystem::path& path,
                                              const std::string& bytes) {
   constexpr std::size_t kHeaderLimit = 64 * 1024;
   DeclaredCounts counts;
-  bool sawFormat = false;
+  bool sawFormat = false, sawElement = false;
   std::istringstream in(bytes.substr(0, std::min<std::size_t>(bytes.size(), kHeaderLimit)));
   std::string line;
   for (int number = 1; std::getline(in, line); ++number) {
@@ -178,6 +186,7 @@ core::Result<DeclaredCounts> plyHeaderCounts(const std::filesystem::path& path,
         return fail("one \"format ascii|binary_little_endian|binary_big_endian 1.0\"");
       sawFormat = true;
     } else if (keyword == "element") {
+      sawElement = true;
       std::string countText;
       if (!(words >> name >> countText) ||
           !std::all_of(countText.begin(), countText.end(),
@@ -190,8 +199,19 @@ core::Result<DeclaredCounts> plyHeaderCounts(const std::filesystem::path& path,
       if (name == "vertex") counts.vertices = count;
       if (name == "face") counts.faces = count;
     } else if (keyword == "property") {
-      std::string type;
-      if (!(words >> type >> name)) return fail("property TYPE NAME or property list ...");
+      // OpenMesh loops on an unknown type or a list line without its name
+      // ("property flat oz", "property list uchar int(vertex_indices").
+      std::vector<std::string> rest;
+      for (std::string word; words >> word;) rest.push_back(word);
+      const bool isList = !rest.empty() && rest[0] == "list";
+      const std::size_t types = isList ? 2 : 1, first = isList ? 1 : 0;
+      bool valid = sawElement && rest.size() == first + types + 1;
+      for (std::size_t t = first; valid && t < first + types; ++t) valid = isPlyScalarType(rest[t]);
+      if (!valid)
+        return fail(
+            "after an element line, \"property TYPE NAME\" or \"property list "
+            "COUNT_TYPE ITEM_TYPE NAME\" with PLY's types (char, uchar, short, ushort, "
+            "int, uint, float, double, int8 ... float64)");
     } else if (keyword != "ply" && keyword != "comment" && keyword != "obj_info") {
       return fail("ply, format, comment, obj_info, element, property or end_header");
     }

@@ -222,7 +222,7 @@ TEST_F(BakeTest, OffFilesAreReadOrRefusedByLine) {
   }
 }
 
-// PLY headers OpenMesh's reader loops on are refused by line.
+// PLY headers OpenMesh's reader loops on (found by fuzz_mesh) are refused by line.
 TEST_F(BakeTest, PlyHeaderWithoutAValidFormatOrVerticesIsRefused) {
   const std::string faces = "element face 1\nproperty list uchar int vertex_indices\n";
   const std::pair<std::string, const char*> refused[] = {
@@ -233,6 +233,11 @@ TEST_F(BakeTest, PlyHeaderWithoutAValidFormatOrVerticesIsRefused) {
       {"ply\n" + faces + "end_header\n", "expected a format line before end_header"},
       {"ply\nformat ascii 1.0\n" + faces + "end_header\n",
        "expected an element vertex line before end_header"},
+      {"ply\nformat ascii 1.0\nelement vertex 3\nproperty flat oz\n",
+       "line 4: expected after an element line, \"property TYPE NAME\""},
+      {"ply\nformat ascii 1.0\nelement face 1\nproperty list uchar int(vertex_indices\n",
+       "line 4: expected after an element line"},
+      {"ply\nformat ascii 1.0\nproperty float x\n", "line 3: expected after an element line"},
   };
   for (const auto& [header, expected] : refused) {
     auto result = readMeshFile(write("refused.ply", header + "3 0 1 2\n"));
