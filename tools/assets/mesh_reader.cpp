@@ -138,6 +138,7 @@ core::Result<std::string> gunzip(const std::filesystem::path& path, const std::s
 struct DeclaredCounts {
   std::optional<std::size_t> vertices;
   std::optional<std::size_t> faces;
+  std::vector<std::size_t> others;  // a PLY's other elements (edges, materials, ...)
 };
 
 bool isPlyScalarType(const std::string& type) {
@@ -156,6 +157,7 @@ core::Result<DeclaredCounts> plyHeaderCounts(const std::filesystem::path& path,
   constexpr std::size_t kHeaderLimit = 64 * 1024;
   DeclaredCounts counts;
   bool sawFormat = false, sawElement = false;
+  std::vector<std::string> elementNames;
   std::istringstream in(bytes.substr(0, std::min<std::size_t>(bytes.size(), kHeaderLimit)));
   std::string line;
   for (int number = 1; std::getline(in, line); ++number) {
@@ -187,17 +189,26 @@ core::Result<DeclaredCounts> plyHeaderCounts(const std::filesystem::path& path,
       sawFormat = true;
     } else if (keyword == "element") {
       sawElement = true;
-      std::string countText;
-      if (!(words >> name >> countText) ||
+      std::string countText, extra;
+      if (!(words >> name >> countText) || (words >> extra) ||
           !std::all_of(countText.begin(), countText.end(),
                        [](unsigned char c) { return std::isdigit(c); }))
         return fail("element NAME COUNT");
+      if (std::find(elementNames.begin(), elementNames.end(), name) != elementNames.end())
+        return fail("each element once");
+      elementNames.push_back(name);
       // A count that does not fit 64 bits reads as the largest, which
-      // checkPlausible then refuses, instead of leaving it to OpenMesh.
+      // checkPlausible then refuses, instead of leaving it to OpenMesh. Every
+      // element's count is checked there: OpenMesh reads them all (an
+      // element "vertextex" of 2^64 looped, found by fuzz_mesh).
       std::size_t count = std::numeric_limits<std::size_t>::max();
       std::istringstream(countText) >> count;
-      if (name == "vertex") counts.vertices = count;
-      if (name == "face") counts.faces = count;
+      if (name == "vertex")
+        counts.vertices = count;
+      else if (name == "face")
+        counts.faces = count;
+      else
+        counts.others.push_back(count);
     } else if (keyword == "property") {
       // OpenMesh loops on an unknown type or a list line without its name
       // ("property flat oz", "property list uchar int(vertex_indices").
@@ -252,6 +263,14 @@ core::Result<void> checkPlausible(const std::filesystem::path& path, const Decla
   if (vertices > size || faces > size || vertices + faces > size)
     return core::fail(path.string(), ": header declares ", vertices, " vertices and ", faces,
                       " faces, more than a file of ", size, " bytes can hold");
+  std::size_t all = vertices + faces;
+  for (const std::size_t other : counts.others) {
+    if (other > size - all)
+      return core::fail(path.string(), ": header declares an element of ", other,
+                        " items besides its vertices and faces, more than a file of ", size,
+                        " bytes can hold");
+    all += other;
+  }
   return {};
 }
 
@@ -348,7 +367,7 @@ core::Result<MeshSoup> readMeshBytes(const std::filesystem::path& path, std::str
   } else if (extension == ".off") {
     auto counts = readOffHeader(path, bytes);
     if (!counts) return std::unexpected(counts.error());
-    declared = {counts->vertices, counts->faces};
+    declared = {counts->vertices, counts->faces, {}};
   } else if (extension == ".obj") {
     if (auto ok = checkObjFaces(path, bytes); !ok) return std::unexpected(ok.error());
   } else if (extension == ".stl") {

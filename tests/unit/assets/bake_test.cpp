@@ -238,11 +238,18 @@ TEST_F(BakeTest, PlyHeaderWithoutAValidFormatOrVerticesIsRefused) {
       {"ply\nformat ascii 1.0\nelement face 1\nproperty list uchar int(vertex_indices\n",
        "line 4: expected after an element line"},
       {"ply\nformat ascii 1.0\nproperty float x\n", "line 3: expected after an element line"},
+      {"ply\nformat ascii 1.0\nelement vertex 3 2\n", "line 3: expected element NAME COUNT"},
+      {"ply\nformat ascii 1.0\nelement vertex 3\nelement vertex 4\n",
+       "line 4: expected each element once"},
+      {"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nelement edge "
+       "99999999999999999999999\nproperty int a\n" +
+           faces + "end_header\n",
+       "an element of 18446744073709551615 items besides its vertices and faces, more than"},
   };
   for (const auto& [header, expected] : refused) {
     auto result = readMeshFile(write("refused.ply", header + "3 0 1 2\n"));
     ASSERT_FALSE(result) << header;
-    EXPECT_THAT(result.error().message, HasSubstr("refused.ply: PLY header "));
+    EXPECT_THAT(result.error().message, HasSubstr("refused.ply: "));
     EXPECT_THAT(result.error().message, HasSubstr(expected)) << header;
   }
 }
