@@ -17,7 +17,17 @@ labels=()
 if [ "${1:-}" = "--asan" ]; then
   shift
   preset=asan
-  labels=(-L 'unit|gpu')
+  # Left out of this mode (each runs in the default one, which CI runs), as
+  # measured by the first whole run (README, "Sanitizers"):
+  #  - the dragon's tests: the asan preset does not bake the dragon
+  #    (FOVEA_BAKE_DRAGON=OFF; in Debug + ASan the bake would take minutes);
+  #  - two bench tests that run past their timeouts (300 s, 120 s) in
+  #    Debug + ASan;
+  #  - the install test: a Debug build's debug info names the source tree,
+  #    which that test forbids of an install.
+  left_out='dragon_box|readme_look_pictures_are_current|bench_values_hold|bench_replays_a_gaze_trace|install_embed_gdssao'
+  labels=(-L 'unit|gpu' -E "$left_out")
+  echo "test.sh --asan: not run in this mode (see tools/test.sh): ${left_out//|/, }"
 fi
 
 tools/setup.sh
