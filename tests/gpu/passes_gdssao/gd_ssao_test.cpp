@@ -40,16 +40,11 @@ class GdSsao : public ::testing::Test {
   Frame render(const test::SyntheticGBuffer& g, glm::dvec2 gazePx, const GdSsaoSettings& base,
                const foveation::DisplayGeometry& display = testDisplay()) {
     Frame frame;
-    auto depth =
-        gpu::Texture2D::create("depth", {g.size.x, g.size.y, gpu::TextureFormat::depth32f});
-    auto normals =
-        gpu::Texture2D::create("normals", {g.size.x, g.size.y, gpu::TextureFormat::rg16f});
-    EXPECT_TRUE(depth && normals);
-    depth->upload(std::as_bytes(std::span(g.depth)));
-    normals->upload(std::as_bytes(std::span(g.encodedNormals)));
+    auto gbuffer = test::uploadGBuffer(g);
+    if (!gbuffer) return frame;
     graph::RenderGraph graph(g.size);
-    const graph::Texture d = graph.importTexture("depth", *depth);
-    const graph::Texture n = graph.importTexture("normals", *normals);
+    const graph::Texture d = graph.importTexture("depth", gbuffer->depth);
+    const graph::Texture n = graph.importTexture("normals", gbuffer->normals);
     GdSsaoSettings settings = base;
     settings.blur = false;
     settings.mode = AoMode::full;

@@ -86,17 +86,11 @@ class MultiRateAo : public ::testing::Test {
                const MultiRateAoSettings& settings,
                const foveation::DisplayGeometry& display = testDisplay()) {
     Frame frame;
-    auto depth =
-        gpu::Texture2D::create("depth", {g.size.x, g.size.y, gpu::TextureFormat::depth32f});
-    auto normals =
-        gpu::Texture2D::create("normals", {g.size.x, g.size.y, gpu::TextureFormat::rg16f});
-    EXPECT_TRUE(depth && normals);
-    if (!depth || !normals) return frame;
-    depth->upload(std::as_bytes(std::span(g.depth)));
-    normals->upload(std::as_bytes(std::span(g.encodedNormals)));
+    auto gbuffer = test::uploadGBuffer(g);
+    if (!gbuffer) return frame;
     graph::RenderGraph graph(g.size);
-    const GdSsaoInputs inputs{.depth = graph.importTexture("depth", *depth),
-                              .normals = graph.importTexture("normals", *normals),
+    const GdSsaoInputs inputs{.depth = graph.importTexture("depth", gbuffer->depth),
+                              .normals = graph.importTexture("normals", gbuffer->normals),
                               .projection = g.projection,
                               .gaze = {.positionPx = gazePx},
                               .display = display};
@@ -349,11 +343,8 @@ TEST_F(MultiRateAo, UpsamplingDoesNotBleedAcrossDepthEdges) {
     const float depth = g.depth[static_cast<std::size_t>(p.y) * kSize.x + p.x];
     return depth > 0.0f && depth > 1.05f * g.depth[0];  // nearer than the wall (reversed Z)
   };
-  auto depth = gpu::Texture2D::create("depth", {kSize.x, kSize.y, gpu::TextureFormat::depth32f});
-  auto normals = gpu::Texture2D::create("normals", {kSize.x, kSize.y, gpu::TextureFormat::rg16f});
-  ASSERT_TRUE(depth && normals);
-  depth->upload(std::as_bytes(std::span(g.depth)));
-  normals->upload(std::as_bytes(std::span(g.encodedNormals)));
+  auto gbuffer = test::uploadGBuffer(g);
+  ASSERT_TRUE(gbuffer);
   std::array<std::optional<gpu::Texture2D>, 3> lowAo;
   for (std::size_t level = 0; level < 3; ++level) {
     const int rate = 1 << level;
@@ -370,8 +361,8 @@ TEST_F(MultiRateAo, UpsamplingDoesNotBleedAcrossDepthEdges) {
   }
   graph::RenderGraph graph(kSize);
   auto aoInput = addAoInputPass(graph, shaders,
-                                {.depth = graph.importTexture("depth", *depth),
-                                 .normals = graph.importTexture("normals", *normals),
+                                {.depth = graph.importTexture("depth", gbuffer->depth),
+                                 .normals = graph.importTexture("normals", gbuffer->normals),
                                  .projection = g.projection});
   ASSERT_TRUE(aoInput);
   auto ao = addAoUpsamplePass(graph, shaders,

@@ -43,22 +43,17 @@ std::vector<float> SsaoHarness::runGtao(const SyntheticGBuffer& g,
 AoImages SsaoHarness::runChain(const SyntheticGBuffer& g, const AddEstimator& addEstimator,
                                const passes::BilateralBlurSettings& blurSettings,
                                const std::vector<float>* rawOverride) {
-  auto depth =
-      gpu::Texture2D::create("test depth", {g.size.x, g.size.y, gpu::TextureFormat::depth32f});
-  auto normals =
-      gpu::Texture2D::create("test normals", {g.size.x, g.size.y, gpu::TextureFormat::rg16f});
+  auto gbuffer = uploadGBuffer(g);
   auto raw = gpu::Texture2D::create("test raw ao", {g.size.x, g.size.y, gpu::TextureFormat::r16f});
-  if (!depth || !normals || !raw) {
+  if (!gbuffer || !raw) {
     ADD_FAILURE() << "cannot create the G-buffer textures";
     return {};
   }
-  depth->upload(std::as_bytes(std::span(g.depth)));
-  normals->upload(std::as_bytes(std::span(g.encodedNormals)));
   if (rawOverride) raw->upload(std::as_bytes(std::span(*rawOverride)));
 
   graph::RenderGraph graph(g.size);
-  const graph::Texture depthHandle = graph.importTexture("depth", *depth);
-  const graph::Texture normalHandle = graph.importTexture("normals", *normals);
+  const graph::Texture depthHandle = graph.importTexture("depth", gbuffer->depth);
+  const graph::Texture normalHandle = graph.importTexture("normals", gbuffer->normals);
   auto aoInput = passes::addAoInputPass(graph, shaders_, {depthHandle, normalHandle, g.projection});
   if (!aoInput) {
     ADD_FAILURE() << aoInput.error().message;
@@ -95,6 +90,21 @@ AoImages SsaoHarness::runChain(const SyntheticGBuffer& g, const AddEstimator& ad
   images.raw = rawOverride ? *rawOverride : graph.outputTexture(rawHandle).readFloats();
   images.blurred = graph.outputTexture(blurred->ao).readFloats();
   return images;
+}
+
+std::optional<GBufferTextures> uploadGBuffer(const SyntheticGBuffer& g) {
+  auto depth =
+      gpu::Texture2D::create("test depth", {g.size.x, g.size.y, gpu::TextureFormat::depth32f});
+  auto normals =
+      gpu::Texture2D::create("test normals", {g.size.x, g.size.y, gpu::TextureFormat::rg16f});
+  if (!depth || !normals) {
+    ADD_FAILURE() << "cannot create the G-buffer textures: "
+                  << (depth ? normals.error().message : depth.error().message);
+    return std::nullopt;
+  }
+  depth->upload(std::as_bytes(std::span(g.depth)));
+  normals->upload(std::as_bytes(std::span(g.encodedNormals)));
+  return GBufferTextures{std::move(*depth), std::move(*normals)};
 }
 
 reference::GBufferView view(const SyntheticGBuffer& g) { return {g.size, g.depth, g.normals}; }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "engine/gpu/program.hpp"
+#include "engine/gpu/texture.hpp"
 #include "engine/graph/executor.hpp"
 #include "engine/passes/bilateral_blur.hpp"
 #include "engine/passes/gtao.hpp"
@@ -43,6 +44,14 @@ class SsaoHarness {
   graph::Executor executor_{glContextInfo()};
   static const gpu::ContextInfo& glContextInfo();
 };
+
+// The G-buffer's depth (DEPTH32F) and encoded normals (RG16F) as textures,
+// uploaded, for a graph to import; nullopt (and a test failure) when they
+// cannot be made.
+struct GBufferTextures {
+  gpu::Texture2D depth, normals;
+};
+std::optional<GBufferTextures> uploadGBuffer(const SyntheticGBuffer& g);
 
 reference::GBufferView view(const SyntheticGBuffer& g);
 reference::SsaoReferenceSettings referenceSettings(const passes::SsaoSettings& s);
