@@ -13,6 +13,14 @@ if(FOVEA_BUILD_TESTS)
   # refused with the accepted ones.
   add_test(NAME example_embed_gdssao_gtao COMMAND embed_gdssao --estimator gtao)
   set_tests_properties(example_embed_gdssao_gtao PROPERTIES LABELS gpu TIMEOUT 120)
+  # The multi-rate mode: the host reads the upsampled AO; a bad mode refused.
+  add_test(NAME example_embed_gdssao_multirate COMMAND embed_gdssao --mode multirate --estimator hemisphere)
+  set_tests_properties(example_embed_gdssao_multirate PROPERTIES LABELS gpu TIMEOUT 120)
+  add_test(NAME example_embed_gdssao_bad_mode
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/gpu/cli/expect_failure.sh
+                   "embed_gdssao: --mode: expected gaze, multirate or full, found \"off\""
+                   $<TARGET_FILE:embed_gdssao> --mode off)
+  set_tests_properties(example_embed_gdssao_bad_mode PROPERTIES LABELS unit TIMEOUT 30)
   add_test(NAME example_embed_gdssao_bad_estimator
            COMMAND ${PROJECT_SOURCE_DIR}/tests/gpu/cli/expect_failure.sh
                    "embed_gdssao: --estimator: expected hemisphere or gtao, found \"hbao\""

@@ -12,9 +12,12 @@
 // with the CPU reference (engine/reference, which is not installed).
 //
 // Run: build/default/examples/embed_gdssao [--estimator hemisphere|gtao]
-//      (headless: EGL, no window; the default estimator is the engine's,
-//      ao::defaultAoEstimator). As an outside project against an installed
-//      fovea: examples/consumer/CMakeLists.txt.
+//      [--mode gaze|multirate|full] (headless: EGL, no window; the default
+//      estimator is the engine's, ao::defaultAoEstimator; the default mode
+//      gaze). multirate computes the AO on rate tiles and upsamples it: the
+//      example then reads the node's AO output (there is no raw AO at the
+//      render size) and the CPU reference check is left out. As an outside project against an
+//      installed fovea: examples/consumer/CMakeLists.txt.
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -95,27 +98,41 @@ std::uint64_t digest(const std::vector<float>& values) {
   return hash;
 }
 
-// The one flag: --estimator NAME (ao::readAoEstimator says what it accepts).
-core::Result<ao::AoEstimator> readEstimatorFlag(int argc, char** argv) {
+struct Flags {
   ao::AoEstimator estimator = ao::defaultAoEstimator;
+  passes::AoMode mode = passes::AoMode::gaze;
+};
+
+// The flags: --estimator NAME (ao::readAoEstimator says what it accepts) and
+// --mode gaze|multirate|full (off has nothing to check).
+core::Result<Flags> readFlags(int argc, char** argv) {
+  Flags flags;
+  const std::string usage =
+      "usage: --estimator " + ao::aoEstimatorNames("|", "|") + " --mode gaze|multirate|full";
   for (int i = 1; i < argc; ++i) {
     const std::string_view arg = argv[i];
-    if (arg != "--estimator")
-      return core::fail("unknown argument \"", arg, "\" (usage: --estimator ",
-                        ao::aoEstimatorNames("|", "|"), ")");
-    if (i + 1 == argc)
-      return core::fail("--estimator: expected ", ao::aoEstimatorNames(), ", found nothing");
-    auto read = ao::readAoEstimator(argv[++i]);
-    if (!read) return core::fail("--estimator: ", read.error().message);
-    estimator = *read;
+    if (arg != "--estimator" && arg != "--mode")
+      return core::fail("unknown argument \"", arg, "\" (", usage, ")");
+    if (arg == "--estimator") {
+      if (i + 1 == argc)
+        return core::fail("--estimator: expected ", ao::aoEstimatorNames(), ", found nothing");
+      auto read = ao::readAoEstimator(argv[++i]);
+      if (!read) return core::fail("--estimator: ", read.error().message);
+      flags.estimator = *read;
+      continue;
+    }
+    const std::string_view name = i + 1 < argc ? std::string_view(argv[++i]) : "";
+    const auto mode = passes::parseAoMode(name);
+    if (!mode || *mode == passes::AoMode::off)
+      return core::fail("--mode: expected gaze, multirate or full, found \"", name, "\"");
+    flags.mode = *mode;
   }
-  return estimator;
+  return flags;
 }
 
 int main(int argc, char** argv) {
-  const auto estimator = readEstimatorFlag(argc, argv);
-  if (!estimator)
-    return std::fprintf(stderr, "embed_gdssao: %s\n", estimator.error().message.c_str()), 2;
+  const auto flags = readFlags(argc, argv);
+  if (!flags) return std::fprintf(stderr, "embed_gdssao: %s\n", flags.error().message.c_str()), 2;
   auto context = gpu::createHeadlessContext();
   if (!context) return std::fprintf(stderr, "%s\n", context.error().message.c_str()), 1;
   gpu::enableDebugOutput();
@@ -148,9 +165,10 @@ int main(int argc, char** argv) {
 
   // A display whose pixels span 1/60 degree, so the white spot is a part of the picture.
   const auto display = *foveation::DisplayGeometry::make(20.0, 12.0, 344.0, {W, H}, {W, H});
-  passes::GdSsaoSettings settings;  // gaze mode, N 2..32, s 1
-  settings.blur = false;            // compare the raw AO with the reference
-  settings.estimator = *estimator;  // hemisphere (the paper's) or gtao (horizon-based)
+  passes::GdSsaoSettings settings;        // N 2..32, s 1
+  settings.mode = flags->mode;            // gaze (the paper's GD-SSAO), multirate or full
+  settings.blur = false;                  // compare the raw AO with the reference
+  settings.estimator = flags->estimator;  // hemisphere (the paper's) or gtao (horizon-based)
   // A fixed gaze; a host with an eye tracker passes gaze::GazeTracker::update(now) here.
   const foveation::FoveaGaze gaze{.positionPx = {120.0, 70.0}, .valid = true};
   auto ao = passes::addGdSsaoPass(graph, shaders,
@@ -161,7 +179,11 @@ int main(int argc, char** argv) {
                                    .display = display},
                                   settings);
   if (!ao) return std::fprintf(stderr, "%s\n", ao.error().message.c_str()), 1;
-  graph.markOutput(ao->aoRaw);
+  // On rate grids there is no raw AO at the render size: the node's output
+  // (here unblurred, upsampled) is what the host reads.
+  const bool onRateGrids = !ao->aoRaw.valid();
+  const graph::Texture aoRead = onRateGrids ? ao->ao : ao->aoRaw;
+  graph.markOutput(aoRead);
   graph.markOutput(imported->depth);
   graph.markOutput(imported->normals);
   if (auto ok = graph.compile(executor.limits()); !ok)
@@ -170,7 +192,7 @@ int main(int argc, char** argv) {
     return std::fprintf(stderr, "%s\n", ok.error().message.c_str()), 1;
 
   // Read back: AO, and the converted G-buffer the SSAO saw.
-  const std::vector<float> gpuAo = graph.outputTexture(ao->aoRaw).readFloats();
+  const std::vector<float> gpuAo = graph.outputTexture(aoRead).readFloats();
   const std::vector<float> depth = graph.outputTexture(imported->depth).readFloats();
 
   // 1. The conversion: reversed depth = near / distance along -z.
@@ -186,7 +208,10 @@ int main(int argc, char** argv) {
   // 2. The AO, for both estimators: within [0, 1] at every pixel, and the
   // contact shadow: the floor within 0.3 m of the wall darker than the floor
   // 1.5 m or more from it.
-  const auto counts = foveation::sampleCountMap(ao->budget, W, H);  // rows top-down
+  // Full mode has no gaze budget: Nmax everywhere.
+  const auto counts = foveation::sampleCountMap(
+      ao->effectiveMode == passes::AoMode::full ? foveation::uniformSampleBudget(32) : ao->budget,
+      W, H);  // rows top-down
   std::vector<int> glRowCounts(counts.size());
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x)
@@ -207,14 +232,15 @@ int main(int argc, char** argv) {
   bool aoOk =
       meanAo < 0.999 && outOfRange == 0 && cornerCount > 0 && openCount > 0 && corner < open - 0.05;
   std::printf(
-      "embed_gdssao: estimator %s; floor AO %.3f in the corner, %.3f in the open; "
+      "embed_gdssao: estimator %s, mode %s; floor AO %.3f in the corner, %.3f in the open; "
       "%d pixels out of [0, 1]\n",
-      ao::aoEstimatorName(settings.estimator), corner, open, outOfRange);
+      ao::aoEstimatorName(settings.estimator), passes::aoModeName(ao->effectiveMode), corner, open,
+      outOfRange);
 
 #ifdef FOVEA_EXAMPLE_CPU_REFERENCE
   // 3. The hemisphere estimator against the CPU reference with the same
   // per-pixel counts, on the converted G-buffer the SSAO saw.
-  if (settings.estimator == ao::AoEstimator::hemisphere) {
+  if (settings.estimator == ao::AoEstimator::hemisphere && !onRateGrids) {
     const std::vector<float> encoded = graph.outputTexture(imported->normals).readFloats();
     std::vector<glm::vec3> normals;
     for (size_t i = 0; i < encoded.size(); i += 2)
@@ -243,7 +269,7 @@ int main(int argc, char** argv) {
       W, H, worstDepth, meanAo, sumSamples / gpuAo.size());
   glDeleteTextures(1, &hostDepth);
   glDeleteTextures(1, &hostNormals);
-  std::printf("embed_gdssao: raw AO digest %016llx\n",
+  std::printf("embed_gdssao: %s AO digest %016llx\n", onRateGrids ? "upsampled" : "raw",
               static_cast<unsigned long long>(digest(gpuAo)));
   const bool ok = worstDepth < 1e-4 && aoOk;
   std::printf("%s\n", ok ? "ok" : "FAILED");

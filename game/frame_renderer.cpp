@@ -14,6 +14,7 @@ const char* walkViewName(WalkView view) {
     case WalkView::ao: return "ao";
     case WalkView::roi: return "roi";
     case WalkView::samples: return "samples";
+    case WalkView::rate: return "rate";
   }
   return "?";
 }
@@ -40,7 +41,7 @@ core::Result<RenderedFrame> FrameRenderer::render(scene::LoadedScene& scene, con
   // The foveation views show the gaze budget; outside gaze mode they show the
   // AO. Either way the composite shows AO (or is not shown), so the G-buffer
   // writes no albedo or specular for them.
-  const bool gaze = settings.ao.mode == passes::AoMode::gaze;
+  const bool gaze = passes::isGazeDependent(settings.ao.mode);
   if (view.view != WalkView::final) settings.composite.view = passes::CompositeView::ao;
   if (settings.ao.mode == passes::AoMode::off)
     settings.composite.view = passes::CompositeView::final;
@@ -61,6 +62,11 @@ core::Result<RenderedFrame> FrameRenderer::render(scene::LoadedScene& scene, con
         passes::addSampleHeatMapPass(*graph_, shaders_, added->samples, f.minSamples, f.maxSamples);
     if (!heat) return std::unexpected(heat.error());
     shown = *heat;
+  } else if (view.view == WalkView::rate && added->rateTiles.valid()) {
+    auto rates =
+        passes::addAoRateTileViewPass(*graph_, shaders_, added->rateTiles, added->rateTileSizePx);
+    if (!rates) return std::unexpected(rates.error());
+    shown = *rates;
   }
   if (view.showGaze) {
     auto overlaid = passes::addGazeOverlayPass(*graph_, shaders_, shown, settings.gaze.positionPx);
@@ -80,12 +86,20 @@ core::Result<RenderedFrame> FrameRenderer::render(scene::LoadedScene& scene, con
 
 double meanSamplesPerPixel(const RenderedFrame& frame, const passes::GdSsaoSettings& ao,
                            glm::ivec2 size) {
-  switch (frame.outputs.effectiveAo) {
+  const passes::DeferredFrameOutputs& out = frame.outputs;
+  const double pixels = double(size.x) * double(size.y);
+  switch (out.effectiveAo) {
     case passes::AoMode::off: return 0.0;
-    case passes::AoMode::full: return ao.foveation.maxSamples;
+    case passes::AoMode::full: {
+      const double rate = ao.uniformRate;
+      return ao.foveation.maxSamples / (rate * rate);
+    }
     case passes::AoMode::gaze: break;
+    case passes::AoMode::multirate:
+      // Each rate-r sample stands for r² pixels.
+      return foveation::aoRateWork(out.budget, out.rateTileClasses).multiRateSamples / pixels;
   }
-  return foveation::meanSampleCount(frame.outputs.budget, size.x, size.y);
+  return foveation::meanSampleCount(out.budget, size.x, size.y);
 }
 
 }  // namespace fovea::game

@@ -19,8 +19,9 @@
 
 namespace fovea::game {
 
-// What the frame shows: the composite's views plus the foveation model's.
-enum class WalkView { final, ao, roi, samples };
+// What the frame shows: the composite's views plus the foveation model's
+// (rate: the multi-rate AO's rate per tile).
+enum class WalkView { final, ao, roi, samples, rate };
 const char* walkViewName(WalkView view);
 
 struct FrameView {
@@ -52,7 +53,8 @@ class FrameRenderer {
   std::unique_ptr<graph::RenderGraph> graph_;  // kept until the next frame: owns the display
 };
 
-// Mean AO samples per pixel of a gaze-mode frame (Nmax everywhere in full mode, 0 off).
+// Mean AO estimator samples per render pixel of a frame: N(E) averaged in gaze mode, Nmax
+// (over rate²) in full mode, the tiles' N(E)/rate² in multirate mode, 0 off.
 double meanSamplesPerPixel(const RenderedFrame& frame, const passes::GdSsaoSettings& ao,
                            glm::ivec2 size);
 

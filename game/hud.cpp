@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "game/walk_toggles.hpp"
+
 namespace fovea::game {
 namespace {
 
@@ -31,9 +33,9 @@ const char* const kWalkHelp =
     "  W A S D / arrows  walk        Shift  run      right mouse held  look around\n"
     "  J L / I K         turn / look up and down (keyboard)\n"
     "  0                 walk        1..9   camera paths (the switch blends)\n"
-    "  M                 AO mode off -> full -> gaze   B  A/B flip full <-> gaze\n"
+    "  M                 AO mode off -> full -> gaze -> multirate   B  A/B flip full <-> gaze\n"
     "  E                 AO estimator hemisphere <-> gtao\n"
-    "  [ ]               Nmax down / up                V  view final/ao/roi/samples\n"
+    "  [ ]               Nmax down / up                V  view final/ao/roi/samples/rate\n"
     "  G                 gaze cursor  P  screenshot    F11 fullscreen  F9 vsync\n"
     "  Tab               HUD on/off   F1 HUD sections all open / all closed\n"
     "  H                 this help    Esc quit\n"
@@ -115,12 +117,15 @@ void Hud::draw(HudModel& m) {
     }
     if (section("Ambient occlusion")) {
       // Two controls a row where they fit, so the open section stays short.
+      const passes::GdSsaoSettings before = ao;
       int mode = static_cast<int>(ao.mode);
       ImGui::RadioButton("off", &mode, static_cast<int>(passes::AoMode::off));
       ImGui::SameLine();
       ImGui::RadioButton("full", &mode, static_cast<int>(passes::AoMode::full));
       ImGui::SameLine();
       ImGui::RadioButton("gaze", &mode, static_cast<int>(passes::AoMode::gaze));
+      ImGui::SameLine();
+      ImGui::RadioButton("multirate", &mode, static_cast<int>(passes::AoMode::multirate));
       ao.mode = static_cast<passes::AoMode>(mode);
       ImGui::SameLine();
       if (ImGui::Button("A/B (B)"))
@@ -146,6 +151,7 @@ void Hud::draw(HudModel& m) {
       int estimator = static_cast<int>(ao.estimator);
       ImGui::Combo("estimator (E)", &estimator, estimators, IM_ARRAYSIZE(estimators));
       ao.estimator = static_cast<passes::AoEstimator>(estimator);
+      (void)keepAoRunnable(ao, before);  // the HUD shows the result at once
     }
     if (section("Gaze and display")) {
       ImGui::Text("source: %s", m.gazeSource.c_str());
@@ -159,7 +165,7 @@ void Hud::draw(HudModel& m) {
     }
     if (section("View")) {
       int view = static_cast<int>(*m.view);
-      ImGui::Combo("debug view", &view, "final\0AO\0ROI mask\0sample heat map\0");
+      ImGui::Combo("debug view", &view, "final\0AO\0ROI mask\0sample heat map\0rate tiles\0");
       *m.view = static_cast<WalkView>(view);
       ImGui::Checkbox("gaze cursor", m.showGaze);
       ImGui::Text("camera: %s", m.camera.c_str());

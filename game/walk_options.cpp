@@ -85,11 +85,13 @@ core::Result<WalkCommandLine> parseWalkCommandLine(int argc, char** argv) {
       ->type_name("mouse|trace:F|synthetic[:SEED]|opengaze[:H:P]|pupil[...]");
   app.add_option("--camera", options.camera, "ride a camera path or sit at a scene camera")
       ->type_name("PATH|CAMERA");
-  app.add_option("--ao", ao, "ambient occlusion: none, full-frame SSAO or GD-SSAO")
-      ->type_name("off|full|gaze")
+  app.add_option("--ao", ao,
+                 "ambient occlusion: none, full-frame SSAO, GD-SSAO or GD-SSAO on rate tiles")
+      ->type_name(passes::aoModeNames("|"))
       ->check([](const std::string& text) {
-        return passes::parseAoMode(text) ? std::string()
-                                         : "expected off, full or gaze, found \"" + text + "\"";
+        return passes::parseAoMode(text)
+                   ? std::string()
+                   : "expected off, full, gaze or multirate, found \"" + text + "\"";
       });
   const passes::GdSsaoSettings aoDefaults;
   addAoOption(

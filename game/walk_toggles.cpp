@@ -11,7 +11,8 @@ passes::AoMode nextAoMode(passes::AoMode mode) {
   switch (mode) {
     case passes::AoMode::off: return passes::AoMode::full;
     case passes::AoMode::full: return passes::AoMode::gaze;
-    case passes::AoMode::gaze: return passes::AoMode::off;
+    case passes::AoMode::gaze: return passes::AoMode::multirate;
+    case passes::AoMode::multirate: return passes::AoMode::off;
   }
   return passes::AoMode::gaze;
 }
@@ -21,12 +22,23 @@ WalkView nextView(WalkView view) {
     case WalkView::final: return WalkView::ao;
     case WalkView::ao: return WalkView::roi;
     case WalkView::roi: return WalkView::samples;
-    case WalkView::samples: return WalkView::final;
+    case WalkView::samples: return WalkView::rate;
+    case WalkView::rate: return WalkView::final;
   }
   return WalkView::final;
 }
 
 }  // namespace
+
+const char* keepAoRunnable(passes::GdSsaoSettings& ao, const passes::GdSsaoSettings& before) {
+  if (ao.mode != passes::AoMode::multirate || ao.estimator != ao::AoEstimator::gtao) return nullptr;
+  if (before.estimator != ao::AoEstimator::gtao) {
+    ao.mode = passes::AoMode::gaze;
+    return "gtao does not run at multiple rates: AO mode gaze";
+  }
+  ao.estimator = ao::AoEstimator::hemisphere;
+  return "multirate runs the hemisphere estimator: estimator hemisphere";
+}
 
 void applyToggles(const WalkActions& actions, WalkToggles& toggles, Hud& hud, gpu::Window& window) {
   if (actions.toggleHelp) {
@@ -36,10 +48,12 @@ void applyToggles(const WalkActions& actions, WalkToggles& toggles, Hud& hud, gp
   if (actions.toggleHud) hud.toggleVisible();
   if (actions.hudSections) hud.toggleSections();
   auto& ao = toggles.settings.ao;
+  const passes::GdSsaoSettings before = ao;
   if (actions.nextAoMode) ao.mode = nextAoMode(ao.mode);
   if (actions.nextAoEstimator) ao.estimator = ao::nextAoEstimator(ao.estimator);
   if (actions.flipAoMode)
     ao.mode = ao.mode == passes::AoMode::gaze ? passes::AoMode::full : passes::AoMode::gaze;
+  if (const char* changed = keepAoRunnable(ao, before)) std::printf("%s\n", changed);
   if (actions.nextView) toggles.view = nextView(toggles.view);
   if (actions.toggleGazeCursor) toggles.showGaze = !toggles.showGaze;
   if (actions.toggleFullscreen) window.toggleFullscreen();

@@ -42,6 +42,9 @@ core::Result<DeferredFrameOutputs> addDeferredFrame(graph::RenderGraph& graph,
   out.aoRaw = ao->aoRaw;
   out.ao = ao->ao;
   out.samples = ao->samples;
+  out.rateTiles = ao->rateTiles;
+  out.rateTileSizePx = ao->rateTileSizePx;
+  out.rateTileClasses = ao->rateTileClasses;
   out.effectiveAo = ao->effectiveMode;
   out.budget = ao->budget;
 

@@ -32,7 +32,7 @@ inline GdSsaoSettings offAo() {
 
 struct DeferredFrameSettings {
   GdSsaoSettings ao = offAo();         // mode, Nmin/Nmax/s, SSAO radius and bias, blur
-  foveation::FoveaGaze gaze;           // for AoMode::gaze (see GdSsaoInputs)
+  foveation::FoveaGaze gaze;           // for the gaze-dependent modes (see GdSsaoInputs)
   foveation::DisplayGeometry display;  // the viewer's display; render size from the graph
   GBufferSettings gbuffer;             // targets: narrowed to what `composite.view` reads
   LightingSettings lighting;
@@ -41,11 +41,14 @@ struct DeferredFrameSettings {
 
 struct DeferredFrameOutputs {
   GBufferOutputs gbuffer;
-  graph::Texture aoRaw;    // before the blur (invalid with AO off)
-  graph::Texture ao;       // after the blur (invalid with AO off)
-  graph::Texture samples;  // N(E) per pixel, R32UI (gaze mode only)
+  graph::Texture aoRaw;      // before the blur (invalid with AO off or on rate grids)
+  graph::Texture ao;         // after the blur (invalid with AO off)
+  graph::Texture samples;    // N(E) per pixel, R32UI (gaze-dependent modes only)
+  graph::Texture rateTiles;  // on rate grids: the rate code per tile (GdSsaoOutputs)
+  int rateTileSizePx = 0;
+  foveation::AoRateTiles rateTileClasses;
   AoMode effectiveAo = AoMode::off;
-  foveation::SampleBudget budget;  // gaze mode
+  foveation::SampleBudget budget;  // gaze-dependent modes
   graph::Texture lit;              // the final view only
   graph::Texture exposure;         // final view, automatic exposure: 1 × 1 R32F
   LightTiles lightTiles;           // the light-culling pass's lists (counts invalid without it)

@@ -1,26 +1,59 @@
 #include "engine/passes/gd_ssao.hpp"
 
 #include <cmath>
+#include <span>
 
 #include "engine/passes/ao_input.hpp"
 #include "engine/passes/foveation_views.hpp"
+#include "engine/passes/multirate_ao.hpp"
 
 namespace fovea::passes {
+
+namespace {
+
+constexpr AoMode kAoModes[] = {AoMode::off, AoMode::full, AoMode::gaze, AoMode::multirate};
+
+// The multi-rate node's passes (addMultiRateAoPass), for the chain's time.
+constexpr const char* kRateGridPasses[] = {"ao rate tiles",  "ssao rate 1",    "ssao rate 2",
+                                           "ssao rate 4",    "ao blur rate 1", "ao blur rate 2",
+                                           "ao blur rate 4", "ao upsample"};
+
+std::optional<double> sumPassMs(const gpu::FrameTimings& timings,
+                                std::span<const char* const> passes) {
+  std::optional<double> sum;
+  for (const char* pass : passes)
+    if (auto ms = timings.passMs(pass)) sum = sum.value_or(0.0) + *ms;
+  return sum;
+}
+
+}  // namespace
 
 const char* aoModeName(AoMode mode) {
   switch (mode) {
     case AoMode::off: return "off";
     case AoMode::full: return "full";
     case AoMode::gaze: return "gaze";
+    case AoMode::multirate: return "multirate";
   }
   return "?";
 }
 
 std::optional<AoMode> parseAoMode(std::string_view name) {
-  for (AoMode mode : {AoMode::off, AoMode::full, AoMode::gaze})
+  for (AoMode mode : kAoModes)
     if (name == aoModeName(mode)) return mode;
   return std::nullopt;
 }
+
+std::string aoModeNames(std::string_view separator) {
+  std::string names;
+  for (AoMode mode : kAoModes) {
+    if (!names.empty()) names += separator;
+    names += aoModeName(mode);
+  }
+  return names;
+}
+
+bool isGazeDependent(AoMode mode) { return mode == AoMode::gaze || mode == AoMode::multirate; }
 
 void applyAoChoice(GdSsaoSettings& settings, const ao::AoChoice& choice) {
   if (choice.estimator) settings.estimator = *choice.estimator;
@@ -35,15 +68,16 @@ const char* aoEstimatorPassName(AoEstimator estimator) {
 std::optional<double> aoEstimatorMs(const gpu::FrameTimings& timings) {
   for (AoEstimator estimator : {AoEstimator::hemisphere, AoEstimator::gtao})
     if (auto ms = timings.passMs(aoEstimatorPassName(estimator))) return ms;
-  return std::nullopt;
+  constexpr const char* rateGridSsao[] = {"ssao rate 1", "ssao rate 2", "ssao rate 4"};
+  return sumPassMs(timings, rateGridSsao);
 }
 
 std::optional<double> aoChainMs(const gpu::FrameTimings& timings) {
-  std::optional<double> sum;
-  for (const char* pass : {"ao input", aoEstimatorPassName(AoEstimator::hemisphere),
-                           aoEstimatorPassName(AoEstimator::gtao), "ao blur"})
-    if (auto ms = timings.passMs(pass)) sum = sum.value_or(0.0) + *ms;
-  return sum;
+  constexpr const char* passes[] = {"ao input", "ssao", "gtao", "ao blur"};
+  const std::optional<double> atRenderSize = sumPassMs(timings, passes);
+  const std::optional<double> onRateGrids = sumPassMs(timings, kRateGridPasses);
+  if (!atRenderSize && !onRateGrids) return std::nullopt;
+  return atRenderSize.value_or(0.0) + onRateGrids.value_or(0.0);
 }
 
 core::Result<AoGazeBudget> resolveAoGazeBudget(const foveation::DisplayGeometry& display,
@@ -56,20 +90,28 @@ core::Result<AoGazeBudget> resolveAoGazeBudget(const foveation::DisplayGeometry&
       foveation::renderableGazePx(gaze.positionPx, display.centrePx());
   const foveation::FoveaAdjustment& adjustment = gaze.adjustment;
   const bool fallBack = adjustment.fullQuality || (!gazePx && !adjustment.atScreenCentre);
-  resolved.effectiveMode = fallBack && settings.mode == AoMode::gaze ? AoMode::full : settings.mode;
+  resolved.effectiveMode =
+      fallBack && isGazeDependent(settings.mode) ? AoMode::full : settings.mode;
   if (resolved.effectiveMode == AoMode::off) return resolved;
+  if (settings.uniformRate != foveation::kAoRateFull && settings.mode != AoMode::full)
+    return core::fail("AO uniform rate ", settings.uniformRate, " with mode ",
+                      aoModeName(settings.mode), "; a uniform rate applies to full mode only");
+  if (settings.uniformRate != foveation::kAoRateFull &&
+      settings.uniformRate != foveation::kAoRateHalf &&
+      settings.uniformRate != foveation::kAoRateQuarter)
+    return core::fail("AO uniform rate ", settings.uniformRate, "; expected 1, 2 or 4");
   if (auto valid = settings.foveation.validate("GD-SSAO settings"); !valid)
     return std::unexpected(valid.error());
   // The display is configuration, not a per-frame reading: a 0 cm screen has
   // no value to clamp to, so it is refused even while the gaze has fallen
   // back (the error then shows at once, not when the tracker first sees an eye).
-  if (settings.mode == AoMode::gaze)
+  if (isGazeDependent(settings.mode))
     if (auto valid = display.check("GD-SSAO display"); !valid)
       return std::unexpected(valid.error());
   if (!(adjustment.scaleMultiplier >= 1.0) || !std::isfinite(adjustment.scaleMultiplier))
     return core::fail("GD-SSAO: scale multiplier ", adjustment.scaleMultiplier,
                       "; expected a finite number >= 1");
-  if (resolved.effectiveMode == AoMode::gaze) {
+  if (isGazeDependent(resolved.effectiveMode)) {
     foveation::FoveationSettings foveation = settings.foveation;
     foveation.scale *= adjustment.scaleMultiplier;
     resolved.gazePx = adjustment.atScreenCentre ? display.centrePx() : *gazePx;
@@ -78,6 +120,36 @@ core::Result<AoGazeBudget> resolveAoGazeBudget(const foveation::DisplayGeometry&
   }
   return resolved;
 }
+
+namespace {
+
+// The multirate mode, and full mode at a uniform rate below 1: the
+// multi-rate node (its lost-gaze fallback already resolved into `outputs`).
+core::Result<GdSsaoOutputs> addOnRateGrids(graph::RenderGraph& graph, gpu::ShaderLibrary& shaders,
+                                           const GdSsaoInputs& inputs,
+                                           const GdSsaoSettings& settings, GdSsaoOutputs outputs) {
+  MultiRateAoSettings multiRate{.ao = settings, .tileSizePx = settings.rateTileSizePx, .tiles = {}};
+  multiRate.ao.mode = outputs.effectiveMode;
+  if (outputs.effectiveMode == AoMode::full)
+    multiRate.tiles = foveation::uniformAoRateTiles(graph.outputSize(), settings.uniformRate,
+                                                    settings.rateTileSizePx);
+  auto added = addMultiRateAoPass(graph, shaders, inputs, multiRate);
+  if (!added) return std::unexpected(added.error());
+  outputs.ao = added->ao;
+  outputs.aoInput = added->aoInput;
+  outputs.rateTiles = added->tiles.codes;
+  outputs.rateTileSizePx = added->tiles.tileSizePx;
+  outputs.rateTileClasses = added->rateTiles;
+  outputs.budget = added->budget;
+  if (outputs.effectiveMode == AoMode::multirate) {
+    auto samples = addSampleCountMapPass(graph, shaders, outputs.budget);
+    if (!samples) return std::unexpected(samples.error());
+    outputs.samples = *samples;
+  }
+  return outputs;
+}
+
+}  // namespace
 
 core::Result<GdSsaoOutputs> addGdSsaoPass(graph::RenderGraph& graph, gpu::ShaderLibrary& shaders,
                                           const GdSsaoInputs& inputs,
@@ -88,6 +160,9 @@ core::Result<GdSsaoOutputs> addGdSsaoPass(graph::RenderGraph& graph, gpu::Shader
   if (!resolved) return std::unexpected(resolved.error());
   outputs.effectiveMode = resolved->effectiveMode;
   if (outputs.effectiveMode == AoMode::off) return outputs;
+  if (outputs.effectiveMode == AoMode::multirate ||
+      (outputs.effectiveMode == AoMode::full && settings.uniformRate != foveation::kAoRateFull))
+    return addOnRateGrids(graph, shaders, inputs, settings, outputs);
 
   SsaoSettings ssao = settings.ssao;
   ssao.radiusM = settings.radiusM;

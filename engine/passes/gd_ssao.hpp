@@ -12,9 +12,11 @@
 // that has its own depth and normals imports them into the graph and calls
 // this; the node decodes them once (addAoInputPass) for SSAO and the blur.
 #include <optional>
+#include <string>
 #include <string_view>
 
 #include "engine/ao/ao_choice.hpp"
+#include "engine/foveation/ao_rate_tiles.hpp"
 #include "engine/foveation/display_geometry.hpp"
 #include "engine/foveation/fovea_gaze.hpp"
 #include "engine/foveation/gd_csf.hpp"
@@ -27,10 +29,17 @@
 namespace fovea::passes {
 
 // off: no AO (the caller's lighting reads none, so the graph culls it);
-// full: every pixel Nmax samples (the paper's reference); gaze: GD-SSAO.
-enum class AoMode { off, full, gaze };
+// full: every pixel Nmax samples (the paper's reference); gaze: GD-SSAO;
+// multirate: GD-SSAO's budget on screen tiles computed at the rate the eye
+// needs there (full, half or quarter resolution) and upsampled
+// (passes/multirate_ao.hpp; issue 16). gaze and multirate are the
+// gaze-dependent modes: a lost gaze makes either full.
+enum class AoMode { off, full, gaze, multirate };
 const char* aoModeName(AoMode mode);
-std::optional<AoMode> parseAoMode(std::string_view name);  // "off", "full", "gaze"
+std::optional<AoMode> parseAoMode(std::string_view name);  // "off", "full", "gaze", "multirate"
+// Every mode's name, joined by `separator` ("off|full|gaze|multirate").
+std::string aoModeNames(std::string_view separator);
+bool isGazeDependent(AoMode mode);  // gaze or multirate
 
 // What estimates the AO under the budget (hemisphere = addSsaoPass, gtao =
 // addGtaoPass; both read the same AO input and feed the same blur), its
@@ -70,23 +79,39 @@ struct GdSsaoSettings {
   GtaoSettings gtao;
   bool blur = true;
   BilateralBlurSettings blurSettings;
+  // multirate: the side of a rate tile, px (a multiple of 16).
+  int rateTileSizePx = foveation::kAoRateTileSizePx;
+  // full mode only: 1 (the render resolution), 2 or 4: every pixel Nmax
+  // samples on a grid of 1/uniformRate of the resolution, brought back by
+  // the multi-rate node's joint bilateral upsampling (the uniform half- and
+  // quarter-resolution alternative the bench compares the gaze modes with).
+  int uniformRate = 1;
 };
 
 struct GdSsaoOutputs {
-  graph::Texture ao;       // blurred (or raw when blur is off); invalid when mode is off
-  graph::Texture aoRaw;    // before the blur
+  graph::Texture ao;  // blurred (or raw when blur is off); invalid when mode is off
+  // Before the blur, at the render size; invalid where the AO is computed on
+  // rate grids (multirate, uniformRate > 1: the raw AO exists only per rate).
+  graph::Texture aoRaw;
   graph::Texture aoInput;  // the decoded AO input both read (addAoInputPass)
-  graph::Texture samples;  // R32UI N(E) per pixel; gaze mode only (culled unless used)
-  AoMode effectiveMode = AoMode::off;  // after the gaze's full-quality fallback
-  foveation::SampleBudget budget;      // gaze mode: what the frame used
+  graph::Texture samples;  // R32UI N(E) per pixel; gaze-dependent modes only (culled unless used)
+  // On rate grids: the R32UI rate code per tile (the rate view reads it) and
+  // the tile size; invalid otherwise.
+  graph::Texture rateTiles;
+  int rateTileSizePx = 0;
+  foveation::AoRateTiles rateTileClasses;  // on rate grids: each tile's rate, as the CPU chose
+  AoMode effectiveMode = AoMode::off;      // after the gaze's full-quality fallback
+  foveation::SampleBudget budget;          // gaze mode: what the frame used
 };
 
-// The AO chain's time in a frame: the passes addGdSsaoPass adds (the AO
-// input, the estimator (SSAO or GTAO) and the blur), summed; none when the
-// frame ran none of them.
+// The AO chain's time in a frame: the passes addGdSsaoPass adds in any mode
+// (the AO input, the estimator (SSAO or GTAO) and the blur; on rate grids
+// the rate tiles, each rate's SSAO and blur and the upsampling), summed;
+// none when the frame ran none of them.
 std::optional<double> aoChainMs(const gpu::FrameTimings& timings);
-// The render-graph pass an estimator runs as ("ssao", "gtao"), and the time
-// of whichever of them a frame ran.
+// The render-graph pass an estimator runs as at the render resolution
+// ("ssao", "gtao"), and the time of whichever of them a frame ran (on rate
+// grids: every rate's SSAO, summed).
 const char* aoEstimatorPassName(AoEstimator estimator);
 std::optional<double> aoEstimatorMs(const gpu::FrameTimings& timings);
 
@@ -96,13 +121,14 @@ std::optional<double> aoEstimatorMs(const gpu::FrameTimings& timings);
 void applyAoChoice(GdSsaoSettings& settings, const ao::AoChoice& choice);
 
 // What a frame's gaze makes of the settings: the mode in force after the
-// full-quality fallback, and in gaze mode the budget and the gaze point it
-// was made for (the screen centre under the centre fallback). Checks the
-// settings, the display (gaze mode) and the gaze's scale multiplier.
+// full-quality fallback, and in the gaze-dependent modes the budget and the
+// gaze point it was made for (the screen centre under the centre fallback).
+// Checks the settings, the display (gaze-dependent modes) and the gaze's
+// scale multiplier.
 // `display` must have the render size. Shared by the multi-rate node.
 struct AoGazeBudget {
   AoMode effectiveMode = AoMode::off;
-  std::optional<foveation::SampleBudget> budget;  // gaze mode only
+  std::optional<foveation::SampleBudget> budget;  // gaze-dependent modes only
   glm::dvec2 gazePx{0.0};                         // what the budget was made for
   double scale = 1.0;                             // s with the gaze's widening
 };

@@ -130,21 +130,6 @@ AoRateTileTextures addAoRateTilesPass(graph::RenderGraph& graph,
           .blendedRuns = lists->blendedRuns};
 }
 
-std::optional<double> multiRateAoChainMs(const gpu::FrameTimings& timings) {
-  std::optional<double> sum;
-  auto add = [&](const std::string& pass) {
-    if (auto ms = timings.passMs(pass)) sum = sum.value_or(0.0) + *ms;
-  };
-  add("ao rate tiles");
-  add("ao input");
-  for (int rate : kRates) {
-    add("ssao rate " + std::to_string(rate));
-    add("ao blur rate " + std::to_string(rate));
-  }
-  add("ao upsample");
-  return sum;
-}
-
 std::vector<gpu::ShaderProgramDesc> multiRateAoShaderPrograms() {
   std::vector<gpu::ShaderProgramDesc> programs;
   for (int rate : kRates) {

@@ -29,9 +29,11 @@ namespace fovea::passes {
 struct MultiRateAoSettings {
   // The estimator (hemisphere only, for now), its budget and radius, the
   // blur (also the upsampling's depth and normal thresholds). mode: gaze
-  // classifies the tiles from the gaze; full runs every tile at full rate
-  // with Nmax samples; off adds nothing. A lost gaze falls back as gaze
-  // mode does (full quality: every tile full rate).
+  // or multirate (the same here) classifies the tiles from the gaze; full
+  // runs every tile at full rate with Nmax samples; off adds nothing. A lost
+  // gaze falls back as gaze mode does (full quality: every tile full rate).
+  // ao.rateTileSizePx and ao.uniformRate are not read here (addGdSsaoPass
+  // turns them into tileSizePx and tiles).
   GdSsaoSettings ao;
   int tileSizePx = foveation::kAoRateTileSizePx;
   // These tiles instead of the gaze's (tests, uniform alternatives); they
@@ -56,10 +58,6 @@ struct MultiRateAoOutputs {
 // pass "ao rate tiles" runs.
 AoRateTileTextures addAoRateTilesPass(graph::RenderGraph& graph,
                                       const foveation::AoRateTiles& tiles);
-
-// The node's passes' time in a frame, summed ("ao rate tiles", "ao input",
-// each rate's SSAO and blur, "ao upsample"); none when it ran none of them.
-std::optional<double> multiRateAoChainMs(const gpu::FrameTimings& timings);
 
 // Every program the node may use (for the shader catalogue).
 std::vector<gpu::ShaderProgramDesc> multiRateAoShaderPrograms();

@@ -1,7 +1,7 @@
-// `fovea render --scene S --out F.png [--res WxH] [--camera N] [--ao off|full|gaze]
-//  [--ao-estimator hemisphere|gtao] [--ao-radius M] [--ao-intensity K]
+// `fovea render --scene S --out F.png [--res WxH] [--camera N] [--ao off|full|gaze|multirate]
+//  [--ao-rate 1|2|4] [--ao-estimator hemisphere|gtao] [--ao-radius M] [--ao-intensity K]
 //  [--gaze X,Y] [--display paper|W_CM,H_CM,D_CM] [--scale S] [--nmin N] [--nmax N]
-//  [--view final|ao|ao-raw|normals|depth|albedo|roi|samples] [--show-gaze]
+//  [--view final|ao|ao-raw|normals|depth|albedo|roi|samples|rate] [--show-gaze]
 //  [--samples N] [--ao-all-terms]
 //  [--exposure E] [--eye X,Y,Z --look-at X,Y,Z] [--fov DEG] [--warmup N] [--frames N]
 //  [--build-dir DIR] [--graph F.dot]`:
@@ -63,6 +63,7 @@ struct Options {
   ao::AoChoice aoChoice;  // --ao-estimator, --ao-radius, --ao-intensity: over the scene's
   std::string view = "final";
   std::optional<int> samples, nmax, nmin;
+  std::string aoRate = "1";  // full mode's uniform rate (GdSsaoSettings::uniformRate)
   std::optional<double> scale, exposure;
   bool showGaze = false, aoAllTerms = false;
   int warmup = 2, frames = 1;
@@ -106,13 +107,27 @@ core::Result<void> render(const Options& o) {
 
   passes::DeferredFrameSettings settings;
   settings.ao.mode = passes::parseAoMode(o.ao).value();
-  // roi and samples show the foveation model; the rest are composite views.
+  const int aoRate = std::stoi(o.aoRate);  // one of the choices
+  if (aoRate != 1 && settings.ao.mode != passes::AoMode::full)
+    return core::fail("--ao-rate ", o.aoRate, " sets full mode's resolution: it needs --ao full");
+  settings.ao.uniformRate = aoRate;
+  // roi, samples and rate show the foveation model; the rest are composite views.
   const std::string& viewText = o.view;
-  const bool foveationView = viewText == "roi" || viewText == "samples";
+  const bool rateView = viewText == "rate";
+  const bool foveationView = viewText == "roi" || viewText == "samples" || rateView;
+  const bool onRateGrids = settings.ao.mode == passes::AoMode::multirate || aoRate != 1;
   if (!foveationView) {
     settings.composite.view = passes::parseCompositeView(viewText).value();
-  } else if (settings.ao.mode != passes::AoMode::gaze) {
-    return core::fail("--view ", viewText, " shows the gaze-dependent budget: it needs --ao gaze");
+    if (settings.composite.view == passes::CompositeView::aoRaw && onRateGrids)
+      return core::fail("--view ao-raw: with --ao ", o.ao, " at rate ", aoRate,
+                        " the raw AO exists only on the rate grids; use --view ao");
+  } else if (rateView && !onRateGrids) {
+    return core::fail(
+        "--view rate shows the AO's rate tiles: it needs --ao multirate or "
+        "--ao-rate 2|4");
+  } else if (!rateView && !passes::isGazeDependent(settings.ao.mode)) {
+    return core::fail("--view ", viewText,
+                      " shows the gaze-dependent budget: it needs --ao gaze or multirate");
   } else {
     // The composite is not shown: a view that reads no material, so the
     // G-buffer writes no albedo or specular.
@@ -210,6 +225,15 @@ core::Result<void> render(const Options& o) {
                                                foveation.minSamples, foveation.maxSamples);
       if (!heat) return std::unexpected(heat.error());
       shown = *heat;
+    } else if (rateView) {
+      // A lost gaze would make full mode at rate 1, which has no tiles.
+      if (!outputs.rateTiles.valid())
+        return core::fail("--view rate: the frame's AO ran as ",
+                          passes::aoModeName(outputs.effectiveAo), " at the render resolution");
+      auto rates =
+          passes::addAoRateTileViewPass(*frame, shaders, outputs.rateTiles, outputs.rateTileSizePx);
+      if (!rates) return std::unexpected(rates.error());
+      shown = *rates;
     }
     if (showGaze) {
       auto overlaid = passes::addGazeOverlayPass(*frame, shaders, shown, settings.gaze.positionPx);
@@ -238,7 +262,12 @@ core::Result<void> render(const Options& o) {
     std::printf("ao estimator: %s, radius %g m, intensity %g\n",
                 passes::aoEstimatorName(settings.ao.estimator), settings.ao.radiusM,
                 settings.ao.intensity);
-  if (outputs.effectiveAo == passes::AoMode::gaze) {
+  if (outputs.rateTiles.valid())
+    std::printf("ao on rate grids: %d px tiles%s\n", outputs.rateTileSizePx,
+                settings.ao.uniformRate != 1
+                    ? (", every tile at 1/" + std::to_string(settings.ao.uniformRate)).c_str()
+                    : ", each at the rate the eye needs there");
+  if (passes::isGazeDependent(outputs.effectiveAo)) {
     const double mean = foveation::meanSampleCount(outputs.budget, renderSize.x, renderSize.y);
     std::printf(
         "gaze (%.1f, %.1f) px on %s; f_d %.2f cpd, s %.2f, N %d..%d; mean %.2f samples "
@@ -285,8 +314,11 @@ cli::Run declareRender(CLI::App& app) {
   cli::addSize(app, "--res", o->res, "the render size in pixels");
   cli::addWholeNumber(app, "--width", o->width, 1, 1 << 20, "with --height: the render size", "W");
   cli::addWholeNumber(app, "--height", o->height, 1, 1 << 20, "with --width: the render size", "H");
-  cli::addChoice(app, "--ao", o->ao, {"off", "full", "gaze"},
-                 "ambient occlusion: none, full-frame SSAO or GD-SSAO");
+  cli::addChoice(app, "--ao", o->ao, {"off", "full", "gaze", "multirate"},
+                 "ambient occlusion: none, full-frame SSAO, GD-SSAO, or GD-SSAO on rate tiles "
+                 "(full, half or quarter resolution as the eye needs)");
+  cli::addChoice(app, "--ao-rate", o->aoRate, {"1", "2", "4"},
+                 "with --ao full: compute it at 1/1, 1/2 or 1/4 of the resolution, upsampled");
   addAoChoiceOptions(app, o->aoChoice);
   cli::addRead(
       app, "--gaze", o->gaze,
@@ -308,8 +340,9 @@ cli::Run declareRender(CLI::App& app) {
   cli::addWholeNumber(app, "--nmax", o->nmax, 1, 64, "GD-SSAO's most samples per pixel")
       ->default_str(cli::defaultText(foveation.maxSamples));
   cli::addChoice(app, "--view", o->view,
-                 {"final", "ao", "ao-raw", "normals", "depth", "albedo", "roi", "samples"},
-                 "what to write; roi and samples show the sample budget (with --ao gaze)");
+                 {"final", "ao", "ao-raw", "normals", "depth", "albedo", "roi", "samples", "rate"},
+                 "what to write; roi and samples show the sample budget (with --ao gaze or "
+                 "multirate), rate the AO's rate per tile (on rate grids)");
   app.add_flag("--show-gaze", o->showGaze, "mark the gaze on the image");
   cli::addWholeNumber(app, "--samples", o->samples, 1, 64, "full-frame SSAO with N samples");
   app.add_flag("--ao-all-terms", o->aoAllTerms, "AO darkens direct light too, not only ambient");

@@ -65,19 +65,22 @@ TEST(FoveaWalk, ScriptedWindowWalksSwitchesAndTakesScreenshots) {
                            "100 screenshot "
                         << (dir / "gaze.png").string() << "\n"
                         << "100 windowshot " << (dir / "window.png").string() << "\n"
-                        << "101 press M\n"
+                        << "101 press M     # multirate, which takes the hemisphere estimator\n"
                            "103 screenshot "
-                        << (dir / "off.png").string() << "\n"
+                        << (dir / "multirate.png").string() << "\n"
                         << "104 press M\n"
                            "106 screenshot "
+                        << (dir / "off.png").string() << "\n"
+                        << "107 press M\n"
+                           "109 screenshot "
                         << (dir / "full.png").string() << "\n"
-                        << "107 press V\n"
-                           "108 screenshot "
+                        << "110 press V\n"
+                           "111 screenshot "
                         << (dir / "ao.png").string() << "\n"
-                        << "110 press E     # the horizon-based estimator\n"
-                           "112 screenshot "
-                        << (dir / "hemisphere.png").string() << "\n"
-                        << "120 quit\n";
+                        << "113 press E     # back to the horizon-based estimator\n"
+                           "115 screenshot "
+                        << (dir / "gtao.png").string() << "\n"
+                        << "125 quit\n";
   int status = -1;
   const std::string output =
       run(std::string(FOVEA_WALK_EXE) + " --width 320 --height 180 --gaze synthetic --no-vsync" +
@@ -92,10 +95,13 @@ TEST(FoveaWalk, ScriptedWindowWalksSwitchesAndTakesScreenshots) {
   EXPECT_NE(output.find("5 skipped (0x0 framebuffer)"), std::string::npos);
   EXPECT_NE(output.find("GL errors 0"), std::string::npos);
 
-  EXPECT_NE(output.find("hemisphere.png (ao full, hemisphere, view ao)"), std::string::npos);
-  fovea::image::Image8 shots[5];
-  const char* names[5] = {"gaze.png", "off.png", "full.png", "ao.png", "hemisphere.png"};
-  for (int i = 0; i < 5; ++i) {
+  EXPECT_NE(output.find("multirate runs the hemisphere estimator: estimator hemisphere"),
+            std::string::npos);
+  EXPECT_NE(output.find("multirate.png (ao multirate, hemisphere, view final)"), std::string::npos);
+  EXPECT_NE(output.find("gtao.png (ao full, gtao, view ao)"), std::string::npos);
+  fovea::image::Image8 shots[6];
+  const char* names[6] = {"gaze.png", "off.png", "full.png", "ao.png", "gtao.png", "multirate.png"};
+  for (int i = 0; i < 6; ++i) {
     auto image = fovea::image::readImage8(dir / names[i]);
     ASSERT_TRUE(image) << names[i] << ": " << image.error().message;
     EXPECT_EQ(image->width, 320);
@@ -112,6 +118,8 @@ TEST(FoveaWalk, ScriptedWindowWalksSwitchesAndTakesScreenshots) {
   EXPECT_GT(meanAbsoluteDifference(shots[2], shots[3]), 5.0);
   // E switched the estimator: the AO view changes.
   EXPECT_GT(meanAbsoluteDifference(shots[3], shots[4]), 0.5);
+  // The multi-rate AO darkens the creases as full AO does.
+  EXPECT_GT(meanAbsoluteDifference(shots[1], shots[5]), 0.5);
   fs::remove_all(dir);
 }
 

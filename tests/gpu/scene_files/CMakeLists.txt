@@ -25,3 +25,20 @@ add_test(NAME scene_file_render_gtao_gaze
          WORKING_DIRECTORY ${scenes})
 set_tests_properties(scene_file_render_gtao_gaze PROPERTIES LABELS gpu TIMEOUT 60
   PASS_REGULAR_EXPRESSION "ao: gaze.*ao estimator: gtao, radius 0.75 m, intensity 1\n.*pass gtao.*wrote .*\\(64x36\\)")
+
+# The multi-rate mode (issue 16) through `fovea render`: the rate view, and
+# full mode at half resolution (its passes run on the rate grid).
+add_test(NAME scene_file_render_multirate_rate_view
+         COMMAND $<TARGET_FILE:fovea> render --scene every_key.json --build-dir ${scenes}
+                 --res 96x64 --ao multirate --ao-estimator hemisphere --view rate
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/every_key_rate.png
+         WORKING_DIRECTORY ${scenes})
+set_tests_properties(scene_file_render_multirate_rate_view PROPERTIES LABELS gpu TIMEOUT 60
+  PASS_REGULAR_EXPRESSION "ao: multirate, view: rate\n.*ao on rate grids: 16 px tiles, each at the rate the eye needs there\n.*pass ao rate tiles .*wrote .*\\(96x64\\)")
+add_test(NAME scene_file_render_full_at_half_rate
+         COMMAND $<TARGET_FILE:fovea> render --scene every_key.json --build-dir ${scenes}
+                 --res 96x64 --ao full --ao-rate 2 --ao-estimator hemisphere --view ao
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/every_key_half.png
+         WORKING_DIRECTORY ${scenes})
+set_tests_properties(scene_file_render_full_at_half_rate PROPERTIES LABELS gpu TIMEOUT 60
+  PASS_REGULAR_EXPRESSION "ao: full, view: ao\n.*every tile at 1/2\n.*pass ssao rate 2 .*wrote .*\\(96x64\\)")

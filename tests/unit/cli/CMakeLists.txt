@@ -60,13 +60,25 @@ cli_refuses(bad_whole_number
   ${fovea} render --scene s.json --out x.png --frames 2.5)
 cli_refuses(bad_number "fovea fake-tracker: --rate: expected a number from 1 to 2000, found \"0.5\""
   ${fovea} fake-tracker --rate 0.5)
-cli_refuses(bad_choice "fovea render: --view: expected final, ao, .* or samples, found \"nope\""
+cli_refuses(bad_choice "fovea render: --view: expected final, ao, .* or rate, found \"nope\""
   ${fovea} render --scene s.json --out x.png --view nope)
+# The multi-rate mode's options: each refused where it has no meaning.
+cli_refuses(ao_rate_needs_full
+  "fovea render: --ao-rate 2 sets full mode's resolution: it needs --ao full"
+  ${fovea} render --scene s.json --out x.png --ao gaze --ao-rate 2)
+cli_refuses(bad_ao_rate "fovea render: --ao-rate: expected 1, 2 or 4, found \"3\""
+  ${fovea} render --scene s.json --out x.png --ao-rate 3)
+cli_refuses(rate_view_needs_rate_grids
+  "fovea render: --view rate shows the AO's rate tiles: it needs --ao multirate or --ao-rate 2|4"
+  ${fovea} render --scene s.json --out x.png --view rate)
+cli_refuses(no_raw_view_on_rate_grids
+  "fovea render: --view ao-raw: with --ao multirate at rate 1 the raw AO exists only on the rate grids"
+  ${fovea} render --scene s.json --out x.png --ao multirate --view ao-raw)
 cli_refuses(bad_camera_list "fovea bench: --cameras: expected all or camera indices"
   ${fovea} bench --cameras one)
 cli_refuses(walk_unknown_option "fovea-walk: .*not expected: --bogus" ${walk} --bogus)
 cli_refuses(walk_bad_width "fovea-walk: --width: Value 10 not in range 16 to 8192" ${walk} --width 10)
-cli_refuses(walk_bad_ao "fovea-walk: --ao: expected off, full or gaze, found \"x\"" ${walk} --ao x)
+cli_refuses(walk_bad_ao "fovea-walk: --ao: expected off, full, gaze or multirate, found \"x\"" ${walk} --ao x)
 
 # The AO choice: one reader per value (engine/ao/ao_choice.hpp) behind both
 # programs' options and the scene file's "ao".

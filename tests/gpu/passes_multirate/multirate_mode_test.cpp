@@ -1,0 +1,176 @@
+// The multi-rate AO as one of GD-SSAO's modes (issue 16, item 3): the node
+// addGdSsaoPass runs the multi-rate node in mode multirate and full mode at
+// a uniform rate, falls back as gaze mode does, and refuses what has no
+// meaning. What the multi-rate node computes is multirate_ao_test.cpp's.
+#include <gtest/gtest.h>
+#include <cmath>
+#include <cstring>
+
+#include "engine/graph/executor.hpp"
+#include "engine/passes/gd_ssao.hpp"
+#include "engine/passes/multirate_ao.hpp"
+#include "tests/gpu/passes_ssao/ssao_scenes.hpp"
+#include "tests/gpu/passes_ssao/ssao_test_harness.hpp"
+#include "tests/gpu/support/gl_test.hpp"
+
+namespace fovea::passes {
+namespace {
+
+constexpr glm::ivec2 kSize{240, 135};
+
+// Pixels of 1/60° seen from 808 cm: the periphery's s·fc(E) falls below
+// f_d/2, so the gaze's classification has full- and half-rate tiles.
+foveation::DisplayGeometry wideDisplay() {
+  return *foveation::DisplayGeometry::make(24.0, 13.5, 808.0, kSize, kSize);
+}
+
+GdSsaoSettings hemisphere(AoMode mode) {
+  GdSsaoSettings s;
+  s.estimator = AoEstimator::hemisphere;
+  s.mode = mode;
+  return s;
+}
+
+bool sameBits(const std::vector<float>& a, const std::vector<float>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
+}
+
+class MultiRateMode : public ::testing::Test {
+ protected:
+  // The node's AO in `mode` and, in the same graph, the multi-rate node's
+  // with `direct`; gazePx NaN: a lost gaze.
+  struct Frame {
+    GdSsaoOutputs node;
+    std::vector<float> nodeAo, directAo;
+  };
+  Frame render(const GdSsaoSettings& settings, const MultiRateAoSettings& direct,
+               glm::dvec2 gazePx) {
+    Frame frame;
+    auto gbuffer = test::uploadGBuffer(g);
+    if (!gbuffer) return frame;
+    graph::RenderGraph graph(kSize);
+    const GdSsaoInputs inputs{.depth = graph.importTexture("depth", gbuffer->depth),
+                              .normals = graph.importTexture("normals", gbuffer->normals),
+                              .projection = g.projection,
+                              .gaze = {.positionPx = gazePx, .valid = std::isfinite(gazePx.x)},
+                              .display = wideDisplay()};
+    auto node = addGdSsaoPass(graph, shaders, inputs, settings);
+    auto multiRate = addMultiRateAoPass(graph, shaders, inputs, direct);
+    EXPECT_TRUE(node && multiRate) << (node ? multiRate.error().message : node.error().message);
+    if (!node || !multiRate) return frame;
+    graph.markOutput(node->ao);
+    graph.markOutput(multiRate->ao);
+    auto compiled = graph.compile(executor.limits());
+    EXPECT_TRUE(compiled) << (compiled ? "" : compiled.error().message);
+    auto executed = graph.execute(executor);
+    EXPECT_TRUE(executed) << (executed ? "" : executed.error().message);
+    frame.node = *node;
+    frame.nodeAo = graph.outputTexture(node->ao).readFloats();
+    frame.directAo = graph.outputTexture(multiRate->ao).readFloats();
+    return frame;
+  }
+
+  test::SyntheticGBuffer g = test::rayCast(test::boxCornerScene(), kSize);
+  gpu::ShaderLibrary shaders;
+  graph::Executor executor{test::glContext().info()};
+};
+
+TEST_F(MultiRateMode, MultirateModeIsTheMultiRateNodeOnTheGazesTiles) {
+  const Frame frame =
+      render(hemisphere(AoMode::multirate),
+             {.ao = hemisphere(AoMode::gaze), .tileSizePx = 16, .tiles = {}}, {40.0, 30.0});
+  ASSERT_EQ(frame.nodeAo.size(), static_cast<std::size_t>(kSize.x * kSize.y));
+  EXPECT_EQ(frame.node.effectiveMode, AoMode::multirate);
+  EXPECT_TRUE(frame.node.rateTiles.valid());
+  EXPECT_FALSE(frame.node.aoRaw.valid());  // the raw AO exists only on the rate grids
+  EXPECT_TRUE(frame.node.samples.valid());
+  EXPECT_EQ(frame.node.rateTileSizePx, 16);
+  const foveation::AoRateTiles& tiles = frame.node.rateTileClasses;
+  EXPECT_GT(tiles.countTiles(1), 0);
+  EXPECT_GT(tiles.countTiles(2), 0);
+  EXPECT_TRUE(sameBits(frame.nodeAo, frame.directAo));
+}
+
+TEST_F(MultiRateMode, FullModeAtHalfRateIsEveryTileHalfRateWithNmaxSamples) {
+  GdSsaoSettings half = hemisphere(AoMode::full);
+  half.uniformRate = 2;
+  const Frame frame =
+      render(half,
+             {.ao = hemisphere(AoMode::full),
+              .tileSizePx = 16,
+              .tiles = foveation::uniformAoRateTiles(kSize, foveation::kAoRateHalf)},
+             {40.0, 30.0});
+  ASSERT_EQ(frame.nodeAo.size(), static_cast<std::size_t>(kSize.x * kSize.y));
+  EXPECT_EQ(frame.node.effectiveMode, AoMode::full);
+  EXPECT_EQ(frame.node.rateTileClasses.countTiles(2),
+            frame.node.rateTileClasses.tileCount.x * frame.node.rateTileClasses.tileCount.y);
+  EXPECT_FALSE(frame.node.samples.valid());  // full mode has no gaze budget
+  EXPECT_TRUE(sameBits(frame.nodeAo, frame.directAo));
+}
+
+TEST_F(MultiRateMode, ALostGazeMakesMultirateFullModeAtTheRenderResolution) {
+  // The reference: full mode, whose output equals the multi-rate node's
+  // with every tile full rate (multirate_ao_test.cpp), here given directly.
+  const Frame frame = render(hemisphere(AoMode::multirate),
+                             {.ao = hemisphere(AoMode::full),
+                              .tileSizePx = 16,
+                              .tiles = foveation::uniformAoRateTiles(kSize, 1)},
+                             {std::nan(""), std::nan("")});
+  ASSERT_EQ(frame.nodeAo.size(), static_cast<std::size_t>(kSize.x * kSize.y));
+  EXPECT_EQ(frame.node.effectiveMode, AoMode::full);
+  EXPECT_TRUE(frame.node.aoRaw.valid());
+  EXPECT_FALSE(frame.node.rateTiles.valid());
+  EXPECT_TRUE(sameBits(frame.nodeAo, frame.directAo));
+}
+
+TEST_F(MultiRateMode, WhatHasNoMeaningIsRefused) {
+  auto depth = gpu::Texture2D::create("depth", {kSize.x, kSize.y, gpu::TextureFormat::depth32f});
+  auto normals = gpu::Texture2D::create("normals", {kSize.x, kSize.y, gpu::TextureFormat::rg16f});
+  ASSERT_TRUE(depth && normals);
+  graph::RenderGraph graph(kSize);
+  const GdSsaoInputs inputs{.depth = graph.importTexture("depth", *depth),
+                            .normals = graph.importTexture("normals", *normals),
+                            .projection = g.projection,
+                            .gaze = {.positionPx = {40.0, 30.0}, .valid = true},
+                            .display = wideDisplay()};
+  const auto refusal = [&](const GdSsaoSettings& settings) {
+    auto added = addGdSsaoPass(graph, shaders, inputs, settings);
+    return added ? std::string("accepted") : added.error().message;
+  };
+  GdSsaoSettings s = hemisphere(AoMode::gaze);
+  s.uniformRate = 2;
+  EXPECT_EQ(refusal(s),
+            "AO uniform rate 2 with mode gaze; a uniform rate applies to full mode only");
+  s.mode = AoMode::full;
+  s.uniformRate = 3;
+  EXPECT_EQ(refusal(s), "AO uniform rate 3; expected 1, 2 or 4");
+  s = hemisphere(AoMode::multirate);
+  s.estimator = AoEstimator::gtao;
+  EXPECT_EQ(refusal(s),
+            "multi-rate AO: estimator gtao; only the hemisphere estimator runs at multiple rates");
+  s = hemisphere(AoMode::multirate);
+  s.rateTileSizePx = 24;
+  EXPECT_NE(refusal(s).find("tile size 24 px; expected a multiple of 16"), std::string::npos);
+}
+
+TEST(AoChainTime, SumsThePassesOfEitherPathAndOnlyThem) {
+  const gpu::FrameTimings atRenderSize{
+      .passes = {{"gbuffer", 5.0}, {"ao input", 1.0}, {"ssao", 4.0}, {"ao blur", 2.0}}};
+  EXPECT_EQ(aoChainMs(atRenderSize), 7.0);
+  EXPECT_EQ(aoEstimatorMs(atRenderSize), 4.0);
+  const gpu::FrameTimings onRateGrids{.passes = {{"gbuffer", 5.0},
+                                                 {"ao rate tiles", 0.5},
+                                                 {"ao input", 1.0},
+                                                 {"ssao rate 1", 2.0},
+                                                 {"ssao rate 2", 1.0},
+                                                 {"ao blur rate 1", 0.25},
+                                                 {"ao blur rate 2", 0.25},
+                                                 {"ao upsample", 1.0},
+                                                 {"lighting", 3.0}}};
+  EXPECT_EQ(aoChainMs(onRateGrids), 6.0);
+  EXPECT_EQ(aoEstimatorMs(onRateGrids), 3.0);
+  EXPECT_EQ(aoChainMs(gpu::FrameTimings{.passes = {{"gbuffer", 5.0}}}), std::nullopt);
+}
+
+}  // namespace
+}  // namespace fovea::passes
