@@ -103,6 +103,19 @@ def curves(rows):
             (f"{gd} Nmax 32 (s)", styles[1], scales, lambda r: f"s={r['scale']:g}"),
             (f"{gd} s=1, Nmax 8..32", styles[2], budgets, lambda r: f"N={r['samples']}"),
         ]
+        # Beyond the paper (hemisphere only): full-frame at half resolution
+        # over n, and the multi-rate mode over s and, at s = 1, over Nmax.
+        half = [r for r in mine if r["method"] == "half"]
+        multi_scales = [r for r in mine if r["method"] == "multirate" and r["samples"] == 32]
+        multi_budgets = [r for r in mine if r["method"] == "multirate" and r["scale"] == 1]
+        if half:
+            out.append(("half-resolution SSAO (n)", "D-.", half, lambda r: str(r["samples"])))
+        if multi_scales:
+            out.append(("multi-rate Nmax 32 (s)", "P-", multi_scales,
+                        lambda r: f"s={r['scale']:g}"))
+        if len(multi_budgets) > 1:
+            out.append(("multi-rate s=1, Nmax 8..32", "X--", multi_budgets,
+                        lambda r: f"N={r['samples']}"))
     return out
 
 
@@ -629,6 +642,87 @@ def estimator_tables(groups):
     return lines
 
 
+def at_time(curve, time_ms, value):
+    """value(row) of a uniform method's curve at AO time `time_ms`,
+    interpolated linearly in time between its measured rows (sorted by
+    time); outside them the nearest end's value: the alternative is given
+    its cheapest point where it cannot be as fast, its best where it could
+    be slower. None for an empty curve or a missing value."""
+    rows = sorted(curve, key=lambda r: r["ao_ms"])
+    if not rows:
+        return None
+    if time_ms <= rows[0]["ao_ms"]:
+        return value(rows[0])
+    for a, b in zip(rows, rows[1:]):
+        if a["ao_ms"] <= time_ms <= b["ao_ms"]:
+            va, vb = value(a), value(b)
+            if va is None or vb is None:
+                return None
+            span = b["ao_ms"] - a["ao_ms"]
+            t = 0.0 if span <= 0 else (time_ms - a["ao_ms"]) / span
+            return va + t * (vb - va)
+    return value(rows[-1])
+
+
+# The uniform alternatives a user would otherwise pick (issue 16), by method.
+UNIFORM = (("full", "full-frame"), ("half", "half-resolution"))
+
+
+def beyond_verdicts(groups):
+    """Per configuration with a multi-rate s = 1 (Nmax 32) row: its AO time
+    and p99 JND against SSAO-512, each uniform alternative's p99 at the same
+    AO time (at_time), and whether multi-rate is lower than the best of them."""
+    out = []
+    for key, rows in groups.items():
+        mine = of_estimator(rows, "hemisphere")
+        multi = next((r for r in mine if r["method"] == "multirate" and r["scale"] == 1
+                      and r["samples"] == 32), None)
+        if multi is None or jnd_of(multi) is None:
+            continue
+        alternatives = {}
+        for method, _ in UNIFORM:
+            curve = [r for r in mine if r["method"] == method and jnd_of(r) is not None]
+            alternatives[method] = at_time(curve, multi["ao_ms"], lambda r: jnd_of(r)["p99"])
+        known = [v for v in alternatives.values() if v is not None]
+        best = min(known) if known else None
+        paper = gd_s1(mine)
+        out.append({"key": key, "ms": multi["ao_ms"], "p99": jnd_of(multi)["p99"],
+                    "alternatives": alternatives, "best": best,
+                    "wins": None if best is None else jnd_of(multi)["p99"] < best,
+                    "ao_ratio": multi["ao_ratio"], "frame_ratio": multi["frame_ratio"],
+                    "paper_p99": None if paper is None or jnd_of(paper) is None
+                    else jnd_of(paper)["p99"]})
+    return out
+
+
+def beyond_sections(groups):
+    verdicts = beyond_verdicts(groups)
+    if not verdicts:
+        return []
+    decided = [v for v in verdicts if v["wins"] is not None]
+    wins = sum(1 for v in decided if v["wins"])
+    lines = [
+        "## Beyond the paper: multi-rate AO at equal time",
+        "",
+        "Multi-rate s = 1 (Nmax 32, hemisphere) against the uniform alternatives at its own AO "
+        "time: each alternative's p99 JND (against SSAO-512) interpolated linearly in AO time "
+        "between its measured sample counts (outside them, its nearest measured count). "
+        f"Multi-rate is lower than the best alternative in {wins} of {len(decided)} "
+        "configurations.",
+        "",
+        "| config | AO ms | AO ratio | frame ratio | p99 multi-rate | p99 GD-SSAO s=1 | "
+        + " | ".join(f"p99 {name}" for _, name in UNIFORM) + " | lower than best |",
+        "|---|---|---|---|---|---|" + "---|" * len(UNIFORM) + "---|",
+    ]
+    for v in verdicts:
+        alts = " | ".join(fmt(v["alternatives"][m]) for m, _ in UNIFORM)
+        lines.append(f"| {config_tag(v['key'])} | {v['ms']:.2f} | {v['ao_ratio']:.2f} | "
+                     f"{v['frame_ratio']:.2f} | {fmt(v['p99'])} | {fmt(v['paper_p99'])} | "
+                     f"{alts} | {'-' if v['wins'] is None else ('yes' if v['wins'] else 'no')} |")
+    lines.append("")
+    return lines
+
+
 def summary(groups, results, raw):
     lines = [
         f"Timing: {results['timing_mode']}, median of {results['frames']} frames after "
@@ -636,6 +730,7 @@ def summary(groups, results, raw):
         "",
         *estimator_tables(groups),
         *verdict_sections(groups),
+        *beyond_sections(groups),
         "## Full 32 and GD-SSAO s = 1",
         "",
         "Per scene, resolution and gaze: the mean over the scene's cameras (and over the four "

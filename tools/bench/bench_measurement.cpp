@@ -52,8 +52,12 @@ void Measurement::recordTimings(Variant& v) const {
   // Each variant's executor runs only its frames: 1..warmup are the warm-up.
   for (auto& t : v.executor->timer().takeFinished()) {
     if (t.frame <= static_cast<std::uint64_t>(o_.warmup) || t.passes.empty()) continue;
-    v.estimatorMs.push_back(t.passMs(estimatorPassName(v.estimator)).value_or(0.0));
-    v.blurMs.push_back(t.passMs("ao blur").value_or(0.0));
+    // On rate grids (half, multirate) the estimator and the blur run once per rate.
+    v.estimatorMs.push_back(passes::aoEstimatorMs(t).value_or(0.0));
+    double blurMs = t.passMs("ao blur").value_or(0.0);
+    for (const char* pass : {"ao blur rate 1", "ao blur rate 2", "ao blur rate 4"})
+      blurMs += t.passMs(pass).value_or(0.0);
+    v.blurMs.push_back(blurMs);
     v.aoChainMs.push_back(passes::aoChainMs(t).value_or(0.0));
     v.frameMs.push_back(t.totalMs());
     v.timed.push_back(std::move(t));
@@ -69,7 +73,8 @@ core::Result<void> Measurement::renderFrame(const ViewSetup& setup, const render
   frame.markOutput(outputs->display);
   if (readBack) {
     frame.markOutput(outputs->ao);
-    frame.markOutput(outputs->aoRaw);
+    // On rate grids (half, multirate) there is no raw AO at the render size.
+    if (outputs->aoRaw.valid()) frame.markOutput(outputs->aoRaw);
   }
   if (auto ok = frame.compile(v.executor->limits()); !ok) return ok;
   // On llvmpipe the process's CPU time measures the frame's work however
@@ -81,7 +86,8 @@ core::Result<void> Measurement::renderFrame(const ViewSetup& setup, const render
   recordTimings(v);
   if (readBack) {
     v.ao = frame.outputTexture(outputs->ao).readFloats(gpu::RowOrder::topFirst);
-    v.aoRaw = frame.outputTexture(outputs->aoRaw).readFloats(gpu::RowOrder::topFirst);
+    if (outputs->aoRaw.valid())
+      v.aoRaw = frame.outputTexture(outputs->aoRaw).readFloats(gpu::RowOrder::topFirst);
   }
   v.budget = outputs->budget;
   return {};

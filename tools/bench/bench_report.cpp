@@ -126,9 +126,10 @@ void Report::appendRows(const std::string& sceneName, std::size_t cameraIndex, g
     row.timingMode = meta_.timingMode;
     // Inside its white spot GD-SSAO with Nmax = n takes full-n's samples.
     const Variant* sameSamples = v.gaze < 0 ? full32 : findFull(variants, v.estimator, v.samples);
-    row.whiteSpotRawRmse = sameSamples ? image::rmse({size.x, size.y, v.aoRaw},
-                                                     {size.x, size.y, sameSamples->aoRaw}, mask)
-                                       : std::numeric_limits<double>::quiet_NaN();
+    row.whiteSpotRawRmse =
+        sameSamples && !v.aoRaw.empty()
+            ? image::rmse({size.x, size.y, v.aoRaw}, {size.x, size.y, sameSamples->aoRaw}, mask)
+            : std::numeric_limits<double>::quiet_NaN();
     if (const auto slot = static_cast<std::size_t>(v.gaze < 0 ? gazeIndex : 0); slot < v.jnd.size())
       row.jnd = v.jnd[slot];
     const image::GrayView mine{size.x, size.y, v.ao};

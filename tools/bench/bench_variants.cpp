@@ -12,13 +12,19 @@ const std::vector<double> kGazeScales{1.0, 1.5, 2.0};
 // GD-SSAO at s = 1 with smaller budgets: where it stands between full-frame
 // SSAO's sample counts in error (and JND) against time.
 const std::vector<int> kGazeBudgets{8, 12, 16, 24};
+// Beyond the paper (issue 16), hemisphere only (the multi-rate node has no
+// GTAO): the uniform alternative at half resolution, through the same
+// upsampler, over the sample count; and the multi-rate mode at each scale
+// and, at s = 1, two smaller budgets, for its error-against-time curve.
+const std::vector<int> kHalfRateSamples{4, 8, 16, 32, 64};
+const std::vector<int> kMultiRateBudgets{8, 16};
 
 // One estimator's methods, appended to `variants`.
 void appendVariants(std::vector<Variant>& variants, const passes::DeferredFrameSettings& base,
                     const std::vector<BenchGaze>& gazes, passes::AoEstimator estimator) {
-  for (int n : kFullSamples) {
+  const auto fullVariant = [&](const char* method, int n, int uniformRate) {
     Variant v;
-    v.method = "full";
+    v.method = method;
     v.estimator = estimator;
     v.samples = n;
     v.settings = base;
@@ -26,11 +32,17 @@ void appendVariants(std::vector<Variant>& variants, const passes::DeferredFrameS
     v.settings.ao.estimator = estimator;
     v.settings.ao.foveation.maxSamples = n;
     v.settings.ao.foveation.minSamples = std::min(v.settings.ao.foveation.minSamples, n);
+    v.settings.ao.uniformRate = uniformRate;
     variants.push_back(std::move(v));
-  }
-  const auto gazeVariant = [&](std::size_t g, int maxSamples, double s) {
+  };
+  for (int n : kFullSamples) fullVariant("full", n, 1);
+  const bool beyond = estimator == passes::AoEstimator::hemisphere;
+  if (beyond)
+    for (int n : kHalfRateSamples) fullVariant("half", n, 2);
+  const auto gazeVariant = [&](const char* method, passes::AoMode mode, std::size_t g,
+                               int maxSamples, double s) {
     Variant v;
-    v.method = "gaze";
+    v.method = method;
     v.estimator = estimator;
     v.samples = maxSamples;
     v.scale = s;
@@ -38,15 +50,19 @@ void appendVariants(std::vector<Variant>& variants, const passes::DeferredFrameS
     v.settings = base;
     v.settings.gaze = {.positionPx = gazes[g].px, .valid = true};
     if (!gazes[g].path.empty()) v.path = &gazes[g].path;
-    v.settings.ao.mode = passes::AoMode::gaze;
+    v.settings.ao.mode = mode;
     v.settings.ao.estimator = estimator;
     v.settings.ao.foveation.maxSamples = maxSamples;
     v.settings.ao.foveation.scale = s;
     variants.push_back(std::move(v));
   };
   for (std::size_t g = 0; g < gazes.size(); ++g) {
-    for (double s : kGazeScales) gazeVariant(g, kReferenceSamples, s);
-    for (int n : kGazeBudgets) gazeVariant(g, n, 1.0);
+    for (double s : kGazeScales) gazeVariant("gaze", passes::AoMode::gaze, g, kReferenceSamples, s);
+    for (int n : kGazeBudgets) gazeVariant("gaze", passes::AoMode::gaze, g, n, 1.0);
+    if (!beyond) continue;
+    for (double s : kGazeScales)
+      gazeVariant("multirate", passes::AoMode::multirate, g, kReferenceSamples, s);
+    for (int n : kMultiRateBudgets) gazeVariant("multirate", passes::AoMode::multirate, g, n, 1.0);
   }
 }
 

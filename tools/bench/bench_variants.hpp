@@ -2,7 +2,10 @@
 // The methods `fovea bench` compares on each view (docs/bench.md), for each
 // AO estimator asked for (hemisphere SSAO, GTAO): full-frame at n = 2 … 64
 // samples, and for each gaze GD-SSAO at Nmax = 32 with s = 1, 1.5, 2 and at
-// s = 1 with Nmax = 8, 12, 16, 24. A
+// s = 1 with Nmax = 8, 12, 16, 24. With the hemisphere estimator also the
+// methods beyond the paper (issue 16): "half", full-frame at half
+// resolution (n = 4 … 64), and "multirate" at the gaze-s1 … s2 budgets and
+// s = 1 with Nmax = 8, 16. A
 // Variant is one method's settings and executor and, once its frames are
 // rendered (bench_measurement), their times and its AO.
 #include <array>
@@ -24,7 +27,7 @@ namespace fovea::tools::bench {
 inline constexpr int kReferenceSamples = 32;  // the paper's full-frame reference
 
 struct Variant {
-  std::string method;
+  std::string method;  // full, half (full-frame at half resolution), gaze, multirate
   passes::AoEstimator estimator = passes::AoEstimator::hemisphere;
   int samples = 0;
   double scale = 0.0;
@@ -62,12 +65,12 @@ struct Variant {
   // Gaze-dependent at Nmax = 32, s = 1, either estimator: its white spot
   // (which depends on the foveation only) is where the full-frame rows'
   // foveated errors are measured.
-  bool isGazeS1() const { return gaze >= 0 && samples == kReferenceSamples && scale == 1.0; }
+  bool isGazeS1() const { return method == "gaze" && samples == kReferenceSamples && scale == 1.0; }
   // GD-SSAO as the paper runs it: the hemisphere estimator's gaze-s1.
   bool isPaperGaze() const { return isGazeS1() && estimator == passes::AoEstimator::hemisphere; }
   // The full-frame method of `estimator` with n samples.
   bool isFull(passes::AoEstimator e, int n) const {
-    return gaze < 0 && estimator == e && samples == n;
+    return method == "full" && estimator == e && samples == n;
   }
 };
 

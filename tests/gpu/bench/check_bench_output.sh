@@ -10,12 +10,14 @@ for f in results.csv results.json report.md; do
   test -s "$out/$f" || { echo "missing $out/$f"; exit 1; }
 done
 # 15 methods (full n = 2..64, GD-SSAO s = 1, 1.5, 2 and s = 1 at Nmax = 8, 12, 16, 24)
-# for each of the two estimators (the default) + the header.
+# for each of the two estimators (the default), 10 more beyond the paper for the
+# hemisphere estimator (half n = 4..64, multirate s = 1, 1.5, 2 and s = 1 at Nmax = 8, 16)
+# + the header.
 rows=$(wc -l < "$out/results.csv")
-test "$rows" -eq 31 || { echo "results.csv has $rows lines, expected 31"; exit 1; }
-for e in hemisphere gtao; do
-  n=$(grep -c "^[^,]*,[^,]*,[^,]*,[^,]*,[^,]*,[^,]*,[^,]*,[^,]*,$e," "$out/results.csv")
-  test "$n" -eq 15 || { echo "results.csv has $n $e rows, expected 15"; exit 1; }
+test "$rows" -eq 41 || { echo "results.csv has $rows lines, expected 41"; exit 1; }
+for e in hemisphere:25 gtao:15; do
+  n=$(grep -c "^[^,]*,[^,]*,[^,]*,[^,]*,[^,]*,[^,]*,[^,]*,[^,]*,${e%:*}," "$out/results.csv")
+  test "$n" -eq "${e#*:}" || { echo "results.csv has $n ${e%:*} rows, expected ${e#*:}"; exit 1; }
 done
 head -1 "$out/results.csv" | grep -q ',estimator,.*,heightfield_rmse,heightfield_bias,' ||
   { echo "results.csv has no estimator column or no screen-space ground truth"; exit 1; }

@@ -2,7 +2,9 @@
 # check_bench_timing.sh OUT WARMUP FRAMES FOVEA bench ...: runs
 # `fovea bench --timing-only --warmup WARMUP --frames FRAMES` and checks what
 # it promises: timing.csv and timing.md and nothing of a full run (no
-# results.csv, no images); one row per method (15 per estimator run) with a
+# results.csv, no images); one row per method (15 per estimator run, and the
+# hemisphere's 10 beyond the paper: half-N and multirate-*, whose estimator
+# and blur run on rate grids) with a
 # median for every pass the frame runs (the estimator's: ssao or gtao) and the
 # three ratios, each estimator's full-32's being exactly 1; every
 # row timed on frames WARMUP+1..WARMUP+FRAMES, never a warm-up frame; and the
@@ -33,16 +35,36 @@ path, warmup, frames = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
 rows = list(csv.DictReader(open(path)))
 fail = []
 estimators = sorted({r["estimator"] for r in rows})
-if len(rows) != 15 * len(estimators):
-    fail.append(f"{len(rows)} rows, expected 15 methods for each of {estimators}")
+expected = sum(25 if e == "hemisphere" else 15 for e in estimators)
+if len(rows) != expected:
+    fail.append(f"{len(rows)} rows, expected {expected}: 15 methods for each of {estimators} and "
+                "10 on rate grids for the hemisphere estimator")
 pass_of = {"hemisphere": "ssao_ms", "gtao": "gtao_ms"}
-passes = ["gbuffer_ms", "ao_input_ms", "ao_blur_ms", "lighting_ms", "composite_ms"]
+passes = ["gbuffer_ms", "ao_input_ms", "lighting_ms", "composite_ms"]
 for r in rows:
     m = r["method"]
+    if m.startswith(("half-", "multirate-")):
+        # Rate grids: the tiles, each rate's SSAO and blur, the upsampling.
+        rates = [k for k in r if k.startswith("ssao_rate_") and r[k]]
+        for p in passes + ["ao_rate_tiles_ms", "ao_upsample_ms", "estimator_ms", "ao_chain_ms",
+                           "frame_ms", "estimator_ratio", "ao_chain_ratio", "frame_ratio"]:
+            if p not in r or r[p] == "" or not float(r[p]) > 0:
+                fail.append(f"{m}: {p} = {r.get(p)!r}, expected a positive number")
+        if not rates:
+            fail.append(f"{m}: no ssao_rate_N_ms timed")
+        elif abs(sum(float(r[k]) for k in rates) - float(r["estimator_ms"] or 0)) > 1e-5:
+            fail.append(f"{m}: estimator_ms {r['estimator_ms']} is not the sum of {rates}")
+        for p in ("ssao_ms", "gtao_ms", "ao_blur_ms"):
+            if r.get(p):
+                fail.append(f"{m}: {p} timed on rate grids")
+        if m.startswith("half-") and any(k != "ssao_rate_2_ms" for k in rates):
+            fail.append(f"{m}: {rates} timed, expected only ssao_rate_2_ms")
+        continue
+    passes_here = passes + ["ao_blur_ms"]
     if (r["estimator"] == "gtao") != m.startswith("gtao-"):
         fail.append(f"{m}: estimator {r['estimator']!r} does not match the label")
     mine = pass_of.get(r["estimator"], "?")
-    for p in passes + [mine, "estimator_ms", "ao_chain_ms", "frame_ms", "estimator_ratio",
+    for p in passes_here + [mine, "estimator_ms", "ao_chain_ms", "frame_ms", "estimator_ratio",
                        "ao_chain_ratio", "frame_ratio"]:
         if p not in r or r[p] == "" or not float(r[p]) > 0:
             fail.append(f"{m}: {p} = {r.get(p)!r}, expected a positive number")

@@ -199,6 +199,53 @@ class Estimators(unittest.TestCase):
         self.assertIn("| gtao-gaze-s1 |", text)
 
 
+def row(method, samples, scale, ao_ms, p99, key=A):
+    scene, camera, width, height, gaze = key
+    return {"scene": scene, "camera": camera, "width": width, "height": height, "gaze": gaze,
+            "method": method, "estimator": "hemisphere", "samples": samples, "scale": scale,
+            "ao_ms": ao_ms, "ao_ratio": 10.0 / ao_ms, "frame_ratio": 1.0,
+            "jnd": {"ssao512": {"p99": p99, "above1": 0.0, "pooled": 0.0}}}
+
+
+class BeyondThePaper(unittest.TestCase):
+    """Multi-rate s = 1 against the uniform alternatives at its own AO time."""
+
+    def groups(self, multi_ms, multi_p99):
+        rows = [row("full", 8, 0, 4.0, 2.0), row("full", 16, 0, 6.0, 1.0),
+                row("full", 32, 0, 10.0, 0.5), row("half", 16, 0, 2.0, 1.6),
+                row("half", 32, 0, 3.0, 1.2), row("gaze", 32, 1, 8.0, 0.7),
+                row("multirate", 32, 1, multi_ms, multi_p99)]
+        return {A: rows}
+
+    def test_interpolated_in_time_between_measured_counts(self):
+        # At 5 ms: full lies halfway between 4 ms (2.0) and 6 ms (1.0): 1.5;
+        # half is past its slowest count (3 ms): its best, 1.2. Best 1.2,
+        # multi-rate's 1.1 is lower.
+        v = plot_bench.beyond_verdicts(self.groups(5.0, 1.1))[0]
+        self.assertAlmostEqual(v["alternatives"]["full"], 1.5)
+        self.assertAlmostEqual(v["alternatives"]["half"], 1.2)
+        self.assertAlmostEqual(v["best"], 1.2)
+        self.assertIs(v["wins"], True)
+        self.assertAlmostEqual(v["paper_p99"], 0.7)
+
+    def test_below_every_count_the_alternative_keeps_its_cheapest(self):
+        # At 1 ms both curves are slower than multi-rate: full's 4 ms (2.0),
+        # half's 2 ms (1.6). Multi-rate's 1.7 is above 1.6: no win.
+        v = plot_bench.beyond_verdicts(self.groups(1.0, 1.7))[0]
+        self.assertAlmostEqual(v["alternatives"]["full"], 2.0)
+        self.assertAlmostEqual(v["alternatives"]["half"], 1.6)
+        self.assertIs(v["wins"], False)
+
+    def test_the_count_in_the_summary(self):
+        text = "\n".join(plot_bench.beyond_sections(self.groups(5.0, 1.1)))
+        self.assertIn("Multi-rate is lower than the best alternative in 1 of 1 configurations.",
+                      text)
+        self.assertIn("| 5.00 | 2.00 | 1.00 | 1.1 | 0.7 | 1.5 | 1.2 | yes |", text)
+
+    def test_without_multirate_rows_no_section(self):
+        self.assertEqual(plot_bench.beyond_sections(load()), [])
+
+
 class WithoutJnd(unittest.TestCase):
     def test_skipped_with_a_note(self):
         # A bench from before the JND metric: the lead says the verdicts are
