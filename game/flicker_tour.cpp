@@ -25,7 +25,10 @@ struct FlickerVariant {
   std::vector<std::uint8_t> previous;  // the last displayed frame, RGBA8, top row first
 };
 
-// Each variant on `base`, the walk's AO (estimator, radius, intensity).
+// Each variant on `base`, the walk's AO (estimator, radius, intensity);
+// the multi-rate mode always with the hemisphere estimator, its only one
+// (run the tour with --ao-estimator hemisphere to compare it with GD-SSAO
+// as the paper runs it).
 std::vector<FlickerVariant> makeVariants(const gpu::ContextInfo& info,
                                          const passes::GdSsaoSettings& base) {
   std::vector<FlickerVariant> variants;
@@ -43,6 +46,8 @@ std::vector<FlickerVariant> makeVariants(const gpu::ContextInfo& info,
   add("gaze-s1", passes::AoMode::gaze, 1.0);
   add("gaze-s1.5", passes::AoMode::gaze, 1.5);
   add("gaze-s2", passes::AoMode::gaze, 2.0);
+  add("multirate-s1", passes::AoMode::multirate, 1.0);
+  variants.back().ao.estimator = ao::AoEstimator::hemisphere;
   return variants;
 }
 
