@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "engine/gaze/gaze_tracker.hpp"
+#include "engine/gaze/synthetic_observer.hpp"
 #include "engine/gaze/trace_device.hpp"
 #include "tools/option_text.hpp"
 
@@ -13,6 +14,8 @@ namespace fovea::tools {
 namespace {
 
 constexpr std::string_view kTracePrefix = "trace:";
+constexpr std::string_view kObserver = "observer";
+constexpr double kSequenceHz = 30.0;  // the observer sequence's frame rate
 
 // A file stem as part of file names: anything but letters, digits, - and _ becomes _.
 std::string safeName(const std::string& text) {
@@ -28,7 +31,7 @@ core::Result<std::vector<GazeChoice>> readGazeChoices(const std::string& text) {
   std::vector<GazeChoice> choices;
   for (const auto& item : cli::splitList(text)) {
     if (item == "center" || item == "corners") {
-      choices.push_back({item, std::nullopt});
+      choices.push_back({item, std::nullopt, std::nullopt});
     } else if (item.starts_with(kTracePrefix) && item.size() > kTracePrefix.size()) {
       const std::string file = item.substr(kTracePrefix.size());
       auto trace = gaze::readTraceFile(file);
@@ -37,10 +40,20 @@ core::Result<std::vector<GazeChoice>> readGazeChoices(const std::string& text) {
                        [](const gaze::TraceSample& s) { return s.valid; }))
         return core::fail("--gaze ", item, ": the trace holds no valid sample (",
                           trace->samples.size(), " samples), expected at least one");
-      choices.push_back({item, std::move(*trace)});
+      choices.push_back({item, std::move(*trace), std::nullopt});
+    } else if (item == kObserver || item.starts_with(std::string(kObserver) + ":")) {
+      std::uint64_t seed = 1;
+      if (item != kObserver) {
+        auto parsed = cli::parseWholeNumber(item.substr(kObserver.size() + 1), 0, 1 << 30);
+        if (!parsed) return core::fail("--gaze ", item, ": the seed: ", parsed.error().message);
+        seed = static_cast<std::uint64_t>(*parsed);
+      }
+      choices.push_back({"observer:" + std::to_string(seed), std::nullopt, seed});
     } else {
       return core::fail(
-          "--gaze: expected center, corners or trace:FILE (comma-separated), found \"", item, "\"");
+          "--gaze: expected center, corners, trace:FILE or observer[:SEED] (comma-separated), "
+          "found \"",
+          item, "\"");
     }
   }
   if (choices.empty()) return core::fail("--gaze: no gaze given");
@@ -67,12 +80,33 @@ std::vector<foveation::FoveaGaze> replayGazeTrace(gaze::GazeTrace trace, const s
   return path;
 }
 
+gaze::GazeTrace observerTrace(std::uint64_t seed, const foveation::DisplayGeometry& display,
+                              double seconds) {
+  gaze::SyntheticObserverSettings settings;
+  settings.seed = seed;
+  gaze::SyntheticObserver observer(display, settings);
+  gaze::GazeTrace trace{.display = display, .samples = {}};
+  while (observer.nextTimeSec() <= seconds) {
+    const gaze::GazeSample s = observer.next().sample;
+    trace.samples.push_back({.timeSec = s.timeSec, .positionPx = s.positionPx, .valid = s.valid});
+  }
+  return trace;
+}
+
 std::vector<BenchGaze> placeGazes(const std::vector<GazeChoice>& choices,
                                   const foveation::DisplayGeometry& display, int frames) {
   std::vector<BenchGaze> gazes;
   const glm::dvec2 s(display.renderPx);
   for (const auto& choice : choices) {
-    if (choice.trace) {
+    if (choice.observerSeed) {
+      // frames − 1 intervals of 1/30 s: replayGazeTrace spreads the frames
+      // evenly from the first sample (time 0) to the last.
+      const double seconds = std::max(frames - 1, 1) / kSequenceHz;
+      auto path = replayGazeTrace(observerTrace(*choice.observerSeed, display, seconds),
+                                  choice.item, display, frames);
+      const glm::dvec2 last = path.back().positionPx;
+      gazes.push_back({"observer-" + std::to_string(*choice.observerSeed), last, std::move(path)});
+    } else if (choice.trace) {
       const std::string file = choice.item.substr(kTracePrefix.size());
       auto path = replayGazeTrace(*choice.trace, file, display, frames);
       const glm::dvec2 last = path.back().positionPx;

@@ -1,5 +1,5 @@
 // `fovea bench [--scene S|all] [--cameras all|0,1,..] [--res 1280x720,1920x1080]
-//  [--gaze center,corners,trace:F] [--frames N] [--warmup N] [--rays R] [--out DIR]
+//  [--gaze center,corners,trace:F,observer[:SEED]] [--frames N] [--warmup N] [--rays R] [--out DIR]
 //  [--estimators hemisphere,gtao] [--no-plots] [--timing-only] [--build-dir DIR]`:
 // error against run time (docs/bench.md). For each scene, camera, resolution
 // and gaze it renders the deferred frame, for each AO estimator (hemisphere
@@ -165,8 +165,9 @@ cli::Run declareBench(CLI::App& app) {
                "all|0,1,...");
   cli::addRead(app, "--res", o.resolutions, readSizeList, "render sizes", "WxH,...");
   app.add_option("--gaze", given->gaze,
-                 "where GD-SSAO looks: the centre, the four corners, or a recorded gaze trace")
-      ->type_name("center,corners,trace:F");
+                 "where GD-SSAO looks: the centre, the four corners, a recorded gaze trace, or "
+                 "the synthetic observer at 30 frames per second (a still-camera sequence)")
+      ->type_name("center,corners,trace:F,observer[:SEED]");
   app.add_option("--estimators", given->estimators,
                  "the AO estimators whose methods are run (default: both)")
       ->type_name("hemisphere,gtao");

@@ -56,7 +56,7 @@ bench_test(bench_rejects_unknown_estimator TIMEOUT 60 EXIT 1
   COMMAND $<TARGET_FILE:fovea> bench --estimators hemisphere,ssdo
           --out ${CMAKE_CURRENT_BINARY_DIR}/never)
 bench_test(bench_rejects_unknown_gaze TIMEOUT 60 EXIT 1
-  PASS "--gaze: expected center, corners or trace:FILE"
+  PASS "--gaze: expected center, corners, trace:FILE or observer\\[:SEED\\]"
   COMMAND $<TARGET_FILE:fovea> bench --gaze nowhere --out ${CMAKE_CURRENT_BINARY_DIR}/never)
 bench_test(bench_replays_a_gaze_trace TIMEOUT 120 EXIT 0 PASS "^trace replayed at"
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_trace.sh $<TARGET_FILE:fovea>

@@ -104,3 +104,10 @@ cli_refuses(walk_bad_ao_intensity "fovea-walk: --ao-intensity: expected a finite
 # terminal (a real pty), one line per phase in a file or a pipe.
 fovea_add_gtest(progress_tests LABEL unit
   SOURCES progress_test.cpp ${PROJECT_SOURCE_DIR}/tools/bench/progress.cpp LIBS util)
+
+# The bench's still-camera sequence (--gaze observer[:SEED]) against the
+# synthetic observer's ground truth.
+fovea_add_gtest(bench_observer_tests LABEL unit
+  SOURCES bench_observer_test.cpp ${PROJECT_SOURCE_DIR}/tools/bench/bench_gazes.cpp
+          ${PROJECT_SOURCE_DIR}/tools/option_text.cpp
+  LIBS fovea::engine)
