@@ -3,6 +3,7 @@
 // a uniform rate, falls back as gaze mode does, and refuses what has no
 // meaning. What the multi-rate node computes is multirate_ao_test.cpp's.
 #include <gtest/gtest.h>
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -43,15 +44,16 @@ class MultiRateMode : public ::testing::Test {
     GdSsaoOutputs node;
     std::vector<float> nodeAo, directAo;
   };
-  Frame render(const GdSsaoSettings& settings, const MultiRateAoSettings& direct,
-               glm::dvec2 gazePx) {
+  Frame render(const GdSsaoSettings& settings, const MultiRateAoSettings& direct, glm::dvec2 gazePx,
+               const test::SyntheticGBuffer* other = nullptr) {
     Frame frame;
-    auto gbuffer = test::uploadGBuffer(g);
+    const test::SyntheticGBuffer& gb = other ? *other : g;
+    auto gbuffer = test::uploadGBuffer(gb);
     if (!gbuffer) return frame;
-    graph::RenderGraph graph(kSize);
+    graph::RenderGraph graph(gb.size);
     const GdSsaoInputs inputs{.depth = graph.importTexture("depth", gbuffer->depth),
                               .normals = graph.importTexture("normals", gbuffer->normals),
-                              .projection = g.projection,
+                              .projection = gb.projection,
                               .gaze = {.positionPx = gazePx, .valid = std::isfinite(gazePx.x)},
                               .display = wideDisplay()};
     auto node = addGdSsaoPass(graph, shaders, inputs, settings);
@@ -121,6 +123,36 @@ TEST_F(MultiRateMode, ALostGazeMakesMultirateFullModeAtTheRenderResolution) {
   EXPECT_TRUE(frame.node.aoRaw.valid());
   EXPECT_FALSE(frame.node.rateTiles.valid());
   EXPECT_TRUE(sameBits(frame.nodeAo, frame.directAo));
+}
+
+bool allInUnitRange(const std::vector<float>& ao) {
+  return std::all_of(ao.begin(), ao.end(), [](float v) { return v >= 0.0f && v <= 1.0f; });
+}
+
+TEST_F(MultiRateMode, AGazeFarOffTheScreenMakesThePeripheryCoarse) {
+  // Pulled in to the screen's edge region (renderableGazePx): the far side
+  // of the picture is at large eccentricity, quarter rate.
+  const Frame frame =
+      render(hemisphere(AoMode::multirate),
+             {.ao = hemisphere(AoMode::gaze), .tileSizePx = 16, .tiles = {}}, {-5000.0, -5000.0});
+  ASSERT_EQ(frame.nodeAo.size(), static_cast<std::size_t>(kSize.x * kSize.y));
+  EXPECT_EQ(frame.node.effectiveMode, AoMode::multirate);
+  EXPECT_GT(frame.node.rateTileClasses.countTiles(4), 0);
+  EXPECT_TRUE(allInUnitRange(frame.nodeAo));
+  EXPECT_TRUE(sameBits(frame.nodeAo, frame.directAo));
+}
+
+TEST_F(MultiRateMode, TargetsOfOnePixelAndOfLessThanATileWork) {
+  for (const glm::ivec2 size : {glm::ivec2(1, 1), glm::ivec2(17, 5)}) {
+    const auto small = test::rayCast(test::boxCornerScene(), size);
+    const Frame frame =
+        render(hemisphere(AoMode::multirate),
+               {.ao = hemisphere(AoMode::gaze), .tileSizePx = 16, .tiles = {}}, {0.0, 0.0}, &small);
+    ASSERT_EQ(frame.nodeAo.size(), static_cast<std::size_t>(size.x * size.y)) << size.x;
+    EXPECT_EQ(frame.node.rateTileClasses.tileCount, (size + 15) / 16);
+    EXPECT_TRUE(allInUnitRange(frame.nodeAo)) << size.x;
+    EXPECT_TRUE(sameBits(frame.nodeAo, frame.directAo)) << size.x;
+  }
 }
 
 TEST_F(MultiRateMode, WhatHasNoMeaningIsRefused) {
