@@ -29,6 +29,12 @@ uniform int ssaoKernelSize;
 uniform float radiusM;
 uniform float biasM;
 uniform float biasDepthFactor;
+// Per-frame rotation (passes/ssao.hpp, SsaoSettings::frameIndex), for pixels
+// with fewer samples than the kernel only: frame f starts at kernel sample
+// (f·N) mod kernelSize and turns the noise by f · golden angle, (cos, sin)
+// here, so over frames the periphery's few samples walk the whole kernel.
+uniform uint ssaoFrameIndex;
+uniform vec2 ssaoFrameRotation;
 
 // An orthonormal tangent frame for any unit n, without the 1/(1+z) blow-up
 // of naive constructions (Duff et al. 2017, "Building an Orthonormal Basis,
@@ -60,21 +66,32 @@ void main() {
   // the hemisphere inside the surface; turn it towards the viewer.
   if (dot(normal, position) > 0.0) normal = -normal;
 
+  // gl_FragCoord rows count from the bottom; the budget's from the top.
+  int count = clamp(foveatedSampleCount(ivec2(pixel.x, int(size.y) - 1 - pixel.y)), 1,
+                    ssaoKernelSize);
   vec3 tangent, bitangent;
   tangentFrame(normal, tangent, bitangent);
   vec2 rotation = ssaoNoise[(samplePixel.y & 3) * 4 + (samplePixel.x & 3)];
+  int start = 0;
+  // Where count == kernelSize (the fovea, full mode) nothing turns: the
+  // output is frame 0's, bit for bit, for every frame index.
+  if (count < ssaoKernelSize && ssaoFrameIndex != 0u) {
+    uint kernelSize = uint(ssaoKernelSize);
+    start = int(((ssaoFrameIndex % kernelSize) * uint(count)) % kernelSize);
+    rotation = vec2(rotation.x * ssaoFrameRotation.x - rotation.y * ssaoFrameRotation.y,
+                    rotation.x * ssaoFrameRotation.y + rotation.y * ssaoFrameRotation.x);
+  }
   vec3 t = rotation.x * tangent + rotation.y * bitangent;
   vec3 b = -rotation.y * tangent + rotation.x * bitangent;
 
   // Bias grows with distance: depth quantisation and the texel snap grow with it.
   float bias = biasM + biasDepthFactor * -position.z;
-  // gl_FragCoord rows count from the bottom; the budget's from the top.
-  int count = clamp(foveatedSampleCount(ivec2(pixel.x, int(size.y) - 1 - pixel.y)), 1,
-                    ssaoKernelSize);
   float occlusion = 0.0;
   int used = 0;
   for (int i = 0; i < count; ++i) {
-    vec3 k = ssaoKernel[i];
+    int index = start + i;
+    if (index >= ssaoKernelSize) index -= ssaoKernelSize;
+    vec3 k = ssaoKernel[index];
     vec3 samplePosition = position + radiusM * (k.x * t + k.y * b + k.z * normal);
     if (!(samplePosition.z < 0.0)) continue;  // behind the eye: no depth to compare with
     vec2 screen = aoScreenPosition(samplePosition);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <memory>
+#include <numbers>
 #include <span>
 #include <string>
 
@@ -58,9 +59,19 @@ void uploadUniforms(const SsaoState& s) {
   p.set("radiusM", s.settings.radiusM);
   p.set("biasM", s.settings.biasM);
   p.set("biasDepthFactor", s.settings.biasDepthFactor);
+  p.set("ssaoFrameIndex", s.settings.frameIndex);
+  p.set("ssaoFrameRotation", ssaoFrameRotation(s.settings.frameIndex));
 }
 
 }  // namespace
+
+glm::vec2 ssaoFrameRotation(unsigned frameIndex) {
+  // In double: f reaches 2^32, and the angle must stay exact to ~1e-6 rad.
+  const double goldenAngle = std::numbers::pi * (3.0 - std::sqrt(5.0));
+  const double angle =
+      std::fmod(static_cast<double>(frameIndex) * goldenAngle, 2.0 * std::numbers::pi);
+  return {static_cast<float>(std::cos(angle)), static_cast<float>(std::sin(angle))};
+}
 
 gpu::ShaderProgramDesc ssaoProgram() { return gpu::fullscreenProgram("ssao", "ssao.frag"); }
 

@@ -35,7 +35,18 @@ struct SsaoSettings {
   // GD-SSAO's per-pixel budget N(E) (foveation::makeSampleBudget); none:
   // every pixel sampleCount. Counts are clamped to [1, kernelSize].
   std::optional<foveation::SampleBudget> budget;
+  // Per-frame rotation for temporal accumulation (ao_temporal.hpp): at a
+  // pixel whose count N < kernelSize, frame f uses kernel samples
+  // (start + j) mod kernelSize, start = (f·N) mod kernelSize, and the 4 × 4
+  // noise turned by a further f × the golden angle (π(3 − √5)), so over
+  // frames the periphery's few samples walk the whole kernel. Where
+  // N == kernelSize nothing changes, and frame 0 is the unrotated output
+  // everywhere.
+  unsigned frameIndex = 0;
 };
+
+// (cos, sin) of frame f's extra noise angle, f × the golden angle mod 2π.
+glm::vec2 ssaoFrameRotation(unsigned frameIndex);
 
 struct SsaoOutputs {
   graph::Texture ao;  // R16F, raw (noisy)

@@ -2,12 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 #include "engine/ao/view_position.hpp"
 
 namespace fovea::reference {
 namespace {
+
+// Between consecutive frames' noise rotations: π(3 − √5), about 137.5°.
+const double goldenAngle = std::numbers::pi * (3.0 - std::sqrt(5.0));
 
 // Duff et al. 2017: an orthonormal frame around a unit normal, stable for all n.
 void orthonormalFrame(const glm::dvec3& n, glm::dvec3& t, glm::dvec3& b) {
@@ -101,20 +105,32 @@ core::Result<std::vector<double>> ssaoReference(const GBufferView& g,
       if (glm::dot(normal, position) > 0.0) normal = -normal;  // face the eye
       glm::dvec3 tangent, bitangent;
       orthonormalFrame(normal, tangent, bitangent);
-      const glm::dvec2 rotation(noise[static_cast<std::size_t>((y & 3) * 4 + (x & 3))]);
+      const int wanted =
+          s.perPixelSampleCount.empty() ? s.sampleCount : s.perPixelSampleCount[index];
+      const int count = std::clamp(wanted, 1, kernelSize);
+      glm::dvec2 rotation(noise[static_cast<std::size_t>((y & 3) * 4 + (x & 3))]);
+      // Frame f's offset into the kernel and extra noise angle, periphery only.
+      std::uint64_t offset = 0;
+      if (count < kernelSize) {
+        offset = (static_cast<std::uint64_t>(s.frameIndex) * static_cast<std::uint64_t>(count)) %
+                 static_cast<std::uint64_t>(kernelSize);
+        const double angle = static_cast<double>(s.frameIndex) * goldenAngle;
+        const double c = std::cos(angle), sn = std::sin(angle);
+        rotation = {c * rotation.x - sn * rotation.y, sn * rotation.x + c * rotation.y};
+      }
       const glm::dvec3 t = rotation.x * tangent + rotation.y * bitangent;
       const glm::dvec3 b = -rotation.y * tangent + rotation.x * bitangent;
 
       const double bias = s.biasM + s.biasDepthFactor * -position.z;
-      const int wanted =
-          s.perPixelSampleCount.empty() ? s.sampleCount : s.perPixelSampleCount[index];
-      const int count = std::clamp(wanted, 1, kernelSize);
       double occlusion = 0.0;
       int used = 0;
       for (int i = 0; i < count; ++i) {
-        const glm::vec3& kernelSample = kernel[static_cast<std::size_t>(i + first)];
+        const int sampleIndex = static_cast<int>((offset + static_cast<std::uint64_t>(i)) %
+                                                 static_cast<std::uint64_t>(kernelSize)) +
+                                first;
+        const glm::vec3& kernelSample = kernel[static_cast<std::size_t>(sampleIndex)];
         const glm::dvec3 k =
-            reshape ? ablatedSample(i + first, kernelSample, ablation) : glm::dvec3(kernelSample);
+            reshape ? ablatedSample(sampleIndex, kernelSample, ablation) : glm::dvec3(kernelSample);
         const glm::dvec3 sample = position + s.radiusM * (k.x * t + k.y * b + k.z * normal);
         const glm::dvec4 clip = clipFromView * glm::dvec4(sample, 1.0);
         if (!(clip.w > 0.0)) continue;

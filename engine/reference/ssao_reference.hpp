@@ -46,6 +46,10 @@ struct SsaoReferenceSettings {
   // Optional: a sample count per pixel (GL row order), e.g. GD-SSAO's N(E).
   std::span<const int> perPixelSampleCount;
   SsaoAblation ablation{};
+  // The pass's per-frame rotation (passes::SsaoSettings::frameIndex): a pixel
+  // with N < kernel size uses samples (f·N + j) mod kernel size and its noise
+  // turned by f golden angles; N == kernel size is frame 0's.
+  unsigned frameIndex = 0;
 };
 
 // AO per pixel in [0, 1] (1 = unoccluded), GL row order. Errors on a

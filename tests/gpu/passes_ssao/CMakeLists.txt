@@ -3,6 +3,7 @@ fovea_add_gtest(ssao_gpu_tests LABEL gpu SOURCES
   ssao_test_harness.cpp
   ssao_reference_match_test.cpp
   ssao_analytic_test.cpp
+  ssao_frame_rotation_test.cpp
   gtao_test.cpp
   bilateral_blur_test.cpp)
 

@@ -110,7 +110,9 @@ std::optional<GBufferTextures> uploadGBuffer(const SyntheticGBuffer& g) {
 reference::GBufferView view(const SyntheticGBuffer& g) { return {g.size, g.depth, g.normals}; }
 
 reference::SsaoReferenceSettings referenceSettings(const passes::SsaoSettings& s) {
-  return {s.radiusM, s.biasM, s.biasDepthFactor, s.sampleCount, {}};
+  reference::SsaoReferenceSettings r{s.radiusM, s.biasM, s.biasDepthFactor, s.sampleCount, {}};
+  r.frameIndex = s.frameIndex;
+  return r;
 }
 
 std::vector<double> cpuSsao(const SyntheticGBuffer& g, const passes::SsaoSettings& s) {
