@@ -1,6 +1,7 @@
 target_sources(fovea_engine PRIVATE
   ao_input.cpp
   ao_rate_grid.cpp
+  ao_temporal.cpp
   ao_upsample.cpp
   bilateral_blur.cpp
   demo_frame.cpp

@@ -1,5 +1,6 @@
 #include "engine/passes/shader_catalog.hpp"
 
+#include "engine/passes/ao_temporal.hpp"
 #include "engine/passes/deferred_frame.hpp"
 #include "engine/passes/demo_frame.hpp"
 #include "engine/passes/foveation_views.hpp"
@@ -21,7 +22,8 @@ std::vector<gpu::ShaderProgramDesc> declaredShaderPrograms() {
   append(ssaoShaderPrograms());         // the AO input, ssao and its bilateral blur
   append({gtaoProgram()});              // the horizon-based estimator
   append(multiRateAoShaderPrograms());  // SSAO and blur per rate, the upsampling
-  append(deferredShaderPrograms());     // gbuffer (by targets), lighting, light culling, composite
+  append({aoTemporalProgram(false), aoTemporalProgram(true)});  // temporal accumulation
+  append(deferredShaderPrograms());  // gbuffer (by targets), lighting, light culling, composite
   append(foveationViewShaderPrograms());
   append(hostGBufferShaderPrograms());
   // The render-graph gpu tests' pattern passes (tests/gpu/graph).

@@ -8,6 +8,7 @@ add_library(fovea_reference STATIC
   converged_ssao.cpp
   gbuffer_view.cpp
   ssao_reference.cpp
+  ao_temporal_reference.cpp
   gtao_reference.cpp
   lighting.cpp
   auto_exposure.cpp

@@ -1,0 +1,169 @@
+#include "engine/passes/ao_temporal.hpp"
+
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include "engine/ao/view_position.hpp"
+#include "engine/gpu/framebuffer.hpp"
+#include "engine/passes/ao_input.hpp"
+#include "engine/passes/ssao.hpp"
+
+namespace fovea::passes {
+
+// The pass's access to the history's slots (AoHistory's friend).
+struct AoHistoryAccess {
+  // Textures for `size`; a new size drops the history.
+  static core::Result<void> prepare(AoHistory& h, glm::ivec2 size) {
+    if (h.size_ == size && h.slots_[0].accumulation) return {};
+    h.valid_ = false;
+    for (int i = 0; i < 2; ++i) {
+      AoHistory::Slot& slot = h.slots_[static_cast<std::size_t>(i)];
+      slot = {};
+      const std::string index = std::to_string(i);
+      auto accumulation = gpu::Texture2D::create("ao history " + index,
+                                                 {size.x, size.y, gpu::TextureFormat::rgba32f});
+      if (!accumulation) return std::unexpected(accumulation.error());
+      auto geometry = gpu::Texture2D::create("ao history input " + index,
+                                             {size.x, size.y, gpu::TextureFormat::rgba32f});
+      if (!geometry) return std::unexpected(geometry.error());
+      slot.accumulation = std::move(*accumulation);
+      slot.geometry = std::move(*geometry);
+    }
+    h.size_ = size;
+    return {};
+  }
+  static const AoHistory::Slot& slot(const AoHistory& h, int i) {
+    return h.slots_[static_cast<std::size_t>(i)];
+  }
+  static int current(const AoHistory& h) { return h.current_; }
+  static bool usable(const AoHistory& h, const glm::mat4& projection) {
+    return h.valid_ && h.projection_ == projection;
+  }
+  static const glm::mat4& view(const AoHistory& h) { return h.view_; }
+  // After the pass ran: slot `written` holds this frame.
+  static void advance(AoHistory& h, int written, const glm::mat4& view,
+                      const glm::mat4& projection) {
+    h.current_ = written;
+    h.view_ = view;
+    h.projection_ = projection;
+    h.valid_ = true;
+    ++h.frameIndex_;
+  }
+};
+
+namespace {
+
+core::Result<void> checkSettings(const AoTemporalSettings& s) {
+  if (s.historySamples < 0)
+    return core::fail("AO temporal: history cap ", s.historySamples,
+                      " samples; expected 0 (Nmax) or more");
+  if (!(s.depthTolerance > 0.0f) || !std::isfinite(s.depthTolerance))
+    return core::fail("AO temporal: depth tolerance ", s.depthTolerance,
+                      " is not a positive finite fraction of the view depth");
+  if (!(s.normalCosMin >= -1.0f && s.normalCosMin <= 1.0f))
+    return core::fail("AO temporal: normal cosine ", s.normalCosMin, " is outside [-1, 1]");
+  return {};
+}
+
+bool finite(const glm::mat4& m) {
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r)
+      if (!std::isfinite(m[c][r])) return false;
+  return true;
+}
+
+}  // namespace
+
+gpu::ShaderProgramDesc aoTemporalProgram(bool rateTiles) {
+  if (rateTiles)
+    return gpu::fullscreenProgram("ao_temporal_rate_tiles", "ao_temporal.frag",
+                                  {{"RATE_TILES", "1"}});
+  return gpu::fullscreenProgram("ao_temporal", "ao_temporal.frag");
+}
+
+core::Result<AoTemporalOutputs> addAoTemporalPass(graph::RenderGraph& graph,
+                                                  gpu::ShaderLibrary& shaders,
+                                                  const AoTemporalInputs& inputs,
+                                                  const AoTemporalSettings& settings,
+                                                  AoHistory& history) {
+  if (!settings.enabled) return AoTemporalOutputs{inputs.ao, {}};
+  if (!inputs.ao.valid() || !inputs.aoInput.valid())
+    return core::fail("AO temporal accumulation needs the AO and the decoded AO input");
+  if (auto ok = checkSettings(settings); !ok) return std::unexpected(ok.error());
+  if (auto p = ao::reversedZProjection(inputs.projection); !p)
+    return core::prefixed(p.error(), "AO temporal: ");
+  if (!finite(inputs.view)) return core::fail("AO temporal: the view matrix is not finite");
+  const foveation::SampleBudget budget =
+      inputs.budget ? *inputs.budget : foveation::uniformSampleBudget(inputs.sampleCount);
+  if (!inputs.budget && inputs.sampleCount < 1)
+    return core::fail("AO temporal: sample count ", inputs.sampleCount, "; expected at least 1");
+  if (budget.maxSamples < 1 || budget.minSamples > budget.maxSamples)
+    return core::fail("AO temporal: sample budget [", budget.minSamples, ", ", budget.maxSamples,
+                      "] is not a range of at least 1 sample");
+  const bool rateTiles = inputs.rateTiles.valid();
+  if (rateTiles && (inputs.rateTileSizePx < 1))
+    return core::fail("AO temporal: rate tile size ", inputs.rateTileSizePx,
+                      " px; expected at least 1");
+  auto program = shaders.program(aoTemporalProgram(rateTiles));
+  if (!program) return std::unexpected(program.error());
+
+  const glm::ivec2 size = graph.outputSize();
+  if (auto ok = AoHistoryAccess::prepare(history, size); !ok)
+    return core::prefixed(ok.error(), "AO temporal: history textures: ");
+  const bool usable = AoHistoryAccess::usable(history, inputs.projection);
+  const int last = AoHistoryAccess::current(history), next = 1 - last;
+  const AoHistory::Slot& read = AoHistoryAccess::slot(history, last);
+  const AoHistory::Slot& write = AoHistoryAccess::slot(history, next);
+  // In double: the camera may be far from the origin.
+  const glm::mat4 lastViewFromView(glm::dmat4(AoHistoryAccess::view(history)) *
+                                   glm::inverse(glm::dmat4(inputs.view)));
+  const float cap =
+      static_cast<float>(settings.historySamples > 0 ? settings.historySamples : budget.maxSamples);
+
+  struct TemporalData {
+    graph::Texture aoInput, ao, lastHistory, lastGeometry, tiles;
+    graph::Texture out, weight, history, geometry;
+  };
+  const auto& data = graph.addPass<TemporalData>(
+      "ao temporal",
+      [&](graph::PassBuilder& b, TemporalData& d) {
+        d.aoInput =
+            b.read(inputs.aoInput, {.format = gpu::TextureFormat::rgba32f, .outputSize = true});
+        d.ao = b.read(inputs.ao, {.format = gpu::TextureFormat::r16f, .outputSize = true});
+        d.lastHistory = b.read(graph.importTexture("ao history (last)", *read.accumulation), {});
+        d.lastGeometry = b.read(graph.importTexture("ao history input (last)", *read.geometry), {});
+        if (rateTiles) d.tiles = b.read(inputs.rateTiles, {.format = gpu::TextureFormat::r32ui});
+        const auto r16f = graph::TextureDesc::sameAsOutput(gpu::TextureFormat::r16f);
+        d.out = b.write(b.create("ao temporal", r16f));
+        d.weight = b.write(b.create("ao history weight", r16f));
+        d.history = b.write(graph.importTexture("ao history", *write.accumulation));
+        d.geometry = b.write(graph.importTexture("ao history input", *write.geometry));
+      },
+      [program = *program, &history, budget, usable, next, lastViewFromView, cap, settings,
+       projection = inputs.projection, view = inputs.view,
+       tileSizePx = inputs.rateTileSizePx](const TemporalData& d, graph::PassResources& r) {
+        r.framebuffer({d.out, d.weight, d.history, d.geometry}).bind();
+        glBindTextureUnit(0, r.texture(d.aoInput).id());
+        glBindTextureUnit(1, r.texture(d.ao).id());
+        glBindTextureUnit(2, r.texture(d.lastHistory).id());
+        glBindTextureUnit(3, r.texture(d.lastGeometry).id());
+        if (d.tiles.valid()) {
+          glBindTextureUnit(4, r.texture(d.tiles).id());
+          program->set("aoRateTileSizePx", tileSizePx);
+        }
+        setAoInputUniforms(*program, projection, r.size(d.out));
+        setFoveationUniforms(*program, budget);
+        program->set("lastViewFromView", lastViewFromView);
+        program->set("historyValid", usable ? 1 : 0);
+        program->set("historyCap", cap);
+        program->set("depthTolerance", settings.depthTolerance);
+        program->set("normalCosMin", settings.normalCosMin);
+        program->use();
+        r.drawFullscreenTriangle();
+        AoHistoryAccess::advance(history, next, view, projection);
+      });
+  return AoTemporalOutputs{data.out, data.weight};
+}
+
+}  // namespace fovea::passes

@@ -1,0 +1,122 @@
+#pragma once
+// Gaze-aware temporal accumulation of AO (issue 16, item 2;
+// shaders/ao_temporal.frag). Estimator-agnostic: it runs at the END of the
+// AO chain, on the final full-resolution AO (after the blur in gaze/full
+// mode, after "ao upsample" in multi-rate mode), and needs only that AO, the
+// decoded AO input (passes/ao_input.hpp) and this frame's per-pixel count N.
+//
+// The rule, per pixel (n = this frame's N at the pixel, ≥ 1; cap =
+// historySamples, 0: Nmax of the budget, or sampleCount when uniform):
+//   1. Reproject: the pixel's view position (its view z from the AO input) is
+//      taken through this frame's view⁻¹ and last frame's view into last
+//      frame's view space and projected with the (unchanged) projection; the
+//      history is read at the NEAREST texel (no bilinear: resampling would
+//      blur the history frame after frame, and a static camera lands exactly
+//      on the pixel it left, so it accumulates without drift).
+//   2. Reject (w = 0) when: no valid history (first frame, after
+//      AoHistory::reset() = camera cut, a size or projection change); the
+//      reprojected point is behind the eye or off-screen; either texel is sky;
+//      last frame's view z there differs from the reprojected z by more than
+//      depthTolerance × |z|; the normals' dot (this frame's turned into last
+//      frame's view) is below normalCosMin; the stored history is not finite;
+//      or the budget ROSE since last frame: n > last frame's n at the
+//      reprojected texel, or (multi-rate) the tile's rate became finer. So the
+//      new fovea after a saccade gets exactly this frame's full-budget AO.
+//   3. w = clamp(min(h, cap − n), 0, ∞), h = the accumulated count there.
+//   4. ao = (w == 0) ? current (copied, bit for bit)
+//                    : (history·w + current·n) / (w + n);  new count = w + n.
+// Where n ≥ cap (N = Nmax = cap: the white spot, full mode) w is always 0:
+// there is never accumulation there. The count never exceeds max(cap, n),
+// so the history is an exponential average with weight n / cap per frame.
+// Animated objects carry no motion vectors here: where they move, the depth
+// and normal test rejects their history (they get this frame's AO).
+//
+// The history keeps the blended AO in 32-bit float (the output is R16F), so
+// rounding does not accumulate over frames.
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "engine/core/result.hpp"
+#include "engine/foveation/sample_budget.hpp"
+#include "engine/gpu/program.hpp"
+#include "engine/gpu/texture.hpp"
+#include "engine/graph/render_graph.hpp"
+
+namespace fovea::passes {
+
+// Caller-owned, lives across frames: two ping-pong slots, each an
+// accumulation texture (RGBA32F: AO, accumulated count, that frame's n, that
+// frame's rate) and a copy of that frame's AO input (RGBA32F: view normal,
+// view z) for rejection; the last frame's view and projection. One history
+// per view (eye, viewport); one addAoTemporalPass per executed frame.
+class AoHistory {
+ public:
+  // A camera cut: the next frame keeps no history anywhere.
+  void reset() { valid_ = false; }
+  bool valid() const { return valid_; }
+  glm::ivec2 size() const { return size_; }
+  // Frames accumulated since the history was made (for SsaoSettings::frameIndex).
+  std::uint32_t frameIndex() const { return frameIndex_; }
+
+ private:
+  friend struct AoHistoryAccess;
+
+ public:
+  struct Slot {
+    std::optional<gpu::Texture2D> accumulation, geometry;
+  };
+
+ private:
+  std::array<Slot, 2> slots_;
+  int current_ = 0;  // the slot last frame wrote
+  glm::ivec2 size_{0};
+  glm::mat4 view_{1.0f}, projection_{1.0f};
+  bool valid_ = false;
+  std::uint32_t frameIndex_ = 0;
+};
+
+struct AoTemporalSettings {
+  bool enabled = false;    // false: addAoTemporalPass adds nothing and returns the AO as it is
+  int historySamples = 0;  // the cap on the accumulated count; 0: Nmax
+  float depthTolerance = 0.02f;  // |z_prev − z_reprojected| / |z_reprojected| above this rejects
+  float normalCosMin = 0.9f;     // cos of the largest normal change kept (≈ 25.8°)
+};
+
+struct AoTemporalInputs {
+  graph::Texture ao;           // R16F final AO at the render size
+  graph::Texture aoInput;      // RGBA32F decoded AO input (addAoInputPass)
+  glm::mat4 projection{1.0f};  // reversed-Z infinite, as the AO input was decoded with
+  glm::mat4 view{1.0f};        // world → view, this frame
+  // This frame's N per pixel; none: every pixel sampleCount.
+  std::optional<foveation::SampleBudget> budget;
+  int sampleCount = 32;
+  // Multi-rate AO: the R32UI tile codes (ao_rate_tiles.glsl) and their tile
+  // size; a tile whose rate became finer counts as a budget rise.
+  graph::Texture rateTiles;
+  int rateTileSizePx = 16;
+};
+
+struct AoTemporalOutputs {
+  graph::Texture ao;      // R16F accumulated AO ("ao temporal")
+  graph::Texture weight;  // R16F min(1, new count / cap), for a debug view
+};
+
+gpu::ShaderProgramDesc aoTemporalProgram(bool rateTiles);
+
+// Named "ao temporal". Disabled: {inputs.ao, invalid}. Fails on empty
+// handles, a projection that is not reversed-Z infinite, a non-finite view,
+// bad settings (cap < 0, tolerance not > 0, cos outside [-1, 1]) or a shader
+// that does not compile. (Re)allocates the history's textures when the size
+// changes; the history advances (slot, view, projection, frame index) when
+// the pass executes.
+core::Result<AoTemporalOutputs> addAoTemporalPass(graph::RenderGraph& graph,
+                                                  gpu::ShaderLibrary& shaders,
+                                                  const AoTemporalInputs& inputs,
+                                                  const AoTemporalSettings& settings,
+                                                  AoHistory& history);
+
+}  // namespace fovea::passes
