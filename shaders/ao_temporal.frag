@@ -12,29 +12,28 @@
 // input for next frame's rejection.
 #version 450 core
 #include "ao_input.glsl"
+#include "ao_reproject.glsl"
 #include "foveation.glsl"
 #ifdef RATE_TILES
 #include "ao_rate_tiles.glsl"
 #endif
 
-layout(binding = 0) uniform sampler2D aoInput;        // RGBA32F: view normal, view z (0: sky)
-layout(binding = 1) uniform sampler2D currentAo;      // R16F, this frame's final AO
-layout(binding = 2) uniform sampler2D lastHistory;    // RGBA32F: AO, count, n, rate
-layout(binding = 3) uniform sampler2D lastGeometry;   // RGBA32F: last frame's AO input
+layout(binding = 0) uniform sampler2D aoInput;       // RGBA32F: view normal, view z (0: sky)
+layout(binding = 1) uniform sampler2D currentAo;     // R16F, this frame's final AO
+layout(binding = 2) uniform sampler2D lastHistory;   // RGBA32F: AO, count, n, rate
+layout(binding = 3) uniform sampler2D lastGeometry;  // RGBA32F: last frame's AO input
 #ifdef RATE_TILES
 layout(binding = 4) uniform usampler2D aoRateTiles;  // R32UI tile codes, rows top first
+#endif
+#ifdef FRAME_SAMPLES
+// "ao reproject"'s count h per pixel: the estimator took aoFrameSamples(n, h).
+layout(binding = 5) uniform sampler2D historyCount;
 #endif
 
 layout(location = 0) out float ambientOcclusion;
 layout(location = 1) out float historyWeight;
 layout(location = 2) out vec4 history;
 layout(location = 3) out vec4 geometry;
-
-uniform mat4 lastViewFromView;  // last frame's view · this frame's view⁻¹
-uniform int historyValid;       // 0: first frame, reset, size or projection change
-uniform float historyCap;       // the cap on the accumulated count (≥ 1)
-uniform float depthTolerance;   // relative view-z difference that rejects
-uniform float normalCosMin;     // normal dot below which history is rejected
 
 void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
@@ -47,33 +46,24 @@ void main() {
 #ifdef RATE_TILES
   rate = float(aoRateOfCode(aoRateTileCode(aoRateTiles, pixel, size.y)));
 #endif
+  // The samples this frame's AO holds (fewer than n where the estimator
+  // took a reduced count).
+  float used = n;
+#ifdef FRAME_SAMPLES
+  used = aoFrameSamples(n, texelFetch(historyCount, pixel, 0).r);
+#endif
 
   float w = 0.0;
   float past = 0.0;
-  if (historyValid != 0 && !isSkyTexel(centre)) {
-    vec3 position = aoViewPosition(pixel, centre.w);
-    vec3 previous = (lastViewFromView * vec4(position, 1.0)).xyz;
-    vec2 screen = previous.z < 0.0 ? aoScreenPosition(previous) : vec2(-1.0);
-    // NaN fails both comparisons: rejected.
-    if (all(greaterThanEqual(screen, vec2(0.0))) && all(lessThan(screen, vec2(size)))) {
-      ivec2 texel = ivec2(screen);  // nearest: the texel the point falls in
-      vec4 last = texelFetch(lastGeometry, texel, 0);
-      vec4 accumulated = texelFetch(lastHistory, texel, 0);
-      vec3 normal = mat3(lastViewFromView) * centre.xyz;
-      bool sameSurface = !isSkyTexel(last) &&
-                         abs(last.w - previous.z) <= depthTolerance * -previous.z &&
-                         dot(normal, last.xyz) >= normalCosMin;
-      bool budgetRose = n > accumulated.b || rate < accumulated.a;
-      bool finite = !any(isnan(accumulated.rg)) && !any(isinf(accumulated.rg));
-      if (sameSurface && !budgetRose && finite) {
-        w = max(min(accumulated.g, historyCap - n), 0.0);
-        past = accumulated.r;
-      }
-    }
+  vec4 accumulated;
+  if (aoReprojectHistory(lastHistory, lastGeometry, pixel, centre, n, rate, accumulated)) {
+    w = max(min(accumulated.g, historyCap - used), 0.0);
+    past = accumulated.r;
   }
-  float result = w > 0.0 ? (past * w + current * n) / (w + n) : current;
+  float result = w > 0.0 ? (past * w + current * used) / (w + used) : current;
   ambientOcclusion = result;
-  historyWeight = min(1.0, (w + n) / historyCap);
-  history = vec4(result, w + n, n, rate);
+  historyWeight = min(1.0, (w + used) / historyCap);
+  // n, not the samples used: next frame's budget-rise test compares budgets.
+  history = vec4(result, w + used, n, rate);
   geometry = centre;
 }
