@@ -18,6 +18,12 @@
 #include "ao_input.glsl"
 #include "ao_rate_tiles.glsl"
 #include "foveation.glsl"
+#ifdef FRAME_SAMPLES
+// Temporal accumulation's work reduction (passes/ao_temporal.hpp): the
+// reprojected history's count h per render pixel; aoFrameSamples(N, h).
+#include "ao_reproject.glsl"
+layout(binding = 1) uniform sampler2D historyCount;
+#endif
 
 layout(binding = 0) uniform sampler2D aoInput;  // RGBA32F: view normal, view z (0: sky)
 layout(location = 0) out float ambientOcclusion;
@@ -69,6 +75,9 @@ void main() {
   // gl_FragCoord rows count from the bottom; the budget's from the top.
   int count = clamp(foveatedSampleCount(ivec2(pixel.x, int(size.y) - 1 - pixel.y)), 1,
                     ssaoKernelSize);
+#ifdef FRAME_SAMPLES
+  count = int(aoFrameSamples(float(count), texelFetch(historyCount, pixel, 0).r));
+#endif
   vec3 tangent, bitangent;
   tangentFrame(normal, tangent, bitangent);
   vec2 rotation = ssaoNoise[(samplePixel.y & 3) * 4 + (samplePixel.x & 3)];

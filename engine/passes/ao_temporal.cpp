@@ -1,5 +1,6 @@
 #include "engine/passes/ao_temporal.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <string>
@@ -63,6 +64,9 @@ core::Result<void> checkSettings(const AoTemporalSettings& s) {
                       " is not a positive finite fraction of the view depth");
   if (!(s.normalCosMin >= -1.0f && s.normalCosMin <= 1.0f))
     return core::fail("AO temporal: normal cosine ", s.normalCosMin, " is outside [-1, 1]");
+  if (s.frameSampleDivisor < 1)
+    return core::fail("AO temporal: frame sample divisor ", s.frameSampleDivisor,
+                      "; expected 1 (off) or more");
   return {};
 }
 
@@ -75,11 +79,145 @@ bool finite(const glm::mat4& m) {
 
 }  // namespace
 
-gpu::ShaderProgramDesc aoTemporalProgram(bool rateTiles) {
-  if (rateTiles)
-    return gpu::fullscreenProgram("ao_temporal_rate_tiles", "ao_temporal.frag",
-                                  {{"RATE_TILES", "1"}});
-  return gpu::fullscreenProgram("ao_temporal", "ao_temporal.frag");
+gpu::ShaderProgramDesc aoTemporalProgram(bool rateTiles, bool frameSamples) {
+  gpu::ShaderProgramDesc program = gpu::fullscreenProgram("ao_temporal", "ao_temporal.frag");
+  if (rateTiles) {
+    program.name += "_rate_tiles";
+    program.defines.push_back({"RATE_TILES", "1"});
+  }
+  if (frameSamples) {
+    program.name += "_frame_samples";
+    program.defines.push_back({"FRAME_SAMPLES", "1"});
+  }
+  return program;
+}
+
+gpu::ShaderProgramDesc aoReprojectProgram(bool rateTiles) {
+  gpu::ShaderProgramDesc program = gpu::fullscreenProgram("ao_reproject", "ao_reproject.frag");
+  if (rateTiles) {
+    program.name += "_rate_tiles";
+    program.defines.push_back({"RATE_TILES", "1"});
+  }
+  return program;
+}
+
+namespace {
+
+foveation::SampleBudget budgetOf(const AoTemporalInputs& inputs) {
+  return inputs.budget ? *inputs.budget
+                       : foveation::uniformSampleBudget(std::max(1, inputs.sampleCount));
+}
+
+// The checks both passes make, and the history's textures for this size.
+core::Result<void> prepare(graph::RenderGraph& graph, const AoTemporalInputs& inputs,
+                           const AoTemporalSettings& settings, AoHistory& history) {
+  if (!inputs.aoInput.valid()) return core::fail("AO temporal: needs the decoded AO input");
+  if (auto ok = checkSettings(settings); !ok) return std::unexpected(ok.error());
+  if (auto p = ao::reversedZProjection(inputs.projection); !p)
+    return core::prefixed(p.error(), "AO temporal: ");
+  if (!finite(inputs.view)) return core::fail("AO temporal: the view matrix is not finite");
+  if (!inputs.budget && inputs.sampleCount < 1)
+    return core::fail("AO temporal: sample count ", inputs.sampleCount, "; expected at least 1");
+  const foveation::SampleBudget budget = budgetOf(inputs);
+  if (budget.maxSamples < 1 || budget.minSamples > budget.maxSamples)
+    return core::fail("AO temporal: sample budget [", budget.minSamples, ", ", budget.maxSamples,
+                      "] is not a range of at least 1 sample");
+  if (inputs.rateTiles.valid() && inputs.rateTileSizePx < 1)
+    return core::fail("AO temporal: rate tile size ", inputs.rateTileSizePx,
+                      " px; expected at least 1");
+  if (auto ok = AoHistoryAccess::prepare(history, graph.outputSize()); !ok)
+    return core::prefixed(ok.error(), "AO temporal: history textures: ");
+  return {};
+}
+
+// The uniforms of ao_reproject.glsl, foveation.glsl and ao_input.glsl.
+struct ReprojectionUniforms {
+  foveation::SampleBudget budget;
+  glm::mat4 projection{1.0f}, lastViewFromView{1.0f};
+  bool usable = false;
+  float cap = 1.0f;
+  AoTemporalSettings settings;
+  int tileSizePx = 16;
+
+  void set(const gpu::Program& program, glm::ivec2 size) const {
+    setAoInputUniforms(program, projection, size);
+    setFoveationUniforms(program, budget);
+    program.set("lastViewFromView", lastViewFromView);
+    program.set("historyValid", usable ? 1 : 0);
+    program.set("historyCap", cap);
+    program.set("depthTolerance", settings.depthTolerance);
+    program.set("normalCosMin", settings.normalCosMin);
+    program.set("frameSampleDivisor", static_cast<float>(settings.frameSampleDivisor));
+    program.set("aoRateTileSizePx", tileSizePx);
+  }
+};
+
+ReprojectionUniforms reprojection(const AoTemporalInputs& inputs,
+                                  const AoTemporalSettings& settings, const AoHistory& history) {
+  // In double: the camera may be far from the origin.
+  const glm::mat4 lastViewFromView(glm::dmat4(AoHistoryAccess::view(history)) *
+                                   glm::inverse(glm::dmat4(inputs.view)));
+  return {budgetOf(inputs),
+          inputs.projection,
+          lastViewFromView,
+          AoHistoryAccess::usable(history, inputs.projection),
+          static_cast<float>(aoTemporalCap(inputs, settings)),
+          settings,
+          inputs.rateTileSizePx};
+}
+
+}  // namespace
+
+int aoTemporalCap(const AoTemporalInputs& inputs, const AoTemporalSettings& settings) {
+  return settings.historySamples > 0 ? settings.historySamples : budgetOf(inputs).maxSamples;
+}
+
+SsaoFrameReduction ssaoFrameReduction(graph::Texture historyCount, const AoTemporalInputs& inputs,
+                                      const AoTemporalSettings& settings) {
+  return {historyCount, aoTemporalCap(inputs, settings), settings.frameSampleDivisor};
+}
+
+core::Result<graph::Texture> addAoReprojectPass(graph::RenderGraph& graph,
+                                                gpu::ShaderLibrary& shaders,
+                                                const AoTemporalInputs& inputs,
+                                                const AoTemporalSettings& settings,
+                                                AoHistory& history) {
+  if (!settings.enabled || settings.frameSampleDivisor < 2)
+    return core::fail(
+        "AO reproject: only for temporal accumulation with a frame sample divisor "
+        "of 2 or more (enabled ",
+        settings.enabled, ", divisor ", settings.frameSampleDivisor, ")");
+  if (auto ok = prepare(graph, inputs, settings, history); !ok) return std::unexpected(ok.error());
+  const bool rateTiles = inputs.rateTiles.valid();
+  auto program = shaders.program(aoReprojectProgram(rateTiles));
+  if (!program) return std::unexpected(program.error());
+  const AoHistory::Slot& read = AoHistoryAccess::slot(history, AoHistoryAccess::current(history));
+  struct ReprojectData {
+    graph::Texture aoInput, lastHistory, lastGeometry, tiles, count;
+  };
+  const auto& data = graph.addPass<ReprojectData>(
+      "ao reproject",
+      [&](graph::PassBuilder& b, ReprojectData& d) {
+        d.aoInput =
+            b.read(inputs.aoInput, {.format = gpu::TextureFormat::rgba32f, .outputSize = true});
+        d.lastHistory = b.read(graph.importTexture("ao history (last)", *read.accumulation), {});
+        d.lastGeometry = b.read(graph.importTexture("ao history input (last)", *read.geometry), {});
+        if (rateTiles) d.tiles = b.read(inputs.rateTiles, {.format = gpu::TextureFormat::r32ui});
+        d.count = b.write(b.create("ao history count",
+                                   graph::TextureDesc::sameAsOutput(gpu::TextureFormat::r16f)));
+      },
+      [program = *program, uniforms = reprojection(inputs, settings, history)](
+          const ReprojectData& d, graph::PassResources& r) {
+        r.framebuffer({d.count}).bind();
+        glBindTextureUnit(0, r.texture(d.aoInput).id());
+        glBindTextureUnit(2, r.texture(d.lastHistory).id());
+        glBindTextureUnit(3, r.texture(d.lastGeometry).id());
+        if (d.tiles.valid()) glBindTextureUnit(4, r.texture(d.tiles).id());
+        uniforms.set(*program, r.size(d.count));
+        program->use();
+        r.drawFullscreenTriangle();
+      });
+  return data.count;
 }
 
 core::Result<AoTemporalOutputs> addAoTemporalPass(graph::RenderGraph& graph,
@@ -88,41 +226,21 @@ core::Result<AoTemporalOutputs> addAoTemporalPass(graph::RenderGraph& graph,
                                                   const AoTemporalSettings& settings,
                                                   AoHistory& history) {
   if (!settings.enabled) return AoTemporalOutputs{inputs.ao, {}};
-  if (!inputs.ao.valid() || !inputs.aoInput.valid())
-    return core::fail("AO temporal accumulation needs the AO and the decoded AO input");
-  if (auto ok = checkSettings(settings); !ok) return std::unexpected(ok.error());
-  if (auto p = ao::reversedZProjection(inputs.projection); !p)
-    return core::prefixed(p.error(), "AO temporal: ");
-  if (!finite(inputs.view)) return core::fail("AO temporal: the view matrix is not finite");
-  const foveation::SampleBudget budget =
-      inputs.budget ? *inputs.budget : foveation::uniformSampleBudget(inputs.sampleCount);
-  if (!inputs.budget && inputs.sampleCount < 1)
-    return core::fail("AO temporal: sample count ", inputs.sampleCount, "; expected at least 1");
-  if (budget.maxSamples < 1 || budget.minSamples > budget.maxSamples)
-    return core::fail("AO temporal: sample budget [", budget.minSamples, ", ", budget.maxSamples,
-                      "] is not a range of at least 1 sample");
+  if (!inputs.ao.valid()) return core::fail("AO temporal accumulation needs the AO to accumulate");
+  if (auto ok = prepare(graph, inputs, settings, history); !ok) return std::unexpected(ok.error());
+  const bool frameSamples = settings.frameSampleDivisor > 1;
+  if (frameSamples && !inputs.historyCount.valid())
+    return core::fail("AO temporal: frame sample divisor ", settings.frameSampleDivisor,
+                      " needs the history count of addAoReprojectPass");
   const bool rateTiles = inputs.rateTiles.valid();
-  if (rateTiles && (inputs.rateTileSizePx < 1))
-    return core::fail("AO temporal: rate tile size ", inputs.rateTileSizePx,
-                      " px; expected at least 1");
-  auto program = shaders.program(aoTemporalProgram(rateTiles));
+  auto program = shaders.program(aoTemporalProgram(rateTiles, frameSamples));
   if (!program) return std::unexpected(program.error());
 
-  const glm::ivec2 size = graph.outputSize();
-  if (auto ok = AoHistoryAccess::prepare(history, size); !ok)
-    return core::prefixed(ok.error(), "AO temporal: history textures: ");
-  const bool usable = AoHistoryAccess::usable(history, inputs.projection);
   const int last = AoHistoryAccess::current(history), next = 1 - last;
   const AoHistory::Slot& read = AoHistoryAccess::slot(history, last);
   const AoHistory::Slot& write = AoHistoryAccess::slot(history, next);
-  // In double: the camera may be far from the origin.
-  const glm::mat4 lastViewFromView(glm::dmat4(AoHistoryAccess::view(history)) *
-                                   glm::inverse(glm::dmat4(inputs.view)));
-  const float cap =
-      static_cast<float>(settings.historySamples > 0 ? settings.historySamples : budget.maxSamples);
-
   struct TemporalData {
-    graph::Texture aoInput, ao, lastHistory, lastGeometry, tiles;
+    graph::Texture aoInput, ao, lastHistory, lastGeometry, tiles, count;
     graph::Texture out, weight, history, geometry;
   };
   const auto& data = graph.addPass<TemporalData>(
@@ -134,31 +252,26 @@ core::Result<AoTemporalOutputs> addAoTemporalPass(graph::RenderGraph& graph,
         d.lastHistory = b.read(graph.importTexture("ao history (last)", *read.accumulation), {});
         d.lastGeometry = b.read(graph.importTexture("ao history input (last)", *read.geometry), {});
         if (rateTiles) d.tiles = b.read(inputs.rateTiles, {.format = gpu::TextureFormat::r32ui});
+        if (frameSamples)
+          d.count =
+              b.read(inputs.historyCount, {.format = gpu::TextureFormat::r16f, .outputSize = true});
         const auto r16f = graph::TextureDesc::sameAsOutput(gpu::TextureFormat::r16f);
         d.out = b.write(b.create("ao temporal", r16f));
         d.weight = b.write(b.create("ao history weight", r16f));
         d.history = b.write(graph.importTexture("ao history", *write.accumulation));
         d.geometry = b.write(graph.importTexture("ao history input", *write.geometry));
       },
-      [program = *program, &history, budget, usable, next, lastViewFromView, cap, settings,
-       projection = inputs.projection, view = inputs.view,
-       tileSizePx = inputs.rateTileSizePx](const TemporalData& d, graph::PassResources& r) {
+      [program = *program, &history, uniforms = reprojection(inputs, settings, history), next,
+       projection = inputs.projection,
+       view = inputs.view](const TemporalData& d, graph::PassResources& r) {
         r.framebuffer({d.out, d.weight, d.history, d.geometry}).bind();
         glBindTextureUnit(0, r.texture(d.aoInput).id());
         glBindTextureUnit(1, r.texture(d.ao).id());
         glBindTextureUnit(2, r.texture(d.lastHistory).id());
         glBindTextureUnit(3, r.texture(d.lastGeometry).id());
-        if (d.tiles.valid()) {
-          glBindTextureUnit(4, r.texture(d.tiles).id());
-          program->set("aoRateTileSizePx", tileSizePx);
-        }
-        setAoInputUniforms(*program, projection, r.size(d.out));
-        setFoveationUniforms(*program, budget);
-        program->set("lastViewFromView", lastViewFromView);
-        program->set("historyValid", usable ? 1 : 0);
-        program->set("historyCap", cap);
-        program->set("depthTolerance", settings.depthTolerance);
-        program->set("normalCosMin", settings.normalCosMin);
+        if (d.tiles.valid()) glBindTextureUnit(4, r.texture(d.tiles).id());
+        if (d.count.valid()) glBindTextureUnit(5, r.texture(d.count).id());
+        uniforms.set(*program, r.size(d.out));
         program->use();
         r.drawFullscreenTriangle();
         AoHistoryAccess::advance(history, next, view, projection);

@@ -45,6 +45,7 @@
 #include "engine/gpu/program.hpp"
 #include "engine/gpu/texture.hpp"
 #include "engine/graph/render_graph.hpp"
+#include "engine/passes/ssao.hpp"
 
 namespace fovea::passes {
 
@@ -84,6 +85,13 @@ struct AoTemporalSettings {
   int historySamples = 0;  // the cap on the accumulated count; 0: Nmax
   float depthTolerance = 0.02f;  // |z_prev − z_reprojected| / |z_reprojected| above this rejects
   float normalCosMin = 0.9f;     // cos of the largest normal change kept (≈ 25.8°)
+  // Per-frame work reduction (≥ 1; 1: off). With d > 1, addAoReprojectPass
+  // runs before the estimator and writes each pixel's reprojected count h
+  // (0 where rejected); where n < cap and h ≥ cap − n the SSAO variant
+  // (SsaoInputs::reduction) takes max(1, ceil(n / d)) samples, and the blend
+  // weights the frame by the count it took (w = min(h, cap − used), count
+  // w + used; the budget-rise test still compares n).
+  int frameSampleDivisor = 1;
 };
 
 struct AoTemporalInputs {
@@ -98,6 +106,8 @@ struct AoTemporalInputs {
   // size; a tile whose rate became finer counts as a budget rise.
   graph::Texture rateTiles;
   int rateTileSizePx = 16;
+  // frameSampleDivisor > 1: addAoReprojectPass's output for this frame.
+  graph::Texture historyCount;
 };
 
 struct AoTemporalOutputs {
@@ -105,11 +115,30 @@ struct AoTemporalOutputs {
   graph::Texture weight;  // R16F min(1, new count / cap), for a debug view
 };
 
-gpu::ShaderProgramDesc aoTemporalProgram(bool rateTiles);
+gpu::ShaderProgramDesc aoTemporalProgram(bool rateTiles, bool frameSamples = false);
+gpu::ShaderProgramDesc aoReprojectProgram(bool rateTiles);
+
+// The cap on the accumulated count: historySamples, or Nmax when 0.
+int aoTemporalCap(const AoTemporalInputs& inputs, const AoTemporalSettings& settings);
+
+// Named "ao reproject"; its output "ao history count" (R16F, the accumulated
+// count h of each pixel's reprojected history, 0 where rejected), for
+// SsaoInputs::reduction. inputs.ao is not read. Fails as addAoTemporalPass,
+// and when settings.frameSampleDivisor < 2. Call before addAoTemporalPass
+// in the same frame; it does not advance the history.
+core::Result<graph::Texture> addAoReprojectPass(graph::RenderGraph& graph,
+                                                gpu::ShaderLibrary& shaders,
+                                                const AoTemporalInputs& inputs,
+                                                const AoTemporalSettings& settings,
+                                                AoHistory& history);
+// What SSAO needs for the reduction, from the reproject pass's output.
+SsaoFrameReduction ssaoFrameReduction(graph::Texture historyCount, const AoTemporalInputs& inputs,
+                                      const AoTemporalSettings& settings);
 
 // Named "ao temporal". Disabled: {inputs.ao, invalid}. Fails on empty
 // handles, a projection that is not reversed-Z infinite, a non-finite view,
-// bad settings (cap < 0, tolerance not > 0, cos outside [-1, 1]) or a shader
+// bad settings (cap < 0, tolerance not > 0, cos outside [-1, 1], divisor
+// < 1, divisor > 1 without inputs.historyCount) or a shader
 // that does not compile. (Re)allocates the history's textures when the size
 // changes; the history advances (slot, view, projection, frame index) when
 // the pass executes.

@@ -22,7 +22,9 @@ std::vector<gpu::ShaderProgramDesc> declaredShaderPrograms() {
   append(ssaoShaderPrograms());         // the AO input, ssao and its bilateral blur
   append({gtaoProgram()});              // the horizon-based estimator
   append(multiRateAoShaderPrograms());  // SSAO and blur per rate, the upsampling
-  append({aoTemporalProgram(false), aoTemporalProgram(true)});  // temporal accumulation
+  append({aoTemporalProgram(false), aoTemporalProgram(true), aoTemporalProgram(false, true),
+          aoTemporalProgram(true, true), aoReprojectProgram(false), aoReprojectProgram(true),
+          ssaoFrameReductionProgram(1)});  // temporal accumulation
   append(deferredShaderPrograms());  // gbuffer (by targets), lighting, light culling, composite
   append(foveationViewShaderPrograms());
   append(hostGBufferShaderPrograms());

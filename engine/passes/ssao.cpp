@@ -46,6 +46,7 @@ struct SsaoState {
   glm::ivec2 size{0};
   SsaoSettings settings;
   foveation::SampleBudget budget;
+  std::optional<SsaoFrameReduction> reduction;
 };
 
 void uploadUniforms(const SsaoState& s) {
@@ -61,6 +62,10 @@ void uploadUniforms(const SsaoState& s) {
   p.set("biasDepthFactor", s.settings.biasDepthFactor);
   p.set("ssaoFrameIndex", s.settings.frameIndex);
   p.set("ssaoFrameRotation", ssaoFrameRotation(s.settings.frameIndex));
+  if (s.reduction) {
+    p.set("historyCap", static_cast<float>(s.reduction->historyCap));
+    p.set("frameSampleDivisor", static_cast<float>(s.reduction->divisor));
+  }
 }
 
 }  // namespace
@@ -75,9 +80,17 @@ glm::vec2 ssaoFrameRotation(unsigned frameIndex) {
 
 gpu::ShaderProgramDesc ssaoProgram() { return gpu::fullscreenProgram("ssao", "ssao.frag"); }
 
+gpu::ShaderProgramDesc ssaoFrameReductionProgram(int rate) {
+  gpu::ShaderProgramDesc program = rate > 0 ? ssaoProgramAtRate(rate) : ssaoProgram();
+  program.name += "_frame_reduction";
+  program.defines.push_back({"FRAME_SAMPLES", "1"});
+  return program;
+}
+
 std::vector<gpu::ShaderProgramDesc> ssaoShaderPrograms() {
   std::vector<gpu::ShaderProgramDesc> programs = aoInputShaderPrograms();
   programs.push_back(ssaoProgram());
+  programs.push_back(ssaoFrameReductionProgram());
   for (const auto& blur : bilateralBlurShaderPrograms()) programs.push_back(blur);
   return programs;
 }
@@ -106,7 +119,16 @@ core::Result<SsaoOutputs> addSsaoPassOnGrid(graph::RenderGraph& graph, gpu::Shad
   if (auto ok = checkSettings(settings); !ok) return core::prefixed(ok.error(), "");
   if (auto p = ao::reversedZProjection(inputs.projection); !p)
     return core::prefixed(p.error(), "SSAO: ");
-  auto program = shaders.program(grid ? ssaoProgramAtRate(grid->rate) : ssaoProgram());
+  if (inputs.reduction) {
+    const SsaoFrameReduction& r = *inputs.reduction;
+    if (!r.historyCount.valid() || r.historyCap < 1 || r.divisor < 1)
+      return core::fail("SSAO frame reduction: history count ",
+                        r.historyCount.valid() ? "given" : "missing", ", cap ", r.historyCap,
+                        ", divisor ", r.divisor, "; expected a texture, cap >= 1, divisor >= 1");
+  }
+  auto program =
+      shaders.program(inputs.reduction ? ssaoFrameReductionProgram(grid ? grid->rate : 0)
+                                       : (grid ? ssaoProgramAtRate(grid->rate) : ssaoProgram()));
   if (!program) return std::unexpected(program.error());
 
   auto state = std::make_shared<SsaoState>();
@@ -118,9 +140,10 @@ core::Result<SsaoOutputs> addSsaoPassOnGrid(graph::RenderGraph& graph, gpu::Shad
   state->settings = settings;
   state->budget =
       settings.budget ? *settings.budget : foveation::uniformSampleBudget(settings.sampleCount);
+  state->reduction = inputs.reduction;
 
   struct SsaoData {
-    graph::Texture aoInput, ao;
+    graph::Texture aoInput, historyCount, ao;
   };
   const std::string suffix = grid ? " rate " + std::to_string(grid->rate) : "";
   const auto& data = graph.addPass<SsaoData>(
@@ -130,6 +153,9 @@ core::Result<SsaoOutputs> addSsaoPassOnGrid(graph::RenderGraph& graph, gpu::Shad
         // (or its rate's grid).
         d.aoInput =
             b.read(inputs.aoInput, {.format = gpu::TextureFormat::rgba32f, .outputSize = true});
+        if (inputs.reduction)
+          d.historyCount = b.read(inputs.reduction->historyCount,
+                                  {.format = gpu::TextureFormat::r16f, .outputSize = true});
         graph::TextureDesc desc = graph::TextureDesc::sameAsOutput(gpu::TextureFormat::r16f);
         if (grid) {
           const glm::ivec2 size = aoRateGridSize(graph.outputSize(), grid->rate);
@@ -140,6 +166,7 @@ core::Result<SsaoOutputs> addSsaoPassOnGrid(graph::RenderGraph& graph, gpu::Shad
       [state, grid](const SsaoData& d, graph::PassResources& r) {
         r.framebuffer({d.ao}).bind();
         glBindTextureUnit(0, r.texture(d.aoInput).id());
+        if (d.historyCount.valid()) glBindTextureUnit(1, r.texture(d.historyCount).id());
         uploadUniforms(*state);
         state->program->use();
         if (!grid) {

@@ -21,9 +21,20 @@
 
 namespace fovea::passes {
 
+// Temporal accumulation's per-frame work reduction (ao_temporal.hpp,
+// AoTemporalSettings::frameSampleDivisor): where a pixel's reprojected
+// history holds h ≥ cap − n samples (and n < cap), SSAO takes
+// max(1, ceil(n / divisor)) samples instead of n.
+struct SsaoFrameReduction {
+  graph::Texture historyCount;  // R16F h per pixel (addAoReprojectPass)
+  int historyCap = 32;
+  int divisor = 1;
+};
+
 struct SsaoInputs {
   graph::Texture aoInput;      // addAoInputPass
   glm::mat4 projection{1.0f};  // scene::reversedZInfinitePerspective
+  std::optional<SsaoFrameReduction> reduction = std::nullopt;
 };
 
 struct SsaoSettings {
@@ -55,6 +66,9 @@ struct SsaoOutputs {
 // The one SSAO program, the AO input's and the bilateral blur's (for the
 // shader catalogue).
 gpu::ShaderProgramDesc ssaoProgram();
+// The variant that reads SsaoFrameReduction's history count (on a rate's
+// grid when rate > 0).
+gpu::ShaderProgramDesc ssaoFrameReductionProgram(int rate = 0);
 std::vector<gpu::ShaderProgramDesc> ssaoShaderPrograms();
 
 // Hands a frame's SampleBudget to a program that includes

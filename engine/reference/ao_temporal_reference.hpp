@@ -28,6 +28,10 @@ struct AoTemporalReferenceSettings {
   int cap = 32;  // the cap on the accumulated count (≥ 1)
   double depthTolerance = 0.02;
   double normalCosMin = 0.9;
+  // ≥ 1: where n < cap and the kept history holds h ≥ cap − n samples, the
+  // frame's AO holds ceil(n / divisor) samples (at least 1), and the blend
+  // weights it by that count.
+  int frameSampleDivisor = 1;
 };
 
 // Last frame as the reference remembers it; `valid` false: no history
@@ -43,9 +47,16 @@ struct AoTemporalReferenceState {
 
 struct AoTemporalReferenceResult {
   std::vector<double> ao;
-  std::vector<double> weight;  // history weight w used (0: rejected)
-  std::vector<double> count;   // w + n
+  std::vector<double> weight;    // history weight w used (0: rejected)
+  std::vector<double> count;     // w + used
+  std::vector<int> samplesUsed;  // the estimator's count this frame
 };
+
+// The estimator's count per pixel this frame (frame.ao is not read) given
+// the history in `state`, which is left as it is.
+core::Result<std::vector<int>> aoTemporalReferenceFrameSamples(
+    const AoTemporalReferenceFrame& frame, const AoTemporalReferenceSettings& s,
+    const AoTemporalReferenceState& state);
 
 // Accumulates one frame into `state` and returns its output. Errors on
 // malformed input; a size or projection change drops the history.

@@ -4,8 +4,10 @@
 // process: each variant is a one-pass graph on the same imported AO input
 // (SSAO full-32, SSAO with the gaze budget, and the temporal pass on the
 // gaze SSAO's output with a static camera, so every pixel takes the
-// accumulation branch), the variants alternating, each run fenced with
-// glFinish; the figure is the median wall time. Not a ctest test.
+// accumulation branch); then two chains, gaze SSAO + the temporal pass, and
+// the same with frameSampleDivisor 4 (ao reproject, the reduced SSAO, the
+// temporal pass). The variants alternate, each run fenced with glFinish;
+// the figure is the median wall time. Not a ctest test.
 //
 //   temporal_cost [--size=WxH]... [--runs=N]
 #include <algorithm>
@@ -74,12 +76,47 @@ bool measure(glm::ivec2 size, int runs, gpu::ShaderLibrary& shaders, const gpu::
     if (!out) return std::unexpected(out.error());
     return out->ao;
   };
+  // The chains: gaze SSAO then the temporal pass, and with frameSampleDivisor
+  // 4 (ao reproject, the reduced SSAO, the temporal pass), each with its own
+  // history (static camera: after 3 frames the periphery takes N/4).
+  passes::AoHistory chainHistory[2];
+  auto chain = [&](int divisor) {
+    return [&, divisor](graph::RenderGraph& graph) -> core::Result<graph::Texture> {
+      passes::AoTemporalSettings t = temporal;
+      t.frameSampleDivisor = divisor;
+      passes::AoHistory& h = chainHistory[divisor > 1 ? 1 : 0];
+      passes::AoTemporalInputs inputs;
+      inputs.aoInput = graph.importTexture("ao input", *in->aoInput);
+      inputs.projection = in->projection;
+      inputs.budget = budget;
+      passes::SsaoInputs ssaoInputs{inputs.aoInput, in->projection};
+      if (divisor > 1) {
+        auto count = passes::addAoReprojectPass(graph, shaders, inputs, t, h);
+        if (!count) return std::unexpected(count.error());
+        inputs.historyCount = *count;
+        ssaoInputs.reduction = passes::ssaoFrameReduction(*count, inputs, t);
+      }
+      passes::SsaoSettings s;
+      s.budget = budget;
+      s.frameIndex = h.frameIndex();
+      auto ao = passes::addSsaoPass(graph, shaders, ssaoInputs, s);
+      if (!ao) return std::unexpected(ao.error());
+      inputs.ao = ao->ao;
+      auto out = passes::addAoTemporalPass(graph, shaders, inputs, t, h);
+      if (!out) return std::unexpected(out.error());
+      return out->ao;
+    };
+  };
   std::vector<Variant> variants;
   variants.push_back({"ssao full-32", ssao(false)});
   variants.push_back({"ssao gaze", ssao(true)});
   variants.push_back({"ao temporal", accumulate});
-  for (auto& v : variants)
-    if (!bench::runGraph(executor, size, v.add)) return false;  // warm-up: JIT, pools
+  variants.push_back({"gaze + temporal", chain(1)});
+  variants.push_back({"gaze/4 + temporal", chain(4)});
+  // Warm-up: JIT, pools, and the histories past the reduction's start.
+  for (int w = 0; w < 4; ++w)
+    for (auto& v : variants)
+      if (!bench::runGraph(executor, size, v.add)) return false;
   for (int r = 0; r < runs; ++r)
     for (auto& v : variants) {
       ++frame;
@@ -96,7 +133,8 @@ bool measure(glm::ivec2 size, int runs, gpu::ShaderLibrary& shaders, const gpu::
   const double temporalMs = median(variants[2].ms);
   for (const Variant& v : variants) {
     const double ms = median(v.ms);
-    std::printf("  %-14s %8.2f ms; temporal / this %5.2f\n", v.name.c_str(), ms, temporalMs / ms);
+    std::printf("  %-18s %8.2f ms; temporal pass / this %5.2f; this / ssao gaze %5.2f\n",
+                v.name.c_str(), ms, temporalMs / ms, ms / median(variants[1].ms));
   }
   return true;
 }

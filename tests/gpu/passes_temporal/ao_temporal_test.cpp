@@ -25,11 +25,13 @@
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "engine/ao/ssao_kernel.hpp"
 #include "engine/foveation/ao_rate_tiles.hpp"
 #include "engine/gpu/texture.hpp"
 #include "engine/graph/executor.hpp"
 #include "engine/passes/ao_input.hpp"
 #include "engine/reference/ao_temporal_reference.hpp"
+#include "engine/reference/ssao_reference.hpp"
 #include "tests/gpu/passes_ssao/ssao_scenes.hpp"
 #include "tests/gpu/passes_ssao/ssao_test_harness.hpp"
 #include "tests/gpu/support/gl_test.hpp"
@@ -475,6 +477,82 @@ TEST_F(AoTemporal, AFinerRateTileIsABudgetRise) {
   EXPECT_GT(accumulated, 1000);
 }
 
+// frameSampleDivisor: "ao reproject" before SSAO; where the history holds
+// h >= cap - n the SSAO variant takes ceil(n / d) samples. Static camera, n
+// = 8 of a 32-sample kernel, cap 32, d = 4: frames 1-3 take 8 samples
+// (h = 0, 8, 16), from frame 4 on 2 (h >= 24), and the count still clamps at
+// the cap. The raw SSAO is checked against the CPU SSAO with the reference's
+// counts, the accumulation against the reference fed the GPU's raw AO.
+TEST_F(AoTemporal, FrameSampleDivisorTakesFewerSamplesWhereTheHistoryMakesUpTheRest) {
+  AoHistory history;
+  AoTemporalSettings s = enabled(32);
+  s.frameSampleDivisor = 4;
+  const test::SyntheticGBuffer g = test::rayCast(test::boxCornerScene(), kSize);
+  auto gbuffer = test::uploadGBuffer(g);
+  ASSERT_TRUE(gbuffer);
+  int surface = 0;
+  for (float z : g.depth) surface += z > 0.0f;
+  for (int k = 1; k <= 10; ++k) {
+    graph::RenderGraph graph(kSize);
+    auto aoInput = addAoInputPass(graph, shaders,
+                                  {graph.importTexture("depth", gbuffer->depth),
+                                   graph.importTexture("normals", gbuffer->normals), g.projection});
+    ASSERT_TRUE(aoInput);
+    AoTemporalInputs inputs;
+    inputs.aoInput = *aoInput;
+    inputs.projection = g.projection;
+    inputs.view = viewOf(test::boxCornerScene());
+    inputs.sampleCount = 8;
+    auto count = addAoReprojectPass(graph, shaders, inputs, s, history);
+    ASSERT_TRUE(count) << count.error().message;
+    SsaoSettings ssaoSettings;
+    ssaoSettings.sampleCount = 8;
+    ssaoSettings.frameIndex = history.frameIndex();
+    auto ssao =
+        addSsaoPass(graph, shaders, {*aoInput, g.projection, ssaoFrameReduction(*count, inputs, s)},
+                    ssaoSettings);
+    ASSERT_TRUE(ssao) << ssao.error().message;
+    inputs.ao = ssao->ao;
+    inputs.historyCount = *count;
+    auto temporal = addAoTemporalPass(graph, shaders, inputs, s, history);
+    ASSERT_TRUE(temporal) << temporal.error().message;
+    graph.markOutput(ssao->ao);
+    graph.markOutput(temporal->ao);
+    graph.markOutput(temporal->weight);
+    ASSERT_TRUE(graph.compile(executor.limits()));
+    ASSERT_TRUE(graph.execute(executor));
+    TemporalFrame f{g, inputs.view, graph.outputTexture(ssao->ao).readFloats(), std::nullopt,
+                    8, std::nullopt};
+    const Output o{graph.outputTexture(temporal->ao).readFloats(),
+                   graph.outputTexture(temporal->weight).readFloats()};
+
+    reference::AoTemporalReferenceSettings rs{32, s.depthTolerance, s.normalCosMin, 4};
+    const std::vector<int> n = counts(f);
+    const reference::AoTemporalReferenceFrame in{test::view(g), g.projection, f.view, {}, n, {}};
+    auto used = reference::aoTemporalReferenceFrameSamples(in, rs, state);
+    ASSERT_TRUE(used) << used.error().message;
+    int reduced = 0;
+    for (std::size_t i = 0; i < used->size(); ++i) reduced += (*used)[i] == 2;
+    EXPECT_EQ(reduced, k < 4 ? 0 : surface) << "frame " << k;
+    // The raw SSAO took the reference's counts.
+    reference::SsaoReferenceSettings ssaoRef = test::referenceSettings(ssaoSettings);
+    ssaoRef.perPixelSampleCount = *used;
+    auto cpuSsao = reference::ssaoReference(test::view(g), g.projection, *ao::ssaoKernel(32),
+                                            ao::ssaoRotationNoise(), ssaoRef);
+    ASSERT_TRUE(cpuSsao);
+    const test::Difference d = test::compare(f.ao, *cpuSsao);
+    EXPECT_LE(d.shareOver1Of255, 4.0 / (kSize.x * kSize.y)) << "frame " << k;
+    // The accumulation weights the frame by those counts.
+    const std::vector<double> raw(f.ao.begin(), f.ao.end());
+    const reference::AoTemporalReferenceFrame withAo{
+        test::view(g), g.projection, f.view, raw, n, {}};
+    auto ref = reference::aoTemporalReference(withAo, rs, state);
+    ASSERT_TRUE(ref) << ref.error().message;
+    expectMatches(o, *ref, f, k < 4 ? "divisor 4, full frames" : "divisor 4, reduced frames");
+    for (std::size_t i = 0; i < ref->count.size(); ++i) ASSERT_LE(ref->count[i], 32.0);
+  }
+}
+
 TEST_F(AoTemporal, SettingsAreCheckedAndDisabledIsAPassThrough) {
   graph::RenderGraph graph(kSize);
   auto depth = gpu::Texture2D::create("d", {kSize.x, kSize.y, gpu::TextureFormat::r16f});
@@ -495,7 +573,9 @@ TEST_F(AoTemporal, SettingsAreCheckedAndDisabledIsAPassThrough) {
   for (Spoil bad : {Spoil{[](AoTemporalSettings& t) { t.historySamples = -1; }},
                     Spoil{[](AoTemporalSettings& t) { t.depthTolerance = 0.0f; }},
                     Spoil{[](AoTemporalSettings& t) { t.depthTolerance = NAN; }},
-                    Spoil{[](AoTemporalSettings& t) { t.normalCosMin = 1.5f; }}}) {
+                    Spoil{[](AoTemporalSettings& t) { t.normalCosMin = 1.5f; }},
+                    Spoil{[](AoTemporalSettings& t) { t.frameSampleDivisor = 0; }},
+                    Spoil{[](AoTemporalSettings& t) { t.frameSampleDivisor = 2; }}}) {
     AoTemporalSettings t = s;
     bad(t);
     auto r = addAoTemporalPass(graph, shaders, inputs, t, history);
