@@ -12,7 +12,7 @@
 
 layout(binding = 0) uniform sampler2D aoInput;       // RGBA32F: view normal, view z (0: sky)
 layout(binding = 2) uniform sampler2D lastHistory;   // RGBA32F: AO, count, n, rate
-layout(binding = 3) uniform sampler2D lastGeometry;  // RGBA32F: last frame's AO input
+layout(binding = 3) uniform sampler2D lastGeometry;  // RGBA16F: last frame's AO input
 #ifdef RATE_TILES
 layout(binding = 4) uniform usampler2D aoRateTiles;  // R32UI tile codes, rows top first
 #endif

@@ -4,8 +4,9 @@
 // read the history at the nearest texel, reject it by depth, normal, a
 // budget rise (n, or with RATE_TILES the tile's rate, finer than last
 // frame's there) or when none is valid, and blend with weight
-// w = min(h, cap − n) ≥ 0 against this frame's n. w == 0 copies this
-// frame's AO exactly.
+// w = min(h, cap − used) ≥ 0 against the count this frame's AO holds (n, or
+// with FRAME_SAMPLES the reduced count the estimator took). w == 0 copies
+// this frame's AO exactly.
 //
 // Outputs: the AO (R16F), the weight min(1, count / cap) (R16F), and this
 // frame's history slot: (AO in float, count, n, rate) and a copy of the AO
@@ -21,7 +22,7 @@
 layout(binding = 0) uniform sampler2D aoInput;       // RGBA32F: view normal, view z (0: sky)
 layout(binding = 1) uniform sampler2D currentAo;     // R16F, this frame's final AO
 layout(binding = 2) uniform sampler2D lastHistory;   // RGBA32F: AO, count, n, rate
-layout(binding = 3) uniform sampler2D lastGeometry;  // RGBA32F: last frame's AO input
+layout(binding = 3) uniform sampler2D lastGeometry;  // RGBA16F: last frame's AO input
 #ifdef RATE_TILES
 layout(binding = 4) uniform usampler2D aoRateTiles;  // R32UI tile codes, rows top first
 #endif

@@ -26,7 +26,7 @@ struct AoHistoryAccess {
                                                  {size.x, size.y, gpu::TextureFormat::rgba32f});
       if (!accumulation) return std::unexpected(accumulation.error());
       auto geometry = gpu::Texture2D::create("ao history input " + index,
-                                             {size.x, size.y, gpu::TextureFormat::rgba32f});
+                                             {size.x, size.y, gpu::TextureFormat::rgba16f});
       if (!geometry) return std::unexpected(geometry.error());
       slot.accumulation = std::move(*accumulation);
       slot.geometry = std::move(*geometry);

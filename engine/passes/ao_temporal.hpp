@@ -51,8 +51,10 @@ namespace fovea::passes {
 
 // Caller-owned, lives across frames: two ping-pong slots, each an
 // accumulation texture (RGBA32F: AO, accumulated count, that frame's n, that
-// frame's rate) and a copy of that frame's AO input (RGBA32F: view normal,
-// view z) for rejection; the last frame's view and projection. One history
+// frame's rate) and a copy of that frame's AO input (RGBA16F: view normal,
+// view z; half's 2^-11 relative precision is far inside the 2 % depth
+// tolerance, and halves the copy's bandwidth) for rejection; the last
+// frame's view and projection. One history
 // per view (eye, viewport); one addAoTemporalPass per executed frame.
 class AoHistory {
  public:
