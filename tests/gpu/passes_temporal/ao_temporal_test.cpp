@@ -553,6 +553,86 @@ TEST_F(AoTemporal, FrameSampleDivisorTakesFewerSamplesWhereTheHistoryMakesUpTheR
   }
 }
 
+// Why the SSAO rotates per frame: with a static camera and 4 of 32 kernel
+// samples a frame, 8 rotated frames accumulate (a plain mean while the count
+// is below the cap) towards the converged estimate; the same 8 frames
+// unrotated (frame index 0) repeat one estimate and gain nothing. Raw SSAO
+// (no blur); the converged estimate is the CPU reference's, 32 of a
+// 64-sample kernel averaged over 16 rotated frames; RMSE over the surface.
+TEST_F(AoTemporal, RotatedFramesAccumulateTowardsTheFullKernel) {
+  const test::SyntheticGBuffer g = test::rayCast(test::boxCornerScene(), kSize);
+  auto gbuffer = test::uploadGBuffer(g);
+  ASSERT_TRUE(gbuffer);
+  // One frame: SSAO with `samples` at `frameIndex`, then (when given) the
+  // temporal pass; returns the final AO.
+  auto run = [&](int samples, unsigned frameIndex, AoHistory* history) {
+    graph::RenderGraph graph(kSize);
+    auto aoInput = addAoInputPass(graph, shaders,
+                                  {graph.importTexture("depth", gbuffer->depth),
+                                   graph.importTexture("normals", gbuffer->normals), g.projection});
+    EXPECT_TRUE(aoInput);
+    SsaoSettings ssaoSettings;
+    ssaoSettings.sampleCount = samples;
+    ssaoSettings.frameIndex = frameIndex;
+    auto ssao = addSsaoPass(graph, shaders, {*aoInput, g.projection}, ssaoSettings);
+    EXPECT_TRUE(ssao);
+    graph::Texture out = ssao->ao;
+    if (history) {
+      AoTemporalInputs inputs;
+      inputs.ao = ssao->ao;
+      inputs.aoInput = *aoInput;
+      inputs.projection = g.projection;
+      inputs.view = viewOf(test::boxCornerScene());
+      inputs.sampleCount = samples;
+      auto temporal = addAoTemporalPass(graph, shaders, inputs, enabled(32), *history);
+      EXPECT_TRUE(temporal);
+      out = temporal->ao;
+    }
+    graph.markOutput(out);
+    EXPECT_TRUE(graph.compile(executor.limits()));
+    EXPECT_TRUE(graph.execute(executor));
+    return graph.outputTexture(out).readFloats();
+  };
+  std::vector<double> full(g.depth.size(), 0.0);
+  const auto kernel64 = ao::ssaoKernel(64);
+  ASSERT_TRUE(kernel64);
+  for (unsigned f = 0; f < 16; ++f) {
+    SsaoSettings s64;
+    s64.kernelSize = 64;
+    s64.sampleCount = 32;
+    s64.frameIndex = f;
+    auto cpuFrame = reference::ssaoReference(test::view(g), g.projection, *kernel64,
+                                             ao::ssaoRotationNoise(), test::referenceSettings(s64));
+    ASSERT_TRUE(cpuFrame) << cpuFrame.error().message;
+    for (std::size_t i = 0; i < full.size(); ++i) full[i] += (*cpuFrame)[i] / 16.0;
+  }
+  auto rmse = [&](const std::vector<float>& v) {
+    double sum = 0.0;
+    int n = 0;
+    for (std::size_t i = 0; i < v.size(); ++i)
+      if (g.depth[i] > 0.0f) {
+        sum += (v[i] - full[i]) * (v[i] - full[i]);
+        ++n;
+      }
+    return std::sqrt(sum / n);
+  };
+  const double single = rmse(run(4, 0, nullptr));
+  AoHistory rotated, fixed;
+  std::vector<float> accumulated, repeated;
+  for (int k = 0; k < 8; ++k) {
+    accumulated = run(4, rotated.frameIndex(), &rotated);
+    repeated = run(4, 0, &fixed);
+  }
+  const double rotatedError = rmse(accumulated), fixedError = rmse(repeated);
+  std::printf(
+      "RMSE against converged: one 4-sample frame %.4f; 8 frames accumulated, rotated %.4f, "
+      "unrotated %.4f\n",
+      single, rotatedError, fixedError);
+  EXPECT_GT(single, 0.01) << "the scene must occlude for this to mean anything";
+  EXPECT_LT(rotatedError, 0.6 * single);
+  EXPECT_GT(fixedError, 0.9 * single);
+}
+
 TEST_F(AoTemporal, SettingsAreCheckedAndDisabledIsAPassThrough) {
   graph::RenderGraph graph(kSize);
   auto depth = gpu::Texture2D::create("d", {kSize.x, kSize.y, gpu::TextureFormat::r16f});
