@@ -448,7 +448,8 @@ TEST_F(AoTemporal, ManyFramesClampTheCountConvergeAndStayInRange) {
 }
 
 TEST_F(AoTemporal, AFinerRateTileIsABudgetRise) {
-  // Multi-rate: every tile half rate, then the left tile column full rate.
+  // Multi-rate: every tile half rate, then the top-left tile full rate (and
+  // no other: a flipped row order would put it bottom-left).
   AoHistory history;
   const AoTemporalSettings s = enabled();
   TemporalFrame f1 = frame(test::boxCornerScene(), kSize, 1);
@@ -456,25 +457,25 @@ TEST_F(AoTemporal, AFinerRateTileIsABudgetRise) {
   render(f1, history, s);
   cpu(f1, 32, s);
   TemporalFrame f2 = frame(test::boxCornerScene(), kSize, 2);
-  f2.tiles = f1.tiles;
-  for (int ty = 0; ty < f2.tiles->tileCount.y; ++ty)
-    f2.tiles->rates[static_cast<std::size_t>(ty * f2.tiles->tileCount.x)] = 1;
+  foveation::AoRateTiles finer = foveation::uniformAoRateTiles(kSize, 2, 16);
+  finer.rates.at(0) = 1;  // rows top first
+  f2.tiles = std::move(finer);
   const Output o2 = render(f2, history, s);
   const auto ref = cpu(f2, 32, s);
   expectMatches(o2, ref, f2, "finer tiles");
-  int finer = 0, accumulated = 0;
+  int finerPixels = 0, accumulated = 0;
   for (int y = 0; y < kSize.y; ++y)
     for (int x = 0; x < kSize.x; ++x) {
       const auto i = static_cast<std::size_t>(y * kSize.x + x);
-      if (x < 16) {
-        ++finer;
+      if (x < 16 && y >= kSize.y - 16) {  // GL rows: the top tile row
+        ++finerPixels;
         ASSERT_TRUE(sameBits(o2.ao[i], f2.ao[i])) << x << ", " << y;
       } else {
         accumulated += ref.weight[i] > 0.0;
       }
     }
-  EXPECT_EQ(finer, 16 * kSize.y);
-  EXPECT_GT(accumulated, 1000);
+  EXPECT_EQ(finerPixels, 16 * 16);
+  EXPECT_GT(accumulated, 2000) << "the other tiles, bottom-left among them, accumulate";
 }
 
 // frameSampleDivisor: "ao reproject" before SSAO; where the history holds
