@@ -363,6 +363,26 @@ TEST_F(AoTemporal, TheNewFoveaAfterATwentyDegreeGazeJumpIsThisFramesInput) {
   }
 }
 
+// A lost gaze falls back to full quality (uniform Nmax, as GD-SSAO does):
+// every pixel's budget rose, so the first full frame is its input exactly.
+TEST_F(AoTemporal, AGazeLostToFullQualityDropsTheHistoryEverywhere) {
+  const glm::ivec2 size{64, 36};
+  const foveation::DisplayGeometry display =
+      foveation::DisplayGeometry::paper().withRenderSize(size);
+  foveation::FoveationSettings fs;
+  fs.limitGrid = foveation::PixelGrid::native;
+  AoHistory history;
+  const AoTemporalSettings s = enabled(0);
+  for (int k = 1; k <= 2; ++k) {
+    TemporalFrame f = frame(test::boxCornerScene(), size, k);
+    f.budget = foveation::makeSampleBudget(display, {32.0, 18.0}, fs);
+    render(f, history, s);
+  }
+  TemporalFrame lost = frame(test::boxCornerScene(), size, 3);
+  lost.sampleCount = 32;
+  expectInputBitForBit(render(lost, history, s), lost, "gaze lost: full quality");
+}
+
 TEST_F(AoTemporal, WhereNIsTheCapThereIsNeverAccumulation) {
   AoHistory history;
   const AoTemporalSettings s = enabled(0);  // cap = Nmax = sampleCount = 32
