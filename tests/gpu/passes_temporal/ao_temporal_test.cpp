@@ -25,11 +25,13 @@
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "engine/ao/ssao_kernel.hpp"
 #include "engine/foveation/ao_rate_tiles.hpp"
 #include "engine/gpu/texture.hpp"
 #include "engine/graph/executor.hpp"
 #include "engine/passes/ao_input.hpp"
 #include "engine/reference/ao_temporal_reference.hpp"
+#include "engine/reference/ssao_reference.hpp"
 #include "tests/gpu/passes_ssao/ssao_scenes.hpp"
 #include "tests/gpu/passes_ssao/ssao_test_harness.hpp"
 #include "tests/gpu/support/gl_test.hpp"
@@ -361,6 +363,26 @@ TEST_F(AoTemporal, TheNewFoveaAfterATwentyDegreeGazeJumpIsThisFramesInput) {
   }
 }
 
+// A lost gaze falls back to full quality (uniform Nmax, as GD-SSAO does):
+// every pixel's budget rose, so the first full frame is its input exactly.
+TEST_F(AoTemporal, AGazeLostToFullQualityDropsTheHistoryEverywhere) {
+  const glm::ivec2 size{64, 36};
+  const foveation::DisplayGeometry display =
+      foveation::DisplayGeometry::paper().withRenderSize(size);
+  foveation::FoveationSettings fs;
+  fs.limitGrid = foveation::PixelGrid::native;
+  AoHistory history;
+  const AoTemporalSettings s = enabled(0);
+  for (int k = 1; k <= 2; ++k) {
+    TemporalFrame f = frame(test::boxCornerScene(), size, k);
+    f.budget = foveation::makeSampleBudget(display, {32.0, 18.0}, fs);
+    render(f, history, s);
+  }
+  TemporalFrame lost = frame(test::boxCornerScene(), size, 3);
+  lost.sampleCount = 32;
+  expectInputBitForBit(render(lost, history, s), lost, "gaze lost: full quality");
+}
+
 TEST_F(AoTemporal, WhereNIsTheCapThereIsNeverAccumulation) {
   AoHistory history;
   const AoTemporalSettings s = enabled(0);  // cap = Nmax = sampleCount = 32
@@ -446,7 +468,8 @@ TEST_F(AoTemporal, ManyFramesClampTheCountConvergeAndStayInRange) {
 }
 
 TEST_F(AoTemporal, AFinerRateTileIsABudgetRise) {
-  // Multi-rate: every tile half rate, then the left tile column full rate.
+  // Multi-rate: every tile half rate, then the top-left tile full rate (and
+  // no other: a flipped row order would put it bottom-left).
   AoHistory history;
   const AoTemporalSettings s = enabled();
   TemporalFrame f1 = frame(test::boxCornerScene(), kSize, 1);
@@ -454,25 +477,181 @@ TEST_F(AoTemporal, AFinerRateTileIsABudgetRise) {
   render(f1, history, s);
   cpu(f1, 32, s);
   TemporalFrame f2 = frame(test::boxCornerScene(), kSize, 2);
-  f2.tiles = f1.tiles;
-  for (int ty = 0; ty < f2.tiles->tileCount.y; ++ty)
-    f2.tiles->rates[static_cast<std::size_t>(ty * f2.tiles->tileCount.x)] = 1;
+  foveation::AoRateTiles finer = foveation::uniformAoRateTiles(kSize, 2, 16);
+  finer.rates.at(0) = 1;  // rows top first
+  f2.tiles = std::move(finer);
   const Output o2 = render(f2, history, s);
   const auto ref = cpu(f2, 32, s);
   expectMatches(o2, ref, f2, "finer tiles");
-  int finer = 0, accumulated = 0;
+  int finerPixels = 0, accumulated = 0;
   for (int y = 0; y < kSize.y; ++y)
     for (int x = 0; x < kSize.x; ++x) {
       const auto i = static_cast<std::size_t>(y * kSize.x + x);
-      if (x < 16) {
-        ++finer;
+      if (x < 16 && y >= kSize.y - 16) {  // GL rows: the top tile row
+        ++finerPixels;
         ASSERT_TRUE(sameBits(o2.ao[i], f2.ao[i])) << x << ", " << y;
       } else {
         accumulated += ref.weight[i] > 0.0;
       }
     }
-  EXPECT_EQ(finer, 16 * kSize.y);
-  EXPECT_GT(accumulated, 1000);
+  EXPECT_EQ(finerPixels, 16 * 16);
+  EXPECT_GT(accumulated, 2000) << "the other tiles, bottom-left among them, accumulate";
+}
+
+// frameSampleDivisor: "ao reproject" before SSAO; where the history holds
+// h >= cap - n the SSAO variant takes ceil(n / d) samples. Static camera, n
+// = 8 of a 32-sample kernel, cap 32, d = 4: frames 1-3 take 8 samples
+// (h = 0, 8, 16), from frame 4 on 2 (h >= 24), and the count still clamps at
+// the cap. The raw SSAO is checked against the CPU SSAO with the reference's
+// counts, the accumulation against the reference fed the GPU's raw AO.
+TEST_F(AoTemporal, FrameSampleDivisorTakesFewerSamplesWhereTheHistoryMakesUpTheRest) {
+  AoHistory history;
+  AoTemporalSettings s = enabled(32);
+  s.frameSampleDivisor = 4;
+  const test::SyntheticGBuffer g = test::rayCast(test::boxCornerScene(), kSize);
+  auto gbuffer = test::uploadGBuffer(g);
+  ASSERT_TRUE(gbuffer);
+  int surface = 0;
+  for (float z : g.depth) surface += z > 0.0f;
+  for (int k = 1; k <= 10; ++k) {
+    graph::RenderGraph graph(kSize);
+    auto aoInput = addAoInputPass(graph, shaders,
+                                  {graph.importTexture("depth", gbuffer->depth),
+                                   graph.importTexture("normals", gbuffer->normals), g.projection});
+    ASSERT_TRUE(aoInput);
+    AoTemporalInputs inputs;
+    inputs.aoInput = *aoInput;
+    inputs.projection = g.projection;
+    inputs.view = viewOf(test::boxCornerScene());
+    inputs.sampleCount = 8;
+    auto count = addAoReprojectPass(graph, shaders, inputs, s, history);
+    ASSERT_TRUE(count) << count.error().message;
+    SsaoSettings ssaoSettings;
+    ssaoSettings.sampleCount = 8;
+    ssaoSettings.frameIndex = history.frameIndex();
+    auto ssao =
+        addSsaoPass(graph, shaders, {*aoInput, g.projection, ssaoFrameReduction(*count, inputs, s)},
+                    ssaoSettings);
+    ASSERT_TRUE(ssao) << ssao.error().message;
+    inputs.ao = ssao->ao;
+    inputs.historyCount = *count;
+    auto temporal = addAoTemporalPass(graph, shaders, inputs, s, history);
+    ASSERT_TRUE(temporal) << temporal.error().message;
+    graph.markOutput(ssao->ao);
+    graph.markOutput(temporal->ao);
+    graph.markOutput(temporal->weight);
+    ASSERT_TRUE(graph.compile(executor.limits()));
+    ASSERT_TRUE(graph.execute(executor));
+    TemporalFrame f{g, inputs.view, graph.outputTexture(ssao->ao).readFloats(), std::nullopt,
+                    8, std::nullopt};
+    const Output o{graph.outputTexture(temporal->ao).readFloats(),
+                   graph.outputTexture(temporal->weight).readFloats()};
+
+    reference::AoTemporalReferenceSettings rs{32, s.depthTolerance, s.normalCosMin, 4};
+    const std::vector<int> n = counts(f);
+    const reference::AoTemporalReferenceFrame in{test::view(g), g.projection, f.view, {}, n, {}};
+    auto used = reference::aoTemporalReferenceFrameSamples(in, rs, state);
+    ASSERT_TRUE(used) << used.error().message;
+    int reduced = 0;
+    for (std::size_t i = 0; i < used->size(); ++i) reduced += (*used)[i] == 2;
+    EXPECT_EQ(reduced, k < 4 ? 0 : surface) << "frame " << k;
+    // The raw SSAO took the reference's counts.
+    reference::SsaoReferenceSettings ssaoRef = test::referenceSettings(ssaoSettings);
+    ssaoRef.perPixelSampleCount = *used;
+    auto cpuSsao = reference::ssaoReference(test::view(g), g.projection, *ao::ssaoKernel(32),
+                                            ao::ssaoRotationNoise(), ssaoRef);
+    ASSERT_TRUE(cpuSsao);
+    const test::Difference d = test::compare(f.ao, *cpuSsao);
+    EXPECT_LE(d.shareOver1Of255, 4.0 / (kSize.x * kSize.y)) << "frame " << k;
+    // The accumulation weights the frame by those counts.
+    const std::vector<double> raw(f.ao.begin(), f.ao.end());
+    const reference::AoTemporalReferenceFrame withAo{
+        test::view(g), g.projection, f.view, raw, n, {}};
+    auto ref = reference::aoTemporalReference(withAo, rs, state);
+    ASSERT_TRUE(ref) << ref.error().message;
+    expectMatches(o, *ref, f, k < 4 ? "divisor 4, full frames" : "divisor 4, reduced frames");
+    for (std::size_t i = 0; i < ref->count.size(); ++i) ASSERT_LE(ref->count[i], 32.0);
+  }
+}
+
+// Why the SSAO rotates per frame: with a static camera and 4 of 32 kernel
+// samples a frame, 8 rotated frames accumulate (a plain mean while the count
+// is below the cap) towards the converged estimate; the same 8 frames
+// unrotated (frame index 0) repeat one estimate and gain nothing. Raw SSAO
+// (no blur); the converged estimate is the CPU reference's, 32 of a
+// 64-sample kernel averaged over 16 rotated frames; RMSE over the surface.
+TEST_F(AoTemporal, RotatedFramesAccumulateTowardsTheFullKernel) {
+  const test::SyntheticGBuffer g = test::rayCast(test::boxCornerScene(), kSize);
+  auto gbuffer = test::uploadGBuffer(g);
+  ASSERT_TRUE(gbuffer);
+  // One frame: SSAO with `samples` at `frameIndex`, then (when given) the
+  // temporal pass; returns the final AO.
+  auto run = [&](int samples, unsigned frameIndex, AoHistory* history) {
+    graph::RenderGraph graph(kSize);
+    auto aoInput = addAoInputPass(graph, shaders,
+                                  {graph.importTexture("depth", gbuffer->depth),
+                                   graph.importTexture("normals", gbuffer->normals), g.projection});
+    EXPECT_TRUE(aoInput);
+    SsaoSettings ssaoSettings;
+    ssaoSettings.sampleCount = samples;
+    ssaoSettings.frameIndex = frameIndex;
+    auto ssao = addSsaoPass(graph, shaders, {*aoInput, g.projection}, ssaoSettings);
+    EXPECT_TRUE(ssao);
+    graph::Texture out = ssao->ao;
+    if (history) {
+      AoTemporalInputs inputs;
+      inputs.ao = ssao->ao;
+      inputs.aoInput = *aoInput;
+      inputs.projection = g.projection;
+      inputs.view = viewOf(test::boxCornerScene());
+      inputs.sampleCount = samples;
+      auto temporal = addAoTemporalPass(graph, shaders, inputs, enabled(32), *history);
+      EXPECT_TRUE(temporal);
+      out = temporal->ao;
+    }
+    graph.markOutput(out);
+    EXPECT_TRUE(graph.compile(executor.limits()));
+    EXPECT_TRUE(graph.execute(executor));
+    return graph.outputTexture(out).readFloats();
+  };
+  std::vector<double> full(g.depth.size(), 0.0);
+  const auto kernel64 = ao::ssaoKernel(64);
+  ASSERT_TRUE(kernel64);
+  for (unsigned f = 0; f < 16; ++f) {
+    SsaoSettings s64;
+    s64.kernelSize = 64;
+    s64.sampleCount = 32;
+    s64.frameIndex = f;
+    auto cpuFrame = reference::ssaoReference(test::view(g), g.projection, *kernel64,
+                                             ao::ssaoRotationNoise(), test::referenceSettings(s64));
+    ASSERT_TRUE(cpuFrame) << cpuFrame.error().message;
+    for (std::size_t i = 0; i < full.size(); ++i) full[i] += (*cpuFrame)[i] / 16.0;
+  }
+  auto rmse = [&](const std::vector<float>& v) {
+    double sum = 0.0;
+    int n = 0;
+    for (std::size_t i = 0; i < v.size(); ++i)
+      if (g.depth[i] > 0.0f) {
+        sum += (v[i] - full[i]) * (v[i] - full[i]);
+        ++n;
+      }
+    return std::sqrt(sum / n);
+  };
+  const double single = rmse(run(4, 0, nullptr));
+  AoHistory rotated, fixed;
+  std::vector<float> accumulated, repeated;
+  for (int k = 0; k < 8; ++k) {
+    accumulated = run(4, rotated.frameIndex(), &rotated);
+    repeated = run(4, 0, &fixed);
+  }
+  const double rotatedError = rmse(accumulated), fixedError = rmse(repeated);
+  std::printf(
+      "RMSE against converged: one 4-sample frame %.4f; 8 frames accumulated, rotated %.4f, "
+      "unrotated %.4f\n",
+      single, rotatedError, fixedError);
+  EXPECT_GT(single, 0.01) << "the scene must occlude for this to mean anything";
+  EXPECT_LT(rotatedError, 0.6 * single);
+  EXPECT_GT(fixedError, 0.9 * single);
 }
 
 TEST_F(AoTemporal, SettingsAreCheckedAndDisabledIsAPassThrough) {
@@ -495,7 +674,9 @@ TEST_F(AoTemporal, SettingsAreCheckedAndDisabledIsAPassThrough) {
   for (Spoil bad : {Spoil{[](AoTemporalSettings& t) { t.historySamples = -1; }},
                     Spoil{[](AoTemporalSettings& t) { t.depthTolerance = 0.0f; }},
                     Spoil{[](AoTemporalSettings& t) { t.depthTolerance = NAN; }},
-                    Spoil{[](AoTemporalSettings& t) { t.normalCosMin = 1.5f; }}}) {
+                    Spoil{[](AoTemporalSettings& t) { t.normalCosMin = 1.5f; }},
+                    Spoil{[](AoTemporalSettings& t) { t.frameSampleDivisor = 0; }},
+                    Spoil{[](AoTemporalSettings& t) { t.frameSampleDivisor = 2; }}}) {
     AoTemporalSettings t = s;
     bad(t);
     auto r = addAoTemporalPass(graph, shaders, inputs, t, history);
