@@ -116,6 +116,18 @@ def curves(rows):
         if len(multi_budgets) > 1:
             out.append(("multi-rate s=1, Nmax 8..32", "X--", multi_budgets,
                         lambda r: f"N={r['samples']}"))
+        # With temporal accumulation (cap 32): uniform over n, and the gaze
+        # modes at s = 1 (one point each).
+        for method, name, style in (("full-temporal", "full-frame + temporal (n)", "v:"),
+                                    ("half-temporal", "half-resolution + temporal (n)", "<:")):
+            curve = [r for r in mine if r["method"] == method]
+            if curve:
+                out.append((name, style, curve, lambda r: str(r["samples"])))
+        for method, name, style in (("gaze-temporal", "GD-SSAO + temporal s=1", "*"),
+                                    ("multirate-temporal", "multi-rate + temporal s=1", "h")):
+            point = [r for r in mine if r["method"] == method]
+            if point:
+                out.append((name, style, point, lambda r: ""))
     return out
 
 
@@ -665,24 +677,26 @@ def at_time(curve, time_ms, value):
 
 
 # The uniform alternatives a user would otherwise pick (issue 16), by method.
-UNIFORM = (("full", "full-frame"), ("half", "half-resolution"))
+UNIFORM = (("full", "full-frame"), ("half", "half-resolution"),
+           ("full-temporal", "full-frame + temporal"), ("half-temporal", "half-res. + temporal"))
 
 
-def beyond_verdicts(groups):
-    """Per configuration with a multi-rate s = 1 (Nmax 32) row: its AO time
-    and p99 JND against SSAO-512, each uniform alternative's p99 at the same
-    AO time (at_time), and whether multi-rate is lower than the best of them."""
+def beyond_verdicts(groups, method="multirate"):
+    """Per configuration with a `method` s = 1 (Nmax 32) row (multirate, or
+    multirate-temporal): its AO time and p99 JND against SSAO-512, each
+    uniform alternative's p99 at the same AO time (at_time), and whether it
+    is lower than the best of them."""
     out = []
     for key, rows in groups.items():
         mine = of_estimator(rows, "hemisphere")
-        multi = next((r for r in mine if r["method"] == "multirate" and r["scale"] == 1
+        multi = next((r for r in mine if r["method"] == method and r["scale"] == 1
                       and r["samples"] == 32), None)
         if multi is None or jnd_of(multi) is None:
             continue
         alternatives = {}
-        for method, _ in UNIFORM:
-            curve = [r for r in mine if r["method"] == method and jnd_of(r) is not None]
-            alternatives[method] = at_time(curve, multi["ao_ms"], lambda r: jnd_of(r)["p99"])
+        for uniform, _ in UNIFORM:
+            curve = [r for r in mine if r["method"] == uniform and jnd_of(r) is not None]
+            alternatives[uniform] = at_time(curve, multi["ao_ms"], lambda r: jnd_of(r)["p99"])
         known = [v for v in alternatives.values() if v is not None]
         best = min(known) if known else None
         paper = gd_s1(mine)
@@ -696,30 +710,36 @@ def beyond_verdicts(groups):
 
 
 def beyond_sections(groups):
-    verdicts = beyond_verdicts(groups)
-    if not verdicts:
-        return []
-    decided = [v for v in verdicts if v["wins"] is not None]
-    wins = sum(1 for v in decided if v["wins"])
-    lines = [
-        "## Beyond the paper: multi-rate AO at equal time",
-        "",
-        "Multi-rate s = 1 (Nmax 32, hemisphere) against the uniform alternatives at its own AO "
-        "time: each alternative's p99 JND (against SSAO-512) interpolated linearly in AO time "
-        "between its measured sample counts (outside them, its nearest measured count). "
-        f"Multi-rate is lower than the best alternative in {wins} of {len(decided)} "
-        "configurations.",
-        "",
-        "| config | AO ms | AO ratio | frame ratio | p99 multi-rate | p99 GD-SSAO s=1 | "
-        + " | ".join(f"p99 {name}" for _, name in UNIFORM) + " | lower than best |",
-        "|---|---|---|---|---|---|" + "---|" * len(UNIFORM) + "---|",
-    ]
-    for v in verdicts:
-        alts = " | ".join(fmt(v["alternatives"][m]) for m, _ in UNIFORM)
-        lines.append(f"| {config_tag(v['key'])} | {v['ms']:.2f} | {v['ao_ratio']:.2f} | "
-                     f"{v['frame_ratio']:.2f} | {fmt(v['p99'])} | {fmt(v['paper_p99'])} | "
-                     f"{alts} | {'-' if v['wins'] is None else ('yes' if v['wins'] else 'no')} |")
-    lines.append("")
+    lines = []
+    for method, name in (("multirate", "multi-rate"),
+                         ("multirate-temporal", "multi-rate + temporal")):
+        verdicts = beyond_verdicts(groups, method)
+        if not verdicts:
+            continue
+        decided = [v for v in verdicts if v["wins"] is not None]
+        wins = sum(1 for v in decided if v["wins"])
+        alternatives = [(m, n) for m, n in UNIFORM
+                        if any(v["alternatives"][m] is not None for v in verdicts)]
+        lines += [
+            f"## Beyond the paper: {name} AO at equal time",
+            "",
+            f"{name.capitalize()} s = 1 (Nmax 32, hemisphere) against the uniform alternatives "
+            "at its own AO time: each alternative's p99 JND (against SSAO-512) interpolated "
+            "linearly in AO time between its measured sample counts (outside them, its nearest "
+            f"measured count). {name.capitalize()} is lower than the best alternative in "
+            f"{wins} of {len(decided)} configurations.",
+            "",
+            f"| config | AO ms | AO ratio | frame ratio | p99 {name} | p99 GD-SSAO s=1 | "
+            + " | ".join(f"p99 {n}" for _, n in alternatives) + " | lower than best |",
+            "|---|---|---|---|---|---|" + "---|" * len(alternatives) + "---|",
+        ]
+        for v in verdicts:
+            alts = " | ".join(fmt(v["alternatives"][m]) for m, _ in alternatives)
+            verdict = "-" if v["wins"] is None else ("yes" if v["wins"] else "no")
+            lines.append(f"| {config_tag(v['key'])} | {v['ms']:.2f} | {v['ao_ratio']:.2f} | "
+                         f"{v['frame_ratio']:.2f} | {fmt(v['p99'])} | {fmt(v['paper_p99'])} | "
+                         f"{alts} | {verdict} |")
+        lines.append("")
     return lines
 
 

@@ -36,7 +36,9 @@ core::Result<DeferredFrameOutputs> addDeferredFrame(graph::RenderGraph& graph,
                            .normals = out.gbuffer.normals,
                            .projection = inputs.projection,
                            .gaze = settings.gaze,
-                           .display = settings.display},
+                           .display = settings.display,
+                           .view = inputs.view,
+                           .history = settings.aoHistory},
                           settings.ao);
   if (!ao) return std::unexpected(ao.error());
   out.aoRaw = ao->aoRaw;
@@ -45,6 +47,7 @@ core::Result<DeferredFrameOutputs> addDeferredFrame(graph::RenderGraph& graph,
   out.rateTiles = ao->rateTiles;
   out.rateTileSizePx = ao->rateTileSizePx;
   out.rateTileClasses = ao->rateTileClasses;
+  out.aoHistoryWeight = ao->historyWeight;
   out.effectiveAo = ao->effectiveMode;
   out.budget = ao->budget;
 

@@ -37,6 +37,9 @@ struct DeferredFrameSettings {
   GBufferSettings gbuffer;             // targets: narrowed to what `composite.view` reads
   LightingSettings lighting;
   CompositeSettings composite;
+  // With ao.temporal enabled: the caller's AO history of this view, kept
+  // from frame to frame (GdSsaoInputs::history).
+  AoHistory* aoHistory = nullptr;
 };
 
 struct DeferredFrameOutputs {
@@ -47,6 +50,7 @@ struct DeferredFrameOutputs {
   graph::Texture rateTiles;  // on rate grids: the rate code per tile (GdSsaoOutputs)
   int rateTileSizePx = 0;
   foveation::AoRateTiles rateTileClasses;
+  graph::Texture aoHistoryWeight;  // with temporal accumulation: the history-weight view's input
   AoMode effectiveAo = AoMode::off;
   foveation::SampleBudget budget;  // gaze-dependent modes
   graph::Texture lit;              // the final view only

@@ -13,10 +13,11 @@ namespace {
 
 constexpr AoMode kAoModes[] = {AoMode::off, AoMode::full, AoMode::gaze, AoMode::multirate};
 
-// The multi-rate node's passes (addMultiRateAoPass), for the chain's time.
+// The multi-rate node's passes (addMultiRateAoPass) and the temporal
+// accumulation, for the chain's time.
 constexpr const char* kRateGridPasses[] = {"ao rate tiles",  "ssao rate 1",    "ssao rate 2",
                                            "ssao rate 4",    "ao blur rate 1", "ao blur rate 2",
-                                           "ao blur rate 4", "ao upsample"};
+                                           "ao blur rate 4", "ao upsample",    "ao temporal"};
 
 std::optional<double> sumPassMs(const gpu::FrameTimings& timings,
                                 std::span<const char* const> passes) {
@@ -121,7 +122,19 @@ core::Result<AoGazeBudget> resolveAoGazeBudget(const foveation::DisplayGeometry&
   return resolved;
 }
 
+int aoKernelSize(const GdSsaoSettings& settings) {
+  const int nmax = settings.foveation.maxSamples;
+  if (!settings.temporal.enabled) return nmax;
+  return std::max(nmax, settings.temporal.historySamples);
+}
+
 namespace {
+
+// The frame index that turns the kernel and noise: the history's with
+// temporal accumulation, else 0 (today's output).
+std::uint32_t aoFrameIndex(const GdSsaoInputs& inputs, const GdSsaoSettings& settings) {
+  return settings.temporal.enabled && inputs.history ? inputs.history->frameIndex() : 0u;
+}
 
 // The multirate mode, and full mode at a uniform rate below 1: the
 // multi-rate node (its lost-gaze fallback already resolved into `outputs`).
@@ -130,6 +143,7 @@ core::Result<GdSsaoOutputs> addOnRateGrids(graph::RenderGraph& graph, gpu::Shade
                                            const GdSsaoSettings& settings, GdSsaoOutputs outputs) {
   MultiRateAoSettings multiRate{.ao = settings, .tileSizePx = settings.rateTileSizePx, .tiles = {}};
   multiRate.ao.mode = outputs.effectiveMode;
+  multiRate.ao.ssao.frameIndex = aoFrameIndex(inputs, settings);
   if (outputs.effectiveMode == AoMode::full)
     multiRate.tiles = foveation::uniformAoRateTiles(graph.outputSize(), settings.uniformRate,
                                                     settings.rateTileSizePx);
@@ -149,30 +163,39 @@ core::Result<GdSsaoOutputs> addOnRateGrids(graph::RenderGraph& graph, gpu::Shade
   return outputs;
 }
 
-}  // namespace
+// What the temporal passes read of the frame so far (its AO, once made).
+AoTemporalInputs temporalInputs(const GdSsaoInputs& inputs, const GdSsaoSettings& settings,
+                                const GdSsaoOutputs& outputs) {
+  AoTemporalInputs temporal{.ao = outputs.ao,
+                            .aoInput = outputs.aoInput,
+                            .projection = inputs.projection,
+                            .view = inputs.view,
+                            .budget = std::nullopt,
+                            .sampleCount = settings.foveation.maxSamples,
+                            .rateTiles = outputs.rateTiles,
+                            .rateTileSizePx = outputs.rateTileSizePx,
+                            .historyCount = outputs.historyCount};
+  if (isGazeDependent(outputs.effectiveMode)) temporal.budget = outputs.budget;
+  return temporal;
+}
 
-core::Result<GdSsaoOutputs> addGdSsaoPass(graph::RenderGraph& graph, gpu::ShaderLibrary& shaders,
-                                          const GdSsaoInputs& inputs,
-                                          const GdSsaoSettings& settings) {
-  GdSsaoOutputs outputs;
-  const foveation::DisplayGeometry display = inputs.display.withRenderSize(graph.outputSize());
-  auto resolved = resolveAoGazeBudget(display, inputs.gaze, settings);
-  if (!resolved) return std::unexpected(resolved.error());
-  outputs.effectiveMode = resolved->effectiveMode;
-  if (outputs.effectiveMode == AoMode::off) return outputs;
-  if (outputs.effectiveMode == AoMode::multirate ||
-      (outputs.effectiveMode == AoMode::full && settings.uniformRate != foveation::kAoRateFull))
-    return addOnRateGrids(graph, shaders, inputs, settings, outputs);
-
+// Gaze and full mode at the render resolution: the AO input, the estimator
+// and the blur.
+core::Result<GdSsaoOutputs> addAtRenderSize(graph::RenderGraph& graph, gpu::ShaderLibrary& shaders,
+                                            const GdSsaoInputs& inputs,
+                                            const GdSsaoSettings& settings,
+                                            const AoGazeBudget& resolved, GdSsaoOutputs outputs) {
   SsaoSettings ssao = settings.ssao;
   ssao.radiusM = settings.radiusM;
-  ssao.kernelSize = settings.foveation.maxSamples;  // same kernel in both modes
+  ssao.kernelSize = aoKernelSize(settings);  // same kernel in every mode
   ssao.sampleCount = settings.foveation.maxSamples;
+  ssao.frameIndex = aoFrameIndex(inputs, settings);
   GtaoSettings gtao = settings.gtao;
   gtao.radiusM = settings.radiusM;
   gtao.sampleCount = settings.foveation.maxSamples;
-  if (resolved->budget) {
-    outputs.budget = *resolved->budget;
+  if (settings.temporal.enabled) gtao.frameIndex = ssao.frameIndex;
+  if (resolved.budget) {
+    outputs.budget = *resolved.budget;
     ssao.budget = outputs.budget;
     gtao.budget = outputs.budget;
     auto samples = addSampleCountMapPass(graph, shaders, outputs.budget);
@@ -191,8 +214,16 @@ core::Result<GdSsaoOutputs> addGdSsaoPass(graph::RenderGraph& graph, gpu::Shader
     if (!raw) return std::unexpected(raw.error());
     outputs.aoRaw = raw->ao;
   } else {
-    auto raw =
-        addSsaoPass(graph, shaders, {.aoInput = *aoInput, .projection = inputs.projection}, ssao);
+    SsaoInputs ssaoInputs{.aoInput = *aoInput, .projection = inputs.projection};
+    if (settings.temporal.enabled && settings.temporal.frameSampleDivisor > 1) {
+      // Fewer samples where the reprojected history makes up the rest.
+      const AoTemporalInputs temporal = temporalInputs(inputs, settings, outputs);
+      auto count = addAoReprojectPass(graph, shaders, temporal, settings.temporal, *inputs.history);
+      if (!count) return core::prefixed(count.error(), "GD-SSAO: ");
+      outputs.historyCount = *count;
+      ssaoInputs.reduction = ssaoFrameReduction(*count, temporal, settings.temporal);
+    }
+    auto raw = addSsaoPass(graph, shaders, ssaoInputs, ssao);
     if (!raw) return std::unexpected(raw.error());
     outputs.aoRaw = raw->ao;
   }
@@ -205,6 +236,58 @@ core::Result<GdSsaoOutputs> addGdSsaoPass(graph::RenderGraph& graph, gpu::Shader
     outputs.ao = blurred->ao;
   }
   return outputs;
+}
+
+// The temporal accumulation over the chain's final AO, with this frame's
+// per-pixel N (the budget, or Nmax everywhere) and, on rate grids, the tiles.
+core::Result<void> addTemporal(graph::RenderGraph& graph, gpu::ShaderLibrary& shaders,
+                               const GdSsaoInputs& inputs, const GdSsaoSettings& settings,
+                               GdSsaoOutputs& outputs) {
+  const AoTemporalInputs temporal = temporalInputs(inputs, settings, outputs);
+  auto accumulated =
+      addAoTemporalPass(graph, shaders, temporal, settings.temporal, *inputs.history);
+  if (!accumulated) return core::prefixed(accumulated.error(), "GD-SSAO: ");
+  outputs.ao = accumulated->ao;
+  outputs.historyWeight = accumulated->weight;
+  return {};
+}
+
+}  // namespace
+
+core::Result<GdSsaoOutputs> addGdSsaoPass(graph::RenderGraph& graph, gpu::ShaderLibrary& shaders,
+                                          const GdSsaoInputs& inputs,
+                                          const GdSsaoSettings& settings) {
+  GdSsaoOutputs outputs;
+  const foveation::DisplayGeometry display = inputs.display.withRenderSize(graph.outputSize());
+  auto resolved = resolveAoGazeBudget(display, inputs.gaze, settings);
+  if (!resolved) return std::unexpected(resolved.error());
+  outputs.effectiveMode = resolved->effectiveMode;
+  if (outputs.effectiveMode == AoMode::off) return outputs;
+  if (settings.temporal.enabled && !inputs.history)
+    return core::fail(
+        "GD-SSAO: temporal accumulation needs the view's AoHistory "
+        "(GdSsaoInputs::history), found none");
+  if (settings.temporal.enabled && settings.temporal.frameSampleDivisor > 1 &&
+      (settings.estimator == AoEstimator::gtao || settings.mode == AoMode::multirate ||
+       settings.uniformRate != foveation::kAoRateFull))
+    return core::fail("GD-SSAO: a frame sample divisor of ", settings.temporal.frameSampleDivisor,
+                      " reduces the hemisphere estimator's samples at the render resolution "
+                      "only; expected 1 with ",
+                      settings.estimator == AoEstimator::gtao ? "gtao" : "rate grids");
+  if (aoKernelSize(settings) > 64)
+    return core::fail("GD-SSAO: temporal accumulation cap ", settings.temporal.historySamples,
+                      " samples; expected at most 64 (the kernel holds max(Nmax, cap))");
+  const bool onRateGrids =
+      outputs.effectiveMode == AoMode::multirate ||
+      (outputs.effectiveMode == AoMode::full && settings.uniformRate != foveation::kAoRateFull);
+  auto added = onRateGrids ? addOnRateGrids(graph, shaders, inputs, settings, std::move(outputs))
+                           : addAtRenderSize(graph, shaders, inputs, settings, *resolved,
+                                             std::move(outputs));
+  if (!added) return std::unexpected(added.error());
+  if (settings.temporal.enabled)
+    if (auto ok = addTemporal(graph, shaders, inputs, settings, *added); !ok)
+      return std::unexpected(ok.error());
+  return added;
 }
 
 }  // namespace fovea::passes

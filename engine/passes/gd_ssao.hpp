@@ -22,6 +22,7 @@
 #include "engine/foveation/gd_csf.hpp"
 #include "engine/foveation/sample_budget.hpp"
 #include "engine/gpu/timer.hpp"
+#include "engine/passes/ao_temporal.hpp"
 #include "engine/passes/bilateral_blur.hpp"
 #include "engine/passes/gtao.hpp"
 #include "engine/passes/ssao.hpp"
@@ -58,6 +59,11 @@ struct GdSsaoInputs {
   // gaze::GazeTracker made it (a fixed point: just positionPx).
   foveation::FoveaGaze gaze;
   foveation::DisplayGeometry display;  // its render size is taken from the graph
+  // Temporal accumulation (GdSsaoSettings::temporal) only: the camera this
+  // frame (world → view) and the caller's history of this view, which must
+  // outlive the graph's execution. Left out otherwise.
+  glm::mat4 view{1.0f};
+  AoHistory* history = nullptr;
 };
 
 struct GdSsaoSettings {
@@ -86,7 +92,18 @@ struct GdSsaoSettings {
   // the multi-rate node's joint bilateral upsampling (the uniform half- and
   // quarter-resolution alternative the bench compares the gaze modes with).
   int uniformRate = 1;
+  // Temporal accumulation at the end of the chain (passes/ao_temporal.hpp,
+  // the rule there), in every mode. With it each frame's SSAO turns its
+  // kernel and noise by the history's frame index where a pixel's N is below
+  // the kernel (SsaoSettings::frameIndex; GTAO its frameIndex), and the
+  // kernel holds max(Nmax, cap) samples (aoKernelSize), so a uniform N below
+  // the cap walks a larger kernel over frames. Needs GdSsaoInputs::history.
+  AoTemporalSettings temporal;
 };
+
+// The SSAO kernel the settings use: Nmax, or with temporal accumulation
+// max(Nmax, its cap) (cap 0: Nmax). Both nodes use it.
+int aoKernelSize(const GdSsaoSettings& settings);
 
 struct GdSsaoOutputs {
   graph::Texture ao;  // blurred (or raw when blur is off); invalid when mode is off
@@ -100,8 +117,15 @@ struct GdSsaoOutputs {
   graph::Texture rateTiles;
   int rateTileSizePx = 0;
   foveation::AoRateTiles rateTileClasses;  // on rate grids: each tile's rate, as the CPU chose
-  AoMode effectiveMode = AoMode::off;      // after the gaze's full-quality fallback
-  foveation::SampleBudget budget;          // gaze mode: what the frame used
+  // With temporal accumulation: min(1, accumulated count / cap) per pixel
+  // (R16F, the history-weight view); `ao` is then the accumulated AO.
+  graph::Texture historyWeight;
+  // With temporal accumulation and a frame sample divisor above 1: each
+  // pixel's reprojected history count (addAoReprojectPass), which the SSAO
+  // read to take fewer samples; invalid otherwise.
+  graph::Texture historyCount;
+  AoMode effectiveMode = AoMode::off;  // after the gaze's full-quality fallback
+  foveation::SampleBudget budget;      // gaze mode: what the frame used
 };
 
 // The AO chain's time in a frame: the passes addGdSsaoPass adds in any mode

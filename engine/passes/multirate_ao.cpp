@@ -176,7 +176,7 @@ core::Result<MultiRateAoOutputs> addMultiRateAoPass(graph::RenderGraph& graph,
 
   SsaoSettings ssao = base.ssao;
   ssao.radiusM = base.radiusM;
-  ssao.kernelSize = base.foveation.maxSamples;  // as in addGdSsaoPass: one kernel
+  ssao.kernelSize = aoKernelSize(base);  // as in addGdSsaoPass: one kernel
   ssao.sampleCount = base.foveation.maxSamples;
   if (resolved->budget) {
     outputs.budget = *resolved->budget;

@@ -313,7 +313,9 @@ std::string methodLabel(const std::string& method, int samples, double scale,
   const std::string prefix = estimator == passes::AoEstimator::hemisphere
                                  ? ""
                                  : std::string(passes::aoEstimatorName(estimator)) + "-";
-  if (method == "full" || method == "half") return prefix + method + "-" + std::to_string(samples);
+  if (method == "full" || method == "half" || method == "full-temporal" ||
+      method == "half-temporal")
+    return prefix + method + "-" + std::to_string(samples);
   // gaze, multirate: gaze-s1, multirate-s1.5, gaze-s1-n8
   const std::string label = prefix + method + "-s" + number(scale, 3);
   // The paper's Nmax = 32 keeps the short label the tables and plots know.

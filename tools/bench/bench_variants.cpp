@@ -18,6 +18,16 @@ const std::vector<int> kGazeBudgets{8, 12, 16, 24};
 // and, at s = 1, two smaller budgets, for its error-against-time curve.
 const std::vector<int> kHalfRateSamples{4, 8, 16, 32, 64};
 const std::vector<int> kMultiRateBudgets{8, 16};
+// With temporal accumulation (cap 32, the kernel 32: a uniform n walks it
+// over 32 / n frames): full-frame and half resolution over n, and gaze and
+// multi-rate at s = 1.
+const std::vector<int> kTemporalSamples{4, 8, 16};
+constexpr int kTemporalCap = 32;
+
+void accumulate(passes::GdSsaoSettings& ao) {
+  ao.temporal.enabled = true;
+  ao.temporal.historySamples = kTemporalCap;
+}
 
 // One estimator's methods, appended to `variants`.
 void appendVariants(std::vector<Variant>& variants, const passes::DeferredFrameSettings& base,
@@ -37,8 +47,15 @@ void appendVariants(std::vector<Variant>& variants, const passes::DeferredFrameS
   };
   for (int n : kFullSamples) fullVariant("full", n, 1);
   const bool beyond = estimator == passes::AoEstimator::hemisphere;
-  if (beyond)
+  if (beyond) {
     for (int n : kHalfRateSamples) fullVariant("half", n, 2);
+    for (int n : kTemporalSamples) {
+      fullVariant("full-temporal", n, 1);
+      accumulate(variants.back().settings.ao);
+      fullVariant("half-temporal", n, 2);
+      accumulate(variants.back().settings.ao);
+    }
+  }
   const auto gazeVariant = [&](const char* method, passes::AoMode mode, std::size_t g,
                                int maxSamples, double s) {
     Variant v;
@@ -63,6 +80,10 @@ void appendVariants(std::vector<Variant>& variants, const passes::DeferredFrameS
     for (double s : kGazeScales)
       gazeVariant("multirate", passes::AoMode::multirate, g, kReferenceSamples, s);
     for (int n : kMultiRateBudgets) gazeVariant("multirate", passes::AoMode::multirate, g, n, 1.0);
+    gazeVariant("gaze-temporal", passes::AoMode::gaze, g, kReferenceSamples, 1.0);
+    accumulate(variants.back().settings.ao);
+    gazeVariant("multirate-temporal", passes::AoMode::multirate, g, kReferenceSamples, 1.0);
+    accumulate(variants.back().settings.ao);
   }
 }
 
@@ -91,7 +112,12 @@ std::vector<Variant> makeVariants(const passes::DeferredFrameSettings& base,
                                   const gpu::ContextInfo& info) {
   std::vector<Variant> variants;
   for (passes::AoEstimator estimator : estimators) appendVariants(variants, base, gazes, estimator);
-  for (auto& v : variants) v.executor = std::make_unique<graph::Executor>(info);
+  for (auto& v : variants) {
+    v.executor = std::make_unique<graph::Executor>(info);
+    if (!v.settings.ao.temporal.enabled) continue;
+    v.history = std::make_unique<passes::AoHistory>();
+    v.settings.aoHistory = v.history.get();
+  }
   return variants;
 }
 

@@ -27,7 +27,10 @@ namespace fovea::tools::bench {
 inline constexpr int kReferenceSamples = 32;  // the paper's full-frame reference
 
 struct Variant {
-  std::string method;  // full, half (full-frame at half resolution), gaze, multirate
+  // full, half (full-frame at half resolution), gaze, multirate; the
+  // temporal methods full-temporal, half-temporal, gaze-temporal,
+  // multirate-temporal (the same with temporal accumulation)
+  std::string method;
   passes::AoEstimator estimator = passes::AoEstimator::hemisphere;
   int samples = 0;
   double scale = 0.0;
@@ -40,6 +43,9 @@ struct Variant {
   // One executor per variant: with GPU queries, times arrive frames later,
   // and a shared executor would mix variants.
   std::unique_ptr<graph::Executor> executor;
+  // Temporal methods: the view's AO history, kept over the variant's frames
+  // (settings.aoHistory points at it).
+  std::unique_ptr<passes::AoHistory> history;
   // Each timed frame's passes (the executor's frame numbers: 1 is the first
   // warm-up frame), and from them the AO pass, the blur and the frame.
   std::vector<gpu::FrameTimings> timed;

@@ -3,8 +3,8 @@
 # `fovea bench --timing-only --warmup WARMUP --frames FRAMES` and checks what
 # it promises: timing.csv and timing.md and nothing of a full run (no
 # results.csv, no images); one row per method (15 per estimator run, and the
-# hemisphere's 10 beyond the paper: half-N and multirate-*, whose estimator
-# and blur run on rate grids) with a
+# hemisphere's 18 beyond the paper: half-N and multirate-*, whose estimator
+# and blur run on rate grids, and the temporal ones) with a
 # median for every pass the frame runs (the estimator's: ssao or gtao) and the
 # three ratios, each estimator's full-32's being exactly 1; every
 # row timed on frames WARMUP+1..WARMUP+FRAMES, never a warm-up frame; and the
@@ -35,10 +35,14 @@ path, warmup, frames = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
 rows = list(csv.DictReader(open(path)))
 fail = []
 estimators = sorted({r["estimator"] for r in rows})
-expected = sum(25 if e == "hemisphere" else 15 for e in estimators)
+expected = sum(33 if e == "hemisphere" else 15 for e in estimators)
 if len(rows) != expected:
     fail.append(f"{len(rows)} rows, expected {expected}: 15 methods for each of {estimators} and "
-                "10 on rate grids for the hemisphere estimator")
+                "18 beyond the paper for the hemisphere estimator")
+for r in rows:
+    # Temporal methods time their accumulation, the others none.
+    if ("-temporal-" in r["method"]) != bool(r.get("ao_temporal_ms")):
+        fail.append(f"{r['method']}: ao_temporal_ms = {r.get('ao_temporal_ms')!r}")
 pass_of = {"hemisphere": "ssao_ms", "gtao": "gtao_ms"}
 passes = ["gbuffer_ms", "ao_input_ms", "lighting_ms", "composite_ms"]
 for r in rows:
