@@ -22,7 +22,8 @@ struct FlickerVariant {
   std::string label;  // as the bench names its methods
   passes::GdSsaoSettings ao;
   std::unique_ptr<graph::Executor> executor;
-  std::vector<std::uint8_t> previous;  // the last displayed frame, RGBA8, top row first
+  std::unique_ptr<passes::AoHistory> history;  // its own, with temporal accumulation
+  std::vector<std::uint8_t> previous;          // the last displayed frame, RGBA8, top row first
 };
 
 // Each variant on `base`, the walk's AO (estimator, radius, intensity);
@@ -48,6 +49,11 @@ std::vector<FlickerVariant> makeVariants(const gpu::ContextInfo& info,
   add("gaze-s2", passes::AoMode::gaze, 2.0);
   add("multirate-s1", passes::AoMode::multirate, 1.0);
   variants.back().ao.estimator = ao::AoEstimator::hemisphere;
+  // The multi-rate mode with temporal accumulation (cap Nmax).
+  add("multirate-temporal-s1", passes::AoMode::multirate, 1.0);
+  variants.back().ao.estimator = ao::AoEstimator::hemisphere;
+  variants.back().ao.temporal.enabled = true;
+  variants.back().history = std::make_unique<passes::AoHistory>();
   return variants;
 }
 
@@ -86,6 +92,7 @@ core::Result<void> runFlickerTour(const WalkOptions& options) {
     std::vector<std::size_t> changed;
     for (FlickerVariant& v : variants) {
       settings.ao = v.ao;
+      settings.aoHistory = v.history.get();  // null: the renderer's (not accumulating)
       auto frame = tour.renderer().render(tour.scene(), view, settings, *v.executor);
       if (!frame) return core::fail("frame ", i, " (", v.label, "): ", frame.error().message);
       // Read back at once: the renderer's next frame replaces this one's graph.

@@ -15,6 +15,7 @@ const char* walkViewName(WalkView view) {
     case WalkView::roi: return "roi";
     case WalkView::samples: return "samples";
     case WalkView::rate: return "rate";
+    case WalkView::history: return "history";
   }
   return "?";
 }
@@ -41,6 +42,7 @@ core::Result<RenderedFrame> FrameRenderer::render(scene::LoadedScene& scene, con
   // The foveation views show the gaze budget; outside gaze mode they show the
   // AO. Either way the composite shows AO (or is not shown), so the G-buffer
   // writes no albedo or specular for them.
+  if (!settings.aoHistory) settings.aoHistory = &aoHistory_;
   const bool gaze = passes::isGazeDependent(settings.ao.mode);
   if (view.view != WalkView::final) settings.composite.view = passes::CompositeView::ao;
   if (settings.ao.mode == passes::AoMode::off)
@@ -67,6 +69,10 @@ core::Result<RenderedFrame> FrameRenderer::render(scene::LoadedScene& scene, con
         passes::addAoRateTileViewPass(*graph_, shaders_, added->rateTiles, added->rateTileSizePx);
     if (!rates) return std::unexpected(rates.error());
     shown = *rates;
+  } else if (view.view == WalkView::history && added->aoHistoryWeight.valid()) {
+    auto weight = passes::addGrayViewPass(*graph_, shaders_, added->aoHistoryWeight);
+    if (!weight) return std::unexpected(weight.error());
+    shown = *weight;
   }
   if (view.showGaze) {
     auto overlaid = passes::addGazeOverlayPass(*graph_, shaders_, shown, settings.gaze.positionPx);

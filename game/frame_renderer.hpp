@@ -20,8 +20,9 @@
 namespace fovea::game {
 
 // What the frame shows: the composite's views plus the foveation model's
-// (rate: the multi-rate AO's rate per tile).
-enum class WalkView { final, ao, roi, samples, rate };
+// (rate: the multi-rate AO's rate per tile; history: the temporal
+// accumulation's weight).
+enum class WalkView { final, ao, roi, samples, rate, history };
 const char* walkViewName(WalkView view);
 
 struct FrameView {
@@ -48,6 +49,9 @@ class FrameRenderer {
                                      const gpu::Framebuffer* window = nullptr);
 
  private:
+  // The AO's history for temporal accumulation, where the caller's settings
+  // bring none (one view, one history).
+  passes::AoHistory aoHistory_;
   render::GpuSceneCache gpuScene_;
   gpu::ShaderLibrary shaders_;
   std::unique_ptr<graph::RenderGraph> graph_;  // kept until the next frame: owns the display

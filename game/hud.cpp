@@ -34,8 +34,8 @@ const char* const kWalkHelp =
     "  J L / I K         turn / look up and down (keyboard)\n"
     "  0                 walk        1..9   camera paths (the switch blends)\n"
     "  M                 AO mode off -> full -> gaze -> multirate   B  A/B flip full <-> gaze\n"
-    "  E                 AO estimator hemisphere <-> gtao\n"
-    "  [ ]               Nmax down / up                V  view final/ao/roi/samples/rate\n"
+    "  E                 AO estimator hemisphere <-> gtao   T  temporal accumulation on/off\n"
+    "  [ ]               Nmax down / up                V  view final/.../rate/history\n"
     "  G                 gaze cursor  P  screenshot    F11 fullscreen  F9 vsync\n"
     "  Tab               HUD on/off   F1 HUD sections all open / all closed\n"
     "  H                 this help    Esc quit\n"
@@ -144,6 +144,8 @@ void Hud::draw(HudModel& m) {
       ImGui::SliderFloat("intensity", &ao.intensity, 0.0f, 4.0f, "%.2f");
       ImGui::SameLine();
       ImGui::Checkbox("blur", &ao.blur);
+      ImGui::SameLine();
+      ImGui::Checkbox("temporal (T)", &ao.temporal.enabled);
       ImGui::PopItemWidth();
       // In the enum's order, named as the scene file and the options name them.
       const char* const estimators[] = {passes::aoEstimatorName(passes::AoEstimator::hemisphere),
@@ -165,7 +167,8 @@ void Hud::draw(HudModel& m) {
     }
     if (section("View")) {
       int view = static_cast<int>(*m.view);
-      ImGui::Combo("debug view", &view, "final\0AO\0ROI mask\0sample heat map\0rate tiles\0");
+      ImGui::Combo("debug view", &view,
+                   "final\0AO\0ROI mask\0sample heat map\0rate tiles\0history weight\0");
       *m.view = static_cast<WalkView>(view);
       ImGui::Checkbox("gaze cursor", m.showGaze);
       ImGui::Text("camera: %s", m.camera.c_str());

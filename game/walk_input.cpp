@@ -54,6 +54,7 @@ WalkActions WalkInputReader::read(double dtSec) {
   actions.toggleHud = pressed(gpu::Key::Tab);
   actions.hudSections = pressed(gpu::Key::F1);
   actions.nextAoMode = pressed(gpu::Key::M);
+  actions.toggleTemporal = pressed(gpu::Key::T);
   actions.nextAoEstimator = pressed(gpu::Key::E);
   actions.flipAoMode = pressed(gpu::Key::B);
   actions.nextView = pressed(gpu::Key::V);

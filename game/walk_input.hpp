@@ -23,6 +23,7 @@ struct WalkActions {
   bool toggleHud = false;         // Tab
   bool hudSections = false;       // F1: open or close every HUD section
   bool nextAoMode = false;        // M
+  bool toggleTemporal = false;    // T: temporal accumulation of the AO
   bool nextAoEstimator = false;   // E
   bool flipAoMode = false;        // B
   bool nextView = false;          // V

@@ -23,7 +23,8 @@ WalkView nextView(WalkView view) {
     case WalkView::ao: return WalkView::roi;
     case WalkView::roi: return WalkView::samples;
     case WalkView::samples: return WalkView::rate;
-    case WalkView::rate: return WalkView::final;
+    case WalkView::rate: return WalkView::history;
+    case WalkView::history: return WalkView::final;
   }
   return WalkView::final;
 }
@@ -50,6 +51,7 @@ void applyToggles(const WalkActions& actions, WalkToggles& toggles, Hud& hud, gp
   auto& ao = toggles.settings.ao;
   const passes::GdSsaoSettings before = ao;
   if (actions.nextAoMode) ao.mode = nextAoMode(ao.mode);
+  if (actions.toggleTemporal) ao.temporal.enabled = !ao.temporal.enabled;
   if (actions.nextAoEstimator) ao.estimator = ao::nextAoEstimator(ao.estimator);
   if (actions.flipAoMode)
     ao.mode = ao.mode == passes::AoMode::gaze ? passes::AoMode::full : passes::AoMode::gaze;

@@ -171,8 +171,9 @@ core::Result<void> WindowedGame::saveScreenshots(const RenderedFrame& rendered, 
   for (const fs::path& path : paths) {
     if (auto saved = saveDisplay(*rendered.display, path); !saved) return saved;
     ++screenshots_;
-    std::printf("screenshot: %s (ao %s, %s, view %s)\n", fs::absolute(path).c_str(),
+    std::printf("screenshot: %s (ao %s%s, %s, view %s)\n", fs::absolute(path).c_str(),
                 passes::aoModeName(rendered.outputs.effectiveAo),
+                toggles_.settings.ao.temporal.enabled ? " temporal" : "",
                 passes::aoEstimatorName(toggles_.settings.ao.estimator),
                 walkViewName(toggles_.view));
   }

@@ -28,6 +28,7 @@ const std::map<std::string_view, Key>& nameTable() {
                                                         {"4", Key::Digit4},
                                                         {"5", Key::Digit5},
                                                         {"M", Key::M},
+                                                        {"T", Key::T},
                                                         {"E", Key::E},
                                                         {"B", Key::B},
                                                         {"V", Key::V},

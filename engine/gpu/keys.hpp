@@ -34,6 +34,7 @@ enum class Key {
   Digit8,
   Digit9,
   M,
+  T,
   E,
   B,
   V,

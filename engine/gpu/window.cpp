@@ -47,6 +47,7 @@ int glfwKeyCode(Key key) {
     case Key::Digit8: return GLFW_KEY_8;
     case Key::Digit9: return GLFW_KEY_9;
     case Key::M: return GLFW_KEY_M;
+    case Key::T: return GLFW_KEY_T;
     case Key::E: return GLFW_KEY_E;
     case Key::B: return GLFW_KEY_B;
     case Key::V: return GLFW_KEY_V;

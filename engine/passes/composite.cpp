@@ -114,4 +114,21 @@ core::Result<CompositeOutputs> addCompositePass(graph::RenderGraph& graph,
   return CompositeOutputs{data.display};
 }
 
+core::Result<graph::Texture> addGrayViewPass(graph::RenderGraph& graph, gpu::ShaderLibrary& shaders,
+                                             graph::Texture gray) {
+  CompositeInputs inputs{.lit = {},
+                         .ao = gray,
+                         .aoRaw = {},
+                         .normals = {},
+                         .depth = {},
+                         .albedo = {},
+                         .exposure = {},
+                         .nearM = 0.05f};
+  CompositeSettings settings;
+  settings.view = CompositeView::ao;
+  auto shown = addCompositePass(graph, shaders, inputs, settings);
+  if (!shown) return std::unexpected(shown.error());
+  return shown->display;
+}
+
 }  // namespace fovea::passes

@@ -74,4 +74,10 @@ core::Result<CompositeOutputs> addCompositePass(graph::RenderGraph& graph,
                                                 const CompositeInputs& inputs,
                                                 const CompositeSettings& settings = {});
 
+// A one-channel [0, 1] texture (R16F or R32F at the output size) shown as
+// the AO view shows AO, as RGBA8: for other passes' debug views (the
+// temporal accumulation's history weight).
+core::Result<graph::Texture> addGrayViewPass(graph::RenderGraph& graph, gpu::ShaderLibrary& shaders,
+                                             graph::Texture gray);
+
 }  // namespace fovea::passes

@@ -1,7 +1,8 @@
 // `fovea render --scene S --out F.png [--res WxH] [--camera N] [--ao off|full|gaze|multirate]
-//  [--ao-rate 1|2|4] [--ao-estimator hemisphere|gtao] [--ao-radius M] [--ao-intensity K]
+//  [--ao-rate 1|2|4] [--ao-temporal [--ao-history-samples N] [--ao-frame-divisor D]]
+//  [--ao-estimator hemisphere|gtao] [--ao-radius M] [--ao-intensity K]
 //  [--gaze X,Y] [--display paper|W_CM,H_CM,D_CM] [--scale S] [--nmin N] [--nmax N]
-//  [--view final|ao|ao-raw|normals|depth|albedo|roi|samples|rate] [--show-gaze]
+//  [--view final|ao|ao-raw|normals|depth|albedo|roi|samples|rate|history] [--show-gaze]
 //  [--samples N] [--ao-all-terms]
 //  [--exposure E] [--eye X,Y,Z --look-at X,Y,Z] [--fov DEG] [--warmup N] [--frames N]
 //  [--build-dir DIR] [--graph F.dot]`:
@@ -64,6 +65,8 @@ struct Options {
   std::string view = "final";
   std::optional<int> samples, nmax, nmin;
   std::string aoRate = "1";  // full mode's uniform rate (GdSsaoSettings::uniformRate)
+  bool aoTemporal = false;   // temporal accumulation over the rendered frames
+  std::optional<int> aoHistorySamples, aoFrameDivisor;
   std::optional<double> scale, exposure;
   bool showGaze = false, aoAllTerms = false;
   int warmup = 2, frames = 1;
@@ -111,12 +114,29 @@ core::Result<void> render(const Options& o) {
   if (aoRate != 1 && settings.ao.mode != passes::AoMode::full)
     return core::fail("--ao-rate ", o.aoRate, " sets full mode's resolution: it needs --ao full");
   settings.ao.uniformRate = aoRate;
+  if ((o.aoHistorySamples || o.aoFrameDivisor) && !o.aoTemporal)
+    return core::fail(
+        "--ao-history-samples and --ao-frame-divisor set the temporal "
+        "accumulation: they need --ao-temporal");
+  settings.ao.temporal.enabled = o.aoTemporal;
+  if (o.aoHistorySamples) settings.ao.temporal.historySamples = *o.aoHistorySamples;
+  if (o.aoFrameDivisor) settings.ao.temporal.frameSampleDivisor = *o.aoFrameDivisor;
+  // The camera stands still over the frames: they accumulate (warm-up too).
+  passes::AoHistory history;
+  settings.aoHistory = &history;
   // roi, samples and rate show the foveation model; the rest are composite views.
   const std::string& viewText = o.view;
   const bool rateView = viewText == "rate";
+  const bool historyView = viewText == "history";
+  if (historyView && !o.aoTemporal)
+    return core::fail(
+        "--view history shows the temporal accumulation's weight: it needs "
+        "--ao-temporal");
   const bool foveationView = viewText == "roi" || viewText == "samples" || rateView;
   const bool onRateGrids = settings.ao.mode == passes::AoMode::multirate || aoRate != 1;
-  if (!foveationView) {
+  if (historyView) {
+    settings.composite.view = passes::CompositeView::ao;  // reads no material
+  } else if (!foveationView) {
     settings.composite.view = passes::parseCompositeView(viewText).value();
     if (settings.composite.view == passes::CompositeView::aoRaw && onRateGrids)
       return core::fail("--view ao-raw: with --ao ", o.ao, " at rate ", aoRate,
@@ -234,6 +254,11 @@ core::Result<void> render(const Options& o) {
           passes::addAoRateTileViewPass(*frame, shaders, outputs.rateTiles, outputs.rateTileSizePx);
       if (!rates) return std::unexpected(rates.error());
       shown = *rates;
+    } else if (historyView) {
+      // min(1, accumulated samples / cap), as the AO view shows AO.
+      auto weight = passes::addGrayViewPass(*frame, shaders, outputs.aoHistoryWeight);
+      if (!weight) return std::unexpected(weight.error());
+      shown = *weight;
     }
     if (showGaze) {
       auto overlaid = passes::addGazeOverlayPass(*frame, shaders, shown, settings.gaze.positionPx);
@@ -262,6 +287,12 @@ core::Result<void> render(const Options& o) {
     std::printf("ao estimator: %s, radius %g m, intensity %g\n",
                 passes::aoEstimatorName(settings.ao.estimator), settings.ao.radiusM,
                 settings.ao.intensity);
+  if (settings.ao.temporal.enabled)
+    std::printf("ao temporal: %d frames accumulated, cap %d samples, frame divisor %d\n",
+                static_cast<int>(history.frameIndex()),
+                settings.ao.temporal.historySamples > 0 ? settings.ao.temporal.historySamples
+                                                        : settings.ao.foveation.maxSamples,
+                settings.ao.temporal.frameSampleDivisor);
   if (outputs.rateTiles.valid())
     std::printf("ao on rate grids: %d px tiles%s\n", outputs.rateTileSizePx,
                 settings.ao.uniformRate != 1
@@ -319,6 +350,15 @@ cli::Run declareRender(CLI::App& app) {
                  "(full, half or quarter resolution as the eye needs)");
   cli::addChoice(app, "--ao-rate", o->aoRate, {"1", "2", "4"},
                  "with --ao full: compute it at 1/1, 1/2 or 1/4 of the resolution, upsampled");
+  app.add_flag("--ao-temporal", o->aoTemporal,
+               "accumulate the AO over the frames rendered (the camera stands still)");
+  cli::addWholeNumber(app, "--ao-history-samples", o->aoHistorySamples, 0, 64,
+                      "with --ao-temporal: the cap on the accumulated samples (0: Nmax)")
+      ->default_str("0");
+  cli::addWholeNumber(app, "--ao-frame-divisor", o->aoFrameDivisor, 1, 64,
+                      "with --ao-temporal: where history makes up the rest, a frame takes "
+                      "1/D of the samples (hemisphere, render resolution)")
+      ->default_str("1");
   addAoChoiceOptions(app, o->aoChoice);
   cli::addRead(
       app, "--gaze", o->gaze,
@@ -339,10 +379,12 @@ cli::Run declareRender(CLI::App& app) {
       ->default_str(cli::defaultText(foveation.minSamples));
   cli::addWholeNumber(app, "--nmax", o->nmax, 1, 64, "GD-SSAO's most samples per pixel")
       ->default_str(cli::defaultText(foveation.maxSamples));
-  cli::addChoice(app, "--view", o->view,
-                 {"final", "ao", "ao-raw", "normals", "depth", "albedo", "roi", "samples", "rate"},
-                 "what to write; roi and samples show the sample budget (with --ao gaze or "
-                 "multirate), rate the AO's rate per tile (on rate grids)");
+  cli::addChoice(
+      app, "--view", o->view,
+      {"final", "ao", "ao-raw", "normals", "depth", "albedo", "roi", "samples", "rate", "history"},
+      "what to write; roi and samples show the sample budget (with --ao gaze or "
+      "multirate), rate the AO's rate per tile (on rate grids), history the "
+      "temporal accumulation's weight (with --ao-temporal)");
   app.add_flag("--show-gaze", o->showGaze, "mark the gaze on the image");
   cli::addWholeNumber(app, "--samples", o->samples, 1, 64, "full-frame SSAO with N samples");
   app.add_flag("--ao-all-terms", o->aoAllTerms, "AO darkens direct light too, not only ambient");

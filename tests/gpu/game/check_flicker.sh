@@ -35,7 +35,7 @@ awk -F, -v frames="$frames" '
     }
   }
   END {
-    n = split("full-32 gaze-s1 gaze-s1.5 gaze-s2 multirate-s1", variants, " ")
+    n = split("full-32 gaze-s1 gaze-s1.5 gaze-s2 multirate-s1 multirate-temporal-s1", variants, " ")
     for (v = 1; v <= n; ++v)
       if (rows[variants[v]] != frames - 1) {
         print variants[v] ": " rows[variants[v]] + 0 " rows, expected " frames - 1; bad = 1

@@ -80,7 +80,14 @@ TEST(FoveaWalk, ScriptedWindowWalksSwitchesAndTakesScreenshots) {
                         << "113 press E     # back to the horizon-based estimator\n"
                            "115 screenshot "
                         << (dir / "gtao.png").string() << "\n"
-                        << "125 quit\n";
+                        << "116 press T     # temporal accumulation on\n"
+                           "118 press V     # the history-weight view after rate\n"
+                           "120 press V\n"
+                           "122 press V\n"
+                           "124 press V\n"
+                           "126 screenshot "
+                        << (dir / "history.png").string() << "\n"
+                        << "130 quit\n";
   int status = -1;
   const std::string output =
       run(std::string(FOVEA_WALK_EXE) + " --width 320 --height 180 --gaze synthetic --no-vsync" +
@@ -99,6 +106,7 @@ TEST(FoveaWalk, ScriptedWindowWalksSwitchesAndTakesScreenshots) {
             std::string::npos);
   EXPECT_NE(output.find("multirate.png (ao multirate, hemisphere, view final)"), std::string::npos);
   EXPECT_NE(output.find("gtao.png (ao full, gtao, view ao)"), std::string::npos);
+  EXPECT_NE(output.find("history.png (ao full temporal, gtao, view history)"), std::string::npos);
   fovea::image::Image8 shots[6];
   const char* names[6] = {"gaze.png", "off.png", "full.png", "ao.png", "gtao.png", "multirate.png"};
   for (int i = 0; i < 6; ++i) {

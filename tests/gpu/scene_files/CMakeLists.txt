@@ -42,3 +42,13 @@ add_test(NAME scene_file_render_full_at_half_rate
          WORKING_DIRECTORY ${scenes})
 set_tests_properties(scene_file_render_full_at_half_rate PROPERTIES LABELS gpu TIMEOUT 60
   PASS_REGULAR_EXPRESSION "ao: full, view: ao\n.*every tile at 1/2\n.*pass ssao rate 2 .*wrote .*\\(96x64\\)")
+
+# Temporal accumulation through `fovea render`: the frames of a still camera
+# accumulate (2 warm-up + 4 timed), and the history-weight view shows it.
+add_test(NAME scene_file_render_temporal_history_view
+         COMMAND $<TARGET_FILE:fovea> render --scene every_key.json --build-dir ${scenes}
+                 --res 96x64 --ao gaze --ao-estimator hemisphere --ao-temporal --frames 4
+                 --view history --out ${CMAKE_CURRENT_BINARY_DIR}/every_key_history.png
+         WORKING_DIRECTORY ${scenes})
+set_tests_properties(scene_file_render_temporal_history_view PROPERTIES LABELS gpu TIMEOUT 60
+  PASS_REGULAR_EXPRESSION "ao: gaze, view: history\n.*ao temporal: 6 frames accumulated, cap 32 samples, frame divisor 1\n.*pass ao temporal .*wrote .*\\(96x64\\)")

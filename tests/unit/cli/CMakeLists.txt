@@ -60,7 +60,7 @@ cli_refuses(bad_whole_number
   ${fovea} render --scene s.json --out x.png --frames 2.5)
 cli_refuses(bad_number "fovea fake-tracker: --rate: expected a number from 1 to 2000, found \"0.5\""
   ${fovea} fake-tracker --rate 0.5)
-cli_refuses(bad_choice "fovea render: --view: expected final, ao, .* or rate, found \"nope\""
+cli_refuses(bad_choice "fovea render: --view: expected final, ao, .* or history, found \"nope\""
   ${fovea} render --scene s.json --out x.png --view nope)
 # The multi-rate mode's options: each refused where it has no meaning.
 cli_refuses(ao_rate_needs_full
@@ -71,6 +71,12 @@ cli_refuses(bad_ao_rate "fovea render: --ao-rate: expected 1, 2 or 4, found \"3\
 cli_refuses(rate_view_needs_rate_grids
   "fovea render: --view rate shows the AO's rate tiles: it needs --ao multirate or --ao-rate 2|4"
   ${fovea} render --scene s.json --out x.png --view rate)
+cli_refuses(history_view_needs_temporal
+  "fovea render: --view history shows the temporal accumulation's weight: it needs --ao-temporal"
+  ${fovea} render --scene s.json --out x.png --view history)
+cli_refuses(history_samples_need_temporal
+  "fovea render: --ao-history-samples and --ao-frame-divisor set the temporal accumulation: they need --ao-temporal"
+  ${fovea} render --scene s.json --out x.png --ao-history-samples 16)
 cli_refuses(no_raw_view_on_rate_grids
   "fovea render: --view ao-raw: with --ao multirate at rate 1 the raw AO exists only on the rate grids"
   ${fovea} render --scene s.json --out x.png --ao multirate --view ao-raw)

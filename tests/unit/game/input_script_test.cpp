@@ -55,8 +55,7 @@ TEST(InputScript, KeyNamesComeFromTheEngineTable) {
   EXPECT_EQ(fovea::gpu::digitKey(7), Key::Digit7);
   const std::string names =
       "0 1 2 3 4 5 A B D DOWN E ESCAPE F1 F11 F9 G H I J K L LBRACKET LEFT M P RBRACKET RIGHT S "
-      "SHIFT "
-      "TAB UP V W";
+      "SHIFT T TAB UP V W";
   EXPECT_EQ(fovea::gpu::keyNames(), names);
   auto badKey = parseInputScript("0 press Q\n", "t.script");
   ASSERT_FALSE(badKey);
