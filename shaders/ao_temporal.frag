@@ -57,7 +57,8 @@ void main() {
   float w = 0.0;
   float past = 0.0;
   vec4 accumulated;
-  if (aoReprojectHistory(lastHistory, lastGeometry, pixel, centre, n, rate, accumulated)) {
+  if (n < fullQualitySamples &&
+      aoReprojectHistory(lastHistory, lastGeometry, pixel, centre, n, rate, accumulated)) {
     w = max(min(accumulated.g, historyCap - used), 0.0);
     past = accumulated.r;
   }

@@ -136,6 +136,7 @@ struct ReprojectionUniforms {
   glm::mat4 projection{1.0f}, lastViewFromView{1.0f};
   bool usable = false;
   float cap = 1.0f;
+  float fullQuality = 1.0f;
   AoTemporalSettings settings;
   int tileSizePx = 16;
 
@@ -145,6 +146,7 @@ struct ReprojectionUniforms {
     program.set("lastViewFromView", lastViewFromView);
     program.set("historyValid", usable ? 1 : 0);
     program.set("historyCap", cap);
+    program.set("fullQualitySamples", fullQuality);
     program.set("depthTolerance", settings.depthTolerance);
     program.set("normalCosMin", settings.normalCosMin);
     program.set("frameSampleDivisor", static_cast<float>(settings.frameSampleDivisor));
@@ -157,13 +159,17 @@ ReprojectionUniforms reprojection(const AoTemporalInputs& inputs,
   // In double: the camera may be far from the origin.
   const glm::mat4 lastViewFromView(glm::dmat4(AoHistoryAccess::view(history)) *
                                    glm::inverse(glm::dmat4(inputs.view)));
-  return {budgetOf(inputs),
-          inputs.projection,
-          lastViewFromView,
-          AoHistoryAccess::usable(history, inputs.projection),
-          static_cast<float>(aoTemporalCap(inputs, settings)),
-          settings,
-          inputs.rateTileSizePx};
+  return {
+      budgetOf(inputs),
+      inputs.projection,
+      lastViewFromView,
+      AoHistoryAccess::usable(history, inputs.projection),
+      static_cast<float>(aoTemporalCap(inputs, settings)),
+      static_cast<float>(inputs.fullQualitySamples > 0
+                             ? std::min(inputs.fullQualitySamples, aoTemporalCap(inputs, settings))
+                             : aoTemporalCap(inputs, settings)),
+      settings,
+      inputs.rateTileSizePx};
 }
 
 }  // namespace
@@ -174,7 +180,8 @@ int aoTemporalCap(const AoTemporalInputs& inputs, const AoTemporalSettings& sett
 
 SsaoFrameReduction ssaoFrameReduction(graph::Texture historyCount, const AoTemporalInputs& inputs,
                                       const AoTemporalSettings& settings) {
-  return {historyCount, aoTemporalCap(inputs, settings), settings.frameSampleDivisor};
+  return {historyCount, aoTemporalCap(inputs, settings), settings.frameSampleDivisor,
+          inputs.fullQualitySamples};
 }
 
 core::Result<graph::Texture> addAoReprojectPass(graph::RenderGraph& graph,

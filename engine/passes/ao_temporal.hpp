@@ -22,11 +22,13 @@
 //      or the budget ROSE since last frame: n > last frame's n at the
 //      reprojected texel, or (multi-rate) the tile's rate became finer. So the
 //      new fovea after a saccade gets exactly this frame's full-budget AO.
-//   3. w = clamp(min(h, cap − n), 0, ∞), h = the accumulated count there.
+//   3. w = clamp(min(h, cap − n), 0, ∞), h = the accumulated count there;
+//      w = 0 also where n ≥ fullQualitySamples (the gaze modes pass Nmax).
 //   4. ao = (w == 0) ? current (copied, bit for bit)
 //                    : (history·w + current·n) / (w + n);  new count = w + n.
-// Where n ≥ cap (N = Nmax = cap: the white spot, full mode) w is always 0:
-// there is never accumulation there. The count never exceeds max(cap, n),
+// Where n ≥ cap, or n ≥ fullQualitySamples (N = Nmax: the white spot) w is
+// always 0: there is never accumulation there, while the periphery may
+// accumulate up to a cap above Nmax. The count never exceeds max(cap, n),
 // so the history is an exponential average with weight n / cap per frame.
 // Animated objects carry no motion vectors here: where they move, the depth
 // and normal test rejects their history (they get this frame's AO).
@@ -110,6 +112,10 @@ struct AoTemporalInputs {
   int rateTileSizePx = 16;
   // frameSampleDivisor > 1: addAoReprojectPass's output for this frame.
   graph::Texture historyCount;
+  // n at or above which a pixel never accumulates nor takes fewer samples
+  // (the gaze modes pass Nmax: their white spot is this frame's AO, bit for
+  // bit, even with a cap above Nmax); 0: the cap.
+  int fullQualitySamples = 0;
 };
 
 struct AoTemporalOutputs {

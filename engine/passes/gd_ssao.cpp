@@ -122,10 +122,18 @@ core::Result<AoGazeBudget> resolveAoGazeBudget(const foveation::DisplayGeometry&
   return resolved;
 }
 
+int aoTemporalCapOf(const GdSsaoSettings& settings) {
+  if (settings.temporal.historySamples > 0) return settings.temporal.historySamples;
+  // The periphery's few samples a frame need a long memory to stop
+  // flickering; the white spot never accumulates (fullQualitySamples).
+  return (isGazeDependent(settings.mode) ? 4 : 1) * settings.foveation.maxSamples;
+}
+
 int aoKernelSize(const GdSsaoSettings& settings) {
   const int nmax = settings.foveation.maxSamples;
-  if (!settings.temporal.enabled) return nmax;
-  return std::max(nmax, settings.temporal.historySamples);
+  if (!settings.temporal.enabled || settings.mode != AoMode::full) return nmax;
+  constexpr int kMostKernelSamples = 64;  // SSAO_MAX_KERNEL_SIZE
+  return std::min(kMostKernelSamples, std::max(nmax, aoTemporalCapOf(settings)));
 }
 
 namespace {
@@ -163,18 +171,29 @@ core::Result<GdSsaoOutputs> addOnRateGrids(graph::RenderGraph& graph, gpu::Shade
   return outputs;
 }
 
+// The temporal settings with the node's cap made explicit.
+AoTemporalSettings temporalSettings(const GdSsaoSettings& settings) {
+  AoTemporalSettings temporal = settings.temporal;
+  temporal.historySamples = aoTemporalCapOf(settings);
+  return temporal;
+}
+
 // What the temporal passes read of the frame so far (its AO, once made).
 AoTemporalInputs temporalInputs(const GdSsaoInputs& inputs, const GdSsaoSettings& settings,
                                 const GdSsaoOutputs& outputs) {
-  AoTemporalInputs temporal{.ao = outputs.ao,
-                            .aoInput = outputs.aoInput,
-                            .projection = inputs.projection,
-                            .view = inputs.view,
-                            .budget = std::nullopt,
-                            .sampleCount = settings.foveation.maxSamples,
-                            .rateTiles = outputs.rateTiles,
-                            .rateTileSizePx = outputs.rateTileSizePx,
-                            .historyCount = outputs.historyCount};
+  AoTemporalInputs temporal{
+      .ao = outputs.ao,
+      .aoInput = outputs.aoInput,
+      .projection = inputs.projection,
+      .view = inputs.view,
+      .budget = std::nullopt,
+      .sampleCount = settings.foveation.maxSamples,
+      .rateTiles = outputs.rateTiles,
+      .rateTileSizePx = outputs.rateTileSizePx,
+      .historyCount = outputs.historyCount,
+      // Asked for gaze dependence (even if the lost gaze made
+      // it full): N = Nmax is full quality, never accumulated.
+      .fullQualitySamples = isGazeDependent(settings.mode) ? settings.foveation.maxSamples : 0};
   if (isGazeDependent(outputs.effectiveMode)) temporal.budget = outputs.budget;
   return temporal;
 }
@@ -218,10 +237,11 @@ core::Result<GdSsaoOutputs> addAtRenderSize(graph::RenderGraph& graph, gpu::Shad
     if (settings.temporal.enabled && settings.temporal.frameSampleDivisor > 1) {
       // Fewer samples where the reprojected history makes up the rest.
       const AoTemporalInputs temporal = temporalInputs(inputs, settings, outputs);
-      auto count = addAoReprojectPass(graph, shaders, temporal, settings.temporal, *inputs.history);
+      auto count =
+          addAoReprojectPass(graph, shaders, temporal, temporalSettings(settings), *inputs.history);
       if (!count) return core::prefixed(count.error(), "GD-SSAO: ");
       outputs.historyCount = *count;
-      ssaoInputs.reduction = ssaoFrameReduction(*count, temporal, settings.temporal);
+      ssaoInputs.reduction = ssaoFrameReduction(*count, temporal, temporalSettings(settings));
     }
     auto raw = addSsaoPass(graph, shaders, ssaoInputs, ssao);
     if (!raw) return std::unexpected(raw.error());
@@ -245,7 +265,7 @@ core::Result<void> addTemporal(graph::RenderGraph& graph, gpu::ShaderLibrary& sh
                                GdSsaoOutputs& outputs) {
   const AoTemporalInputs temporal = temporalInputs(inputs, settings, outputs);
   auto accumulated =
-      addAoTemporalPass(graph, shaders, temporal, settings.temporal, *inputs.history);
+      addAoTemporalPass(graph, shaders, temporal, temporalSettings(settings), *inputs.history);
   if (!accumulated) return core::prefixed(accumulated.error(), "GD-SSAO: ");
   outputs.ao = accumulated->ao;
   outputs.historyWeight = accumulated->weight;
@@ -274,9 +294,6 @@ core::Result<GdSsaoOutputs> addGdSsaoPass(graph::RenderGraph& graph, gpu::Shader
                       " reduces the hemisphere estimator's samples at the render resolution "
                       "only; expected 1 with ",
                       settings.estimator == AoEstimator::gtao ? "gtao" : "rate grids");
-  if (aoKernelSize(settings) > 64)
-    return core::fail("GD-SSAO: temporal accumulation cap ", settings.temporal.historySamples,
-                      " samples; expected at most 64 (the kernel holds max(Nmax, cap))");
   const bool onRateGrids =
       outputs.effectiveMode == AoMode::multirate ||
       (outputs.effectiveMode == AoMode::full && settings.uniformRate != foveation::kAoRateFull);

@@ -95,15 +95,21 @@ struct GdSsaoSettings {
   // Temporal accumulation at the end of the chain (passes/ao_temporal.hpp,
   // the rule there), in every mode. With it each frame's SSAO turns its
   // kernel and noise by the history's frame index where a pixel's N is below
-  // the kernel (SsaoSettings::frameIndex; GTAO its frameIndex), and the
-  // kernel holds max(Nmax, cap) samples (aoKernelSize), so a uniform N below
-  // the cap walks a larger kernel over frames. Needs GdSsaoInputs::history.
+  // the kernel (SsaoSettings::frameIndex; GTAO its frameIndex). The cap
+  // (aoTemporalCapOf; historySamples 0: 4·Nmax in the gaze-dependent modes,
+  // Nmax in full mode): in the gaze-dependent modes pixels at N = Nmax never
+  // accumulate (the white spot stays full mode's), the periphery up to the
+  // cap; in full mode the kernel holds min(64, max(Nmax, cap)) samples
+  // (aoKernelSize), so a uniform N below the cap walks a larger kernel over
+  // frames (the uniform temporal alternative). Needs GdSsaoInputs::history.
   AoTemporalSettings temporal;
 };
 
-// The SSAO kernel the settings use: Nmax, or with temporal accumulation
-// max(Nmax, its cap) (cap 0: Nmax). Both nodes use it.
+// The SSAO kernel the settings use: Nmax, or in full mode with temporal
+// accumulation min(64, max(Nmax, the cap)). Both nodes use it.
 int aoKernelSize(const GdSsaoSettings& settings);
+// The temporal accumulation's cap on the accumulated samples (above).
+int aoTemporalCapOf(const GdSsaoSettings& settings);
 
 struct GdSsaoOutputs {
   graph::Texture ao;  // blurred (or raw when blur is off); invalid when mode is off

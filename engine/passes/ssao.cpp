@@ -1,5 +1,6 @@
 #include "engine/passes/ssao.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <numbers>
@@ -65,6 +66,10 @@ void uploadUniforms(const SsaoState& s) {
   if (s.reduction) {
     p.set("historyCap", static_cast<float>(s.reduction->historyCap));
     p.set("frameSampleDivisor", static_cast<float>(s.reduction->divisor));
+    const int fullQuality = s.reduction->fullQualitySamples;
+    p.set("fullQualitySamples",
+          static_cast<float>(fullQuality > 0 ? std::min(fullQuality, s.reduction->historyCap)
+                                             : s.reduction->historyCap));
   }
 }
 

@@ -29,6 +29,8 @@ struct SsaoFrameReduction {
   graph::Texture historyCount;  // R16F h per pixel (addAoReprojectPass)
   int historyCap = 32;
   int divisor = 1;
+  // n at or above which nothing is reduced (≤ historyCap; 0: historyCap).
+  int fullQualitySamples = 0;
 };
 
 struct SsaoInputs {

@@ -80,9 +80,14 @@ core::Result<Reprojection> reproject(const AoTemporalReferenceFrame& f,
 }
 
 // The count the estimator took at a pixel of budget n with h kept there (-1: none).
+// Where n reaches this, nothing accumulates and nothing is reduced.
+int fullQuality(const AoTemporalReferenceSettings& s) {
+  return s.fullQualitySamples > 0 ? std::min(s.fullQualitySamples, s.cap) : s.cap;
+}
+
 int samplesUsed(int n, double h, const AoTemporalReferenceSettings& s) {
   const int d = s.frameSampleDivisor;
-  if (d > 1 && h >= 0.0 && n < s.cap && h >= static_cast<double>(s.cap - n))
+  if (d > 1 && h >= 0.0 && n < fullQuality(s) && h >= static_cast<double>(s.cap - n))
     return std::max(1, (n + d - 1) / d);
   return n;
 }
@@ -131,7 +136,7 @@ core::Result<AoTemporalReferenceResult> aoTemporalReference(const AoTemporalRefe
   for (std::size_t i = 0; i < pixels; ++i) {
     const auto used = static_cast<double>(out.samplesUsed[i]);
     double w = 0.0, past = 0.0;
-    if (r->source[i] >= 0) {
+    if (r->source[i] >= 0 && f.samples[i] < fullQuality(s)) {
       const auto j = static_cast<std::size_t>(r->source[i]);
       w = std::max(0.0, std::min(state.count[j], static_cast<double>(s.cap) - used));
       past = state.ao[j];

@@ -32,6 +32,9 @@ struct AoTemporalReferenceSettings {
   // frame's AO holds ceil(n / divisor) samples (at least 1), and the blend
   // weights it by that count.
   int frameSampleDivisor = 1;
+  // n at or above which a pixel never accumulates nor is reduced (the gaze
+  // modes' white spot, N = Nmax); 0: the cap.
+  int fullQualitySamples = 0;
 };
 
 // Last frame as the reference remembers it; `valid` false: no history

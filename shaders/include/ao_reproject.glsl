@@ -11,6 +11,9 @@ uniform float historyCap;       // the cap on the accumulated count (≥ 1)
 uniform float depthTolerance;   // relative view-z difference that rejects
 uniform float normalCosMin;     // normal dot below which history is rejected
 uniform float frameSampleDivisor;  // AoTemporalSettings::frameSampleDivisor (≥ 1)
+// n at or above which nothing accumulates nor is reduced (≤ the cap): the
+// gaze modes' white spot, N = Nmax.
+uniform float fullQualitySamples;
 
 // The history (AO, count, n, rate) last frame left at the texel `pixel`
 // reprojects to, if it is the same surface and this pixel's budget (n, and
@@ -43,7 +46,7 @@ bool aoReprojectHistory(sampler2D lastHistory, sampler2D lastGeometry, ivec2 pix
 // already makes up the rest (h ≥ cap − n), n / divisor rounded up (≥ 1);
 // elsewhere n.
 float aoFrameSamples(float n, float h) {
-  if (frameSampleDivisor > 1.0 && n < historyCap && h >= historyCap - n)
+  if (frameSampleDivisor > 1.0 && n < fullQualitySamples && h >= historyCap - n)
     return max(1.0, ceil(n / frameSampleDivisor));
   return n;
 }

@@ -18,15 +18,16 @@ const std::vector<int> kGazeBudgets{8, 12, 16, 24};
 // and, at s = 1, two smaller budgets, for its error-against-time curve.
 const std::vector<int> kHalfRateSamples{4, 8, 16, 32, 64};
 const std::vector<int> kMultiRateBudgets{8, 16};
-// With temporal accumulation (cap 32, the kernel 32: a uniform n walks it
-// over 32 / n frames): full-frame and half resolution over n, and gaze and
-// multi-rate at s = 1.
+// With temporal accumulation: full-frame and half resolution over n with
+// cap 32 (the kernel 32: a uniform n walks it over 32 / n frames), and gaze
+// and multi-rate at s = 1 with the node's default cap (4·Nmax in the
+// periphery; the white spot never accumulates).
 const std::vector<int> kTemporalSamples{4, 8, 16};
-constexpr int kTemporalCap = 32;
+constexpr int kUniformTemporalCap = 32;
 
 void accumulate(passes::GdSsaoSettings& ao) {
   ao.temporal.enabled = true;
-  ao.temporal.historySamples = kTemporalCap;
+  if (ao.mode == passes::AoMode::full) ao.temporal.historySamples = kUniformTemporalCap;
 }
 
 // One estimator's methods, appended to `variants`.

@@ -132,6 +132,7 @@ class AoTemporal : public ::testing::Test {
     inputs.view = f.view;
     inputs.budget = f.budget;
     inputs.sampleCount = f.sampleCount;
+    inputs.fullQualitySamples = fullQuality;
     if (f.tiles) {
       const std::vector<std::uint32_t> codes = foveation::aoRateTileCodes(*f.tiles);
       auto t = gpu::Texture2D::create(
@@ -169,9 +170,11 @@ class AoTemporal : public ::testing::Test {
     const std::vector<double> ao(f.ao.begin(), f.ao.end());
     const std::vector<int> n = counts(f), r = rates(f);
     reference::AoTemporalReferenceFrame in{test::view(f.g), f.g.projection, f.view, ao, n, r};
-    auto result = reference::aoTemporalReference(
-        in, {cap, static_cast<double>(s.depthTolerance), static_cast<double>(s.normalCosMin)},
-        state);
+    auto result =
+        reference::aoTemporalReference(in,
+                                       {cap, static_cast<double>(s.depthTolerance),
+                                        static_cast<double>(s.normalCosMin), 1, fullQuality},
+                                       state);
     EXPECT_TRUE(result) << (result ? "" : result.error().message);
     return result ? *result : reference::AoTemporalReferenceResult{};
   }
@@ -223,7 +226,32 @@ class AoTemporal : public ::testing::Test {
   gpu::ShaderLibrary shaders;
   graph::Executor executor{test::glContext().info()};
   reference::AoTemporalReferenceState state;
+  int fullQuality = 0;  // AoTemporalInputs::fullQualitySamples of the frames rendered
 };
+
+TEST_F(AoTemporal, AtFullQualitySamplesNothingAccumulatesUnderALargerCap) {
+  // n = 4 everywhere, cap 32: with full quality at 4 (the gaze modes' white
+  // spot at N = Nmax) every frame is its input; at 8 the pixels accumulate.
+  for (int quality : {4, 8}) {
+    fullQuality = quality;
+    state = {};
+    AoHistory history;
+    const AoTemporalSettings s = enabled(32);
+    int accumulated = 0;
+    for (int k = 1; k <= 3; ++k) {
+      const TemporalFrame f = frame(test::boxOnFloorScene(), kSize, k);
+      const Output o = render(f, history, s);
+      accumulated =
+          expectMatches(o, cpu(f, 32, s), f, quality == 4 ? "full quality 4" : "full quality 8");
+      if (quality == 4) expectInputBitForBit(o, f, "full quality 4");
+    }
+    if (quality == 4) {
+      EXPECT_EQ(accumulated, 0);
+    } else {
+      EXPECT_GT(accumulated, kSize.x * kSize.y / 2);
+    }
+  }
+}
 
 TEST_F(AoTemporal, StaticCameraTwoFramesMatchTheReference) {
   AoHistory history;

@@ -235,12 +235,6 @@ TEST_F(TemporalNode, WhatCannotRunIsRefused) {
       refused.error().message.find("at the render resolution only; expected 1 with rate grids"),
       std::string::npos)
       << refused.error().message;
-  s = hemisphere(AoMode::gaze, true);
-  s.temporal.historySamples = 65;
-  refused = addGdSsaoPass(graph, shaders, inputs, s);
-  ASSERT_FALSE(refused);
-  EXPECT_NE(refused.error().message.find("expected at most 64"), std::string::npos)
-      << refused.error().message;
 }
 
 }  // namespace
