@@ -14,7 +14,7 @@ if(FOVEA_BUILD_TESTS)
   add_test(NAME example_embed_gdssao_gtao COMMAND embed_gdssao --estimator gtao)
   set_tests_properties(example_embed_gdssao_gtao PROPERTIES LABELS gpu TIMEOUT 120)
   # The multi-rate mode: the host reads the upsampled AO; a bad mode refused.
-  add_test(NAME example_embed_gdssao_multirate COMMAND embed_gdssao --mode multirate --estimator hemisphere)
+  add_test(NAME example_embed_gdssao_multirate COMMAND embed_gdssao --mode multirate)
   set_tests_properties(example_embed_gdssao_multirate PROPERTIES LABELS gpu TIMEOUT 120)
   add_test(NAME example_embed_gdssao_bad_mode
            COMMAND ${PROJECT_SOURCE_DIR}/tests/gpu/cli/expect_failure.sh

@@ -174,6 +174,14 @@ core::Result<void> render(const Options& o) {
   // The AO's estimator, radius and intensity: the options, else the scene's.
   passes::applyAoChoice(settings.ao, loaded.ao);
   passes::applyAoChoice(settings.ao, o.aoChoice);
+  // The multi-rate node runs the hemisphere estimator only: unless the
+  // command line asked for another (which the node then refuses), take it.
+  if (settings.ao.mode == passes::AoMode::multirate && !o.aoChoice.estimator &&
+      settings.ao.estimator != passes::AoEstimator::hemisphere) {
+    std::printf("ao: multirate runs the hemisphere estimator, not %s\n",
+                passes::aoEstimatorName(settings.ao.estimator));
+    settings.ao.estimator = passes::AoEstimator::hemisphere;
+  }
   // The scene's look (exposure, ambient, sky) over the defaults.
   if (loaded.look.exposure) settings.composite.exposure = loaded.look.exposure;
   if (loaded.look.autoExposureKey)

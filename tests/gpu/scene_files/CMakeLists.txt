@@ -30,11 +30,20 @@ set_tests_properties(scene_file_render_gtao_gaze PROPERTIES LABELS gpu TIMEOUT 6
 # full mode at half resolution (its passes run on the rate grid).
 add_test(NAME scene_file_render_multirate_rate_view
          COMMAND $<TARGET_FILE:fovea> render --scene every_key.json --build-dir ${scenes}
-                 --res 96x64 --ao multirate --ao-estimator hemisphere --view rate
+                 --res 96x64 --ao multirate --view rate
                  --out ${CMAKE_CURRENT_BINARY_DIR}/every_key_rate.png
          WORKING_DIRECTORY ${scenes})
 set_tests_properties(scene_file_render_multirate_rate_view PROPERTIES LABELS gpu TIMEOUT 60
-  PASS_REGULAR_EXPRESSION "ao: multirate, view: rate\n.*ao on rate grids: 16 px tiles, each at the rate the eye needs there\n.*pass ao rate tiles .*wrote .*\\(96x64\\)")
+  PASS_REGULAR_EXPRESSION "ao: multirate runs the hemisphere estimator, not gtao\n.*ao: multirate, view: rate\n.*ao on rate grids: 16 px tiles, each at the rate the eye needs there\n.*pass ao rate tiles .*wrote .*\\(96x64\\)")
+# Asked for explicitly, gtao is refused with the reason.
+add_test(NAME scene_file_render_multirate_refuses_gtao
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/gpu/cli/expect_failure.sh
+                 "multi-rate AO: estimator gtao; only the hemisphere estimator runs at multiple rates"
+                 $<TARGET_FILE:fovea> render --scene every_key.json --build-dir ${scenes}
+                 --res 64x36 --ao multirate --ao-estimator gtao
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/never.png
+         WORKING_DIRECTORY ${scenes})
+set_tests_properties(scene_file_render_multirate_refuses_gtao PROPERTIES LABELS gpu TIMEOUT 60)
 add_test(NAME scene_file_render_full_at_half_rate
          COMMAND $<TARGET_FILE:fovea> render --scene every_key.json --build-dir ${scenes}
                  --res 96x64 --ao full --ao-rate 2 --ao-estimator hemisphere --view ao
