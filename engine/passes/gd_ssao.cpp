@@ -13,11 +13,15 @@ namespace {
 
 constexpr AoMode kAoModes[] = {AoMode::off, AoMode::full, AoMode::gaze, AoMode::multirate};
 
-// The multi-rate node's passes (addMultiRateAoPass) and the temporal
-// accumulation, for the chain's time.
-constexpr const char* kRateGridPasses[] = {"ao rate tiles",  "ssao rate 1",    "ssao rate 2",
-                                           "ssao rate 4",    "ao blur rate 1", "ao blur rate 2",
-                                           "ao blur rate 4", "ao upsample",    "ao temporal"};
+// The passes of the chain, by kind: at the render resolution, per rate
+// grid (addMultiRateAoPass), and the rest of the multi-rate node and the
+// temporal accumulation.
+constexpr const char* kEstimatorPasses[] = {"ssao", "gtao"};
+constexpr const char* kRateGridEstimatorPasses[] = {"ssao rate 1", "ssao rate 2", "ssao rate 4"};
+constexpr const char* kRateGridBlurPasses[] = {"ao blur rate 1", "ao blur rate 2",
+                                               "ao blur rate 4"};
+constexpr const char* kOtherChainPasses[] = {"ao input", "ao blur", "ao rate tiles", "ao upsample",
+                                             "ao temporal"};
 
 std::optional<double> sumPassMs(const gpu::FrameTimings& timings,
                                 std::span<const char* const> passes) {
@@ -69,16 +73,23 @@ const char* aoEstimatorPassName(AoEstimator estimator) {
 std::optional<double> aoEstimatorMs(const gpu::FrameTimings& timings) {
   for (AoEstimator estimator : {AoEstimator::hemisphere, AoEstimator::gtao})
     if (auto ms = timings.passMs(aoEstimatorPassName(estimator))) return ms;
-  constexpr const char* rateGridSsao[] = {"ssao rate 1", "ssao rate 2", "ssao rate 4"};
-  return sumPassMs(timings, rateGridSsao);
+  return sumPassMs(timings, kRateGridEstimatorPasses);
+}
+
+std::optional<double> aoBlurMs(const gpu::FrameTimings& timings) {
+  if (auto ms = timings.passMs("ao blur")) return ms;
+  return sumPassMs(timings, kRateGridBlurPasses);
 }
 
 std::optional<double> aoChainMs(const gpu::FrameTimings& timings) {
-  constexpr const char* passes[] = {"ao input", "ssao", "gtao", "ao blur"};
-  const std::optional<double> atRenderSize = sumPassMs(timings, passes);
-  const std::optional<double> onRateGrids = sumPassMs(timings, kRateGridPasses);
-  if (!atRenderSize && !onRateGrids) return std::nullopt;
-  return atRenderSize.value_or(0.0) + onRateGrids.value_or(0.0);
+  std::optional<double> sum;
+  for (std::span<const char* const> passes :
+       {std::span<const char* const>(kEstimatorPasses),
+        std::span<const char* const>(kRateGridEstimatorPasses),
+        std::span<const char* const>(kRateGridBlurPasses),
+        std::span<const char* const>(kOtherChainPasses)})
+    if (auto ms = sumPassMs(timings, passes)) sum = sum.value_or(0.0) + *ms;
+  return sum;
 }
 
 core::Result<AoGazeBudget> resolveAoGazeBudget(const foveation::DisplayGeometry& display,

@@ -144,6 +144,8 @@ std::optional<double> aoChainMs(const gpu::FrameTimings& timings);
 // grids: every rate's SSAO, summed).
 const char* aoEstimatorPassName(AoEstimator estimator);
 std::optional<double> aoEstimatorMs(const gpu::FrameTimings& timings);
+// The blur's time in a frame ("ao blur", or on rate grids every rate's, summed).
+std::optional<double> aoBlurMs(const gpu::FrameTimings& timings);
 
 // What a scene file or a command line chose (ao::AoChoice), over `settings`:
 // each value given replaces the setting, the others stay. Programs apply

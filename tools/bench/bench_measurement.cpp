@@ -54,10 +54,7 @@ void Measurement::recordTimings(Variant& v) const {
     if (t.frame <= static_cast<std::uint64_t>(o_.warmup) || t.passes.empty()) continue;
     // On rate grids (half, multirate) the estimator and the blur run once per rate.
     v.estimatorMs.push_back(passes::aoEstimatorMs(t).value_or(0.0));
-    double blurMs = t.passMs("ao blur").value_or(0.0);
-    for (const char* pass : {"ao blur rate 1", "ao blur rate 2", "ao blur rate 4"})
-      blurMs += t.passMs(pass).value_or(0.0);
-    v.blurMs.push_back(blurMs);
+    v.blurMs.push_back(passes::aoBlurMs(t).value_or(0.0));
     v.aoChainMs.push_back(passes::aoChainMs(t).value_or(0.0));
     v.frameMs.push_back(t.totalMs());
     v.timed.push_back(std::move(t));

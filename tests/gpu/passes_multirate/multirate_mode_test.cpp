@@ -201,6 +201,8 @@ TEST(AoChainTime, SumsThePassesOfEitherPathAndOnlyThem) {
                                                  {"lighting", 3.0}}};
   EXPECT_EQ(aoChainMs(onRateGrids), 6.0);
   EXPECT_EQ(aoEstimatorMs(onRateGrids), 3.0);
+  EXPECT_EQ(aoBlurMs(atRenderSize), 2.0);
+  EXPECT_EQ(aoBlurMs(onRateGrids), 0.5);
   EXPECT_EQ(aoChainMs(gpu::FrameTimings{.passes = {{"gbuffer", 5.0}}}), std::nullopt);
 }
 
