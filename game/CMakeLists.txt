@@ -24,6 +24,7 @@ add_library(fovea_game STATIC
   walk_options.cpp
   walk_scene.cpp
   walk_toggles.cpp
+  walk_views.cpp
   walker.cpp
   windowed_game.cpp)
 target_include_directories(fovea_game PUBLIC ${PROJECT_SOURCE_DIR})

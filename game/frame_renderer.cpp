@@ -5,6 +5,7 @@
 #include "engine/passes/present.hpp"
 #include "engine/render/frame_lists.hpp"
 #include "engine/scene/camera.hpp"
+#include "game/walk_views.hpp"
 
 namespace fovea::game {
 
@@ -39,11 +40,10 @@ core::Result<RenderedFrame> FrameRenderer::render(scene::LoadedScene& scene, con
   if (scene.look.autoExposureKey) settings.composite.autoExposure.key = *scene.look.autoExposureKey;
   if (scene.look.ambient) settings.lighting.ambient = *scene.look.ambient;
   if (scene.look.skyColor) settings.lighting.skyColor = *scene.look.skyColor;
-  // The foveation views show the gaze budget; outside gaze mode they show the
-  // AO. Either way the composite shows AO (or is not shown), so the G-buffer
-  // writes no albedo or specular for them.
+  // The debug views show what the AO did (walk_views.hpp); the composite
+  // shows AO under them (or is not shown), so the G-buffer writes no albedo
+  // or specular for them. With AO off they show the frame, labelled.
   if (!settings.aoHistory) settings.aoHistory = &aoHistory_;
-  const bool gaze = passes::isGazeDependent(settings.ao.mode);
   if (view.view != WalkView::final) settings.composite.view = passes::CompositeView::ao;
   if (settings.ao.mode == passes::AoMode::off)
     settings.composite.view = passes::CompositeView::final;
@@ -52,28 +52,11 @@ core::Result<RenderedFrame> FrameRenderer::render(scene::LoadedScene& scene, con
   auto added = passes::addDeferredFrame(*graph_, shaders_, {lists->draws, viewMatrix, projection},
                                         lists->lights, settings);
   if (!added) return std::unexpected(added.error());
-  RenderedFrame frame{nullptr, *added};
-  graph::Texture shown = added->display;
-  if (gaze && view.view == WalkView::roi) {
-    auto mask = passes::addRoiMaskPass(*graph_, shaders_, added->budget);
-    if (!mask) return std::unexpected(mask.error());
-    shown = *mask;
-  } else if (gaze && view.view == WalkView::samples) {
-    const auto& f = settings.ao.foveation;
-    auto heat =
-        passes::addSampleHeatMapPass(*graph_, shaders_, added->samples, f.minSamples, f.maxSamples);
-    if (!heat) return std::unexpected(heat.error());
-    shown = *heat;
-  } else if (view.view == WalkView::rate && added->rateTiles.valid()) {
-    auto rates =
-        passes::addAoRateTileViewPass(*graph_, shaders_, added->rateTiles, added->rateTileSizePx);
-    if (!rates) return std::unexpected(rates.error());
-    shown = *rates;
-  } else if (view.view == WalkView::history && added->aoHistoryWeight.valid()) {
-    auto weight = passes::addGrayViewPass(*graph_, shaders_, added->aoHistoryWeight);
-    if (!weight) return std::unexpected(weight.error());
-    shown = *weight;
-  }
+  RenderedFrame frame{nullptr, *added, {}};
+  auto views = addWalkViewPasses(*graph_, shaders_, view.view, *added, settings);
+  if (!views) return std::unexpected(views.error());
+  graph::Texture shown = views->image;
+  frame.viewNote = std::move(views->note);
   if (view.showGaze) {
     auto overlaid = passes::addGazeOverlayPass(*graph_, shaders_, shown, settings.gaze.positionPx);
     if (!overlaid) return std::unexpected(overlaid.error());

@@ -5,6 +5,7 @@
 // same picture. The GPU meshes, textures and shader programs live here and
 // outlive each frame's graph.
 #include <memory>
+#include <string>
 
 #include "engine/anim/camera_pose.hpp"
 #include "engine/core/result.hpp"
@@ -37,6 +38,9 @@ struct FrameView {
 struct RenderedFrame {
   const gpu::Texture2D* display = nullptr;  // RGBA8, bottom row first (GL)
   passes::DeferredFrameOutputs outputs;
+  // What the debug view's label says when it shows something other than its
+  // own data (walk_views.hpp); empty otherwise.
+  std::string viewNote;
 };
 
 class FrameRenderer {

@@ -170,6 +170,7 @@ void Hud::draw(HudModel& m) {
       ImGui::Combo("debug view", &view,
                    "final\0AO\0ROI mask\0sample heat map\0rate tiles\0history weight\0");
       *m.view = static_cast<WalkView>(view);
+      if (!m.viewNote.empty()) ImGui::TextWrapped("%s", m.viewNote.c_str());
       ImGui::Checkbox("gaze cursor", m.showGaze);
       ImGui::Text("camera: %s", m.camera.c_str());
       if (ImGui::Button("screenshot (P)")) m.screenshotRequested = true;

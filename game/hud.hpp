@@ -37,6 +37,7 @@ struct HudModel {
   passes::AoMode effectiveAo = passes::AoMode::off;
   double meanSamples = 0.0;
   WalkView* view = nullptr;
+  std::string viewNote;  // what the view's label says (RenderedFrame::viewNote)
   bool* showGaze = nullptr;
   foveation::DisplayGeometry display;
   std::string gazeSource;

@@ -66,6 +66,12 @@ core::Result<std::vector<ScriptCommand>> parseInputScript(const std::string& tex
   return commands;
 }
 
+std::filesystem::path scriptOutputPath(const std::filesystem::path& argument,
+                                       const std::filesystem::path& out) {
+  if (argument.is_absolute() || out.empty()) return argument;
+  return out / argument;
+}
+
 core::Result<std::vector<ScriptCommand>> loadInputScript(const std::filesystem::path& file) {
   auto text = core::readTextFile(file);
   if (!text) return std::unexpected(text.error());

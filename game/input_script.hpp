@@ -10,6 +10,8 @@
 // not decrease; '#' starts a comment. KEY is a name from gpu::keyNames()
 // (W, SHIFT, 1, M, F11, ...). While a script runs the frame time is a fixed
 // 1/30 s, so the same script walks the same path on every machine.
+// A relative PATH is under --out when it is given (scriptOutputPath), else
+// under the current folder.
 #include <filesystem>
 #include <set>
 #include <string>
@@ -32,6 +34,11 @@ struct ScriptCommand {
 core::Result<std::vector<ScriptCommand>> parseInputScript(const std::string& text,
                                                           const std::string& source);
 core::Result<std::vector<ScriptCommand>> loadInputScript(const std::filesystem::path& file);
+
+// Where a screenshot or windowshot command writes: `argument` as it is when
+// absolute or when there is no --out (`out` empty), else under `out`.
+std::filesystem::path scriptOutputPath(const std::filesystem::path& argument,
+                                       const std::filesystem::path& out);
 
 // Plays the commands frame by frame: the keys held now, and what else is due.
 class InputScript {

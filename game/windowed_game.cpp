@@ -109,6 +109,7 @@ class WindowedGame {
   std::size_t litSoFar_ = 0;
   double previousSec_ = 0.0, previousWallSec_ = 0.0, meanSamples_ = 0.0;
   double lastTitleSec_ = 0.0, titleFrames_ = 0.0, completedAt_ = -1.0;
+  std::string viewNote_;         // the last frame's, printed when it changes
   bool screenshotNext_ = false;  // the HUD's button, taken on the next frame
 };
 
@@ -119,9 +120,9 @@ ScriptRequests WindowedGame::scriptRequests() {
     if (command.kind == ScriptCommand::Kind::quit) requests.quit = true;
     if (command.kind == ScriptCommand::Kind::minimise) minimisedUntil_ = frame_ + command.frames;
     if (command.kind == ScriptCommand::Kind::windowshot)
-      requests.windowshots.push_back(command.argument);
+      requests.windowshots.push_back(scriptOutputPath(command.argument, options_.out));
     if (command.kind == ScriptCommand::Kind::screenshot)
-      requests.screenshots.push_back(command.argument);
+      requests.screenshots.push_back(scriptOutputPath(command.argument, options_.out));
   }
   return requests;
 }
@@ -195,6 +196,7 @@ void WindowedGame::drawHud(const RenderedFrame& rendered,
   model.effectiveAo = rendered.outputs.effectiveAo;
   model.meanSamples = meanSamples_;
   model.view = &toggles_.view;
+  model.viewNote = rendered.viewNote;
   model.showGaze = &toggles_.showGaze;
   model.display = frameDisplay;
   model.gazeSource = gaze_.describe();
@@ -265,6 +267,11 @@ core::Result<bool> WindowedGame::frame() {
   const gpu::Framebuffer screen = gpu::Framebuffer::defaultFramebuffer(size.x, size.y);
   auto rendered = renderer_.render(scene_, view, toggles_.settings, executor_, &screen);
   if (!rendered) return core::fail("frame ", frame_, ": ", rendered.error().message);
+  if (rendered->viewNote != viewNote_) {  // the console says it once, as the label does
+    viewNote_ = rendered->viewNote;
+    if (!viewNote_.empty())
+      std::printf("view %s: %s\n", walkViewName(toggles_.view), viewNote_.c_str());
+  }
   if (auto saved = saveScreenshots(*rendered, screenshot, requests.screenshots); !saved)
     return std::unexpected(saved.error());
   drawHud(*rendered, frameDisplay, screen);
@@ -320,6 +327,11 @@ core::Result<void> runWindowedGame(const WalkOptions& options) {
       d.widthCm, d.heightCm, d.distanceCm, d.resolutionPx,
       win.drawableSize().x > 0 ? win.drawableSize() : options.size, "the scene's display");
   if (!display) return std::unexpected(display.error());
+  if (!options.out.empty()) {  // screenshots and the script's shots go there
+    std::error_code error;
+    fs::create_directories(options.out, error);
+    if (error) return core::fail("--out ", options.out.string(), ": ", error.message());
+  }
   GameClock clock{.scripted = script.has_value()};
   auto gaze = GazeInput::open(
       options.gaze, *display, [&clock] { return clock.nowSec; },

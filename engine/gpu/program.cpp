@@ -141,6 +141,10 @@ void Program::set(std::string_view u, std::span<const glm::vec3> v) const {
   glProgramUniform3fv(id(), uniformLocation(u), static_cast<GLsizei>(v.size()),
                       glm::value_ptr(v.front()));
 }
+void Program::set(std::string_view u, std::span<const glm::uvec2> v) const {
+  glProgramUniform2uiv(id(), uniformLocation(u), static_cast<GLsizei>(v.size()),
+                       glm::value_ptr(v.front()));
+}
 
 ShaderLibrary::ShaderLibrary(std::filesystem::path root) : root_(std::move(root)) {}
 

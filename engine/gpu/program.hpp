@@ -40,6 +40,7 @@ class Program {
   void set(std::string_view uniform, const glm::mat4& value) const;
   void set(std::string_view uniform, std::span<const float> values) const;  // float array
   void set(std::string_view uniform, std::span<const glm::vec3> values) const;
+  void set(std::string_view uniform, std::span<const glm::uvec2> values) const;
 
  private:
   Program(GLuint name, std::string label) : handle_(name), name_(std::move(label)) {}

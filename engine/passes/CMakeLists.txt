@@ -4,6 +4,7 @@ target_sources(fovea_engine PRIVATE
   ao_temporal.cpp
   ao_upsample.cpp
   bilateral_blur.cpp
+  bitmap_font.cpp
   demo_frame.cpp
   ssao.cpp
   foveation_views.cpp
@@ -13,6 +14,7 @@ target_sources(fovea_engine PRIVATE
   host_gbuffer.cpp
   present.cpp
   shader_catalog.cpp
+  text_label.cpp
   # deferred pipeline
   auto_exposure.cpp
   composite.cpp

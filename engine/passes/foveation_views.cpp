@@ -3,9 +3,11 @@
 #include <cmath>
 #include <memory>
 
+#include "engine/foveation/ao_rate_tiles.hpp"
 #include "engine/gpu/framebuffer.hpp"
 #include "engine/gpu/texture.hpp"
 #include "engine/passes/gd_ssao.hpp"
+#include "engine/passes/text_label.hpp"
 
 namespace fovea::passes {
 namespace {
@@ -38,6 +40,28 @@ core::Result<void> checkBudgetSize(const graph::RenderGraph& graph,
 struct Single {
   graph::Texture output;
 };
+
+// One pass that creates `desc` and clears it with `clear` (glClearBuffer*).
+template <class Clear>
+graph::Texture addClearedTexturePass(graph::RenderGraph& graph, const char* name,
+                                     const TextureDesc& desc, Clear clear) {
+  return graph
+      .addPass<Single>(
+          name, [&](graph::PassBuilder& b, Single& d) { d.output = b.write(b.create(name, desc)); },
+          [clear](const Single& d, graph::PassResources& r) {
+            r.framebuffer({d.output}).bind();
+            clear();
+          })
+      .output;
+}
+
+core::Result<graph::Texture> addUniformCodePass(graph::RenderGraph& graph, const char* name,
+                                                const TextureDesc& desc, std::uint32_t code) {
+  return addClearedTexturePass(graph, name, desc, [code] {
+    const GLuint value[4] = {code, 0u, 0u, 0u};
+    glClearBufferuiv(GL_COLOR, 0, value);
+  });
+}
 struct Filter {
   graph::Texture input, output;
 };
@@ -45,7 +69,8 @@ struct Filter {
 }  // namespace
 
 std::vector<gpu::ShaderProgramDesc> foveationViewShaderPrograms() {
-  return {countMapProgram, heatMapProgram, roiProgram, rateTilesProgram, overlayProgram};
+  return {countMapProgram,  heatMapProgram, roiProgram,
+          rateTilesProgram, overlayProgram, textLabelProgram()};
 }
 
 core::Result<graph::Texture> addSampleCountMapPass(graph::RenderGraph& graph,
@@ -142,6 +167,30 @@ core::Result<graph::Texture> addAoRateTileViewPass(graph::RenderGraph& graph,
             r.drawFullscreenTriangle();
           })
       .output;
+}
+
+core::Result<graph::Texture> addUniformSampleCountPass(graph::RenderGraph& graph, int samples) {
+  if (samples < 0) return core::fail("uniform sample count ", samples, ": expected >= 0");
+  return addUniformCodePass(graph, "uniform sample counts",
+                            TextureDesc::sameAsOutput(TextureFormat::r32ui),
+                            static_cast<std::uint32_t>(samples));
+}
+
+core::Result<graph::Texture> addUniformRateTilesPass(graph::RenderGraph& graph, int rate) {
+  if (rate != foveation::kAoRateFull && rate != foveation::kAoRateHalf &&
+      rate != foveation::kAoRateQuarter)
+    return core::fail("uniform AO rate ", rate, ": expected 1, 2 or 4");
+  // One tile; the view clamps every pixel's tile into it.
+  const auto tile = foveation::uniformAoRateTiles(glm::ivec2(foveation::kAoRateTileSizePx), rate);
+  return addUniformCodePass(graph, "uniform rate tiles",
+                            TextureDesc::absolute(TextureFormat::r32ui, 1, 1),
+                            foveation::aoRateTileCodes(tile).at(0));
+}
+
+core::Result<graph::Texture> addUniformColourPass(graph::RenderGraph& graph, glm::vec4 colour) {
+  return addClearedTexturePass(graph, "uniform colour",
+                               TextureDesc::sameAsOutput(TextureFormat::rgba8),
+                               [colour] { glClearBufferfv(GL_COLOR, 0, &colour.x); });
 }
 
 core::Result<graph::Texture> addGazeOverlayPass(graph::RenderGraph& graph,

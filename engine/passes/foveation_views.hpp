@@ -29,6 +29,15 @@ core::Result<graph::Texture> addRoiMaskPass(graph::RenderGraph& graph, gpu::Shad
 core::Result<graph::Texture> addAoRateTileViewPass(graph::RenderGraph& graph,
                                                    gpu::ShaderLibrary& shaders,
                                                    graph::Texture rateTiles, int tileSizePx);
+// What the views show of a frame whose AO was uniform (full mode, or the
+// gaze's full-quality fallback) or that has no data for a view: every pixel
+// `samples` (R32UI at the output size, what addSampleHeatMapPass reads); one
+// tile at `rate` standing for every tile (what addAoRateTileViewPass reads);
+// one colour (RGBA8 at the output size: the ROI of a full-quality frame is
+// all white).
+core::Result<graph::Texture> addUniformSampleCountPass(graph::RenderGraph& graph, int samples);
+core::Result<graph::Texture> addUniformRateTilesPass(graph::RenderGraph& graph, int rate);
+core::Result<graph::Texture> addUniformColourPass(graph::RenderGraph& graph, glm::vec4 colour);
 // image: RGBA8 display values; gazePx top-left origin. A gaze that is not a
 // finite position draws nothing: the image comes back as it is.
 core::Result<graph::Texture> addGazeOverlayPass(graph::RenderGraph& graph,

@@ -52,3 +52,27 @@ add_test(NAME fovea_walk_flicker_still_camera
                  --scene ${PROJECT_SOURCE_DIR}/assets/scenes/cathedral.json
                  --build-dir ${CMAKE_BINARY_DIR})
 set_tests_properties(fovea_walk_flicker_still_camera PROPERTIES LABELS gpu TIMEOUT 120)
+
+# The game's frame over every debug view × gaze state × AO cell, headless
+# (issue "fovea-walk quits when the ROI view meets a full-quality frame").
+fovea_add_gtest(walk_views_gpu_tests LABEL gpu SOURCES walk_views_matrix_test.cpp LIBS fovea_game)
+target_compile_definitions(walk_views_gpu_tests PRIVATE FOVEA_BINARY_DIR="${CMAKE_BINARY_DIR}")
+add_dependencies(walk_views_gpu_tests fovea_assets_generated)
+
+# fovea-walk's debug views in a window under Xvfb with a loopback Open Gaze
+# tracker that the test kills mid-run, and with one that is not there.
+add_executable(views_window_tests views_window_test.cpp)
+target_link_libraries(views_window_tests PRIVATE fovea::engine fovea::image fovea_warnings
+                                                 GTest::gtest GTest::gtest_main)
+target_include_directories(views_window_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(views_window_tests PRIVATE
+  FOVEA_WALK_EXE="$<TARGET_FILE:fovea-walk>"
+  FOVEA_EXE="$<TARGET_FILE:fovea>"
+  FOVEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  FOVEA_BUILD_DIR="${CMAKE_BINARY_DIR}")
+add_dependencies(views_window_tests fovea-walk fovea)
+add_test(NAME fovea_walk_views_under_xvfb
+         COMMAND ${XVFB_RUN} --auto-servernum --server-args=-screen\ 0\ 640x480x24
+                 $<TARGET_FILE:views_window_tests>)
+set_tests_properties(fovea_walk_views_under_xvfb PROPERTIES LABELS "gpu;window" TIMEOUT 300
+                     RESOURCE_LOCK xvfb)

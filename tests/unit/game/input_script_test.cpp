@@ -64,3 +64,10 @@ TEST(InputScript, KeyNamesComeFromTheEngineTable) {
   ASSERT_TRUE(shift);
   EXPECT_EQ((*shift)[0].key, Key::LeftShift);
 }
+
+TEST(InputScript, RelativeShotPathsGoUnderOut) {
+  EXPECT_EQ(scriptOutputPath("a.png", "shots"), std::filesystem::path("shots/a.png"));
+  EXPECT_EQ(scriptOutputPath("sub/a.png", "/tmp/o"), std::filesystem::path("/tmp/o/sub/a.png"));
+  EXPECT_EQ(scriptOutputPath("/abs/a.png", "shots"), std::filesystem::path("/abs/a.png"));
+  EXPECT_EQ(scriptOutputPath("a.png", ""), std::filesystem::path("a.png"));
+}

@@ -1,0 +1,1 @@
+fovea_add_gtest(passes_unit_tests LABEL unit SOURCES bitmap_font_test.cpp text_label_layout_test.cpp)
