@@ -16,20 +16,13 @@
 #include <vector>
 
 #include "engine/image/image_file.hpp"
+#include "tests/gpu/game/run_command.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string run(const std::string& command, int& status) {
-  std::string output;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return "popen failed";
-  std::array<char, 4096> buffer;
-  while (fgets(buffer.data(), buffer.size(), pipe)) output += buffer.data();
-  status = pclose(pipe);
-  return output;
-}
+using fovea::test::runCommand;
 
 double meanAbsoluteDifference(const fovea::image::Image8& a, const fovea::image::Image8& b) {
   double sum = 0.0;
@@ -90,7 +83,7 @@ TEST(FoveaWalk, ScriptedWindowWalksSwitchesAndTakesScreenshots) {
                         << "130 quit\n";
   int status = -1;
   const std::string output =
-      run(std::string(FOVEA_WALK_EXE) + " --width 320 --height 180 --gaze synthetic --no-vsync" +
+      runCommand(std::string(FOVEA_WALK_EXE) + " --width 320 --height 180 --gaze synthetic --no-vsync" +
               " --scene " + FOVEA_SOURCE_DIR + "/assets/scenes/cathedral.json --build-dir " +
               FOVEA_BUILD_DIR + " --script " + script.string(),
           status);
@@ -206,7 +199,7 @@ TEST(FoveaWalkHud, CompactByDefaultAndEverySectionOneKeyAway) {
                         << "9 quit\n";
   int status = -1;
   const std::string output =
-      run(std::string(FOVEA_WALK_EXE) + " --width 960 --height 540 --gaze synthetic --no-vsync" +
+      runCommand(std::string(FOVEA_WALK_EXE) + " --width 960 --height 540 --gaze synthetic --no-vsync" +
               " --scene " + FOVEA_SOURCE_DIR + "/assets/scenes/cathedral.json --build-dir " +
               FOVEA_BUILD_DIR + " --script " + script.string(),
           status);

@@ -25,6 +25,7 @@
 #include <thread>
 
 #include "engine/image/image_file.hpp"
+#include "tests/gpu/game/run_command.hpp"
 
 extern char** environ;
 
@@ -33,15 +34,7 @@ namespace {
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 
-std::string run(const std::string& command, int& status) {
-  std::string output;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return "popen failed";
-  std::array<char, 4096> buffer;
-  while (fgets(buffer.data(), buffer.size(), pipe)) output += buffer.data();
-  status = pclose(pipe);
-  return output;
-}
+using fovea::test::runCommand;
 
 std::string readFile(const fs::path& path) {
   std::ifstream in(path);
@@ -107,7 +100,7 @@ std::string viewPass(int frame, const fs::path& dir, const std::string& tag) {
 
 std::string walk(const fs::path& script, const std::string& gaze, int& status,
                  const std::string& more = "") {
-  return run(std::string(FOVEA_WALK_EXE) + " --width 320 --height 180 --gaze " + gaze + more +
+  return runCommand(std::string(FOVEA_WALK_EXE) + " --width 320 --height 180 --gaze " + gaze + more +
                  " --no-vsync --scene " + FOVEA_SOURCE_DIR + "/assets/scenes/cathedral.json" +
                  " --build-dir " + FOVEA_BUILD_DIR + " --script " + script.string(),
              status);
