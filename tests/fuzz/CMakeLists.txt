@@ -39,6 +39,8 @@ if(FOVEA_FUZZ)
     ${engine}/scene/scene_file.cpp ${engine}/scene/scene_instantiate.cpp
     ${engine}/scene/scene_json.cpp
     ${PROJECT_SOURCE_DIR}/tools/assets/mesh_reader.cpp ${PROJECT_SOURCE_DIR}/tools/assets/off_reader.cpp
+    ${PROJECT_SOURCE_DIR}/tools/assets/ply_header.cpp ${PROJECT_SOURCE_DIR}/tools/assets/ply_reader.cpp
+    ${PROJECT_SOURCE_DIR}/tools/assets/obj_reader.cpp ${PROJECT_SOURCE_DIR}/tools/assets/stl_reader.cpp
     ${PROJECT_SOURCE_DIR}/tools/assets/mesh_cleaning.cpp)
   target_include_directories(fovea_fuzz_rooms PUBLIC ${PROJECT_SOURCE_DIR})
   target_compile_definitions(fovea_fuzz_rooms PUBLIC

@@ -1,8 +1,12 @@
 #pragma once
 // Reading PLY, OBJ, OFF and STL files (optionally gzip-compressed, `.ply.gz`)
-// into a MeshSoup, through OpenMesh's readers (OFF: fovea's own,
-// off_reader.hpp), with checks OpenMesh does not make: the file exists, the element counts its
-// header declares were all read, every index names a vertex, every coordinate is finite.
+// into a MeshSoup, through fovea's own readers (ply_header/ply_reader,
+// obj_reader, off_reader, stl_reader; OpenMesh's hung on fuzzed input and
+// accepted broken files). Here: the file's size, gzip, the counts a PLY or OFF
+// header declares against fovea's limits and the file's size (before any
+// reader allocates), then for every format that every index names a vertex
+// and every coordinate is finite. Errors name the file, and the line or byte
+// where a reader can say it.
 #include <filesystem>
 #include <string>
 

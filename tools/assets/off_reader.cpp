@@ -1,50 +1,18 @@
 #include "tools/assets/off_reader.hpp"
 
-#include <cctype>
-#include <charconv>
 #include <limits>
 #include <string_view>
+
+#include "tools/assets/text_lines.hpp"
 
 namespace fovea::assets {
 namespace {
 
 // The lines of an OFF file as words, "#" comments cut off, blank lines skipped.
-class OffLines {
+class OffLines : public TextLines {
  public:
-  explicit OffLines(const std::string& bytes) : bytes_(bytes) {}
-
-  // The next non-blank line's words; false at the end of the file.
-  bool next(std::vector<std::string_view>& words) {
-    words.clear();
-    while (words.empty() && at_ < bytes_.size()) {
-      const std::size_t end = std::min(bytes_.find('\n', at_), bytes_.size());
-      std::string_view line(bytes_.data() + at_, end - at_);
-      at_ = end + 1;
-      ++number_;
-      line = line.substr(0, line.find('#'));
-      std::size_t i = 0;
-      while (i < line.size()) {
-        while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i]))) ++i;
-        const std::size_t start = i;
-        while (i < line.size() && !std::isspace(static_cast<unsigned char>(line[i]))) ++i;
-        if (i > start) words.push_back(line.substr(start, i - start));
-      }
-    }
-    return !words.empty();
-  }
-  std::size_t number() const { return number_; }
-
- private:
-  const std::string& bytes_;
-  std::size_t at_ = 0;
-  std::size_t number_ = 0;
+  explicit OffLines(const std::string& bytes) : TextLines(bytes, '#') {}
 };
-
-template <typename T>
-bool parseWhole(std::string_view word, T& value) {
-  const auto [end, error] = std::from_chars(word.data(), word.data() + word.size(), value);
-  return error == std::errc{} && end == word.data() + word.size();
-}
 
 core::Result<OffCounts> parseHeader(const std::filesystem::path& path, OffLines& lines) {
   std::vector<std::string_view> words;
@@ -101,12 +69,13 @@ core::Result<OffCounts> readOffHeader(const std::filesystem::path& path, const s
   return parseHeader(path, lines);
 }
 
-core::Result<void> readOffBody(const std::filesystem::path& path, const std::string& bytes,
-                               PointStore& store,
-                               std::vector<std::vector<std::int64_t>>& polygons) {
+core::Result<ListedMesh> readOffBody(const std::filesystem::path& path, const std::string& bytes) {
   OffLines lines(bytes);
   auto counts = parseHeader(path, lines);
   if (!counts) return std::unexpected(counts.error());
+  // Nothing is reserved from the counts: the vectors grow with what the
+  // file really holds.
+  ListedMesh mesh;
   std::vector<std::string_view> words;
   const auto ended = [&](const char* what, std::size_t read, std::size_t declared) {
     return core::fail(path.string(), ": file ends after ", read, " of its ", declared, " ", what,
@@ -114,13 +83,13 @@ core::Result<void> readOffBody(const std::filesystem::path& path, const std::str
   };
   for (std::size_t v = 0; v < counts->vertices; ++v) {
     if (!lines.next(words)) return ended("vertices", v, counts->vertices);
-    PointStore::Point p;
+    glm::dvec3 p;
     for (int axis = 0; axis < 3; ++axis)
       if (axis >= static_cast<int>(words.size()) ||
           !parseWhole(words[static_cast<std::size_t>(axis)], p[axis]))
         return core::fail(path.string(), ": line ", lines.number(), ": vertex ", v,
                           " needs three numbers x y z first");
-    store.add_vertex(p);
+    mesh.positions.push_back(p);
   }
   for (std::size_t f = 0; f < counts->faces; ++f) {
     if (!lines.next(words)) return ended("faces", f, counts->faces);
@@ -134,13 +103,13 @@ core::Result<void> readOffBody(const std::filesystem::path& path, const std::str
       if (!parseWhole(words[c + 1], polygon[c]))
         return core::fail(path.string(), ": line ", lines.number(), ": face ", f, " corner ", c,
                           " is '", words[c + 1].substr(0, 30), "', expected a vertex index");
-    polygons.push_back(std::move(polygon));
+    mesh.polygons.push_back(std::move(polygon));
   }
   if (lines.next(words))
     return core::fail(path.string(), ": line ", lines.number(), ": more records than the ",
                       counts->vertices, " vertices and ", counts->faces,
                       " faces the header declares");
-  return {};
+  return mesh;
 }
 
 }  // namespace fovea::assets

@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "engine/core/result.hpp"
-#include "tools/assets/openmesh_types.hpp"
+#include "tools/assets/listed_mesh.hpp"
 
 namespace fovea::assets {
 
@@ -33,9 +33,8 @@ struct OffCounts {
 // anything is allocated.
 core::Result<OffCounts> readOffHeader(const std::filesystem::path& path, const std::string& bytes);
 
-// The whole file into `store` (positions) and `polygons` (indices as
-// listed, checked later), once readOffHeader's counts passed the limits.
-core::Result<void> readOffBody(const std::filesystem::path& path, const std::string& bytes,
-                               PointStore& store, std::vector<std::vector<std::int64_t>>& polygons);
+// The whole file (indices as listed, checked later), once readOffHeader's
+// counts passed the limits.
+core::Result<ListedMesh> readOffBody(const std::filesystem::path& path, const std::string& bytes);
 
 }  // namespace fovea::assets
