@@ -1,7 +1,9 @@
-# Asset pipeline tests: the glTF writer, `fovea bake`, the cathedral. They read
+# Asset pipeline tests: the glTF writer, `fovea bake` and its mesh readers
+# (PLY, OBJ, STL; OFF in bake_test), the cathedral. They read
 # the written .glb back with tinygltf's own loader, not with the code under test.
 fovea_add_gtest(assets_tests LABEL unit
   SOURCES gltf_export_test.cpp bake_test.cpp cathedral_test.cpp primitives_test.cpp
+          ply_reader_test.cpp obj_reader_test.cpp stl_reader_test.cpp
           glb_reading.cpp icosphere_ply.cpp
   LIBS fovea_assets TinyGLTF::TinyGLTF ZLIB::ZLIB)
 target_compile_definitions(assets_tests PRIVATE FOVEA_CLI="$<TARGET_FILE:fovea>")
