@@ -6,7 +6,8 @@
 #   tools/fuzz.sh [TARGET|all] [SECONDS]      e.g. tools/fuzz.sh gltf 600
 #
 # Each target runs until FUZZ_RUNS executions (default 1,000,000) or SECONDS
-# (default 600), whichever comes first. An input that crashes, leaks, runs
+# (default 600), whichever comes first; FUZZ_JOBS (default 2) is the build's
+# parallelism. An input that crashes, leaks, runs
 # longer than 1 s or allocates more than 2 GB is written to
 # build/fuzz/findings/TARGET/; keep it in tests/data/fuzz/TARGET/ once fixed,
 # where the ctest fuzz_replay_TARGET replays it in every build. The working
@@ -19,7 +20,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-targets=(gltf scene mesh opengaze pupil trace shader)
+targets=(gltf scene mesh mesh_ply mesh_obj mesh_stl opengaze pupil trace shader)
 which="${1:-all}"
 seconds="${2:-600}"
 runs="${FUZZ_RUNS:-1000000}"
@@ -51,7 +52,7 @@ if ! command -v clang++-19 >/dev/null || [[ ! -f "$fuzzer_runtime" ]]; then
 fi
 
 cmake --preset fuzz >/dev/null
-cmake --build "$build" -j 2
+cmake --build "$build" -j "${FUZZ_JOBS:-2}"
 
 # The seed corpus: the kept inputs plus the project's own files of each kind.
 seed() {

@@ -5,7 +5,7 @@
 # - every other build: fuzz_replay_<target>, the same target under a plain
 #   driver (replay_main.cpp) that runs the kept inputs in
 #   tests/data/fuzz/<target>/ as an ordinary ctest (no clang needed).
-set(fovea_fuzz_targets gltf scene mesh opengaze pupil trace shader)
+set(fovea_fuzz_targets gltf scene mesh mesh_ply mesh_obj mesh_stl opengaze pupil trace shader)
 set(fovea_fuzz_data ${PROJECT_SOURCE_DIR}/tests/data/fuzz)
 
 if(FOVEA_FUZZ)
@@ -73,4 +73,6 @@ foreach(target ${fovea_fuzz_targets})
            COMMAND fuzz_replay_${target} ${fovea_fuzz_data}/${target} ${seeds_${target}})
   set_tests_properties(fuzz_replay_${target} PROPERTIES LABELS unit)
 endforeach()
-target_link_libraries(fuzz_replay_mesh PRIVATE fovea_assets)
+foreach(target mesh mesh_ply mesh_obj mesh_stl)
+  target_link_libraries(fuzz_replay_${target} PRIVATE fovea_assets)
+endforeach()
