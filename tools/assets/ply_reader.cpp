@@ -201,7 +201,8 @@ core::Result<void> checkBinaryCounts(const std::filesystem::path& path, const Pl
                                      std::size_t bodyBytes) {
   std::size_t left = bodyBytes;
   for (const auto& element : header.elements) {
-    const std::size_t each = minimumRecordBytes(element);
+    // Never 0: readPlyHeader gives every element a property of 1 byte or more.
+    const std::size_t each = std::max<std::size_t>(1, minimumRecordBytes(element));
     if (element.count > left / each)
       return core::fail(path.string(), ": PLY header line ", element.line, ": element ",
                         element.name, " declares ", element.count, " records of at least ", each,
