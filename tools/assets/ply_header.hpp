@@ -1,8 +1,7 @@
 #pragma once
 // The header of a PLY file (Greg Turk's polygon file format), parsed into
 // the layout of its body: the encoding, each element with its count and its
-// properties' types, where the vertex positions and the face index lists
-// are, and where the body starts. Every line is checked: OpenMesh's reader,
+// properties' types, and where the body starts. Every line is checked: OpenMesh's reader,
 // which fovea used before, looped forever on a header that never ended, an
 // element or property line it could not parse, an unknown type or a missing
 // format line (fuzz_mesh findings 4, 5, 8, 10, 11).
