@@ -12,6 +12,7 @@ option(FOVEA_WERROR "Treat compiler warnings as errors (CI)" OFF)
 option(FOVEA_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(FOVEA_BUILD_TESTS "Build the tests" ON)
 option(FOVEA_FUZZ "Build only the libFuzzer targets (clang-19; the fuzz preset, docs/fuzz.md)" OFF)
+option(FOVEA_PARSERS_ONLY "Build only the parsers of outside input, their unit tests and the fuzz replay (the asan-parsers preset, tools/asan_parsers.sh)" OFF)
 
 include(cmake/FoveaWarnings.cmake)
 include(cmake/FoveaDependencies.cmake)
@@ -24,6 +25,18 @@ endif()
 
 if(FOVEA_FUZZ)
   add_subdirectory(tests/fuzz)  # the parsers' engine sources and the fuzz targets, nothing else
+  return()
+endif()
+
+if(FOVEA_PARSERS_ONLY)
+  # The engine modules the parsers live in (engine/CMakeLists.txt), the mesh
+  # readers of tools/assets, and the tests of those only: no GL, no install,
+  # no `fovea` CLI, no game, no bench (README, "Sanitizers").
+  add_subdirectory(engine)
+  add_subdirectory(tools)
+  if(FOVEA_BUILD_TESTS)
+    add_subdirectory(tests)
+  endif()
   return()
 endif()
 

@@ -20,6 +20,18 @@ target_link_libraries(fovea_engine
           $<BUILD_INTERFACE:fovea_data_dir_source_tree> $<INSTALL_INTERFACE:fovea::data_dir>)
 target_compile_definitions(fovea_engine PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
 
+if(FOVEA_PARSERS_ONLY)
+  # The parsers of outside input (glTF, scene files, gaze traces, the trackers'
+  # protocols, shader includes) and the modules they use; of gpu/ only the
+  # GL-free shader source handling. No GL wrappers, graph, passes, render,
+  # image or reference.
+  foreach(module core ecs anim ao foveation gaze scene)
+    add_subdirectory(${module})
+  endforeach()
+  include(${CMAKE_CURRENT_SOURCE_DIR}/gpu/shader_sources.cmake)
+  return()
+endif()
+
 # Every folder under engine/ with a CMakeLists.txt is a module.
 file(GLOB module_lists CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
 foreach(list ${module_lists})

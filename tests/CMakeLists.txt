@@ -6,7 +6,11 @@ include(GoogleTest)
 function(fovea_add_gtest name)
   cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE fovea::engine fovea::reference fovea_warnings GTest::gtest GTest::gmock
+  # The parsers-only build has no fovea::reference (nor GL, nor image/).
+  if(NOT FOVEA_PARSERS_ONLY)
+    target_link_libraries(${name} PRIVATE fovea::reference)
+  endif()
+  target_link_libraries(${name} PRIVATE fovea::engine fovea_warnings GTest::gtest GTest::gmock
                                         ${ARG_LIBS})
   # gpu tests share a main that makes the headless context and fails on GL errors.
   if(ARG_LABEL STREQUAL "gpu")
@@ -21,8 +25,18 @@ function(fovea_add_gtest name)
   gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-add_subdirectory(gpu/support)
 add_subdirectory(fuzz)  # the fuzz targets' replay drivers (docs/fuzz.md)
+
+if(FOVEA_PARSERS_ONLY)
+  # The parsers' unit tests (tools/asan_parsers.sh lists the executables it
+  # expects). Not limits/: its tests skip themselves under the sanitizers.
+  foreach(dir core scene gaze shaders assets)
+    add_subdirectory(unit/${dir})
+  endforeach()
+  return()
+endif()
+
+add_subdirectory(gpu/support)
 
 # Each module's tests live in tests/<kind>/<module>/ (kind: unit, gpu, numerics, bench) with their own CMakeLists.txt.
 file(GLOB test_lists CONFIGURE_DEPENDS

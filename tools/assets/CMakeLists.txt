@@ -2,6 +2,21 @@
 # behind `fovea bake` and `fovea cathedral`, and the build steps that generate
 # assets into ${CMAKE_BINARY_DIR}/assets. OpenMesh is linked here and nowhere
 # in the engine.
+# The mesh readers (what `fovea bake` reads, tests/fuzz's mesh targets) and
+# the cleaning after them: all the parsers-only build (FOVEA_PARSERS_ONLY)
+# compiles of the pipeline.
+if(FOVEA_PARSERS_ONLY)
+  add_library(fovea_assets STATIC
+    ${CMAKE_CURRENT_LIST_DIR}/mesh_reader.cpp ${CMAKE_CURRENT_LIST_DIR}/off_reader.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/ply_header.cpp ${CMAKE_CURRENT_LIST_DIR}/ply_reader.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/obj_reader.cpp ${CMAKE_CURRENT_LIST_DIR}/stl_reader.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/mesh_cleaning.cpp)
+  target_include_directories(fovea_assets PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(fovea_assets
+    PUBLIC fovea::engine OpenMeshCore OpenMeshTools
+    PRIVATE fovea_warnings ZLIB::ZLIB)
+  return()
+endif()
 file(GLOB asset_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_LIST_DIR}/*.cpp)
 add_library(fovea_assets STATIC ${asset_sources})
 target_include_directories(fovea_assets PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,10 +1,18 @@
 # Asset pipeline tests: the glTF writer, `fovea bake` and its mesh readers
 # (PLY, OBJ, STL; OFF in bake_test), the cathedral. They read
 # the written .glb back with tinygltf's own loader, not with the code under test.
+# The mesh readers' own tests, which need neither the bake nor the CLI: all
+# that the parsers-only build (FOVEA_PARSERS_ONLY) builds here.
+set(mesh_reader_tests ply_reader_test.cpp obj_reader_test.cpp stl_reader_test.cpp
+                      mesh_file_test.cpp icosphere_ply.cpp)
+if(FOVEA_PARSERS_ONLY)
+  fovea_add_gtest(mesh_reader_tests LABEL unit SOURCES ${mesh_reader_tests}
+    LIBS fovea_assets ZLIB::ZLIB)
+  return()
+endif()
 fovea_add_gtest(assets_tests LABEL unit
   SOURCES gltf_export_test.cpp bake_test.cpp cathedral_test.cpp primitives_test.cpp
-          ply_reader_test.cpp obj_reader_test.cpp stl_reader_test.cpp
-          glb_reading.cpp icosphere_ply.cpp
+          glb_reading.cpp ${mesh_reader_tests}
   LIBS fovea_assets TinyGLTF::TinyGLTF ZLIB::ZLIB)
 target_compile_definitions(assets_tests PRIVATE FOVEA_CLI="$<TARGET_FILE:fovea>")
 add_dependencies(assets_tests fovea)

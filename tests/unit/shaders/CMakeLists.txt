@@ -4,6 +4,10 @@ fovea_add_gtest(shader_source_tests LABEL unit
 target_compile_definitions(shader_source_tests PRIVATE
   FOVEA_GLSLANG_VALIDATOR="${GLSLANG_VALIDATOR}")
 
+if(FOVEA_PARSERS_ONLY)
+  return()  # no `fovea` CLI to list the variants in the parsers-only build
+endif()
+
 # Every variant the passes declare must compile in glslang (desktop GLSL 4.50),
 # and at least one must exist so that the test cannot pass vacuously.
 add_test(NAME glslang_validates_every_shader_variant
