@@ -8,11 +8,14 @@
 #   - fuzz_replay_TARGET, the kept fuzz inputs of each target of tests/fuzz/;
 #   - the parsers' unit tests, one ctest entry per TEST, from the executables
 #     listed in `expected_executables` below.
-# It fails on a failing test, on any sanitizer report (each is also written to
-# build/asan-parsers/sanitizer-reports/, so a report in a process whose exit
-# status a test ignores still counts), on a skipped or disabled test, and
-# when a target or an executable listed here contributed no test: a skipped
-# check that still reports success would be a defect.
+# It fails on a failing test; on any sanitizer report, even in a test that
+# passed (a process whose exit status a test ignores): AddressSanitizer and
+# LeakSanitizer write theirs to build/asan-parsers/sanitizer-reports/, and
+# UBSan's (which ignores log_path beside ASan and aborts the process, being
+# built not to recover) are found in ctest's log of every test's output;
+# on a skipped or disabled test; and when a fuzz target or an executable
+# listed here contributed no test: a skipped check that still reports
+# success would be a defect.
 # The Debian packages are tools/setup.sh's (nothing more is needed: GCC's
 # libasan and libubsan come with g++). ASAN_PARSERS_JOBS sets the build's and
 # ctest's parallelism (default: nproc). Extra arguments go to ctest.
@@ -71,8 +74,7 @@ mkdir -p "$reports"
 log="$build/ctest-output.log"
 start=$SECONDS
 set +e
-ASAN_OPTIONS="detect_leaks=1:log_path=$reports/asan" \
-UBSAN_OPTIONS="print_stacktrace=1:log_path=$reports/ubsan" \
+ASAN_OPTIONS="detect_leaks=1:log_path=$reports/asan" UBSAN_OPTIONS="print_stacktrace=1" \
   ctest --test-dir "$build" -j "$jobs" --timeout 600 --no-tests=error --output-on-failure "$@" \
   2>&1 | tee "$log"
 status=${PIPESTATUS[0]}
@@ -92,6 +94,17 @@ if [ -n "$not_run" ]; then
 fi
 if ! grep -qE '^[0-9]+% tests passed, [0-9]+ tests failed out of [1-9][0-9]*$' "$log"; then
   echo "asan_parsers.sh: error: no ctest summary with at least one test in $log" >&2
+  failed=1
+fi
+# Every test's output, passed or failed, in full.
+output="$build/Testing/Temporary/LastTest.log"
+pattern='runtime error: |ERROR: [A-Za-z]+Sanitizer|SUMMARY: [A-Za-z]+Sanitizer'
+if [ ! -s "$output" ]; then
+  echo "asan_parsers.sh: error: no test output log at $output" >&2
+  failed=1
+elif grep -qE "$pattern" "$output"; then
+  echo "asan_parsers.sh: error: sanitizer reports in the tests' output ($output):" >&2
+  grep -nE "$pattern|^[0-9]+/[0-9]+ Test: " "$output" | grep -B1 -E "$pattern" >&2
   failed=1
 fi
 shopt -s nullglob
