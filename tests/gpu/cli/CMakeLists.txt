@@ -42,6 +42,15 @@ add_test(NAME readme_look_pictures_are_current
 set_tests_properties(readme_look_pictures_are_current PROPERTIES LABELS gpu TIMEOUT 300
                      PASS_REGULAR_EXPRESSION "the look pictures are current")
 
+# The README's pictures of the idea (tools/idea_pictures.sh): the frame, its
+# AO and its per-pixel budget with the gaze, and the game's window with its
+# HUD (under Xvfb; compared outside the HUD, whose frame rate changes).
+add_test(NAME readme_idea_pictures_are_current
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_idea_pictures.sh ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/idea_pictures)
+set_tests_properties(readme_idea_pictures_are_current PROPERTIES LABELS "gpu;window" TIMEOUT 300
+                     RESOURCE_LOCK xvfb PASS_REGULAR_EXPRESSION "the idea pictures are current")
+
 # A GL error fails the program (exit 3, the count and the first error named;
 # engine/gpu/debug.hpp), so every ctest that runs an executable fails on one:
 # FOVEA_PROVOKE_GL_ERROR=1 makes one invalid call where debug output is
