@@ -121,7 +121,7 @@ TEST(FoveaWalkViews, EveryViewSurvivesATrackerThatGoesAway) {
   FakeTracker tracker;
   ASSERT_TRUE(startFakeTracker(dir / "tracker.log", tracker)) << readFile(dir / "tracker.log");
   // Pass 1 while the tracker streams; this test kills it once pass 1's last
-  // screenshot is on disk; pass 2 comes 150 frames (5 s of the script's
+  // screenshot is on disk; pass 2 comes about 160 frames (5 s of the script's
   // clock, far past the 0.5 s after which a lost gaze falls back) later.
   const fs::path script = dir / "views.script";
   std::ofstream(script) << viewPass(60, dir, "streaming") << viewPass(240, dir, "gone")
