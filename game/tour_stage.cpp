@@ -20,9 +20,7 @@ core::Result<std::unique_ptr<TourStage>> TourStage::open(const WalkOptions& opti
   if (!found) return core::fail("--camera: ", found.error().message);
   stage->path_ = *found;
 
-  const auto& d = stage->scene_.display;
-  auto display = foveation::DisplayGeometry::make(
-      d.widthCm, d.heightCm, d.distanceCm, d.resolutionPx, options.size, "the scene's display");
+  auto display = walkDisplay(options, stage->scene_.display, options.size);
   if (!display) return std::unexpected(display.error());
   stage->display_ = *display;
   // The gaze device sees the tour's virtual time, so a trace or the

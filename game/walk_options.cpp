@@ -1,6 +1,7 @@
 #include "game/walk_options.hpp"
 
 #include <cstdio>
+#include <cstring>
 #include <optional>
 #include <string>
 
@@ -64,6 +65,14 @@ passes::GdSsaoSettings walkAoSettings(const WalkOptions& options, const ao::AoCh
   return settings;
 }
 
+core::Result<foveation::DisplayGeometry> walkDisplay(const WalkOptions& options,
+                                                     const scene::SceneDisplay& d,
+                                                     glm::ivec2 renderPx) {
+  if (options.display) return foveation::DisplayGeometry::parse(*options.display, renderPx);
+  return foveation::DisplayGeometry::make(d.widthCm, d.heightCm, d.distanceCm, d.resolutionPx,
+                                          renderPx, "the scene's display");
+}
+
 core::Result<WalkCommandLine> parseWalkCommandLine(int argc, char** argv) {
   CLI::App app{
       "fovea-walk: walk the cathedral with gaze-dependent AO in a window, or (--headless) "
@@ -119,6 +128,15 @@ core::Result<WalkCommandLine> parseWalkCommandLine(int argc, char** argv) {
   app.add_option("--height", options.size.y, "window or frame height")
       ->type_name("H")
       ->check(CLI::Range(16, 8192));
+  app.add_option("--display", options.display,
+                 "the viewer's display: paper, or its size and distance in cm (default: the "
+                 "scene's)")
+      ->type_name("paper|W,H,D")
+      ->check([](const std::string& text) {
+        auto display = foveation::DisplayGeometry::parse(text, {1280, 720});
+        // CLI11 names the option: the message without parse's own "--display: ".
+        return display ? std::string() : display.error().message.substr(std::strlen("--display: "));
+      });
   app.add_flag("--fullscreen", options.fullscreen, "a fullscreen window");
   app.add_flag("--no-vsync", noVsync, "present without waiting for vertical sync");
   app.add_option("--frames", frames, "frames to run (default: until closed; headless: 120)")

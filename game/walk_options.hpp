@@ -7,7 +7,9 @@
 #include <glm/glm.hpp>
 
 #include "engine/core/result.hpp"
+#include "engine/foveation/display_geometry.hpp"
 #include "engine/passes/gd_ssao.hpp"
+#include "engine/scene/scene_description.hpp"
 
 namespace fovea::game {
 
@@ -20,6 +22,9 @@ struct WalkOptions {
   // --ao-estimator, --ao-radius, --ao-intensity: over the scene file's "ao".
   ao::AoChoice aoChoice;
   glm::ivec2 size{1280, 720};
+  // --display: "paper" or "W,H,D" in cm (native resolution = the render
+  // size) over the scene's display, e.g. a player's own monitor.
+  std::optional<std::string> display;
   bool headless = false;
   bool fullscreen = false;
   bool vsync = true;
@@ -50,5 +55,10 @@ core::Result<WalkCommandLine> parseWalkCommandLine(int argc, char** argv);
 // (`sceneChoice`, its file's "ao"), then the command line's, over the node's
 // defaults. The window's toggles and HUD change it from there.
 passes::GdSsaoSettings walkAoSettings(const WalkOptions& options, const ao::AoChoice& sceneChoice);
+
+// The viewer's display at `renderPx`: --display, else the scene's.
+core::Result<foveation::DisplayGeometry> walkDisplay(const WalkOptions& options,
+                                                     const scene::SceneDisplay& sceneDisplay,
+                                                     glm::ivec2 renderPx);
 
 }  // namespace fovea::game

@@ -322,10 +322,8 @@ core::Result<void> runWindowedGame(const WalkOptions& options) {
   auto hud = Hud::create(win.handle());
   if (!hud) return std::unexpected(hud.error());
 
-  const auto& d = scene.display;
-  auto display = foveation::DisplayGeometry::make(
-      d.widthCm, d.heightCm, d.distanceCm, d.resolutionPx,
-      win.drawableSize().x > 0 ? win.drawableSize() : options.size, "the scene's display");
+  auto display = walkDisplay(options, scene.display,
+                             win.drawableSize().x > 0 ? win.drawableSize() : options.size);
   if (!display) return std::unexpected(display.error());
   if (!options.out.empty()) {  // screenshots and the script's shots go there
     std::error_code error;

@@ -40,15 +40,20 @@ set_tests_properties(fovea_walk_headless_tour PROPERTIES LABELS gpu TIMEOUT 120
 
 # The still-camera flicker tour (docs/game.md): 8 frames at 128x72 with full-32
 # and GD-SSAO at s = 1, 1.5, 2. Full-32 must not flicker at all, GD-SSAO's
-# JND figures must be finite and ≥ 0; the script's exit code decides (no
-# PASS_REGULAR_EXPRESSION, which would ignore it). At 128x72 every pixel is
-# inside the white spot, so GD-SSAO is still too; the real figures come from
-# 640x360 and 1280x720 runs.
+# JND figures must be finite and ≥ 0, and GD-SSAO at s = 1 must flicker in
+# some frame but below 1 JND in every one; the script's exit code decides
+# (no PASS_REGULAR_EXPRESSION, which would ignore it). On the paper's display
+# every pixel of a 128x72 frame is inside the white spot, so the display
+# here is 2 x 1.125 cm at 65 cm: pixels of 1/73 degree (f_d = 36 cpd, as a
+# 1280x720 frame on a 20-cm-wide panel; `fovea foveation --display
+# 20,11.25,65`), a white spot of 0.58 degrees (42 px) at s = 1 in a frame of
+# ±0.88 x ±0.49 degrees, so s = 1 has a periphery (s = 1.5 and 2, measured,
+# still cover the frame).
 add_test(NAME fovea_walk_flicker_still_camera
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_flicker.sh
                  ${CMAKE_CURRENT_BINARY_DIR}/flicker 8
                  $<TARGET_FILE:fovea-walk> --headless --still --flicker --camera tour
-                 --gaze synthetic --width 128 --height 72 --every 4
+                 --gaze synthetic --width 128 --height 72 --every 4 --display 2,1.125,65
                  --scene ${PROJECT_SOURCE_DIR}/assets/scenes/cathedral.json
                  --build-dir ${CMAKE_BINARY_DIR})
 set_tests_properties(fovea_walk_flicker_still_camera PROPERTIES LABELS gpu TIMEOUT 120)

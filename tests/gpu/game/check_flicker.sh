@@ -3,8 +3,11 @@
 # flicker tour for FRAMES frames into OUT and checks flicker.csv. Full-32
 # does not depend on the gaze, so on a still camera every one of its rows
 # must be exactly 0 (JND and changed pixels); GD-SSAO's figures must be
-# finite and ≥ 0; every variant has one row per frame t ≥ 1. The exit code
-# is the verdict (fovea-walk's own included, through set -e).
+# finite and ≥ 0; every variant has one row per frame t ≥ 1; and GD-SSAO at
+# s = 1 (a display that leaves it a periphery) must flicker in some frame
+# (p99 above 0: the test can see flicker) but stay below 1 JND in every
+# frame. The exit code is the verdict (fovea-walk's own included, through
+# set -e).
 set -eu
 out="$1"
 frames="$2"
@@ -30,6 +33,10 @@ awk -F, -v frames="$frames" '
         print "line " NR ": column " i " of " $3 " is \"" $i "\", not a finite value >= 0"; bad = 1
       }
     }
+    if ($3 == "gaze-s1") {
+      if ($4 + 0 > s1max) s1max = $4 + 0
+      if ($4 + 0 >= 1) { print "line " NR ": gaze-s1 flickers visibly, p99 " $4 " >= 1 JND"; bad = 1 }
+    }
     if ($3 == "full-32" && ($4 != "0" || $5 != "0" || $6 != "0" || $7 != "0" || $8 != "0")) {
       print "line " NR ": full-32 flickers on a still camera: " $0; bad = 1
     }
@@ -40,6 +47,9 @@ awk -F, -v frames="$frames" '
       if (rows[variants[v]] != frames - 1) {
         print variants[v] ": " rows[variants[v]] + 0 " rows, expected " frames - 1; bad = 1
       }
+    if (s1max <= 0) {
+      print "gaze-s1 never flickers: its white spot covers the frame (no periphery to see)"; bad = 1
+    }
     exit bad
   }' "$csv"
-echo "flicker: full-32 exactly 0 in $((frames - 1)) frames, GD-SSAO finite and >= 0"
+echo "flicker: full-32 exactly 0 in $((frames - 1)) frames, GD-SSAO finite and >= 0, gaze-s1 above 0 and below 1 JND"

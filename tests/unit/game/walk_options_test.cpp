@@ -105,3 +105,25 @@ TEST(WalkOptions, BadAoValuesSayWhatIsAllowed) {
             std::string::npos);
   EXPECT_NE(errorOf({"--ao-intensity", "nan"}).find("found \"nan\""), std::string::npos);
 }
+
+// --display over the scene's: the paper's panel, or W,H,D cm with the
+// native resolution at the render size; a bad one is refused at parse time.
+TEST(WalkOptions, DisplayOverridesTheScenesAndBadOnesAreRefused) {
+  auto parsed = parse(headlessWith({"--display", "2,1.125,65"}));
+  ASSERT_TRUE(parsed) << parsed.error().message;
+  scene::SceneDisplay sceneDisplay;  // the paper's, at 1280 x 720 native
+  auto display = walkDisplay(parsed->options, sceneDisplay, {128, 72});
+  ASSERT_TRUE(display) << display.error().message;
+  EXPECT_DOUBLE_EQ(display->widthCm, 2.0);
+  EXPECT_DOUBLE_EQ(display->heightCm, 1.125);
+  EXPECT_DOUBLE_EQ(display->viewingDistanceCm, 65.0);
+  EXPECT_EQ(display->renderPx, glm::ivec2(128, 72));
+  auto fromScene = walkDisplay(parse(kHeadless)->options, sceneDisplay, {128, 72});
+  ASSERT_TRUE(fromScene);
+  EXPECT_DOUBLE_EQ(fromScene->widthCm, 51.0);
+  EXPECT_EQ(fromScene->renderPx, glm::ivec2(128, 72));
+  EXPECT_EQ(errorOf({"--display", "51,28.5"}),
+            "--display: expected \"paper\" or W_CM,H_CM,D_CM (e.g. 51,28.5,65), found \"51,28.5\" "
+            "(see `fovea-walk --help`)");
+  EXPECT_NE(errorOf({"--display", "0,1,65"}).find("--display"), std::string::npos);
+}
