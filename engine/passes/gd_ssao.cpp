@@ -20,8 +20,10 @@ constexpr const char* kEstimatorPasses[] = {"ssao", "gtao"};
 constexpr const char* kRateGridEstimatorPasses[] = {"ssao rate 1", "ssao rate 2", "ssao rate 4"};
 constexpr const char* kRateGridBlurPasses[] = {"ao blur rate 1", "ao blur rate 2",
                                                "ao blur rate 4"};
-constexpr const char* kOtherChainPasses[] = {"ao input", "ao blur", "ao rate tiles", "ao upsample",
-                                             "ao temporal"};
+// "ao reproject" runs before the estimator with a frame sample divisor
+// (ao_temporal.hpp): the chain's cost, though it takes no samples.
+constexpr const char* kOtherChainPasses[] = {"ao input",    "ao blur",      "ao rate tiles",
+                                             "ao upsample", "ao reproject", "ao temporal"};
 
 std::optional<double> sumPassMs(const gpu::FrameTimings& timings,
                                 std::span<const char* const> passes) {

@@ -136,8 +136,9 @@ struct GdSsaoOutputs {
 
 // The AO chain's time in a frame: the passes addGdSsaoPass adds in any mode
 // (the AO input, the estimator (SSAO or GTAO) and the blur; on rate grids
-// the rate tiles, each rate's SSAO and blur and the upsampling), summed;
-// none when the frame ran none of them.
+// the rate tiles, each rate's SSAO and blur and the upsampling; with
+// temporal accumulation the reprojection and the blend), summed; none when
+// the frame ran none of them.
 std::optional<double> aoChainMs(const gpu::FrameTimings& timings);
 // The render-graph pass an estimator runs as at the render resolution
 // ("ssao", "gtao"), and the time of whichever of them a frame ran (on rate

@@ -204,6 +204,15 @@ TEST(AoChainTime, SumsThePassesOfEitherPathAndOnlyThem) {
   EXPECT_EQ(aoBlurMs(atRenderSize), 2.0);
   EXPECT_EQ(aoBlurMs(onRateGrids), 0.5);
   EXPECT_EQ(aoChainMs(gpu::FrameTimings{.passes = {{"gbuffer", 5.0}}}), std::nullopt);
+  // Temporal accumulation with a frame sample divisor: the reprojection
+  // before the estimator and the blend after it are the chain's too.
+  const gpu::FrameTimings temporal{.passes = {{"ao input", 1.0},
+                                              {"ao reproject", 0.5},
+                                              {"ssao", 2.0},
+                                              {"ao blur", 1.0},
+                                              {"ao temporal", 0.25},
+                                              {"composite", 3.0}}};
+  EXPECT_EQ(aoChainMs(temporal), 4.75);
 }
 
 }  // namespace
