@@ -51,7 +51,7 @@ std::string csv(const std::vector<BenchRow>& rows) {
          "mean_samples,estimator_ms,blur_ms,ao_ms,frame_ms,ao_ratio,frame_ratio,frames,timing,"
          "frame_cpu_ms,frame_cpu_"
          "ratio,whitespot_raw_rmse_vs_"
-         "full32";
+         "full32,whitespot_pixels";
   for (const char* ref : kReferenceNames) {
     out << ',' << ref << "_rmse," << ref << "_bias," << ref << "_mae," << ref << "_psnr," << ref
         << "_ssim," << ref << "_whitespot_rmse," << ref << "_visible_rmse";
@@ -77,7 +77,7 @@ std::string csv(const std::vector<BenchRow>& rows) {
         << number(r.blurMs) << ',' << number(r.aoMs) << ',' << number(r.frameMs) << ','
         << number(r.aoRatio) << ',' << number(r.frameRatio) << ',' << r.frames << ','
         << r.timingMode << ',' << number(r.frameCpuMs) << ',' << number(r.frameCpuRatio) << ','
-        << number(r.whiteSpotRawRmse);
+        << number(r.whiteSpotRawRmse) << ',' << r.whiteSpotPixels;
     for (const auto& e : r.errors) {
       out << ',' << number(e.global.rmse) << ',' << number(e.meanBias) << ','
           << number(e.global.mae) << ',' << number(e.global.psnrDb) << ',' << number(e.global.ssim)
@@ -132,6 +132,7 @@ nlohmann::json json(const std::vector<BenchRow>& rows, const BenchMeta& meta) {
                        {"last_timed_frame", r.lastTimedFrame},
                        {"timing", r.timingMode}};
     row["whitespot_raw_rmse_vs_full32"] = jsonNumber(r.whiteSpotRawRmse);
+    row["whitespot_pixels"] = r.whiteSpotPixels;
     row["frame_cpu_ms"] = r.frameCpuMs;
     row["frame_cpu_ratio"] = r.frameCpuRatio;
     for (std::size_t k = 0; k < kReferenceNames.size(); ++k) {

@@ -84,6 +84,10 @@ struct BenchRow {
   // outside leak in. GD-SSAO with Nmax = n < 32 compares with full-n
   // instead, NaN where n is not one of full-frame SSAO's counts.
   double whiteSpotRawRmse = 0.0;
+  // The pixels of the white spot that whiteSpotRawRmse and the white-spot
+  // errors are taken over (the row's own for GD-SSAO, the paper's s = 1 for
+  // the others): 0 would make every white-spot figure vacuously 0.
+  std::size_t whiteSpotPixels = 0;
   std::array<ErrorSet, kReferenceNames.size()> errors{};
   JndColumns jnd;
 

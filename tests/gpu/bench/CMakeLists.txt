@@ -86,6 +86,12 @@ bench_values(pass_with_jnd_and_nmax_rows 0
 bench_values(catch_whitespot 1
   "^FAIL: cathedral cam 0 640x360 corner-tl gaze-s1.5: whitespot_raw_rmse_vs_full32 = 0.001, expected exactly 0"
   broken_whitespot.csv)
+bench_values(catch_empty_whitespot 1
+  "^FAIL: cathedral cam 0 640x360 corner-tl gaze-s1: whitespot_pixels = 0, expected 1 to 230400"
+  broken_whitespot_empty.csv)
+bench_values(catch_whole_screen_whitespot_at_a_corner 1
+  "^FAIL: cathedral cam 0 640x360 corner-tl gaze-s1: whitespot_pixels = 230400, the whole screen"
+  broken_whitespot_whole.csv)
 bench_values(catch_full32_rmse 1
   "^FAIL: cathedral cam 0 640x360 center full-32: full32_rmse = 1e-07, expected exactly 0"
   broken_full32_rmse.csv)

@@ -9,7 +9,9 @@ is all hemisphere; GTAO's labels are the hemisphere's prefixed `gtao-`):
 - the full-frame rows are n = 2, 4, …, 64, each once, with mean N = n;
 - GD-SSAO at Nmax 32 (s = 1, 1.5, 2) equals the same estimator's full-32
   before the blur inside its white spot, so its raw white-spot error is
-  exactly 0;
+  exactly 0; and that white spot is not empty (`whitespot_pixels` > 0:
+  the error of no pixels is 0 too), nor the whole screen at a corner gaze
+  with s = 1;
 - full-32 SSAO (the hemisphere's, the reference) against itself has RMSE 0
   (and JND 0, where the columns exist);
 - GD-SSAO at s = 1 has a mean N below Nmax at a corner gaze (most of the
@@ -98,6 +100,14 @@ def check(rows, columns):
             if nmax_label and (int(nmax_label.group(1)) != samples or number(r["scale"]) != 1):
                 fail(r, f"samples {samples}, scale {r['scale']}: expected Nmax "
                         f"{nmax_label.group(1)}, s = 1")
+            pixels = number(r.get("whitespot_pixels"))
+            screen = int(r["width"]) * int(r["height"])
+            if not 0 < pixels <= screen:
+                fail(r, f"whitespot_pixels = {r.get('whitespot_pixels')}, expected 1 to {screen} "
+                        "(an empty white spot makes its error vacuously 0)")
+            elif r["gaze"].startswith("corner-") and number(r["scale"]) == 1 and pixels == screen:
+                fail(r, f"whitespot_pixels = {screen}, the whole screen at a corner gaze with "
+                        "s = 1: nothing is foveated")
             if method_label(r) in NMAX32_LABELS:
                 if samples != 32:
                     fail(r, f"samples (Nmax) = {samples}, expected 32")
