@@ -92,6 +92,21 @@ bench_values(catch_empty_whitespot 1
 bench_values(catch_whole_screen_whitespot_at_a_corner 1
   "^FAIL: cathedral cam 0 640x360 corner-tl gaze-s1: whitespot_pixels = 230400, the whole screen"
   broken_whitespot_whole.csv)
+bench_values(pass_beyond_the_paper 0
+  "^checked the rows beyond the paper: full-temporal, gaze-temporal, half, half-temporal, multirate, multirate-temporal$"
+  values_ok_beyond.csv)
+bench_values(catch_half_mean 1
+  "^FAIL: cathedral cam 0 320x180 corner-tl half-8: mean_samples = 2, expected n = 8$"
+  broken_beyond_half_mean.csv)
+bench_values(catch_missing_multirate_row 1
+  "^FAIL: cathedral cam 0 320x180 center: multirate rows .*expected none or"
+  broken_beyond_multirate_rows.csv)
+bench_values(catch_multirate_at_nmax_in_a_corner 1
+  "^FAIL: cathedral cam 0 320x180 corner-tl multirate-s1: mean_samples = 32.0 at a corner gaze"
+  broken_beyond_multirate_corner.csv)
+bench_test(bench_values_require_every_family_beyond_the_paper LABEL unit TIMEOUT 30 EXIT 1
+  PASS "^FAIL: no rows of full-temporal, gaze-temporal, half, half-temporal, multirate, multirate-temporal"
+  COMMAND /usr/bin/python3 ${values} --require-beyond ${data}/values_ok.csv)
 bench_values(catch_full32_rmse 1
   "^FAIL: cathedral cam 0 640x360 center full-32: full32_rmse = 1e-07, expected exactly 0"
   broken_full32_rmse.csv)

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""check_bench_values.py RESULTS.csv: the values of `fovea bench`'s rows that
+"""check_bench_values.py [--require-beyond] RESULTS.csv: the values of `fovea bench`'s rows that
 follow from how the methods are built, so a wrong one is a bug, not noise.
 Timings are never checked: they vary.
 
@@ -18,9 +18,17 @@ is all hemisphere; GTAO's labels are the hemisphere's prefixed `gtao-`):
   screen is far from the gaze), and every GD-SSAO row at most Nmax anywhere
   (at the test's 320 x 180, s = 1.5 and 2 widen the fovea over the whole
   screen even from a corner, docs/bench.md);
-- every JND figure is finite and ≥ 0.
+- every JND figure is finite and ≥ 0;
+- the methods beyond the paper (hemisphere only), each family absent (a
+  bench from before it) or all there: uniform half resolution and the
+  temporal uniform rows take n samples per estimator pixel (mean N = n);
+  multirate and the temporal GD-SSAO rows follow GD-SSAO's rules (mean N at
+  most Nmax, below it at a corner with s = 1, a white spot that is neither
+  empty nor the whole screen there).
 The GD-SSAO rows at s = 1 and Nmax < 32 (`gaze-s1-n8` …) may be absent (a
-bench from before them) or all there. Exits 1 naming each failure.
+bench from before them) or all there. With --require-beyond (a run of the
+bench of today) every family beyond the paper must be there. Exits 1 naming
+each failure.
 """
 import csv
 import math
@@ -31,6 +39,14 @@ FULL_COUNTS = [2, 4, 8, 16, 24, 32, 48, 64]
 NMAX32_LABELS = ["gaze-s1", "gaze-s1.5", "gaze-s2"]
 NMAX_COUNTS = [8, 12, 16, 24]  # gaze-s1-nN, s = 1
 JND_FULL32 = ["full32_jnd_p99", "full32_jnd_max", "full32_jnd_pooled"]
+# The methods beyond the paper: (method column, its labels).
+UNIFORM_BEYOND = {"half": [f"half-{n}" for n in (4, 8, 16, 32, 64)],
+                  "full-temporal": [f"full-temporal-{n}" for n in (4, 8, 16)],
+                  "half-temporal": [f"half-temporal-{n}" for n in (4, 8, 16)]}
+FOVEATED_BEYOND = {"multirate": ["multirate-s1", "multirate-s1.5", "multirate-s2",
+                                 "multirate-s1-n8", "multirate-s1-n16"],
+                   "gaze-temporal": ["gaze-temporal-s1"],
+                   "multirate-temporal": ["multirate-temporal-s1"]}
 
 
 def number(text):
@@ -52,9 +68,10 @@ def method_label(r):
     return r["label"][len(prefix):] if r["label"].startswith(prefix) else r["label"]
 
 
-def check(rows, columns):
+def check(rows, columns, require_beyond=False):
     failures = []
     notes = []
+    beyond = set()
     configs = {}
     groups = {}
     for r in rows:
@@ -86,8 +103,18 @@ def check(rows, columns):
                     number(r["full32_rmse"]) != 0:
                 fail(r, f"full32_rmse = {r['full32_rmse']}, expected exactly 0")
 
-        gaze = [r for r in group if r["method"] == "gaze"]
-        labels = sorted(method_label(r) for r in gaze)
+        for method, expected in {**UNIFORM_BEYOND, **FOVEATED_BEYOND}.items():
+            found = sorted(method_label(r) for r in group if r["method"] == method)
+            if found and found != sorted(expected):
+                failures.append(f"{where}: {method} rows {found}, expected none or {expected}")
+            if found:
+                beyond.add(method)
+        for r in group:
+            if r["method"] in UNIFORM_BEYOND and number(r["mean_samples"]) != int(r["samples"]):
+                fail(r, f"mean_samples = {r['mean_samples']}, expected n = {r['samples']}")
+
+        gaze = [r for r in group if r["method"] in ["gaze", *FOVEATED_BEYOND]]
+        labels = sorted(method_label(r) for r in gaze if r["method"] == "gaze")
         extra = sorted(set(labels) - set(NMAX32_LABELS))
         nmax = [f"gaze-s1-n{n}" for n in NMAX_COUNTS]
         if sorted(set(labels) & set(NMAX32_LABELS)) != NMAX32_LABELS or \
@@ -136,6 +163,11 @@ def check(rows, columns):
                 fail(r, f"{column} = {r[column]}, expected finite and >= 0")
     if jnd:
         notes.append(f"checked {len(jnd)} JND column(s): finite and >= 0")
+    if beyond:
+        notes.append(f"checked the rows beyond the paper: {', '.join(sorted(beyond))}")
+    missing = sorted((set(UNIFORM_BEYOND) | set(FOVEATED_BEYOND)) - beyond)
+    if require_beyond and missing:
+        failures.append(f"no rows of {', '.join(missing)} (--require-beyond)")
     if any(estimator_of(r) != "hemisphere" for r in rows) and \
             not any(estimator_of(r) == "hemisphere" for r in rows):
         failures.append(f"estimators {estimators}: no hemisphere rows, the reference full-32's")
@@ -143,14 +175,17 @@ def check(rows, columns):
 
 
 def main():
-    if len(sys.argv) != 2:
-        print("usage: check_bench_values.py RESULTS.csv", file=sys.stderr)
+    args = sys.argv[1:]
+    require_beyond = args[:1] == ["--require-beyond"]
+    args = args[1:] if require_beyond else args
+    if len(args) != 1:
+        print("usage: check_bench_values.py [--require-beyond] RESULTS.csv", file=sys.stderr)
         return 2
-    with open(sys.argv[1], encoding="utf-8") as f:
+    with open(args[0], encoding="utf-8") as f:
         reader = csv.DictReader(f)
         rows = list(reader)
         columns = reader.fieldnames or []
-    failures, notes, configs, estimators = check(rows, columns)
+    failures, notes, configs, estimators = check(rows, columns, require_beyond)
     for note in notes:
         print(note)
     for failure in failures:

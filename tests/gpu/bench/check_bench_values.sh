@@ -6,4 +6,4 @@ out="$1"
 shift
 rm -rf "$out"
 "$@" --out "$out" > "$out.log" 2>&1 || { rc=$?; cat "$out.log"; echo "bench exited $rc"; exit 1; }
-/usr/bin/python3 "$(dirname "$0")/check_bench_values.py" "$out/results.csv"
+/usr/bin/python3 "$(dirname "$0")/check_bench_values.py" --require-beyond "$out/results.csv"
