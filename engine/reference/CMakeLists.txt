@@ -19,6 +19,9 @@ add_library(fovea_reference STATIC
   displayed_luminance.cpp
   jnd_bands.cpp
   jnd.cpp
+  jnd_masking.cpp
+  jod.cpp
+  image_comparison.cpp
   ao_raytrace.cpp
   heightfield_ao.cpp)
 add_library(fovea::reference ALIAS fovea_reference)

@@ -87,6 +87,7 @@ class JndSpectrum {
 
   friend class JndReference;
   friend core::Result<BandContrasts> bandContrasts(const JndSpectrum&, const JndReference&);
+  friend core::Result<BandContrasts> signedBandContrasts(const JndSpectrum&, const JndReference&);
 };
 
 // The reference's spectrum, local means per band and mean luminance,
@@ -98,6 +99,7 @@ class JndReference {
                                          const JndSettings& settings = {});
 
   glm::ivec2 size() const { return spectrum_.size(); }
+  const JndSpectrum& spectrum() const { return spectrum_; }
   double meanCdM2() const { return spectrum_.meanCdM2_; }
   // The local mean band `band`'s contrast divides by (already floored).
   std::span<const float> localMean(int band) const { return localMean_[band]; }
@@ -107,6 +109,7 @@ class JndReference {
   std::array<std::vector<float>, kJndBands> localMean_;
 
   friend core::Result<BandContrasts> bandContrasts(const JndSpectrum&, const JndReference&);
+  friend core::Result<BandContrasts> signedBandContrasts(const JndSpectrum&, const JndReference&);
 };
 
 // The test image's band contrasts against the reference (the same size).
@@ -114,6 +117,11 @@ core::Result<BandContrasts> bandContrasts(const JndSpectrum& test, const JndRefe
 // `test` in cd/m², the reference's size, every value finite and ≥ 0.
 core::Result<BandContrasts> bandContrasts(const image::GrayView& test,
                                           const JndReference& reference);
+// One image's own band contrasts, signed: band b of `image` over the
+// reference's local mean (not of a difference). The masked map's maskers
+// (jnd_masking.hpp) are made from them.
+core::Result<BandContrasts> signedBandContrasts(const JndSpectrum& image,
+                                                const JndReference& reference);
 
 // What depends on the viewer: per pixel its eccentricity and, per band, the
 // contrast sensitivity 1 / C_t(E, f) at that pixel. Adapted to

@@ -247,6 +247,26 @@ core::Result<BandContrasts> bandContrasts(const JndSpectrum& test, const JndRefe
   return out;
 }
 
+core::Result<BandContrasts> signedBandContrasts(const JndSpectrum& image,
+                                                const JndReference& reference) {
+  if (image.size() != reference.size())
+    return core::fail("JND: the image is ", image.size().x, "x", image.size().y,
+                      " but the reference is ", reference.size().x, "x", reference.size().y);
+  const JndBandPlan& plan = *image.plan_;
+  BandContrasts out;
+  out.size = image.size();
+  const auto band = [&](std::size_t i, int b) { return plan.band(i, b); };
+  for (int b = 0; b < kJndBands; b += 2)
+    filterPair(plan, image.spectrum_, {}, b, b + 1, band, &out.contrast[b],
+               b + 1 < kJndBands ? &out.contrast[b + 1] : nullptr);
+  for (int b = 0; b < kJndBands; ++b) {
+    const auto mean = reference.localMean(b);
+    auto& c = out.contrast[b];
+    for (std::size_t i = 0; i < c.size(); ++i) c[i] /= mean[i];
+  }
+  return out;
+}
+
 core::Result<BandContrasts> bandContrasts(const image::GrayView& test,
                                           const JndReference& reference) {
   auto spectrum = JndSpectrum::make(test, "test");
