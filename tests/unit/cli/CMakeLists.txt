@@ -14,7 +14,7 @@ function(cli_help name)
   set_tests_properties(cli_help_${name} PROPERTIES LABELS unit TIMEOUT 30)
 endfunction()
 
-cli_help(fovea ${fovea} -- aoref bake bench box cathedral demo-frame fake-tracker foveation gaze
+cli_help(fovea ${fovea} -- aoref bake bench box cathedral compare demo-frame fake-tracker foveation gaze
   render shaders version)
 cli_help(aoref ${fovea} aoref -- "Usage: fovea aoref" --scene --out --res --rays --radius --seed
   --threads --camera --eye --look-at --fov --build-dir)
@@ -117,3 +117,16 @@ fovea_add_gtest(bench_observer_tests LABEL unit
   SOURCES bench_observer_test.cpp ${PROJECT_SOURCE_DIR}/tools/bench/bench_gazes.cpp
           ${PROJECT_SOURCE_DIR}/tools/option_text.cpp
   LIBS fovea::engine)
+
+# `fovea compare` (tools/commands/compare.cpp): help, refusals that need no
+# image, and a real comparison on the oracle's images (skipped without them).
+cli_help(compare ${fovea} compare -- "Usage: fovea compare" test reference --gaze --display --peak
+  --contrast --map --json)
+cli_refuses(compare_unreadable "fovea compare: the test image .*missing.png: cannot read"
+  ${fovea} compare missing.png missing.png --gaze 1,1)
+cli_refuses(compare_nan_gaze "fovea compare: --gaze: expected X,Y in image pixels .* found \"nan,3\""
+  ${fovea} compare a.png b.png --gaze nan,3)
+cli_refuses(compare_needs_gaze "fovea compare: --gaze is required" ${fovea} compare a.png b.png)
+add_test(NAME cli_compare_oracle
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/compare_test.py ${fovea} ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_compare_oracle PROPERTIES LABELS unit TIMEOUT 60 SKIP_RETURN_CODE 77)
