@@ -29,8 +29,39 @@ struct Comparison {
   JndSummary strict, masked;
 };
 
-// `test` and `reference` in displayed cd/m² (displayed_luminance.hpp), the
-// display's render size; the gaze in render pixels from the top left.
+// What one reference and one viewer need, made once and used for every test
+// image compared with them (the bench and the fit compare many methods with
+// one reference): the reference's spectrum, local means and maskers, the
+// viewer's eccentricities and sensitivities.
+class ImageComparer {
+ public:
+  // `reference` in displayed cd/m² (displayed_luminance.hpp), the display's
+  // render size; the gaze in render pixels from the top left.
+  static core::Result<ImageComparer> make(const image::GrayView& reference,
+                                          const foveation::DisplayGeometry& display,
+                                          glm::dvec2 gazePx,
+                                          const ComparisonSettings& settings = {});
+
+  // `test` in displayed cd/m², the reference's size.
+  core::Result<Comparison> compare(const image::GrayView& test) const;
+
+ private:
+  ImageComparer(JndReference reference, JndViewer viewer, BandMaskers maskers,
+                std::array<double, kJndBands> bandCpd, ComparisonSettings settings)
+      : reference_(std::move(reference)),
+        viewer_(std::move(viewer)),
+        referenceMaskers_(std::move(maskers)),
+        bandCpd_(bandCpd),
+        settings_(std::move(settings)) {}
+
+  JndReference reference_;
+  JndViewer viewer_;
+  BandMaskers referenceMaskers_;  // the reference's own band amplitudes
+  std::array<double, kJndBands> bandCpd_;
+  ComparisonSettings settings_;
+};
+
+// One comparison: ImageComparer::make(reference, …).compare(test).
 core::Result<Comparison> compareImages(const image::GrayView& test,
                                        const image::GrayView& reference,
                                        const foveation::DisplayGeometry& display, glm::dvec2 gazePx,

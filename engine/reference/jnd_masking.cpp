@@ -84,14 +84,6 @@ core::Result<BandMaskers> mutualMaskers(const BandMaskers& test, const BandMaske
   return out;
 }
 
-core::Result<BandMaskers> mutualMaskers(const JndSpectrum& test, const JndReference& reference) {
-  auto testBands = signedBandContrasts(test, reference);
-  if (!testBands) return std::unexpected(testBands.error());
-  auto referenceBands = signedBandContrasts(reference.spectrum(), reference);
-  if (!referenceBands) return std::unexpected(referenceBands.error());
-  return mutualMaskers(bandAmplitudes(*testBands), bandAmplitudes(*referenceBands));
-}
-
 double thresholdElevation(double maskerThresholds, const MaskingSettings& s) {
   return std::pow(1.0 + std::pow(s.k * maskerThresholds, s.q), 1.0 / s.p);
 }

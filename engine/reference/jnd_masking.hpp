@@ -50,9 +50,6 @@ BandMaskers bandAmplitudes(const BandContrasts& signedContrasts);
 // Mutual masking: per band and pixel the smaller of the two images' amplitudes.
 core::Result<BandMaskers> mutualMaskers(const BandMaskers& test, const BandMaskers& reference);
 
-// The masker of both images of one pair, from their spectra.
-core::Result<BandMaskers> mutualMaskers(const JndSpectrum& test, const JndReference& reference);
-
 // e_b at masker amplitude `maskerThresholds` = M_b·S_b (in thresholds).
 double thresholdElevation(double maskerThresholds, const MaskingSettings& settings);
 

@@ -14,6 +14,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "engine/foveation/display_geometry.hpp"
 #include "engine/image/image_file.hpp"
@@ -35,7 +36,9 @@ struct Options {
   double contrast = 1000.0;
   std::optional<std::string> map;
   bool json = false;
-  bool bandStats = false;  // hidden: per-band pools for tools/fit_jod.py
+  bool bandStats = false;                 // hidden: per-band pools for tools/fit_jod.py
+  std::vector<std::string> also;          // hidden: more test images for --band-stats
+  double k = reference::JndSettings{}.k;  // hidden: Peli's k, for the fit's grid
 };
 
 struct Luminance {
@@ -134,16 +137,47 @@ void printJsonStats(const char* prefix, const reference::JndSummary& s) {
   std::printf("]");
 }
 
+core::Result<Luminance> sameSize(core::Result<Luminance> test, const std::string& path,
+                                 const Luminance& ref, const std::string& refPath) {
+  if (test && (test->width != ref.width || test->height != ref.height))
+    return core::fail("the test image ", path, " is ", test->width, "x", test->height,
+                      " but the reference ", refPath, " is ", ref.width, "x", ref.height,
+                      " (expected the same size)");
+  return test;
+}
+
+// --band-stats: one CSV row per test image (TEST, then every --also): the
+// image, each band's centre frequency in cpd at the display's centre, then
+// the per-band pools Q_b at several spatial exponents β (tools/fit_jod.py
+// fits the JOD mapping on them). One reference and viewer serve them all.
+core::Result<void> printBandStats(const Options& o, const reference::ImageComparer& comparer,
+                                  const Luminance& ref, const reference::DisplayModel& model,
+                                  const foveation::DisplayGeometry& display,
+                                  const reference::ComparisonSettings& settings) {
+  std::vector<std::string> tests{o.test};
+  tests.insert(tests.end(), o.also.begin(), o.also.end());
+  for (const auto& path : tests) {
+    auto test = sameSize(displayed(path, "test", model), path, ref, o.reference);
+    if (!test) return std::unexpected(test.error());
+    auto c = comparer.compare({test->width, test->height, test->values});
+    if (!c) return std::unexpected(c.error());
+    std::printf("%s", path.c_str());
+    for (const double cpd : reference::bandCentreCpd(display)) std::printf(",%.9g", cpd);
+    for (const double beta : {1.0, settings.jod.spatialBeta, 2.0, 3.0, 4.0})
+      for (const double q : reference::pooledBandDifferences(c->maskedBands, settings.jod.p, beta))
+        std::printf(",%.9g", q);
+    std::printf("\n");
+    std::fflush(stdout);
+  }
+  return {};
+}
+
 core::Result<void> run(const Options& o) {
   const reference::DisplayModel model{o.peakCdM2, o.peakCdM2 / o.contrast};
-  auto test = displayed(o.test, "test", model);
-  if (!test) return std::unexpected(test.error());
   auto ref = displayed(o.reference, "reference", model);
   if (!ref) return std::unexpected(ref.error());
-  if (test->width != ref->width || test->height != ref->height)
-    return core::fail("the test image ", o.test, " is ", test->width, "x", test->height,
-                      " but the reference ", o.reference, " is ", ref->width, "x", ref->height,
-                      " (expected the same size)");
+  auto test = sameSize(displayed(o.test, "test", model), o.test, *ref, o.reference);
+  if (!test) return std::unexpected(test.error());
   auto display = foveation::DisplayGeometry::parse(o.display, {test->width, test->height});
   if (!display) return std::unexpected(display.error());
   const glm::dvec2 gaze = *o.gaze;
@@ -152,25 +186,16 @@ core::Result<void> run(const Options& o) {
                       test->height, " image (expected 0 <= X <= ", test->width,
                       " and 0 <= Y <= ", test->height, ", render pixels from the top left)");
   reference::ComparisonSettings settings;
-  auto c =
-      reference::compareImages({test->width, test->height, test->values},
-                               {ref->width, ref->height, ref->values}, *display, gaze, settings);
+  settings.jnd.k = o.k;
+  auto comparer = reference::ImageComparer::make({ref->width, ref->height, ref->values}, *display,
+                                                 gaze, settings);
+  if (!comparer) return std::unexpected(comparer.error());
+  if (o.bandStats) return printBandStats(o, *comparer, *ref, model, *display, settings);
+  auto c = comparer->compare({test->width, test->height, test->values});
   if (!c) return std::unexpected(c.error());
   if (o.map)
     if (auto written = writeHeatMap(*o.map, c->maskedMap, test->width, test->height); !written)
       return written;
-  if (o.bandStats) {
-    // One CSV row: each band's centre frequency in cpd at the display's
-    // centre, then the per-band pools Q_b at several spatial exponents β
-    // (tools/fit_jod.py fits the JOD mapping on them).
-    std::printf("band_stats");
-    for (const double cpd : reference::bandCentreCpd(*display)) std::printf(",%.9g", cpd);
-    for (const double beta : {1.0, settings.jod.spatialBeta, 2.0, 3.0, 4.0})
-      for (const double q : reference::pooledBandDifferences(c->maskedBands, settings.jod.p, beta))
-        std::printf(",%.9g", q);
-    std::printf("\n");
-    return {};
-  }
   if (o.json) {
     std::printf("{\"jod\": %.6f", c->jod);
     printJsonStats("masked", c->masked);
@@ -201,6 +226,8 @@ cli::Run declareCompare(CLI::App& app) {
   app.add_option("--map", o->map, "writes the masked JND heat map")->type_name("F.png");
   app.add_flag("--json", o->json, "prints one JSON object");
   app.add_flag("--band-stats", o->bandStats, "per-band pools for tools/fit_jod.py")->group("");
+  app.add_option("--also", o->also, "more test images, the same reference")->group("");
+  cli::addNumber(app, "--jnd-k", o->k, 0.0, 1.0, "Peli's eccentricity constant k")->group("");
   return [o](const std::string&) {
     if (auto done = run(*o); !done) return cli::reportError("compare", done.error());
     return 0;
