@@ -7,10 +7,20 @@
 namespace fovea::reference {
 
 JodSettings JodSettings::fitted() {
+  // Fitted by tools/fit_jod.py (least squares in JOD) on all 198 rows of
+  // ../shared/oracle/fvvdp: FovVideoVDP 1.2.2's scores for 138 pairs of
+  // fovea frames (1280 × 720) and 60 stimuli (640 × 360) on the paper's
+  // display, 200 cd/m², 1000 : 1. β = 1 is the best of the grid 0.5, 0.75,
+  // 1, 1.52 (FovVideoVDP's own), 2, 3, 4 (mean |ΔJOD| on the pairs 0.031
+  // against 0.035 at 1.52). The nodes at 1 cpd and from 4 cpd up came out
+  // at the search's floor (≈ 6·10⁻⁷): with Barten's CSF and exp(k·f·E),
+  // the fine bands' masked differences add nothing the oracle's scores
+  // need. Held-out agreement per view: docs/metrics.md, "The JOD score".
   JodSettings s;
-  // FIT: filled in by tools/fit_jod.py.
-  s.exponent = 1.0;
-  s.weightAtCpd.fill(0.0);
+  s.spatialBeta = 1.0;
+  s.exponent = 0.480066;
+  s.weightAtCpd = {0.0154531,   0.570842,    6.13645e-07, 0.0162284,
+                   6.13645e-07, 6.13645e-07, 6.13645e-07, 6.13645e-07};
   return s;
 }
 

@@ -6,7 +6,7 @@
 //
 //   D_b(x)  = masked band difference in threshold units, to the power p
 //             (jnd_masking.hpp: D_b = (|ΔC_b|·S_b / e_b)^p)
-//   Q_b     = (mean_x D_b(x)^β)^(1/β)     spatial pooling, β = FovVideoVDP's
+//   Q_b     = (mean_x D_b(x)^β)^(1/β)     spatial pooling (FovVideoVDP's β: 1.52134)
 //   Q       = Σ_b w(f_b) · Q_b             bands (FovVideoVDP's band norm 1)
 //   Q_JOD   = 10 − Q^γ                     (α folded into w)
 //
@@ -16,7 +16,8 @@
 // is a pixel octave, and a weight per pixel octave would mean different
 // frequencies at 1280 × 720 and 640 × 360 on the same panel. The weights
 // and γ are fitted on the oracle (tools/fit_jod.py, docs/metrics.md "The
-// JOD score"); β and p are the paper's. A still image is one frame, so
+// JOD score"), and β is chosen from a grid there (1 fits better than the
+// paper's 1.52); p is the paper's. A still image is one frame, so
 // there is no temporal pooling.
 #include <array>
 
@@ -26,7 +27,7 @@
 namespace fovea::reference {
 
 struct JodSettings {
-  double spatialBeta = 1.52134;  // FovVideoVDP 1.2.0's beta
+  double spatialBeta = 1.52134;  // FovVideoVDP 1.2.0's beta; fitted(): 1
   double p = 2.4;                // the masking model's p (MaskingSettings::p)
   double exponent = 1.0;         // γ
   // w at 0.25 · 2^k cpd, k = 0 … 7; 0 everywhere: every image scores 10.

@@ -163,7 +163,7 @@ core::Result<void> printBandStats(const Options& o, const reference::ImageCompar
     if (!c) return std::unexpected(c.error());
     std::printf("%s", path.c_str());
     for (const double cpd : reference::bandCentreCpd(display)) std::printf(",%.9g", cpd);
-    for (const double beta : {1.0, settings.jod.spatialBeta, 2.0, 3.0, 4.0})
+    for (const double beta : {0.5, 0.75, 1.0, reference::JodSettings{}.spatialBeta, 2.0, 3.0, 4.0})
       for (const double q : reference::pooledBandDifferences(c->maskedBands, settings.jod.p, beta))
         std::printf(",%.9g", q);
     std::printf("\n");
@@ -174,9 +174,11 @@ core::Result<void> printBandStats(const Options& o, const reference::ImageCompar
 
 core::Result<void> run(const Options& o) {
   const reference::DisplayModel model{o.peakCdM2, o.peakCdM2 / o.contrast};
+  auto first = displayed(o.test, "test", model);  // in the order given
+  if (!first) return std::unexpected(first.error());
   auto ref = displayed(o.reference, "reference", model);
   if (!ref) return std::unexpected(ref.error());
-  auto test = sameSize(displayed(o.test, "test", model), o.test, *ref, o.reference);
+  auto test = sameSize(std::move(first), o.test, *ref, o.reference);
   if (!test) return std::unexpected(test.error());
   auto display = foveation::DisplayGeometry::parse(o.display, {test->width, test->height});
   if (!display) return std::unexpected(display.error());

@@ -122,7 +122,7 @@ fovea_add_gtest(bench_observer_tests LABEL unit
 # image, and a real comparison on the oracle's images (skipped without them).
 cli_help(compare ${fovea} compare -- "Usage: fovea compare" test reference --gaze --display --peak
   --contrast --map --json)
-cli_refuses(compare_unreadable "fovea compare: the test image .*missing.png: cannot read"
+cli_refuses(compare_unreadable "fovea compare: the test image missing.png: cannot read"
   ${fovea} compare missing.png missing.png --gaze 1,1)
 cli_refuses(compare_nan_gaze "fovea compare: --gaze: expected X,Y in image pixels .* found \"nan,3\""
   ${fovea} compare a.png b.png --gaze nan,3)

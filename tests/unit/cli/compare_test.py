@@ -2,6 +2,7 @@
 """`fovea compare` on the oracle's own images (../shared/oracle/fvvdp):
 
 - a reference against itself: JOD exactly 10, masked and strict JND 0;
+- a 0.5 % Gabor patch (nothing left after 8 bits): JOD exactly 10;
 - one real pair: JOD within the held-out accuracy measured by
   tools/fit_jod.py (docs/metrics.md) of FovVideoVDP's score in pairs.csv;
 - --map writes a PNG of the images' size;
@@ -23,6 +24,7 @@ if not os.path.isdir(oracle):
     print(f"no oracle at {oracle}: skipped")
     sys.exit(77)
 ao = os.path.join(oracle, "ao")
+grey = os.path.join(oracle, "stimuli", "grey.png")
 failures = []
 
 
@@ -36,19 +38,21 @@ def compare(*args):
     return subprocess.run([fovea, "compare", *args], capture_output=True, text=True)
 
 
-# The pair: the dragon box's GTAO, 32 against 64 samples, gaze at the centre
-# (a JOD far from 10, where a wrong mapping shows). Its expected value is the
-# oracle's own.
-TEST = "dragon_box_c0_gtao_640_360_full-32.png"
+# The pair: GD-SSAO (s = 1) against the hemisphere's 64-sample frame in the
+# dragon box, gaze at the centre. The expected value is the oracle's own; the
+# tolerance is the issue's held-out target, 0.05 JOD: tools/fit_jod.py
+# measured this view's held-out mean |dJOD| at 0.042 and this pair's at 0.038
+# (docs/metrics.md, "The JOD score").
+TEST = "dragon_box_c0_hemisphere_640_360_gaze-s1.png"
 with open(os.path.join(ao, "pairs.csv")) as f:
     row = next(r for r in csv.DictReader(f) if r["test"] == TEST)
 expected = float(row["fvvdp_jod"])
-# tools/fit_jod.py's held-out error for this view (docs/metrics.md): the
-# tolerance is twice it, rounded up.
-TOLERANCE = float(os.environ.get("FOVEA_COMPARE_TOLERANCE", "0.10"))
+TOLERANCE = 0.05
 
 ref = os.path.join(ao, row["reference"])
-same = compare(ref, ref, "--gaze", "640,360", "--json")
+# Identical images: an 8 % Gabor patch against itself (640 x 360: quick).
+patch = os.path.join(oracle, "stimuli", "gabor_e5_f2_c0.08.png")
+same = compare(patch, patch, "--gaze", "320,180", "--json")
 check(same.returncode == 0, f"identical images exit 0 ({same.stderr.strip()})")
 if same.returncode == 0:
     j = json.loads(same.stdout)
@@ -72,7 +76,11 @@ with tempfile.TemporaryDirectory() as tmp:
         check(header[:8] == b"\x89PNG\r\n\x1a\n" and struct.unpack(">II", header[16:24]) ==
               (1280, 720), "--map wrote a 1280x720 PNG")
 
-grey = os.path.join(oracle, "stimuli", "grey.png")
+# A 0.5 % Gabor patch rounds away in 8 bits: FovVideoVDP's 10, exactly.
+faint = compare(os.path.join(oracle, "stimuli", "gabor_e5_f2_c0.005.png"), grey, "--gaze",
+                "320,180", "--json")
+check(faint.returncode == 0 and json.loads(faint.stdout)["jod"] == 10.0,
+      f"a 0.5 % Gabor patch scores exactly 10 ({faint.stdout.strip()[:40]})")
 mismatch = compare(grey, ref, "--gaze", "10,10")
 lines = mismatch.stderr.strip().splitlines()
 check(mismatch.returncode != 0 and len(lines) == 1 and "640x360" in lines[0] and
