@@ -65,15 +65,17 @@ ViewReferences makeReferences(const References& refs, const reference::LitParts&
   return out;
 }
 
-// Adapted to the 512-sample SSAO frame's mean luminance, for every method
-// and reference alike, so that all rows are judged by one viewer per gaze.
+// `perGaze` viewers for each gaze (the default k first, then kJndKs),
+// adapted to `adaptingCdM2`: for the lit frames the 512-sample SSAO frame's
+// mean luminance, for every method and reference alike, so that all rows
+// are judged by one viewer per gaze; for the AO alone the AO view's own.
 Viewers makeViewers(const foveation::DisplayGeometry& display, const std::vector<BenchGaze>& gazes,
-                    double adaptingCdM2) {
-  Viewers viewers(gazes.size() * kViewersPerGaze);
+                    double adaptingCdM2, std::size_t perGaze) {
+  Viewers viewers(gazes.size() * perGaze);
   core::parallelFor(viewers.size(), core::hardwareThreads(), [&](std::size_t i) {
     reference::JndSettings settings;
-    if (const std::size_t k = i % kViewersPerGaze; k > 0) settings.k = kJndKs[k - 1];
-    const BenchGaze& gaze = gazes[i / kViewersPerGaze];
+    if (const std::size_t k = i % perGaze; k > 0) settings.k = kJndKs[k - 1];
+    const BenchGaze& gaze = gazes[i / perGaze];
     auto made = reference::JndViewer::make(display, gaze.px, adaptingCdM2, settings);
     if (made)
       viewers[i] = std::move(*made);
@@ -86,11 +88,12 @@ Viewers makeViewers(const foveation::DisplayGeometry& display, const std::vector
 class VariantJnd {
  public:
   VariantJnd(Variant& v, const ViewReferences& refs, const Viewers& viewers,
-             const std::vector<BenchGaze>& gazes, const std::filesystem::path& imageDir,
-             const std::string& viewTag)
+             const Viewers& aoViewers, const std::vector<BenchGaze>& gazes,
+             const std::filesystem::path& imageDir, const std::string& viewTag)
       : v_(v),
         refs_(refs),
         viewers_(viewers),
+        aoViewers_(aoViewers),
         gazes_(gazes),
         imageDir_(imageDir),
         viewTag_(viewTag) {
@@ -120,7 +123,7 @@ class VariantJnd {
     auto contrasts = reference::bandContrasts(view(*aoLuminance), *refs_.ao);
     if (!contrasts) return warn(v_.label() + " (AO alone)", contrasts.error());
     for (auto [slot, g] : at_)
-      if (auto summary = evaluate(*contrasts, g, 0, "AO alone"))
+      if (auto summary = evaluate(*contrasts, aoViewers_[g], "AO alone at " + gazes_[g].name))
         v_.jnd[slot].ssao512Ao = summary->first.all;
   }
 
@@ -137,7 +140,8 @@ class VariantJnd {
     const std::size_t viewers = r == kSsao512 ? kViewersPerGaze : 1;
     for (auto [slot, g] : at_)
       for (std::size_t k = 0; k < viewers; ++k) {
-        auto summary = evaluate(*contrasts, g, k, name);
+        auto summary =
+            evaluate(*contrasts, viewers_[g * kViewersPerGaze + k], name + " at " + gazes_[g].name);
         if (!summary) continue;
         if (k > 0) {
           v_.jnd[slot].ssao512ByK[k - 1] = summary->first.all;
@@ -153,15 +157,14 @@ class VariantJnd {
       }
   }
 
-  // The summary and the map at gaze g with its k-th viewer.
+  // The summary and the map as `viewer` sees them (`against`: what and where, for warnings).
   std::optional<std::pair<reference::JndSummary, std::vector<float>>> evaluate(
-      const reference::BandContrasts& contrasts, std::size_t g, std::size_t k,
+      const reference::BandContrasts& contrasts, const std::optional<reference::JndViewer>& viewer,
       const std::string& against) const {
-    const auto& viewer = viewers_[g * kViewersPerGaze + k];
     if (!viewer) return std::nullopt;
     auto map = reference::jndMap(contrasts, *viewer);
     if (!map) {
-      warn(v_.label() + " vs " + against + " at " + gazes_[g].name, map.error());
+      warn(v_.label() + " vs " + against, map.error());
       return std::nullopt;
     }
     auto summary =
@@ -172,6 +175,7 @@ class VariantJnd {
   Variant& v_;
   const ViewReferences& refs_;
   const Viewers& viewers_;
+  const Viewers& aoViewers_;  // one per gaze, adapted to the AO view
   const std::vector<BenchGaze>& gazes_;
   const std::filesystem::path& imageDir_;
   const std::string& viewTag_;
@@ -188,10 +192,16 @@ void measureJnd(std::vector<Variant>& variants, const References& refs,
   const reference::DisplayModel model{};
   const ViewReferences references = makeReferences(refs, lit, model);
   const double adapting = references.lit[kSsao512] ? references.lit[kSsao512]->meanCdM2() : 0.0;
-  const Viewers viewers = references.lit[kSsao512] ? makeViewers(display, gazes, adapting)
-                                                   : Viewers(gazes.size() * kViewersPerGaze);
+  const Viewers viewers = references.lit[kSsao512]
+                              ? makeViewers(display, gazes, adapting, kViewersPerGaze)
+                              : Viewers(gazes.size() * kViewersPerGaze);
+  // The AO alone is a brighter picture than the lit frame: its viewer adapts to it.
+  const Viewers aoViewers = references.ao
+                                ? makeViewers(display, gazes, references.ao->meanCdM2(), 1)
+                                : Viewers(gazes.size());
   core::parallelFor(variants.size(), core::hardwareThreads(), [&](std::size_t i) {
-    VariantJnd(variants[i], references, viewers, gazes, imageDir, viewTag).measure(lit, model);
+    VariantJnd(variants[i], references, viewers, aoViewers, gazes, imageDir, viewTag)
+        .measure(lit, model);
   });
 }
 
