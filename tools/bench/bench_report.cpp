@@ -107,8 +107,7 @@ void Report::appendRows(const std::string& sceneName, std::size_t cameraIndex, g
     } else {
       row.meanSamples = v.samples;
     }
-    row.whiteSpotPixels =
-        static_cast<std::size_t>(std::count(mask.begin(), mask.end(), 1.0f));
+    row.whiteSpotPixels = static_cast<std::size_t>(std::count(mask.begin(), mask.end(), 1.0f));
     row.estimatorMs = core::median(v.estimatorMs);
     row.aoMs = core::median(v.aoChainMs);
     row.blurMs = core::median(v.blurMs);

@@ -82,11 +82,11 @@ TEST(FoveaWalk, ScriptedWindowWalksSwitchesAndTakesScreenshots) {
                         << (dir / "history.png").string() << "\n"
                         << "130 quit\n";
   int status = -1;
-  const std::string output =
-      runCommand(std::string(FOVEA_WALK_EXE) + " --width 320 --height 180 --gaze synthetic --no-vsync" +
-              " --scene " + FOVEA_SOURCE_DIR + "/assets/scenes/cathedral.json --build-dir " +
-              FOVEA_BUILD_DIR + " --script " + script.string(),
-          status);
+  const std::string output = runCommand(
+      std::string(FOVEA_WALK_EXE) + " --width 320 --height 180 --gaze synthetic --no-vsync" +
+          " --scene " + FOVEA_SOURCE_DIR + "/assets/scenes/cathedral.json --build-dir " +
+          FOVEA_BUILD_DIR + " --script " + script.string(),
+      status);
   std::printf("%s", output.c_str());
   ASSERT_EQ(status, 0) << output;
   EXPECT_NE(output.find("camera: path \"tour\""), std::string::npos);
@@ -198,11 +198,11 @@ TEST(FoveaWalkHud, CompactByDefaultAndEverySectionOneKeyAway) {
                         << "8 windowshot " << (dir / "again.png").string() << "\n"
                         << "9 quit\n";
   int status = -1;
-  const std::string output =
-      runCommand(std::string(FOVEA_WALK_EXE) + " --width 960 --height 540 --gaze synthetic --no-vsync" +
-              " --scene " + FOVEA_SOURCE_DIR + "/assets/scenes/cathedral.json --build-dir " +
-              FOVEA_BUILD_DIR + " --script " + script.string(),
-          status);
+  const std::string output = runCommand(
+      std::string(FOVEA_WALK_EXE) + " --width 960 --height 540 --gaze synthetic --no-vsync" +
+          " --scene " + FOVEA_SOURCE_DIR + "/assets/scenes/cathedral.json --build-dir " +
+          FOVEA_BUILD_DIR + " --script " + script.string(),
+      status);
   std::printf("%s", output.c_str());
   ASSERT_EQ(status, 0) << output;
   EXPECT_NE(output.find("GL errors 0"), std::string::npos);

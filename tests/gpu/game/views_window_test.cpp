@@ -100,10 +100,11 @@ std::string viewPass(int frame, const fs::path& dir, const std::string& tag) {
 
 std::string walk(const fs::path& script, const std::string& gaze, int& status,
                  const std::string& more = "") {
-  return runCommand(std::string(FOVEA_WALK_EXE) + " --width 320 --height 180 --gaze " + gaze + more +
-                 " --no-vsync --scene " + FOVEA_SOURCE_DIR + "/assets/scenes/cathedral.json" +
-                 " --build-dir " + FOVEA_BUILD_DIR + " --script " + script.string(),
-             status);
+  return runCommand(std::string(FOVEA_WALK_EXE) + " --width 320 --height 180 --gaze " + gaze +
+                        more + " --no-vsync --scene " + FOVEA_SOURCE_DIR +
+                        "/assets/scenes/cathedral.json" + " --build-dir " + FOVEA_BUILD_DIR +
+                        " --script " + script.string(),
+                    status);
 }
 
 void expectShots(const fs::path& dir, const std::string& tag, int width, int height) {

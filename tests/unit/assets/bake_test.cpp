@@ -14,6 +14,7 @@
 #include "engine/core/file.hpp"
 #include "glb_reading.hpp"
 #include "icosphere_ply.hpp"
+#include "temp_dir_test.hpp"
 #include "tools/assets/mesh_reader.hpp"
 
 namespace fovea::assets {
@@ -22,21 +23,9 @@ namespace {
 using ::testing::HasSubstr;
 namespace fs = std::filesystem;
 
-class BakeTest : public ::testing::Test {
+class BakeTest : public TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("fovea_bake_test_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path write(const std::string& name, const std::string& bytes) {
-    const fs::path path = dir_ / name;
-    std::ofstream(path, std::ios::binary) << bytes;
-    return path;
-  }
-  fs::path dir_;
+  BakeTest() : TempDirTest("fovea_bake_test_") {}
 };
 
 // The bounding box of the sphere's own vertices, worked out from the input.

@@ -13,6 +13,7 @@
 
 #include "engine/core/file.hpp"
 #include "icosphere_ply.hpp"
+#include "temp_dir_test.hpp"
 #include "tools/assets/mesh_reader.hpp"
 
 namespace fovea::assets {
@@ -21,21 +22,9 @@ namespace {
 using ::testing::HasSubstr;
 namespace fs = std::filesystem;
 
-class MeshFileTest : public ::testing::Test {
+class MeshFileTest : public TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("fovea_mesh_file_test_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path write(const std::string& name, const std::string& bytes) {
-    const fs::path path = dir_ / name;
-    std::ofstream(path, std::ios::binary) << bytes;
-    return path;
-  }
-  fs::path dir_;
+  MeshFileTest() : TempDirTest("fovea_mesh_file_test_") {}
 };
 
 TEST_F(MeshFileTest, ReadsGzipCompressedPly) {
