@@ -107,7 +107,6 @@ struct Flags {
 // --mode gaze|multirate|full (off has nothing to check).
 core::Result<Flags> readFlags(int argc, char** argv) {
   Flags flags;
-  bool estimatorGiven = false;
   const std::string usage =
       "usage: --estimator " + ao::aoEstimatorNames("|", "|") + " --mode gaze|multirate|full";
   for (int i = 1; i < argc; ++i) {
@@ -120,7 +119,6 @@ core::Result<Flags> readFlags(int argc, char** argv) {
       auto read = ao::readAoEstimator(argv[++i]);
       if (!read) return core::fail("--estimator: ", read.error().message);
       flags.estimator = *read;
-      estimatorGiven = true;
       continue;
     }
     const std::string_view name = i + 1 < argc ? std::string_view(argv[++i]) : "";
@@ -129,10 +127,6 @@ core::Result<Flags> readFlags(int argc, char** argv) {
       return core::fail("--mode: expected gaze, multirate or full, found \"", name, "\"");
     flags.mode = *mode;
   }
-  // The multi-rate node runs the hemisphere estimator only: it is the
-  // default there; asking for another is refused by the node.
-  if (flags.mode == passes::AoMode::multirate && !estimatorGiven)
-    flags.estimator = ao::AoEstimator::hemisphere;
   return flags;
 }
 

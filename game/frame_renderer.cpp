@@ -80,7 +80,7 @@ double meanSamplesPerPixel(const RenderedFrame& frame, const passes::GdSsaoSetti
   switch (out.effectiveAo) {
     case passes::AoMode::off: return 0.0;
     case passes::AoMode::full: {
-      const double rate = ao.uniformRate;
+      const double rate = ao.rate;
       return ao.foveation.maxSamples / (rate * rate);
     }
     case passes::AoMode::gaze: break;

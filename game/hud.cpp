@@ -117,7 +117,6 @@ void Hud::draw(HudModel& m) {
     }
     if (section("Ambient occlusion")) {
       // Two controls a row where they fit, so the open section stays short.
-      const passes::GdSsaoSettings before = ao;
       int mode = static_cast<int>(ao.mode);
       ImGui::RadioButton("off", &mode, static_cast<int>(passes::AoMode::off));
       ImGui::SameLine();
@@ -153,7 +152,6 @@ void Hud::draw(HudModel& m) {
       int estimator = static_cast<int>(ao.estimator);
       ImGui::Combo("estimator (E)", &estimator, estimators, IM_ARRAYSIZE(estimators));
       ao.estimator = static_cast<passes::AoEstimator>(estimator);
-      (void)keepAoRunnable(ao, before);  // the HUD shows the result at once
     }
     if (section("Gaze and display")) {
       ImGui::Text("source: %s", m.gazeSource.c_str());

@@ -31,16 +31,6 @@ WalkView nextView(WalkView view) {
 
 }  // namespace
 
-const char* keepAoRunnable(passes::GdSsaoSettings& ao, const passes::GdSsaoSettings& before) {
-  if (ao.mode != passes::AoMode::multirate || ao.estimator != ao::AoEstimator::gtao) return nullptr;
-  if (before.estimator != ao::AoEstimator::gtao) {
-    ao.mode = passes::AoMode::gaze;
-    return "gtao does not run at multiple rates: AO mode gaze";
-  }
-  ao.estimator = ao::AoEstimator::hemisphere;
-  return "multirate runs the hemisphere estimator: estimator hemisphere";
-}
-
 void applyToggles(const WalkActions& actions, WalkToggles& toggles, Hud& hud, gpu::Window& window) {
   if (actions.toggleHelp) {
     hud.toggleHelp();
@@ -49,13 +39,11 @@ void applyToggles(const WalkActions& actions, WalkToggles& toggles, Hud& hud, gp
   if (actions.toggleHud) hud.toggleVisible();
   if (actions.hudSections) hud.toggleSections();
   auto& ao = toggles.settings.ao;
-  const passes::GdSsaoSettings before = ao;
   if (actions.nextAoMode) ao.mode = nextAoMode(ao.mode);
   if (actions.toggleTemporal) ao.temporal.enabled = !ao.temporal.enabled;
   if (actions.nextAoEstimator) ao.estimator = ao::nextAoEstimator(ao.estimator);
   if (actions.flipAoMode)
     ao.mode = ao.mode == passes::AoMode::gaze ? passes::AoMode::full : passes::AoMode::gaze;
-  if (const char* changed = keepAoRunnable(ao, before)) std::printf("%s\n", changed);
   if (actions.nextView) toggles.view = nextView(toggles.view);
   if (actions.toggleGazeCursor) toggles.showGaze = !toggles.showGaze;
   if (actions.toggleFullscreen) window.toggleFullscreen();

@@ -21,12 +21,4 @@ struct WalkToggles {
 // help) and the window.
 void applyToggles(const WalkActions& actions, WalkToggles& toggles, Hud& hud, gpu::Window& window);
 
-// The multi-rate mode runs the hemisphere estimator only (the multi-rate
-// node has no GTAO): where a switch made multirate with GTAO, the switch
-// that came last wins. Choosing multirate picks the hemisphere estimator;
-// choosing GTAO in multirate mode goes back to gaze mode. `before` is the
-// settings before this frame's switches. Returns what it changed, if
-// anything, for the console.
-const char* keepAoRunnable(passes::GdSsaoSettings& ao, const passes::GdSsaoSettings& before);
-
 }  // namespace fovea::game

@@ -18,8 +18,8 @@ std::string uniformAoReason(const passes::DeferredFrameSettings& settings) {
 std::string uniformSamplesText(const passes::DeferredFrameSettings& settings) {
   std::string text = core::concat(uniformAoReason(settings),
                                   ": n = ", settings.ao.foveation.maxSamples, " everywhere");
-  if (settings.ao.uniformRate != foveation::kAoRateFull)
-    text += core::concat(" at rate ", settings.ao.uniformRate);
+  if (settings.ao.rate != foveation::kAoRateFull)
+    text += core::concat(" at rate ", settings.ao.rate);
   return text;
 }
 

@@ -8,10 +8,23 @@
 // One program for full-frame and gaze-dependent AO: the per-pixel budget N
 // comes from the frame's sample budget (foveation.glsl, uniform in full
 // mode) and becomes slices × steps (gtao_work.glsl).
+//
+// With AO_RATE defined (1, 2 or 4), as ssao.frag: the output is that rate's
+// grid (ao_rate_tiles.glsl), drawn over runs of tiles; each fragment is the
+// AO of the render pixel it stands for, with the noise indexed by the
+// sample's own position, so the blur's 4 × 4 window on the grid still holds
+// all 16 slice strata (at rate 1 the output equals this program's without
+// AO_RATE). With FRAME_SAMPLES, the budget is reduced where the reprojected
+// history makes up the rest (ao_reproject.glsl's aoFrameSamples).
 #version 450 core
 #include "ao_input.glsl"
+#include "ao_rate_tiles.glsl"
 #include "foveation.glsl"
 #include "gtao_work.glsl"
+#ifdef FRAME_SAMPLES
+#include "ao_reproject.glsl"
+layout(binding = 1) uniform sampler2D historyCount;
+#endif
 
 layout(binding = 0) uniform sampler2D aoInput;  // RGBA32F: view normal, view z (0: sky)
 layout(location = 0) out float ambientOcclusion;
@@ -88,8 +101,13 @@ float arc(float h, float side, float cosGamma, float sinGamma) {
 }
 
 void main() {
-  ivec2 pixel = ivec2(gl_FragCoord.xy);
+  ivec2 samplePixel = ivec2(gl_FragCoord.xy);
   vec2 size = vec2(textureSize(aoInput, 0));
+#ifdef AO_RATE
+  ivec2 pixel = aoRateRepresentative(samplePixel, AO_RATE, ivec2(size));
+#else
+  ivec2 pixel = samplePixel;
+#endif
   vec4 centreTexel = texelFetch(aoInput, pixel, 0);
   if (isSkyTexel(centreTexel)) {
     ambientOcclusion = 1.0;
@@ -108,9 +126,13 @@ void main() {
     return;
   }
   // gl_FragCoord rows count from the bottom; the budget's from the top.
-  ivec2 work = gtaoWork(foveatedSampleCount(ivec2(pixel.x, int(size.y) - 1 - pixel.y)));
-  float sliceNoise = gtaoSliceNoise(pixel, frameIndex);
-  float stepNoise = gtaoStepNoise(pixel, frameIndex);
+  int count = foveatedSampleCount(ivec2(pixel.x, int(size.y) - 1 - pixel.y));
+#ifdef FRAME_SAMPLES
+  count = int(aoFrameSamples(float(count), texelFetch(historyCount, pixel, 0).r));
+#endif
+  ivec2 work = gtaoWork(count);
+  float sliceNoise = gtaoSliceNoise(samplePixel, frameIndex);
+  float stepNoise = gtaoStepNoise(samplePixel, frameIndex);
   vec2 centre = vec2(pixel) + 0.5;
   float inverseSteps = 1.0 / float(work.y);
 

@@ -7,8 +7,11 @@ target_sources(fovea_engine PRIVATE
   bitmap_font.cpp
   demo_frame.cpp
   ssao.cpp
+  ao_frame_reduction.cpp
   foveation_views.cpp
   gd_ssao.cpp
+  ao_plan.cpp
+  ao_estimator.cpp
   gtao.cpp
   multirate_ao.cpp
   host_gbuffer.cpp

@@ -178,8 +178,8 @@ int aoTemporalCap(const AoTemporalInputs& inputs, const AoTemporalSettings& sett
   return settings.historySamples > 0 ? settings.historySamples : budgetOf(inputs).maxSamples;
 }
 
-SsaoFrameReduction ssaoFrameReduction(graph::Texture historyCount, const AoTemporalInputs& inputs,
-                                      const AoTemporalSettings& settings) {
+AoFrameReduction aoFrameReduction(graph::Texture historyCount, const AoTemporalInputs& inputs,
+                                  const AoTemporalSettings& settings) {
   return {historyCount, aoTemporalCap(inputs, settings), settings.frameSampleDivisor,
           inputs.fullQualitySamples};
 }

@@ -139,9 +139,9 @@ core::Result<graph::Texture> addAoReprojectPass(graph::RenderGraph& graph,
                                                 const AoTemporalInputs& inputs,
                                                 const AoTemporalSettings& settings,
                                                 AoHistory& history);
-// What SSAO needs for the reduction, from the reproject pass's output.
-SsaoFrameReduction ssaoFrameReduction(graph::Texture historyCount, const AoTemporalInputs& inputs,
-                                      const AoTemporalSettings& settings);
+// What the estimator needs for the reduction, from the reproject pass's output.
+AoFrameReduction aoFrameReduction(graph::Texture historyCount, const AoTemporalInputs& inputs,
+                                  const AoTemporalSettings& settings);
 
 // Named "ao temporal". Disabled: {inputs.ao, invalid}. Fails on empty
 // handles, a projection that is not reversed-Z infinite, a non-finite view,

@@ -49,6 +49,7 @@ core::Result<DeferredFrameOutputs> addDeferredFrame(graph::RenderGraph& graph,
   out.rateTileClasses = ao->rateTileClasses;
   out.aoHistoryWeight = ao->historyWeight;
   out.effectiveAo = ao->effectiveMode;
+  out.aoTemporalCap = ao->temporalCap;
   out.budget = ao->budget;
 
   if (lit) {

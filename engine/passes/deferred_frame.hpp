@@ -51,6 +51,7 @@ struct DeferredFrameOutputs {
   int rateTileSizePx = 0;
   foveation::AoRateTiles rateTileClasses;
   graph::Texture aoHistoryWeight;  // with temporal accumulation: the history-weight view's input
+  int aoTemporalCap = 0;           // with temporal accumulation: the cap in force
   AoMode effectiveAo = AoMode::off;
   foveation::SampleBudget budget;  // gaze-dependent modes
   graph::Texture lit;              // the final view only

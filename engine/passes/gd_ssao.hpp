@@ -11,6 +11,7 @@
 // uniform), the same kernel (kernelSize = Nmax), the same noise. An engine
 // that has its own depth and normals imports them into the graph and calls
 // this; the node decodes them once (addAoInputPass) for SSAO and the blur.
+#include <array>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -64,6 +65,11 @@ struct GdSsaoInputs {
   // outlive the graph's execution. Left out otherwise.
   glm::mat4 view{1.0f};
   AoHistory* history = nullptr;
+  // These tiles' rates instead of the ones the mode and rate make (tests, a
+  // caller's own plan; issue 28's per-tile plan from another pass). They
+  // must cover the render size in rateTileSizePx tiles, and the rate must
+  // be 1. The budget still follows the mode. Must outlive the call only.
+  const foveation::AoRateTiles* rateTiles = nullptr;
 };
 
 struct GdSsaoSettings {
@@ -79,43 +85,45 @@ struct GdSsaoSettings {
   // AO; finite and >= 0 (ao::checkAoIntensity). The AO textures the node
   // outputs stay the estimator's, comparable with ray-traced AO.
   float intensity = 1.0f;
-  // Bias; radius, kernelSize and sampleCount are set here (from radiusM, Nmax).
-  SsaoSettings ssao;
-  // Falloff, thickness, frame index; radius and sampleCount are set here.
-  GtaoSettings gtao;
+  // The estimators' tuning knobs; the node decides their radius (radiusM),
+  // kernel, sample count, budget and frame index (passes/ao_plan.hpp).
+  SsaoTuning ssao;
+  GtaoTuning gtao;
   bool blur = true;
   BilateralBlurSettings blurSettings;
   // multirate: the side of a rate tile, px (a multiple of 16).
   int rateTileSizePx = foveation::kAoRateTileSizePx;
-  // full mode only: 1 (the render resolution), 2 or 4: every pixel Nmax
-  // samples on a grid of 1/uniformRate of the resolution, brought back by
-  // the multi-rate node's joint bilateral upsampling (the uniform half- and
-  // quarter-resolution alternative the bench compares the gaze modes with).
-  int uniformRate = 1;
+  // The finest rate any tile computes at, in render pixels per sample along
+  // each axis: 1 (the render resolution), 2 or 4. In full and gaze mode
+  // every tile takes it (full mode at 2: the uniform half-resolution
+  // alternative the bench compares the gaze modes with; gaze mode at 2:
+  // N(E) on the half-resolution grid); in multirate mode a tile the gaze
+  // gives a finer rate takes this one. Above 1 the AO is computed on rate
+  // grids and brought back by the joint bilateral upsampling.
+  int rate = 1;
   // Temporal accumulation at the end of the chain (passes/ao_temporal.hpp,
   // the rule there), in every mode. With it each frame's SSAO turns its
   // kernel and noise by the history's frame index where a pixel's N is below
   // the kernel (SsaoSettings::frameIndex; GTAO its frameIndex). The cap
-  // (aoTemporalCapOf; historySamples 0: 4·Nmax in the gaze-dependent modes,
+  // (historySamples 0: 4·Nmax in the gaze-dependent modes,
   // Nmax in full mode): in the gaze-dependent modes pixels at N = Nmax never
   // accumulate (the white spot stays full mode's), the periphery up to the
   // cap; in full mode the kernel holds min(64, max(Nmax, cap)) samples
-  // (aoKernelSize), so a uniform N below the cap walks a larger kernel over
-  // frames (the uniform temporal alternative). Needs GdSsaoInputs::history.
+  // (AoPlan::ssao), so a uniform N below the cap walks a larger kernel over
+  // frames (the uniform temporal alternative). A frame sample divisor above
+  // 1 works with either estimator, in every mode and at every rate. Needs
+  // GdSsaoInputs::history.
   AoTemporalSettings temporal;
 };
-
-// The SSAO kernel the settings use: Nmax, or in full mode with temporal
-// accumulation min(64, max(Nmax, the cap)). Both nodes use it.
-int aoKernelSize(const GdSsaoSettings& settings);
-// The temporal accumulation's cap on the accumulated samples (above).
-int aoTemporalCapOf(const GdSsaoSettings& settings);
 
 struct GdSsaoOutputs {
   graph::Texture ao;  // blurred (or raw when blur is off); invalid when mode is off
   // Before the blur, at the render size; invalid where the AO is computed on
-  // rate grids (multirate, uniformRate > 1: the raw AO exists only per rate).
+  // rate grids (multirate, rate > 1: the raw AO exists only per rate).
   graph::Texture aoRaw;
+  // On rate grids: each rate's raw AO on its grid (index 0, 1, 2 for rates
+  // 1, 2, 4; invalid where no tile computes it).
+  std::array<graph::Texture, 3> rawPerRate;
   graph::Texture aoInput;  // the decoded AO input both read (addAoInputPass)
   graph::Texture samples;  // R32UI N(E) per pixel; gaze-dependent modes only (culled unless used)
   // On rate grids: the R32UI rate code per tile (the rate view reads it) and
@@ -126,6 +134,7 @@ struct GdSsaoOutputs {
   // With temporal accumulation: min(1, accumulated count / cap) per pixel
   // (R16F, the history-weight view); `ao` is then the accumulated AO.
   graph::Texture historyWeight;
+  int temporalCap = 0;  // with temporal accumulation: the cap on the accumulated count in force
   // With temporal accumulation and a frame sample divisor above 1: each
   // pixel's reprojected history count (addAoReprojectPass), which the SSAO
   // read to take fewer samples; invalid otherwise.
@@ -152,22 +161,6 @@ std::optional<double> aoBlurMs(const gpu::FrameTimings& timings);
 // each value given replaces the setting, the others stay. Programs apply
 // the scene's choice, then the command line's.
 void applyAoChoice(GdSsaoSettings& settings, const ao::AoChoice& choice);
-
-// What a frame's gaze makes of the settings: the mode in force after the
-// full-quality fallback, and in the gaze-dependent modes the budget and the
-// gaze point it was made for (the screen centre under the centre fallback).
-// Checks the settings, the display (gaze-dependent modes) and the gaze's
-// scale multiplier.
-// `display` must have the render size. Shared by the multi-rate node.
-struct AoGazeBudget {
-  AoMode effectiveMode = AoMode::off;
-  std::optional<foveation::SampleBudget> budget;  // gaze-dependent modes only
-  glm::dvec2 gazePx{0.0};                         // what the budget was made for
-  double scale = 1.0;                             // s with the gaze's widening
-};
-core::Result<AoGazeBudget> resolveAoGazeBudget(const foveation::DisplayGeometry& display,
-                                               const foveation::FoveaGaze& gaze,
-                                               const GdSsaoSettings& settings);
 
 core::Result<GdSsaoOutputs> addGdSsaoPass(graph::RenderGraph& graph, gpu::ShaderLibrary& shaders,
                                           const GdSsaoInputs& inputs,

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <memory>
+#include <string>
 
 #include "engine/ao/gtao_work.hpp"
 #include "engine/ao/view_position.hpp"
@@ -38,6 +39,7 @@ struct GtaoState {
   glm::ivec2 size{0};
   GtaoSettings settings;
   foveation::SampleBudget budget;
+  std::optional<AoFrameReduction> reduction;
 };
 
 void uploadUniforms(const GtaoState& s) {
@@ -53,19 +55,45 @@ void uploadUniforms(const GtaoState& s) {
   p.set("thicknessBlend", s.settings.thicknessBlend);
   p.set("thicknessM", s.settings.thicknessM);
   glProgramUniform1ui(p.id(), p.uniformLocation("frameIndex"), s.settings.frameIndex);
+  if (s.reduction) setAoFrameReductionUniforms(p, *s.reduction);
 }
 
 }  // namespace
 
 gpu::ShaderProgramDesc gtaoProgram() { return gpu::fullscreenProgram("gtao", "gtao.frag"); }
 
-core::Result<GtaoOutputs> addGtaoPass(graph::RenderGraph& graph, gpu::ShaderLibrary& shaders,
-                                      const GtaoInputs& inputs, const GtaoSettings& settings) {
+gpu::ShaderProgramDesc gtaoProgramAtRate(int rate) {
+  return gpu::fullscreenProgram("gtao_rate_" + std::to_string(rate), "gtao.frag",
+                                {{"AO_RATE", std::to_string(rate)}});
+}
+
+std::vector<gpu::ShaderProgramDesc> gtaoShaderPrograms() {
+  std::vector<gpu::ShaderProgramDesc> programs{gtaoProgram(), withAoFrameReduction(gtaoProgram())};
+  for (int rate : {1, 2, 4}) {
+    programs.push_back(gtaoProgramAtRate(rate));
+    programs.push_back(withAoFrameReduction(gtaoProgramAtRate(rate)));
+  }
+  return programs;
+}
+
+namespace {
+
+core::Result<GtaoOutputs> addGtaoPassOnGrid(graph::RenderGraph& graph, gpu::ShaderLibrary& shaders,
+                                            const GtaoInputs& inputs, const GtaoSettings& settings,
+                                            const std::optional<AoRateGrid>& grid) {
   if (!inputs.aoInput.valid()) return core::fail("GTAO needs the decoded AO input texture");
+  if (grid)
+    if (auto ok = checkAoRateGrid(*grid, "multi-rate GTAO"); !ok)
+      return std::unexpected(ok.error());
   if (auto ok = checkSettings(settings); !ok) return std::unexpected(ok.error());
   if (auto p = ao::reversedZProjection(inputs.projection); !p)
     return core::prefixed(p.error(), "GTAO: ");
-  auto program = shaders.program(gtaoProgram());
+  if (inputs.reduction)
+    if (auto ok = checkAoFrameReduction(*inputs.reduction, "GTAO"); !ok)
+      return std::unexpected(ok.error());
+  gpu::ShaderProgramDesc variant = grid ? gtaoProgramAtRate(grid->rate) : gtaoProgram();
+  if (inputs.reduction) variant = withAoFrameReduction(std::move(variant));
+  auto program = shaders.program(variant);
   if (!program) return std::unexpected(program.error());
 
   auto state = std::make_shared<GtaoState>();
@@ -75,26 +103,53 @@ core::Result<GtaoOutputs> addGtaoPass(graph::RenderGraph& graph, gpu::ShaderLibr
   state->settings = settings;
   state->budget =
       settings.budget ? *settings.budget : foveation::uniformSampleBudget(settings.sampleCount);
+  state->reduction = inputs.reduction;
 
   struct GtaoData {
-    graph::Texture aoInput, ao;
+    graph::Texture aoInput, historyCount, ao;
   };
+  const std::string suffix = grid ? " rate " + std::to_string(grid->rate) : "";
   const auto& data = graph.addPass<GtaoData>(
-      "gtao",
+      "gtao" + suffix,
       [&](graph::PassBuilder& b, GtaoData& d) {
         d.aoInput =
             b.read(inputs.aoInput, {.format = gpu::TextureFormat::rgba32f, .outputSize = true});
-        d.ao =
-            b.write(b.create("ao raw", graph::TextureDesc::sameAsOutput(gpu::TextureFormat::r16f)));
+        if (inputs.reduction)
+          d.historyCount = b.read(inputs.reduction->historyCount,
+                                  {.format = gpu::TextureFormat::r16f, .outputSize = true});
+        graph::TextureDesc desc = graph::TextureDesc::sameAsOutput(gpu::TextureFormat::r16f);
+        if (grid) {
+          const glm::ivec2 size = aoRateGridSize(graph.outputSize(), grid->rate);
+          desc = graph::TextureDesc::absolute(gpu::TextureFormat::r16f, size.x, size.y);
+        }
+        d.ao = b.write(b.create("ao raw" + suffix, desc));
       },
-      [state](const GtaoData& d, graph::PassResources& r) {
+      [state, grid](const GtaoData& d, graph::PassResources& r) {
         r.framebuffer({d.ao}).bind();
         glBindTextureUnit(0, r.texture(d.aoInput).id());
+        if (d.historyCount.valid()) glBindTextureUnit(1, r.texture(d.historyCount).id());
         uploadUniforms(*state);
         state->program->use();
-        r.drawFullscreenTriangle();
+        if (!grid) {
+          r.drawFullscreenTriangle();
+          return;
+        }
+        drawAoRateTileRuns(r, grid->runs(), grid->rate, state->size, grid->tiles.tileSizePx);
       });
   return GtaoOutputs{data.ao};
+}
+
+}  // namespace
+
+core::Result<GtaoOutputs> addGtaoPass(graph::RenderGraph& graph, gpu::ShaderLibrary& shaders,
+                                      const GtaoInputs& inputs, const GtaoSettings& settings) {
+  return addGtaoPassOnGrid(graph, shaders, inputs, settings, std::nullopt);
+}
+
+core::Result<GtaoOutputs> addGtaoPassAtRate(graph::RenderGraph& graph, gpu::ShaderLibrary& shaders,
+                                            const GtaoInputs& inputs, const GtaoSettings& settings,
+                                            const AoRateGrid& grid) {
+  return addGtaoPassOnGrid(graph, shaders, inputs, settings, grid);
 }
 
 }  // namespace fovea::passes

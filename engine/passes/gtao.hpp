@@ -21,19 +21,25 @@
 #include "engine/foveation/sample_budget.hpp"
 #include "engine/gpu/program.hpp"
 #include "engine/graph/render_graph.hpp"
+#include "engine/passes/ao_frame_reduction.hpp"
+#include "engine/passes/ao_rate_grid.hpp"
 
 namespace fovea::passes {
 
 struct GtaoInputs {
   graph::Texture aoInput;      // addAoInputPass
   glm::mat4 projection{1.0f};  // scene::reversedZInfinitePerspective
+  // Temporal accumulation's work reduction: fewer samples where the history
+  // makes up the rest.
+  std::optional<AoFrameReduction> reduction = std::nullopt;
 };
 
-struct GtaoSettings {
+// GTAO's tuning knobs: what GdSsaoSettings lets a caller set; the AO node
+// decides the rest of GtaoSettings.
+struct GtaoTuning {
   // Occluders count fully up to (1 − falloff/2)·radius and not at all beyond
   // (1 + falloff/2)·radius: a ramp centred on the ray-traced reference's
   // hard cut-off at the radius.
-  float radiusM = 0.5f;
   float falloffFraction = 0.2f;  // in [0, 2]
   // The thickness heuristic: a step whose horizon lies below the highest so
   // far pulls that horizon down by this fraction of the gap, so a thin
@@ -45,7 +51,14 @@ struct GtaoSettings {
   // still occludes where its slab reaches into it (the hidden side of a
   // column next to the floor). 0: the front alone.
   float thicknessM = 0.25f;  // finite, ≥ 0
-  int sampleCount = 32;      // uniform per-pixel budget, 1 … ao::gtaoMaxSamples
+};
+
+struct GtaoSettings {
+  float radiusM = 0.5f;
+  float falloffFraction = GtaoTuning{}.falloffFraction;  // GtaoTuning says what each is
+  float thicknessBlend = GtaoTuning{}.thicknessBlend;
+  float thicknessM = GtaoTuning{}.thicknessM;
+  int sampleCount = 32;  // uniform per-pixel budget, 1 … ao::gtaoMaxSamples
   // GD-SSAO's per-pixel budget N(E); none: every pixel sampleCount.
   std::optional<foveation::SampleBudget> budget;
   // Shifts the noise; the same index gives the same image.
@@ -57,10 +70,21 @@ struct GtaoOutputs {
 };
 
 gpu::ShaderProgramDesc gtaoProgram();
+// On one rate's grid (multi-rate AO, uniform half and quarter resolution).
+gpu::ShaderProgramDesc gtaoProgramAtRate(int rate);
+// Every GTAO variant: the render resolution and each rate, with and without
+// the frame reduction (for the shader catalogue).
+std::vector<gpu::ShaderProgramDesc> gtaoShaderPrograms();
 
 // Fails on invalid settings, a projection that is not reversed-Z infinite,
 // an empty input handle, or a shader that does not compile.
 core::Result<GtaoOutputs> addGtaoPass(graph::RenderGraph& graph, gpu::ShaderLibrary& shaders,
                                       const GtaoInputs& inputs, const GtaoSettings& settings);
+// GTAO on one rate's grid (ao_rate_grid.hpp), as addSsaoPassAtRate: named
+// "gtao rate N", its output "ao raw rate N"; where the tiles do not compute
+// `rate` a sample is not written.
+core::Result<GtaoOutputs> addGtaoPassAtRate(graph::RenderGraph& graph, gpu::ShaderLibrary& shaders,
+                                            const GtaoInputs& inputs, const GtaoSettings& settings,
+                                            const AoRateGrid& grid);
 
 }  // namespace fovea::passes

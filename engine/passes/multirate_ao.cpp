@@ -6,7 +6,7 @@
 #include <string>
 
 #include "engine/gpu/texture.hpp"
-#include "engine/passes/ao_input.hpp"
+#include "engine/passes/ao_estimator.hpp"
 #include "engine/passes/ao_upsample.hpp"
 
 namespace fovea::passes {
@@ -14,26 +14,6 @@ namespace {
 
 constexpr std::array<int, 3> kRates{foveation::kAoRateFull, foveation::kAoRateHalf,
                                     foveation::kAoRateQuarter};
-
-core::Result<void> checkTiles(const foveation::AoRateTiles& tiles, glm::ivec2 outputSize,
-                              int tileSizePx) {
-  const glm::ivec2 expected = (outputSize + (tileSizePx - 1)) / tileSizePx;
-  if (tiles.targetPx != outputSize || tiles.tileSizePx != tileSizePx ||
-      tiles.tileCount != expected ||
-      tiles.rates.size() != static_cast<std::size_t>(expected.x) * expected.y)
-    return core::fail("multi-rate AO: the given tiles cover ", tiles.targetPx.x, "x",
-                      tiles.targetPx.y, " px in ", tiles.tileSizePx,
-                      " px tiles; the graph renders ", outputSize.x, "x", outputSize.y, " in ",
-                      tileSizePx, " px tiles");
-  for (std::uint8_t rate : tiles.rates)
-    if (rate != 1 && rate != 2 && rate != 4)
-      return core::fail("multi-rate AO: a tile has rate ", int(rate), "; expected 1, 2 or 4");
-  return {};
-}
-
-}  // namespace
-
-namespace {
 
 // What AoRateTileTextures holds: per rate the tiles that compute it (a list
 // for the blur's work groups, runs for the SSAO's draws) and the runs of its
@@ -136,81 +116,44 @@ std::vector<gpu::ShaderProgramDesc> multiRateAoShaderPrograms() {
     programs.push_back(ssaoProgramAtRate(rate));
     programs.push_back(bilateralBlurProgramAtRate(rate));
   }
+  // GTAO's rate variants are in gtaoShaderPrograms, the frame reductions
+  // with the temporal accumulation's.
   for (int rate : kRates)
     for (bool blend : {false, true})
       if (rate > 1 || !blend) programs.push_back(aoUpsampleProgram(rate, blend));
   return programs;
 }
 
-core::Result<MultiRateAoOutputs> addMultiRateAoPass(graph::RenderGraph& graph,
-                                                    gpu::ShaderLibrary& shaders,
-                                                    const GdSsaoInputs& inputs,
-                                                    const MultiRateAoSettings& settings) {
-  MultiRateAoOutputs outputs;
-  const GdSsaoSettings& base = settings.ao;
-  const foveation::DisplayGeometry display = inputs.display.withRenderSize(graph.outputSize());
-  auto resolved = resolveAoGazeBudget(display, inputs.gaze, base);
-  if (!resolved) return core::prefixed(resolved.error(), "multi-rate AO: ");
-  outputs.effectiveMode = resolved->effectiveMode;
-  if (outputs.effectiveMode == AoMode::off) return outputs;
-  if (base.estimator != AoEstimator::hemisphere)
-    return core::fail("multi-rate AO: estimator ", aoEstimatorName(base.estimator),
-                      "; only the hemisphere estimator runs at multiple rates");
-  if (settings.tileSizePx < 16 || settings.tileSizePx % 16 != 0)
-    return core::fail("multi-rate AO: tile size ", settings.tileSizePx,
-                      " px; expected a multiple of 16 (whole 4 x 4 blocks of quarter-rate "
-                      "samples)");
-
-  if (settings.tiles) {
-    if (auto ok = checkTiles(*settings.tiles, graph.outputSize(), settings.tileSizePx); !ok)
-      return std::unexpected(ok.error());
-    outputs.rateTiles = *settings.tiles;
-  } else if (resolved->budget) {
-    outputs.rateTiles = foveation::classifyAoRateTiles(display, resolved->gazePx, resolved->scale,
-                                                       settings.tileSizePx);
-  } else {
-    outputs.rateTiles = foveation::uniformAoRateTiles(graph.outputSize(), foveation::kAoRateFull,
-                                                      settings.tileSizePx);
-  }
-  outputs.tiles = addAoRateTilesPass(graph, outputs.rateTiles);
-
-  SsaoSettings ssao = base.ssao;
-  ssao.radiusM = base.radiusM;
-  ssao.kernelSize = aoKernelSize(base);  // as in addGdSsaoPass: one kernel
-  ssao.sampleCount = base.foveation.maxSamples;
-  if (resolved->budget) {
-    outputs.budget = *resolved->budget;
-    ssao.budget = outputs.budget;
-  }
-
-  auto aoInput = addAoInputPass(
-      graph, shaders,
-      {.depth = inputs.depth, .normals = inputs.normals, .projection = inputs.projection});
-  if (!aoInput) return std::unexpected(aoInput.error());
-  outputs.aoInput = *aoInput;
+core::Result<AoOnRateGrids> addAoOnRateGrids(graph::RenderGraph& graph, gpu::ShaderLibrary& shaders,
+                                             const AoPlan& plan,
+                                             const AoOnRateGridsInputs& inputs) {
+  if (!plan.rateTiles) return core::fail("AO on rate grids: the plan has no rate tiles");
+  AoOnRateGrids outputs;
   for (std::size_t i = 0; i < kRates.size(); ++i) {
     const int rate = kRates[i];
-    if (outputs.rateTiles.countTiles(rate) == 0) continue;
-    const AoRateGrid grid{.tiles = outputs.tiles, .rate = rate};
-    auto raw = addSsaoPassAtRate(
-        graph, shaders, {.aoInput = *aoInput, .projection = inputs.projection}, ssao, grid);
+    if (plan.rateTiles->countTiles(rate) == 0) continue;
+    const AoRateGrid grid{.tiles = inputs.tiles, .rate = rate};
+    auto raw = addAoEstimatorPass(
+        graph, shaders, plan,
+        {.aoInput = inputs.aoInput, .projection = inputs.projection, .reduction = inputs.reduction},
+        grid);
     if (!raw) return std::unexpected(raw.error());
-    outputs.raw[i] = outputs.blurred[i] = raw->ao;
-    if (!base.blur) continue;
+    outputs.raw[i] = outputs.blurred[i] = *raw;
+    if (!plan.blur) continue;
     auto blurred = addBilateralBlurPassAtRate(
-        graph, shaders, {.ao = raw->ao, .aoInput = *aoInput, .projection = inputs.projection},
-        base.blurSettings, grid);
+        graph, shaders, {.ao = *raw, .aoInput = inputs.aoInput, .projection = inputs.projection},
+        plan.blurSettings, grid);
     if (!blurred) return std::unexpected(blurred.error());
     outputs.blurred[i] = blurred->ao;
   }
   auto ao = addAoUpsamplePass(graph, shaders,
-                              {.aoInput = *aoInput,
-                               .tiles = outputs.tiles,
+                              {.aoInput = inputs.aoInput,
+                               .tiles = inputs.tiles,
                                .fullRate = outputs.blurred[0],
                                .halfRate = outputs.blurred[1],
                                .quarterRate = outputs.blurred[2],
                                .projection = inputs.projection},
-                              base.blurSettings);
+                              plan.blurSettings);
   if (!ao) return std::unexpected(ao.error());
   outputs.ao = *ao;
   return outputs;

@@ -1,56 +1,41 @@
 #pragma once
-// Multi-rate foveated AO (issue 16, item 1) as one render-graph node: the
-// GD-SSAO estimator and blur run per screen tile at the rate the viewer's
-// eye needs there (full, half or quarter resolution; the tiles come from
-// foveation/ao_rate_tiles.hpp), each sample with the model's budget N(E) of
-// the render pixel it stands for; then a joint bilateral upsampling brings
-// every tile to the render size.
+// Multi-rate foveated AO (issue 16, item 1) inside the AO node
+// (addGdSsaoPass): the estimator and blur run per screen tile at the rate
+// the plan gives it (passes/ao_plan.hpp: the gaze's classification in
+// multirate mode, foveation/ao_rate_tiles.hpp, or one rate everywhere),
+// each sample with the budget N(E) of the render pixel it stands for; then
+// a joint bilateral upsampling brings every tile to the render size.
 //
-//   auto ao = passes::addMultiRateAoPass(graph, shaders,
-//                 {depth, normals, projection, tracker.update(now), display}, settings);
-//
-// The passes: "ao rate tiles" (the CPU classification, uploaded: one R32UI
-// code per tile), "ao input", then for each rate some tile computes
-// "ssao rate N" and "ao blur rate N" on that rate's grid, and "ao upsample".
-// Each rate is computed over its tiles and their neighbours, which holds
-// everything the blur and the upsampling of its tiles read, so tile borders
-// need no special case. Where every tile is full rate the output equals
-// addGdSsaoPass's blurred AO bit for bit (the same arithmetic at rate 1).
+// The passes: "ao rate tiles" (the plan's tiles, uploaded: one R32UI code
+// per tile, and the tile lists), then for each rate some tile computes the
+// estimator ("ssao rate N" or "gtao rate N") and "ao blur rate N" on that
+// rate's grid, and "ao upsample". Each rate is computed over its tiles and
+// their neighbours, which holds everything the blur and the upsampling of
+// its tiles read, so tile borders need no special case. Where every tile is
+// full rate the output equals the render-resolution chain's blurred AO bit
+// for bit (the same arithmetic at rate 1).
 #include <array>
 #include <optional>
 
 #include "engine/foveation/ao_rate_tiles.hpp"
 #include "engine/gpu/timer.hpp"
+#include "engine/passes/ao_plan.hpp"
 #include "engine/passes/ao_rate_grid.hpp"
-#include "engine/passes/gd_ssao.hpp"
 
 namespace fovea::passes {
 
-struct MultiRateAoSettings {
-  // The estimator (hemisphere only, for now), its budget and radius, the
-  // blur (also the upsampling's depth and normal thresholds). mode: gaze
-  // or multirate (the same here) classifies the tiles from the gaze; full
-  // runs every tile at full rate with Nmax samples; off adds nothing. A lost
-  // gaze falls back as gaze mode does (full quality: every tile full rate).
-  // ao.rateTileSizePx and ao.uniformRate are not read here (addGdSsaoPass
-  // turns them into tileSizePx and tiles).
-  GdSsaoSettings ao;
-  int tileSizePx = foveation::kAoRateTileSizePx;
-  // These tiles instead of the gaze's (tests, uniform alternatives); they
-  // must cover the graph's output size with tileSizePx tiles.
-  std::optional<foveation::AoRateTiles> tiles;
+struct AoOnRateGridsInputs {
+  graph::Texture aoInput;      // the decoded AO input (addAoInputPass)
+  glm::mat4 projection{1.0f};  // reversed-Z infinite
+  AoRateTileTextures tiles;    // addAoRateTilesPass of the plan's tiles
+  std::optional<AoFrameReduction> reduction = std::nullopt;
 };
 
-struct MultiRateAoOutputs {
-  graph::Texture ao;         // R16F at the render size; invalid when mode is off
-  graph::Texture aoInput;    // the decoded AO input (addAoInputPass)
-  AoRateTileTextures tiles;  // the tile codes (the rate view reads them) and lists
+struct AoOnRateGrids {
+  graph::Texture ao;  // R16F at the render size
   // Per rate (index 0, 1, 2 for rates 1, 2, 4): the raw and blurred AO on
   // its grid; invalid where no tile computes that rate.
   std::array<graph::Texture, 3> raw, blurred;
-  foveation::AoRateTiles rateTiles;  // what the frame used
-  AoMode effectiveMode = AoMode::off;
-  foveation::SampleBudget budget;  // gaze mode: the budget the samples used
 };
 
 // The tiles' codes (foveation::aoRateTileCodes, tileCount texels) and the
@@ -62,9 +47,8 @@ AoRateTileTextures addAoRateTilesPass(graph::RenderGraph& graph,
 // Every program the node may use (for the shader catalogue).
 std::vector<gpu::ShaderProgramDesc> multiRateAoShaderPrograms();
 
-core::Result<MultiRateAoOutputs> addMultiRateAoPass(graph::RenderGraph& graph,
-                                                    gpu::ShaderLibrary& shaders,
-                                                    const GdSsaoInputs& inputs,
-                                                    const MultiRateAoSettings& settings);
+// The plan's AO on its rate grids (plan.rateTiles must be set).
+core::Result<AoOnRateGrids> addAoOnRateGrids(graph::RenderGraph& graph, gpu::ShaderLibrary& shaders,
+                                             const AoPlan& plan, const AoOnRateGridsInputs& inputs);
 
 }  // namespace fovea::passes

@@ -20,11 +20,12 @@ std::vector<gpu::ShaderProgramDesc> declaredShaderPrograms() {
   };
   append(demoFrameShaderPrograms());
   append(ssaoShaderPrograms());         // the AO input, ssao and its bilateral blur
-  append({gtaoProgram()});              // the horizon-based estimator
+  append(gtaoShaderPrograms());         // the horizon-based estimator, per rate and reduced
   append(multiRateAoShaderPrograms());  // SSAO and blur per rate, the upsampling
   append({aoTemporalProgram(false), aoTemporalProgram(true), aoTemporalProgram(false, true),
           aoTemporalProgram(true, true), aoReprojectProgram(false), aoReprojectProgram(true),
-          ssaoFrameReductionProgram(1)});  // temporal accumulation
+          ssaoFrameReductionProgram(1), ssaoFrameReductionProgram(2),
+          ssaoFrameReductionProgram(4)});  // temporal accumulation
   append(deferredShaderPrograms());  // gbuffer (by targets), lighting, light culling, composite
   append(foveationViewShaderPrograms());
   append(hostGBufferShaderPrograms());

@@ -47,7 +47,7 @@ struct SsaoState {
   glm::ivec2 size{0};
   SsaoSettings settings;
   foveation::SampleBudget budget;
-  std::optional<SsaoFrameReduction> reduction;
+  std::optional<AoFrameReduction> reduction;
 };
 
 void uploadUniforms(const SsaoState& s) {
@@ -63,14 +63,7 @@ void uploadUniforms(const SsaoState& s) {
   p.set("biasDepthFactor", s.settings.biasDepthFactor);
   p.set("ssaoFrameIndex", s.settings.frameIndex);
   p.set("ssaoFrameRotation", ssaoFrameRotation(s.settings.frameIndex));
-  if (s.reduction) {
-    p.set("historyCap", static_cast<float>(s.reduction->historyCap));
-    p.set("frameSampleDivisor", static_cast<float>(s.reduction->divisor));
-    const int fullQuality = s.reduction->fullQualitySamples;
-    p.set("fullQualitySamples",
-          static_cast<float>(fullQuality > 0 ? std::min(fullQuality, s.reduction->historyCap)
-                                             : s.reduction->historyCap));
-  }
+  if (s.reduction) setAoFrameReductionUniforms(p, *s.reduction);
 }
 
 }  // namespace
@@ -86,10 +79,7 @@ glm::vec2 ssaoFrameRotation(unsigned frameIndex) {
 gpu::ShaderProgramDesc ssaoProgram() { return gpu::fullscreenProgram("ssao", "ssao.frag"); }
 
 gpu::ShaderProgramDesc ssaoFrameReductionProgram(int rate) {
-  gpu::ShaderProgramDesc program = rate > 0 ? ssaoProgramAtRate(rate) : ssaoProgram();
-  program.name += "_frame_reduction";
-  program.defines.push_back({"FRAME_SAMPLES", "1"});
-  return program;
+  return withAoFrameReduction(rate > 0 ? ssaoProgramAtRate(rate) : ssaoProgram());
 }
 
 std::vector<gpu::ShaderProgramDesc> ssaoShaderPrograms() {
@@ -124,13 +114,9 @@ core::Result<SsaoOutputs> addSsaoPassOnGrid(graph::RenderGraph& graph, gpu::Shad
   if (auto ok = checkSettings(settings); !ok) return core::prefixed(ok.error(), "");
   if (auto p = ao::reversedZProjection(inputs.projection); !p)
     return core::prefixed(p.error(), "SSAO: ");
-  if (inputs.reduction) {
-    const SsaoFrameReduction& r = *inputs.reduction;
-    if (!r.historyCount.valid() || r.historyCap < 1 || r.divisor < 1)
-      return core::fail("SSAO frame reduction: history count ",
-                        r.historyCount.valid() ? "given" : "missing", ", cap ", r.historyCap,
-                        ", divisor ", r.divisor, "; expected a texture, cap >= 1, divisor >= 1");
-  }
+  if (inputs.reduction)
+    if (auto ok = checkAoFrameReduction(*inputs.reduction, "SSAO"); !ok)
+      return std::unexpected(ok.error());
   auto program =
       shaders.program(inputs.reduction ? ssaoFrameReductionProgram(grid ? grid->rate : 0)
                                        : (grid ? ssaoProgramAtRate(grid->rate) : ssaoProgram()));

@@ -17,34 +17,30 @@
 #include "engine/foveation/sample_budget.hpp"
 #include "engine/gpu/program.hpp"
 #include "engine/graph/render_graph.hpp"
+#include "engine/passes/ao_frame_reduction.hpp"
 #include "engine/passes/ao_rate_grid.hpp"
 
 namespace fovea::passes {
 
-// Temporal accumulation's per-frame work reduction (ao_temporal.hpp,
-// AoTemporalSettings::frameSampleDivisor): where a pixel's reprojected
-// history holds h ≥ cap − n samples (and n < cap), SSAO takes
-// max(1, ceil(n / divisor)) samples instead of n.
-struct SsaoFrameReduction {
-  graph::Texture historyCount;  // R16F h per pixel (addAoReprojectPass)
-  int historyCap = 32;
-  int divisor = 1;
-  // n at or above which nothing is reduced (≤ historyCap; 0: historyCap).
-  int fullQualitySamples = 0;
-};
-
 struct SsaoInputs {
   graph::Texture aoInput;      // addAoInputPass
   glm::mat4 projection{1.0f};  // scene::reversedZInfinitePerspective
-  std::optional<SsaoFrameReduction> reduction = std::nullopt;
+  std::optional<AoFrameReduction> reduction = std::nullopt;
+};
+
+// The hemisphere estimator's tuning knobs: what GdSsaoSettings lets a
+// caller set; the AO node decides the rest of SsaoSettings.
+struct SsaoTuning {
+  float biasM = 0.02f;             // constant part of the bias
+  float biasDepthFactor = 0.005f;  // plus this × view depth (m per m)
 };
 
 struct SsaoSettings {
   float radiusM = 0.5f;
-  float biasM = 0.02f;             // constant part of the bias
-  float biasDepthFactor = 0.005f;  // plus this × view depth (m per m)
-  int kernelSize = 32;             // ≤ 64; the first kernelSize Halton samples
-  int sampleCount = 32;            // uniform per-pixel count, 1 ≤ sampleCount ≤ kernelSize
+  float biasM = SsaoTuning{}.biasM;
+  float biasDepthFactor = SsaoTuning{}.biasDepthFactor;
+  int kernelSize = 32;   // ≤ 64; the first kernelSize Halton samples
+  int sampleCount = 32;  // uniform per-pixel count, 1 ≤ sampleCount ≤ kernelSize
   // GD-SSAO's per-pixel budget N(E) (foveation::makeSampleBudget); none:
   // every pixel sampleCount. Counts are clamped to [1, kernelSize].
   std::optional<foveation::SampleBudget> budget;
@@ -68,7 +64,7 @@ struct SsaoOutputs {
 // The one SSAO program, the AO input's and the bilateral blur's (for the
 // shader catalogue).
 gpu::ShaderProgramDesc ssaoProgram();
-// The variant that reads SsaoFrameReduction's history count (on a rate's
+// The variant that reads AoFrameReduction's history count (on a rate's
 // grid when rate > 0).
 gpu::ShaderProgramDesc ssaoFrameReductionProgram(int rate = 0);
 std::vector<gpu::ShaderProgramDesc> ssaoShaderPrograms();

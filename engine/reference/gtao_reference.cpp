@@ -112,7 +112,7 @@ core::Result<void> checkSettings(const GBufferView& g, const GtaoReferenceSettin
 
 struct Frame {
   const GBufferView& g;
-  const ao::ReversedZProjection& projection;
+  ao::ReversedZProjection projection;  // by value: makeFrame returns the frame
   const GtaoReferenceSettings& s;
   glm::dvec2 screenScale, screenOffset;  // A and B of the sparse projection
 };
@@ -144,7 +144,9 @@ bool samplePoint(const Frame& f, glm::dvec2 q, glm::dvec3& x) {
   return true;
 }
 
-double gtaoPixel(const Frame& f, glm::ivec2 pixel) {
+// GTAO at `pixel` with the noise of `noisePixel` (the pixel itself, or on a
+// rate grid the sample standing for it).
+double gtaoPixel(const Frame& f, glm::ivec2 pixel, glm::ivec2 noisePixel) {
   const GtaoReferenceSettings& s = f.s;
   const std::size_t index = indexOf(pixel, f.g.size);
   const double depth = f.g.depth[index];
@@ -166,8 +168,8 @@ double gtaoPixel(const Frame& f, glm::ivec2 pixel) {
   if (!(radiusPx >= 1.0)) return 1.0;
 
   // 4. Noise (strata centres without jitter).
-  const double sliceNoise = s.jitter ? ao::gtaoSliceNoise(pixel, s.frameIndex) : 0.5;
-  const double stepNoise = s.jitter ? ao::gtaoStepNoise(pixel, s.frameIndex) : 0.5;
+  const double sliceNoise = s.jitter ? ao::gtaoSliceNoise(noisePixel, s.frameIndex) : 0.5;
+  const double stepNoise = s.jitter ? ao::gtaoStepNoise(noisePixel, s.frameIndex) : 0.5;
 
   const glm::dvec2 centre = glm::dvec2(pixel) + 0.5;
   const glm::dvec2 size(f.g.size);
@@ -252,26 +254,52 @@ double gtaoSliceVisibility(double thetaMinus, double thetaPlus, double gamma) {
   return integrateOneSide(thetaMinus, 0.0, gamma) + integrateOneSide(0.0, thetaPlus, gamma);
 }
 
-core::Result<std::vector<double>> gtaoReference(const GBufferView& gbuffer,
-                                                const glm::mat4& projectionMatrix,
-                                                const GtaoReferenceSettings& settings) {
+namespace {
+
+core::Result<Frame> makeFrame(const GBufferView& gbuffer, const glm::mat4& projectionMatrix,
+                              const GtaoReferenceSettings& settings) {
   if (auto ok = checkGBufferView(gbuffer); !ok) return std::unexpected(ok.error());
   if (auto ok = checkSettings(gbuffer, settings); !ok) return std::unexpected(ok.error());
   auto projection = ao::reversedZProjection(projectionMatrix);
   if (!projection) return std::unexpected(projection.error());
-
   const glm::dvec2 size(gbuffer.size);
-  const Frame frame{gbuffer, *projection, settings,
-                    0.5 * size * glm::dvec2(projection->xScale, projection->yScale),
-                    0.5 * size * (1.0 - glm::dvec2(projection->xOffset, projection->yOffset))};
+  return Frame{gbuffer, *projection, settings,
+               0.5 * size * glm::dvec2(projection->xScale, projection->yScale),
+               0.5 * size * (1.0 - glm::dvec2(projection->xOffset, projection->yOffset))};
+}
+
+}  // namespace
+
+core::Result<std::vector<double>> gtaoReference(const GBufferView& gbuffer,
+                                                const glm::mat4& projectionMatrix,
+                                                const GtaoReferenceSettings& settings) {
+  auto frame = makeFrame(gbuffer, projectionMatrix, settings);
+  if (!frame) return std::unexpected(frame.error());
   std::vector<double> ao(gbuffer.depth.size(), 1.0);
   // Rows on all cores: each pixel depends on the inputs only.
   core::parallelFor(static_cast<std::size_t>(gbuffer.size.y), core::hardwareThreads(),
                     [&](std::size_t row) {
                       const int y = static_cast<int>(row);
                       for (int x = 0; x < gbuffer.size.x; ++x)
-                        ao[indexOf({x, y}, gbuffer.size)] = gtaoPixel(frame, {x, y});
+                        ao[indexOf({x, y}, gbuffer.size)] = gtaoPixel(*frame, {x, y}, {x, y});
                     });
+  return ao;
+}
+
+core::Result<std::vector<double>> gtaoReferenceAt(const GBufferView& gbuffer,
+                                                  const glm::mat4& projection,
+                                                  const GtaoReferenceSettings& settings,
+                                                  std::span<const GtaoSampleAt> samples) {
+  auto frame = makeFrame(gbuffer, projection, settings);
+  if (!frame) return std::unexpected(frame.error());
+  std::vector<double> ao(samples.size(), 1.0);
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const glm::ivec2 p = samples[i].pixel;
+    if (p.x < 0 || p.y < 0 || p.x >= gbuffer.size.x || p.y >= gbuffer.size.y)
+      return core::fail("GTAO reference: sample ", i, " stands for pixel (", p.x, ", ", p.y,
+                        "), outside the ", gbuffer.size.x, "x", gbuffer.size.y, " G-buffer");
+    ao[i] = gtaoPixel(*frame, p, samples[i].noisePixel);
+  }
   return ao;
 }
 

@@ -42,6 +42,18 @@ core::Result<std::vector<double>> gtaoReference(const GBufferView& gbuffer,
 // for θ₋ ≤ 0 ≤ θ₊, by Gauss–Legendre quadrature on each side of θ = 0, as
 // gtaoReference integrates it (exposed so that tests can hold it to the
 // closed form).
+// GTAO at chosen pixels (GL rows), each with the noise of another position:
+// what a rate grid computes (passes/gtao.hpp, addGtaoPassAtRate: the sample
+// at grid position s stands for a render pixel and takes s's noise).
+struct GtaoSampleAt {
+  glm::ivec2 pixel{0};
+  glm::ivec2 noisePixel{0};
+};
+core::Result<std::vector<double>> gtaoReferenceAt(const GBufferView& gbuffer,
+                                                  const glm::mat4& projection,
+                                                  const GtaoReferenceSettings& settings,
+                                                  std::span<const GtaoSampleAt> samples);
+
 double gtaoSliceVisibility(double thetaMinus, double thetaPlus, double gamma);
 
 }  // namespace fovea::reference

@@ -43,7 +43,7 @@ void appendVariants(std::vector<Variant>& variants, const passes::DeferredFrameS
     v.settings.ao.estimator = estimator;
     v.settings.ao.foveation.maxSamples = n;
     v.settings.ao.foveation.minSamples = std::min(v.settings.ao.foveation.minSamples, n);
-    v.settings.ao.uniformRate = uniformRate;
+    v.settings.ao.rate = uniformRate;
     variants.push_back(std::move(v));
   };
   for (int n : kFullSamples) fullVariant("full", n, 1);

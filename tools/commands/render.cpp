@@ -64,7 +64,7 @@ struct Options {
   ao::AoChoice aoChoice;  // --ao-estimator, --ao-radius, --ao-intensity: over the scene's
   std::string view = "final";
   std::optional<int> samples, nmax, nmin;
-  std::string aoRate = "1";  // full mode's uniform rate (GdSsaoSettings::uniformRate)
+  std::string aoRate = "1";  // the finest rate any tile computes at (GdSsaoSettings::rate)
   bool aoTemporal = false;   // temporal accumulation over the rendered frames
   std::optional<int> aoHistorySamples, aoFrameDivisor;
   std::optional<double> scale, exposure;
@@ -110,10 +110,7 @@ core::Result<void> render(const Options& o) {
 
   passes::DeferredFrameSettings settings;
   settings.ao.mode = passes::parseAoMode(o.ao).value();
-  const int aoRate = std::stoi(o.aoRate);  // one of the choices
-  if (aoRate != 1 && settings.ao.mode != passes::AoMode::full)
-    return core::fail("--ao-rate ", o.aoRate, " sets full mode's resolution: it needs --ao full");
-  settings.ao.uniformRate = aoRate;
+  settings.ao.rate = std::stoi(o.aoRate);  // one of the choices
   if ((o.aoHistorySamples || o.aoFrameDivisor) && !o.aoTemporal)
     return core::fail(
         "--ao-history-samples and --ao-frame-divisor set the temporal "
@@ -133,13 +130,13 @@ core::Result<void> render(const Options& o) {
         "--view history shows the temporal accumulation's weight: it needs "
         "--ao-temporal");
   const bool foveationView = viewText == "roi" || viewText == "samples" || rateView;
-  const bool onRateGrids = settings.ao.mode == passes::AoMode::multirate || aoRate != 1;
+  const bool onRateGrids = settings.ao.mode == passes::AoMode::multirate || settings.ao.rate != 1;
   if (historyView) {
     settings.composite.view = passes::CompositeView::ao;  // reads no material
   } else if (!foveationView) {
     settings.composite.view = passes::parseCompositeView(viewText).value();
     if (settings.composite.view == passes::CompositeView::aoRaw && onRateGrids)
-      return core::fail("--view ao-raw: with --ao ", o.ao, " at rate ", aoRate,
+      return core::fail("--view ao-raw: with --ao ", o.ao, " at rate ", o.aoRate,
                         " the raw AO exists only on the rate grids; use --view ao");
   } else if (rateView && !onRateGrids) {
     return core::fail(
@@ -174,14 +171,6 @@ core::Result<void> render(const Options& o) {
   // The AO's estimator, radius and intensity: the options, else the scene's.
   passes::applyAoChoice(settings.ao, loaded.ao);
   passes::applyAoChoice(settings.ao, o.aoChoice);
-  // The multi-rate node runs the hemisphere estimator only: unless the
-  // command line asked for another (which the node then refuses), take it.
-  if (settings.ao.mode == passes::AoMode::multirate && !o.aoChoice.estimator &&
-      settings.ao.estimator != passes::AoEstimator::hemisphere) {
-    std::printf("ao: multirate runs the hemisphere estimator, not %s\n",
-                passes::aoEstimatorName(settings.ao.estimator));
-    settings.ao.estimator = passes::AoEstimator::hemisphere;
-  }
   // The scene's look (exposure, ambient, sky) over the defaults.
   if (loaded.look.exposure) settings.composite.exposure = loaded.look.exposure;
   if (loaded.look.autoExposureKey)
@@ -297,15 +286,16 @@ core::Result<void> render(const Options& o) {
                 settings.ao.intensity);
   if (settings.ao.temporal.enabled)
     std::printf("ao temporal: %d frames accumulated, cap %d samples, frame divisor %d\n",
-                static_cast<int>(history.frameIndex()),
-                settings.ao.temporal.historySamples > 0 ? settings.ao.temporal.historySamples
-                                                        : settings.ao.foveation.maxSamples,
+                static_cast<int>(history.frameIndex()), outputs.aoTemporalCap,
                 settings.ao.temporal.frameSampleDivisor);
   if (outputs.rateTiles.valid())
     std::printf("ao on rate grids: %d px tiles%s\n", outputs.rateTileSizePx,
-                settings.ao.uniformRate != 1
-                    ? (", every tile at 1/" + std::to_string(settings.ao.uniformRate)).c_str()
-                    : ", each at the rate the eye needs there");
+                outputs.effectiveAo != passes::AoMode::multirate
+                    ? (", every tile at 1/" + std::to_string(settings.ao.rate)).c_str()
+                : settings.ao.rate != 1 ? (", each at the rate the eye needs there, 1/" +
+                                           std::to_string(settings.ao.rate) + " at the finest")
+                                              .c_str()
+                                        : ", each at the rate the eye needs there");
   if (passes::isGazeDependent(outputs.effectiveAo)) {
     const double mean = foveation::meanSampleCount(outputs.budget, renderSize.x, renderSize.y);
     std::printf(
@@ -357,15 +347,17 @@ cli::Run declareRender(CLI::App& app) {
                  "ambient occlusion: none, full-frame SSAO, GD-SSAO, or GD-SSAO on rate tiles "
                  "(full, half or quarter resolution as the eye needs)");
   cli::addChoice(app, "--ao-rate", o->aoRate, {"1", "2", "4"},
-                 "with --ao full: compute it at 1/1, 1/2 or 1/4 of the resolution, upsampled");
+                 "compute the AO at 1/1, 1/2 or 1/4 of the resolution, upsampled (with --ao "
+                 "multirate: the finest rate a tile takes)");
   app.add_flag("--ao-temporal", o->aoTemporal,
                "accumulate the AO over the frames rendered (the camera stands still)");
   cli::addWholeNumber(app, "--ao-history-samples", o->aoHistorySamples, 0, 64,
-                      "with --ao-temporal: the cap on the accumulated samples (0: Nmax)")
+                      "with --ao-temporal: the cap on the accumulated samples (0: 4 x Nmax with "
+                      "--ao gaze or multirate, else Nmax)")
       ->default_str("0");
   cli::addWholeNumber(app, "--ao-frame-divisor", o->aoFrameDivisor, 1, 64,
                       "with --ao-temporal: where history makes up the rest, a frame takes "
-                      "1/D of the samples (hemisphere, render resolution)")
+                      "1/D of the samples (either estimator, at any rate)")
       ->default_str("1");
   addAoChoiceOptions(app, o->aoChoice);
   cli::addRead(

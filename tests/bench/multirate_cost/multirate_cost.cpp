@@ -26,7 +26,6 @@
 #include "engine/gpu/program.hpp"
 #include "engine/graph/executor.hpp"
 #include "engine/passes/gd_ssao.hpp"
-#include "engine/passes/multirate_ao.hpp"
 #include "tests/bench/one_pass_graph.hpp"
 #include "tests/bench/scene_ao_input.hpp"
 
@@ -74,8 +73,8 @@ bool measure(const Options& o, const std::string& sceneFile, glm::ivec2 size,
   const foveation::DisplayGeometry display =
       foveation::DisplayGeometry::paper().withRenderSize(size);
   const foveation::FoveaGaze gaze{.positionPx = display.centrePx()};
-  auto chain = [&](passes::AoMode mode, bool multiRate) {
-    return [&, mode, multiRate](graph::RenderGraph& graph) -> core::Result<graph::Texture> {
+  auto chain = [&](passes::AoMode mode) {
+    return [&, mode](graph::RenderGraph& graph) -> core::Result<graph::Texture> {
       const passes::GdSsaoInputs inputs{.depth = graph.importTexture("depth", *in->depth),
                                         .normals = graph.importTexture("normals", *in->normals),
                                         .projection = in->projection,
@@ -84,21 +83,15 @@ bool measure(const Options& o, const std::string& sceneFile, glm::ivec2 size,
       passes::GdSsaoSettings settings;
       settings.estimator = passes::AoEstimator::hemisphere;
       settings.mode = mode;
-      if (multiRate) {
-        auto out = passes::addMultiRateAoPass(
-            graph, shaders, inputs, {.ao = settings, .tileSizePx = 16, .tiles = std::nullopt});
-        if (!out) return std::unexpected(out.error());
-        return out->ao;
-      }
       auto out = passes::addGdSsaoPass(graph, shaders, inputs, settings);
       if (!out) return std::unexpected(out.error());
       return out->ao;
     };
   };
   std::vector<Variant> variants;
-  variants.push_back({"full-32", chain(passes::AoMode::full, false), nullptr});
-  variants.push_back({"gaze (GD-SSAO)", chain(passes::AoMode::gaze, false), nullptr});
-  variants.push_back({"multi-rate", chain(passes::AoMode::gaze, true), nullptr});
+  variants.push_back({"full-32", chain(passes::AoMode::full), nullptr});
+  variants.push_back({"gaze (GD-SSAO)", chain(passes::AoMode::gaze), nullptr});
+  variants.push_back({"multi-rate", chain(passes::AoMode::multirate), nullptr});
   for (auto& v : variants) {
     v.executor = std::make_unique<graph::Executor>(info);
     if (!bench::runGraph(*v.executor, size, v.add)) return false;  // warm-up: JIT, pools
@@ -112,7 +105,7 @@ bool measure(const Options& o, const std::string& sceneFile, glm::ivec2 size,
       v.ms.push_back(msSince(start));
       v.estimatorMs.push_back(estimatorMs(v.executor->timings()));
     }
-  // The classification alone, as addMultiRateAoPass runs it per frame.
+  // The classification alone, as the AO node's plan runs it per frame.
   std::vector<double> classifyMs;
   foveation::AoRateTiles tiles;
   for (int r = 0; r < o.runs; ++r) {

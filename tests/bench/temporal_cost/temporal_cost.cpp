@@ -94,7 +94,7 @@ bool measure(glm::ivec2 size, int runs, gpu::ShaderLibrary& shaders, const gpu::
         auto count = passes::addAoReprojectPass(graph, shaders, inputs, t, h);
         if (!count) return std::unexpected(count.error());
         inputs.historyCount = *count;
-        ssaoInputs.reduction = passes::ssaoFrameReduction(*count, inputs, t);
+        ssaoInputs.reduction = passes::aoFrameReduction(*count, inputs, t);
       }
       passes::SsaoSettings s;
       s.budget = budget;

@@ -71,10 +71,10 @@ TEST(CathedralAo, GpuSsaoMatchesTheCpuReference) {
 
   auto kernel = ao::ssaoKernel(32);
   ASSERT_TRUE(kernel);
-  const SsaoSettings s = settings.ao.ssao;
+  const SsaoTuning& s = settings.ao.ssao;
   auto cpu =
       reference::ssaoReference({size, depth, normals}, projection, *kernel, ao::ssaoRotationNoise(),
-                               {s.radiusM, s.biasM, s.biasDepthFactor, 32, {}});
+                               {settings.ao.radiusM, s.biasM, s.biasDepthFactor, 32, {}});
   ASSERT_TRUE(cpu) << cpu.error().message;
   const test::Difference d = test::compare(gpuAo, *cpu);
   double meanAo = 0;

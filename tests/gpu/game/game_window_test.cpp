@@ -58,7 +58,7 @@ TEST(FoveaWalk, ScriptedWindowWalksSwitchesAndTakesScreenshots) {
                            "100 screenshot "
                         << (dir / "gaze.png").string() << "\n"
                         << "100 windowshot " << (dir / "window.png").string() << "\n"
-                        << "101 press M     # multirate, which takes the hemisphere estimator\n"
+                        << "101 press M     # multirate, with the default estimator (GTAO)\n"
                            "103 screenshot "
                         << (dir / "multirate.png").string() << "\n"
                         << "104 press M\n"
@@ -70,9 +70,9 @@ TEST(FoveaWalk, ScriptedWindowWalksSwitchesAndTakesScreenshots) {
                         << "110 press V\n"
                            "111 screenshot "
                         << (dir / "ao.png").string() << "\n"
-                        << "113 press E     # back to the horizon-based estimator\n"
+                        << "113 press E     # the hemisphere estimator\n"
                            "115 screenshot "
-                        << (dir / "gtao.png").string() << "\n"
+                        << (dir / "hemisphere.png").string() << "\n"
                         << "116 press T     # temporal accumulation on\n"
                            "118 press V     # the history-weight view after rate\n"
                            "120 press V\n"
@@ -95,13 +95,13 @@ TEST(FoveaWalk, ScriptedWindowWalksSwitchesAndTakesScreenshots) {
   EXPECT_NE(output.find("5 skipped (0x0 framebuffer)"), std::string::npos);
   EXPECT_NE(output.find("GL errors 0"), std::string::npos);
 
-  EXPECT_NE(output.find("multirate runs the hemisphere estimator: estimator hemisphere"),
+  EXPECT_NE(output.find("multirate.png (ao multirate, gtao, view final)"), std::string::npos);
+  EXPECT_NE(output.find("hemisphere.png (ao full, hemisphere, view ao)"), std::string::npos);
+  EXPECT_NE(output.find("history.png (ao full temporal, hemisphere, view history)"),
             std::string::npos);
-  EXPECT_NE(output.find("multirate.png (ao multirate, hemisphere, view final)"), std::string::npos);
-  EXPECT_NE(output.find("gtao.png (ao full, gtao, view ao)"), std::string::npos);
-  EXPECT_NE(output.find("history.png (ao full temporal, gtao, view history)"), std::string::npos);
   fovea::image::Image8 shots[6];
-  const char* names[6] = {"gaze.png", "off.png", "full.png", "ao.png", "gtao.png", "multirate.png"};
+  const char* names[6] = {"gaze.png", "off.png",        "full.png",
+                          "ao.png",   "hemisphere.png", "multirate.png"};
   for (int i = 0; i < 6; ++i) {
     auto image = fovea::image::readImage8(dir / names[i]);
     ASSERT_TRUE(image) << names[i] << ": " << image.error().message;

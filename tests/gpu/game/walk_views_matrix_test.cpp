@@ -119,7 +119,7 @@ TEST_P(WalkViewsOverGazeStates, EveryViewRendersInEveryAoCell) {
         settings.ao = walkAoSettings({}, {});
         settings.ao.mode = cell.mode;
         settings.ao.estimator = cell.estimator;
-        settings.ao.uniformRate = cell.rate;
+        settings.ao.rate = cell.rate;
         settings.ao.temporal.enabled = temporal;
         settings.display = state.display;
         settings.gaze = state.gaze;

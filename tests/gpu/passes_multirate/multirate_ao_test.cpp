@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <optional>
 
 #include <gtest/gtest.h>
 
@@ -17,6 +18,7 @@
 #include "engine/passes/ao_input.hpp"
 #include "engine/passes/ao_upsample.hpp"
 #include "engine/passes/foveation_views.hpp"
+#include "engine/passes/gd_ssao.hpp"
 #include "engine/reference/ssao_reference.hpp"
 #include "tests/gpu/passes_ssao/ssao_scenes.hpp"
 #include "tests/gpu/passes_ssao/ssao_test_harness.hpp"
@@ -41,9 +43,16 @@ GdSsaoSettings hemisphere() {
   return s;
 }
 
-// Multi-rate AO with the paper's estimator, the tiles given or the gaze's.
-MultiRateAoSettings multiRate(std::optional<foveation::AoRateTiles> tiles = std::nullopt) {
-  return {.ao = hemisphere(), .tileSizePx = 16, .tiles = std::move(tiles)};
+// Multi-rate AO with the paper's estimator, the tiles given
+// (GdSsaoInputs::rateTiles) or the gaze's.
+struct MultiRate {
+  GdSsaoSettings ao;
+  std::optional<foveation::AoRateTiles> tiles;
+};
+MultiRate multiRate(std::optional<foveation::AoRateTiles> tiles = std::nullopt) {
+  GdSsaoSettings ao = hemisphere();
+  ao.mode = AoMode::multirate;
+  return {.ao = ao, .tiles = std::move(tiles)};
 }
 
 // Tiles whose rate changes every few tile columns and rows: 1, 2, 4 in
@@ -63,7 +72,7 @@ foveation::AoRateTiles bandedTiles(glm::ivec2 size) {
 struct Frame {
   std::vector<float> gaze, multiRate;  // blurred AO at the render size, GL rows
   std::array<std::vector<float>, 3> raw;
-  MultiRateAoOutputs outputs;
+  GdSsaoOutputs outputs;  // the multi-rate node's
 };
 
 // The render pixel (GL rows) sample (i, j) of `rate` stands for, as
@@ -82,8 +91,7 @@ int rateAtGlPixel(const foveation::AoRateTiles& tiles, int x, int y) {
 class MultiRateAo : public ::testing::Test {
  protected:
   // GD-SSAO (gaze mode) and multi-rate AO in one graph on `g`.
-  Frame render(const test::SyntheticGBuffer& g, glm::dvec2 gazePx,
-               const MultiRateAoSettings& settings,
+  Frame render(const test::SyntheticGBuffer& g, glm::dvec2 gazePx, const MultiRate& settings,
                const foveation::DisplayGeometry& display = testDisplay()) {
     Frame frame;
     auto gbuffer = test::uploadGBuffer(g);
@@ -94,13 +102,17 @@ class MultiRateAo : public ::testing::Test {
                               .projection = g.projection,
                               .gaze = {.positionPx = gazePx},
                               .display = display};
-    auto gaze = addGdSsaoPass(graph, shaders, inputs, settings.ao);
-    auto multiRate = addMultiRateAoPass(graph, shaders, inputs, settings);
+    GdSsaoSettings gazeMode = settings.ao;
+    gazeMode.mode = AoMode::gaze;
+    auto gaze = addGdSsaoPass(graph, shaders, inputs, gazeMode);
+    GdSsaoInputs tiled = inputs;
+    if (settings.tiles) tiled.rateTiles = &*settings.tiles;
+    auto multiRate = addGdSsaoPass(graph, shaders, tiled, settings.ao);
     EXPECT_TRUE(gaze && multiRate) << (gaze ? multiRate.error().message : gaze.error().message);
     if (!gaze || !multiRate) return frame;
     graph.markOutput(gaze->ao);
     graph.markOutput(multiRate->ao);
-    for (const graph::Texture& raw : multiRate->raw)
+    for (const graph::Texture& raw : multiRate->rawPerRate)
       if (raw.valid()) graph.markOutput(raw);
     auto compiled = graph.compile(executor.limits());
     EXPECT_TRUE(compiled) << (compiled ? "" : compiled.error().message);
@@ -109,8 +121,8 @@ class MultiRateAo : public ::testing::Test {
     frame.gaze = graph.outputTexture(gaze->ao).readFloats();
     frame.multiRate = graph.outputTexture(multiRate->ao).readFloats();
     for (std::size_t i = 0; i < 3; ++i)
-      if (multiRate->raw[i].valid())
-        frame.raw[i] = graph.outputTexture(multiRate->raw[i]).readFloats();
+      if (multiRate->rawPerRate[i].valid())
+        frame.raw[i] = graph.outputTexture(multiRate->rawPerRate[i]).readFloats();
     frame.outputs = *multiRate;
     return frame;
   }
@@ -123,12 +135,12 @@ TEST_F(MultiRateAo, WhereEveryTileIsFullRateItIsGazeModeBitForBit) {
   const auto g = test::rayCast(test::boxCornerScene(), kSize);
   // Classified from the gaze (every tile full on this display), then the
   // same with the tiles given.
-  MultiRateAoSettings settings = multiRate();
+  MultiRate settings = multiRate();
   for (int given = 0; given < 2; ++given) {
     if (given) settings.tiles = foveation::uniformAoRateTiles(kSize, 1);
     const Frame frame = render(g, {150.0, 70.0}, settings);
     ASSERT_EQ(frame.multiRate.size(), static_cast<std::size_t>(kSize.x * kSize.y));
-    EXPECT_EQ(frame.outputs.rateTiles.countTiles(1), 15 * 9);
+    EXPECT_EQ(frame.outputs.rateTileClasses.countTiles(1), 15 * 9);
     EXPECT_EQ(
         std::memcmp(frame.gaze.data(), frame.multiRate.data(), frame.gaze.size() * sizeof(float)),
         0);
@@ -240,11 +252,11 @@ TEST_F(MultiRateAo, APlaneAcrossRateBoundariesHasNoSeams) {
   const auto display = *foveation::DisplayGeometry::make(24.0, 13.5, 808.0, kSize, kSize);
   const std::vector<double> reference = test::cpuSsao(g, SsaoSettings{});
   for (int banded = 0; banded < 2; ++banded) {
-    MultiRateAoSettings settings = multiRate();
+    MultiRate settings = multiRate();
     if (banded) settings.tiles = bandedTiles(kSize);
     const Frame frame = render(g, {30.0, 20.0}, settings, display);
     ASSERT_EQ(frame.multiRate.size(), static_cast<std::size_t>(kSize.x * kSize.y));
-    const foveation::AoRateTiles& tiles = frame.outputs.rateTiles;
+    const foveation::AoRateTiles& tiles = frame.outputs.rateTileClasses;
     EXPECT_GT(tiles.countTiles(1), 0);
     EXPECT_GT(tiles.countTiles(2), 0);
     double largestStep = 0.0, largestFromReference = 0.0;
@@ -301,7 +313,7 @@ TEST_F(MultiRateAo, OccludedFloorAcrossRateBoundariesStepsLittleMoreThanGazeMode
     const Frame frame =
         render(g, {180.0, 30.0}, banded ? multiRate(bandedTiles(kSize)) : multiRate(), display);
     ASSERT_EQ(frame.multiRate.size(), static_cast<std::size_t>(kSize.x * kSize.y));
-    const foveation::AoRateTiles& tiles = frame.outputs.rateTiles;
+    const foveation::AoRateTiles& tiles = frame.outputs.rateTileClasses;
     double largest = 0.0, darkest = 1.0;
     int pairs = 0;
     for (int y = 0; y < kSize.y; ++y)
@@ -409,28 +421,42 @@ TEST_F(MultiRateAo, SettingsAndTilesAreChecked) {
                             .projection = g.projection,
                             .gaze = {.positionPx = {32.0, 32.0}},
                             .display = testDisplay()};
-  MultiRateAoSettings gtao = multiRate();
-  gtao.ao.estimator = AoEstimator::gtao;
-  auto refused = addMultiRateAoPass(graph, shaders, inputs, gtao);
-  ASSERT_FALSE(refused);
-  EXPECT_NE(refused.error().message.find("hemisphere"), std::string::npos)
-      << refused.error().message;
-  const MultiRateAoSettings wrongTiles = multiRate(foveation::uniformAoRateTiles({65, 64}, 2));
-  refused = addMultiRateAoPass(graph, shaders, inputs, wrongTiles);
+  const MultiRate settings = multiRate();
+  const foveation::AoRateTiles wrongSize = foveation::uniformAoRateTiles({65, 64}, 2);
+  GdSsaoInputs wrongTiles = inputs;
+  wrongTiles.rateTiles = &wrongSize;
+  auto refused = addGdSsaoPass(graph, shaders, wrongTiles, settings.ao);
   ASSERT_FALSE(refused);
   EXPECT_NE(refused.error().message.find("65x64"), std::string::npos) << refused.error().message;
-  MultiRateAoSettings off = multiRate();
-  off.ao.mode = AoMode::off;
-  auto none = addMultiRateAoPass(graph, shaders, inputs, off);
+  foveation::AoRateTiles badRate = foveation::uniformAoRateTiles({64, 64}, 2);
+  badRate.rates[5] = 3;
+  GdSsaoInputs badRateTiles = inputs;
+  badRateTiles.rateTiles = &badRate;
+  refused = addGdSsaoPass(graph, shaders, badRateTiles, settings.ao);
+  ASSERT_FALSE(refused);
+  EXPECT_NE(refused.error().message.find("rate 3"), std::string::npos) << refused.error().message;
+  GdSsaoSettings both = settings.ao;
+  both.rate = 2;
+  const foveation::AoRateTiles fine = foveation::uniformAoRateTiles({64, 64}, 1);
+  GdSsaoInputs given = inputs;
+  given.rateTiles = &fine;
+  refused = addGdSsaoPass(graph, shaders, given, both);
+  ASSERT_FALSE(refused);
+  EXPECT_NE(refused.error().message.find("one or the other"), std::string::npos)
+      << refused.error().message;
+  GdSsaoSettings off = settings.ao;
+  off.mode = AoMode::off;
+  auto none = addGdSsaoPass(graph, shaders, inputs, off);
   ASSERT_TRUE(none);
   EXPECT_FALSE(none->ao.valid());
-  // A lost gaze: every tile full rate.
+  // A lost gaze: full mode at the render resolution (which the rate-1 tiles
+  // equal bit for bit), no rate tiles.
   GdSsaoInputs lost = inputs;
   lost.gaze.positionPx = glm::dvec2(std::nan(""), 0.0);
-  auto fallback = addMultiRateAoPass(graph, shaders, lost, multiRate());
+  auto fallback = addGdSsaoPass(graph, shaders, lost, settings.ao);
   ASSERT_TRUE(fallback);
   EXPECT_EQ(fallback->effectiveMode, AoMode::full);
-  EXPECT_EQ(fallback->rateTiles.countTiles(1), 16);
+  EXPECT_FALSE(fallback->rateTiles.valid());
 }
 
 TEST_F(MultiRateAo, RateViewColoursEachTileByItsRate) {

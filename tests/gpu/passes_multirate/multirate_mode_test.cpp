@@ -1,15 +1,16 @@
 // The multi-rate AO as one of GD-SSAO's modes (issue 16, item 3): the node
-// addGdSsaoPass runs the multi-rate node in mode multirate and full mode at
-// a uniform rate, falls back as gaze mode does, and refuses what has no
-// meaning. What the multi-rate node computes is multirate_ao_test.cpp's.
+// addGdSsaoPass computes on the gaze's rate tiles in mode multirate and on
+// one rate's tiles at a rate above 1, exactly as when given those tiles
+// (GdSsaoInputs::rateTiles), falls back as gaze mode does, and refuses what
+// has no meaning. What the tiles compute is multirate_ao_test.cpp's.
 #include <gtest/gtest.h>
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <optional>
 
 #include "engine/graph/executor.hpp"
 #include "engine/passes/gd_ssao.hpp"
-#include "engine/passes/multirate_ao.hpp"
 #include "tests/gpu/passes_ssao/ssao_scenes.hpp"
 #include "tests/gpu/passes_ssao/ssao_test_harness.hpp"
 #include "tests/gpu/support/gl_test.hpp"
@@ -38,13 +39,14 @@ bool sameBits(const std::vector<float>& a, const std::vector<float>& b) {
 
 class MultiRateMode : public ::testing::Test {
  protected:
-  // The node's AO in `mode` and, in the same graph, the multi-rate node's
-  // with `direct`; gazePx NaN: a lost gaze.
+  // The node's AO with `settings` and, in the same graph, with `direct`
+  // given `directTiles`; gazePx NaN: a lost gaze.
   struct Frame {
     GdSsaoOutputs node;
     std::vector<float> nodeAo, directAo;
   };
-  Frame render(const GdSsaoSettings& settings, const MultiRateAoSettings& direct, glm::dvec2 gazePx,
+  Frame render(const GdSsaoSettings& settings, const GdSsaoSettings& direct,
+               const std::optional<foveation::AoRateTiles>& directTiles, glm::dvec2 gazePx,
                const test::SyntheticGBuffer* other = nullptr) {
     Frame frame;
     const test::SyntheticGBuffer& gb = other ? *other : g;
@@ -57,7 +59,9 @@ class MultiRateMode : public ::testing::Test {
                               .gaze = {.positionPx = gazePx, .valid = std::isfinite(gazePx.x)},
                               .display = wideDisplay()};
     auto node = addGdSsaoPass(graph, shaders, inputs, settings);
-    auto multiRate = addMultiRateAoPass(graph, shaders, inputs, direct);
+    GdSsaoInputs given = inputs;
+    if (directTiles) given.rateTiles = &*directTiles;
+    auto multiRate = addGdSsaoPass(graph, shaders, given, direct);
     EXPECT_TRUE(node && multiRate) << (node ? multiRate.error().message : node.error().message);
     if (!node || !multiRate) return frame;
     graph.markOutput(node->ao);
@@ -78,9 +82,9 @@ class MultiRateMode : public ::testing::Test {
 };
 
 TEST_F(MultiRateMode, MultirateModeIsTheMultiRateNodeOnTheGazesTiles) {
-  const Frame frame =
-      render(hemisphere(AoMode::multirate),
-             {.ao = hemisphere(AoMode::gaze), .tileSizePx = 16, .tiles = {}}, {40.0, 30.0});
+  const Frame frame = render(
+      hemisphere(AoMode::multirate), hemisphere(AoMode::gaze),
+      foveation::classifyAoRateTiles(wideDisplay(), glm::dvec2(40.0, 30.0), 1.0), {40.0, 30.0});
   ASSERT_EQ(frame.nodeAo.size(), static_cast<std::size_t>(kSize.x * kSize.y));
   EXPECT_EQ(frame.node.effectiveMode, AoMode::multirate);
   EXPECT_TRUE(frame.node.rateTiles.valid());
@@ -95,13 +99,10 @@ TEST_F(MultiRateMode, MultirateModeIsTheMultiRateNodeOnTheGazesTiles) {
 
 TEST_F(MultiRateMode, FullModeAtHalfRateIsEveryTileHalfRateWithNmaxSamples) {
   GdSsaoSettings half = hemisphere(AoMode::full);
-  half.uniformRate = 2;
+  half.rate = 2;
   const Frame frame =
-      render(half,
-             {.ao = hemisphere(AoMode::full),
-              .tileSizePx = 16,
-              .tiles = foveation::uniformAoRateTiles(kSize, foveation::kAoRateHalf)},
-             {40.0, 30.0});
+      render(half, hemisphere(AoMode::full),
+             foveation::uniformAoRateTiles(kSize, foveation::kAoRateHalf), {40.0, 30.0});
   ASSERT_EQ(frame.nodeAo.size(), static_cast<std::size_t>(kSize.x * kSize.y));
   EXPECT_EQ(frame.node.effectiveMode, AoMode::full);
   EXPECT_EQ(frame.node.rateTileClasses.countTiles(2),
@@ -111,13 +112,10 @@ TEST_F(MultiRateMode, FullModeAtHalfRateIsEveryTileHalfRateWithNmaxSamples) {
 }
 
 TEST_F(MultiRateMode, ALostGazeMakesMultirateFullModeAtTheRenderResolution) {
-  // The reference: full mode, whose output equals the multi-rate node's
-  // with every tile full rate (multirate_ao_test.cpp), here given directly.
-  const Frame frame = render(hemisphere(AoMode::multirate),
-                             {.ao = hemisphere(AoMode::full),
-                              .tileSizePx = 16,
-                              .tiles = foveation::uniformAoRateTiles(kSize, 1)},
-                             {std::nan(""), std::nan("")});
+  // The reference: full mode on every tile at full rate, given directly,
+  // which equals the render resolution's chain (multirate_ao_test.cpp).
+  const Frame frame = render(hemisphere(AoMode::multirate), hemisphere(AoMode::full),
+                             foveation::uniformAoRateTiles(kSize, 1), {std::nan(""), std::nan("")});
   ASSERT_EQ(frame.nodeAo.size(), static_cast<std::size_t>(kSize.x * kSize.y));
   EXPECT_EQ(frame.node.effectiveMode, AoMode::full);
   EXPECT_TRUE(frame.node.aoRaw.valid());
@@ -132,9 +130,8 @@ bool allInUnitRange(const std::vector<float>& ao) {
 TEST_F(MultiRateMode, AGazeFarOffTheScreenMakesThePeripheryCoarse) {
   // Pulled in to the screen's edge region (renderableGazePx): the far side
   // of the picture is at large eccentricity, quarter rate.
-  const Frame frame =
-      render(hemisphere(AoMode::multirate),
-             {.ao = hemisphere(AoMode::gaze), .tileSizePx = 16, .tiles = {}}, {-5000.0, -5000.0});
+  const Frame frame = render(hemisphere(AoMode::multirate), hemisphere(AoMode::multirate),
+                             std::nullopt, {-5000.0, -5000.0});
   ASSERT_EQ(frame.nodeAo.size(), static_cast<std::size_t>(kSize.x * kSize.y));
   EXPECT_EQ(frame.node.effectiveMode, AoMode::multirate);
   EXPECT_GT(frame.node.rateTileClasses.countTiles(4), 0);
@@ -145,9 +142,8 @@ TEST_F(MultiRateMode, AGazeFarOffTheScreenMakesThePeripheryCoarse) {
 TEST_F(MultiRateMode, TargetsOfOnePixelAndOfLessThanATileWork) {
   for (const glm::ivec2 size : {glm::ivec2(1, 1), glm::ivec2(17, 5)}) {
     const auto small = test::rayCast(test::boxCornerScene(), size);
-    const Frame frame =
-        render(hemisphere(AoMode::multirate),
-               {.ao = hemisphere(AoMode::gaze), .tileSizePx = 16, .tiles = {}}, {0.0, 0.0}, &small);
+    const Frame frame = render(hemisphere(AoMode::multirate), hemisphere(AoMode::multirate),
+                               std::nullopt, {0.0, 0.0}, &small);
     ASSERT_EQ(frame.nodeAo.size(), static_cast<std::size_t>(size.x * size.y)) << size.x;
     EXPECT_EQ(frame.node.rateTileClasses.tileCount, (size + 15) / 16);
     EXPECT_TRUE(allInUnitRange(frame.nodeAo)) << size.x;
@@ -169,17 +165,12 @@ TEST_F(MultiRateMode, WhatHasNoMeaningIsRefused) {
     auto added = addGdSsaoPass(graph, shaders, inputs, settings);
     return added ? std::string("accepted") : added.error().message;
   };
-  GdSsaoSettings s = hemisphere(AoMode::gaze);
-  s.uniformRate = 2;
-  EXPECT_EQ(refusal(s),
-            "AO uniform rate 2 with mode gaze; a uniform rate applies to full mode only");
-  s.mode = AoMode::full;
-  s.uniformRate = 3;
-  EXPECT_EQ(refusal(s), "AO uniform rate 3; expected 1, 2 or 4");
-  s = hemisphere(AoMode::multirate);
-  s.estimator = AoEstimator::gtao;
-  EXPECT_EQ(refusal(s),
-            "multi-rate AO: estimator gtao; only the hemisphere estimator runs at multiple rates");
+  GdSsaoSettings s = hemisphere(AoMode::full);
+  s.rate = 3;
+  EXPECT_EQ(refusal(s), "AO rate 3; expected 1, 2 or 4");
+  s.temporal.enabled = true;
+  s.rate = 1;
+  EXPECT_NE(refusal(s).find("needs the view's AoHistory"), std::string::npos);
   s = hemisphere(AoMode::multirate);
   s.rateTileSizePx = 24;
   EXPECT_NE(refusal(s).find("tile size 24 px; expected a multiple of 16"), std::string::npos);

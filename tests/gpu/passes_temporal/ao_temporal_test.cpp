@@ -558,7 +558,7 @@ TEST_F(AoTemporal, FrameSampleDivisorTakesFewerSamplesWhereTheHistoryMakesUpTheR
     ssaoSettings.sampleCount = 8;
     ssaoSettings.frameIndex = history.frameIndex();
     auto ssao =
-        addSsaoPass(graph, shaders, {*aoInput, g.projection, ssaoFrameReduction(*count, inputs, s)},
+        addSsaoPass(graph, shaders, {*aoInput, g.projection, aoFrameReduction(*count, inputs, s)},
                     ssaoSettings);
     ASSERT_TRUE(ssao) << ssao.error().message;
     inputs.ao = ssao->ao;

@@ -10,6 +10,7 @@
 
 #include "engine/core/parallel.hpp"
 #include "engine/graph/executor.hpp"
+#include "engine/passes/ao_plan.hpp"
 #include "engine/passes/gd_ssao.hpp"
 #include "engine/reference/converged_ssao.hpp"
 #include "tests/gpu/passes_ssao/ssao_scenes.hpp"
@@ -149,7 +150,12 @@ TEST_F(TemporalNode, FewSamplesAFrameAddUpOverFrames) {
   four.foveation.maxSamples = 4;
   four.foveation.minSamples = 2;
   four.temporal.historySamples = 32;
-  EXPECT_EQ(aoKernelSize(four), 32);
+  AoHistory planned;
+  GdSsaoInputs inputs;
+  inputs.history = &planned;
+  auto plan = planAo(inputs, four, {240, 135});
+  ASSERT_TRUE(plan) << plan.error().message;
+  EXPECT_EQ(plan->ssao.kernelSize, 32);
   // What accumulation converges towards: SSAO over 128 kernel samples,
   // blurred, on the CPU (the bench's converged reference, fewer samples).
   const GdSsaoSettings defaults;
@@ -228,13 +234,10 @@ TEST_F(TemporalNode, WhatCannotRunIsRefused) {
             "(GdSsaoInputs::history), found none");
   inputs.history = &history;
   GdSsaoSettings s = hemisphere(AoMode::multirate, true);
-  s.temporal.frameSampleDivisor = 4;
+  s.temporal.frameSampleDivisor = 0;
   refused = addGdSsaoPass(graph, shaders, inputs, s);
   ASSERT_FALSE(refused);
-  EXPECT_NE(
-      refused.error().message.find("at the render resolution only; expected 1 with rate grids"),
-      std::string::npos)
-      << refused.error().message;
+  EXPECT_EQ(refused.error().message, "GD-SSAO: frame sample divisor 0; expected 1 (off) or more");
 }
 
 }  // namespace

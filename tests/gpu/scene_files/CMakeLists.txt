@@ -34,16 +34,23 @@ add_test(NAME scene_file_render_multirate_rate_view
                  --out ${CMAKE_CURRENT_BINARY_DIR}/every_key_rate.png
          WORKING_DIRECTORY ${scenes})
 set_tests_properties(scene_file_render_multirate_rate_view PROPERTIES LABELS gpu TIMEOUT 60
-  PASS_REGULAR_EXPRESSION "ao: multirate runs the hemisphere estimator, not gtao\n.*ao: multirate, view: rate\n.*ao on rate grids: 16 px tiles, each at the rate the eye needs there\n.*pass ao rate tiles .*wrote .*\\(96x64\\)")
-# Asked for explicitly, gtao is refused with the reason.
-add_test(NAME scene_file_render_multirate_refuses_gtao
-         COMMAND ${PROJECT_SOURCE_DIR}/tests/gpu/cli/expect_failure.sh
-                 "multi-rate AO: estimator gtao; only the hemisphere estimator runs at multiple rates"
-                 $<TARGET_FILE:fovea> render --scene every_key.json --build-dir ${scenes}
+  PASS_REGULAR_EXPRESSION "ao: multirate, view: rate\n.*ao on rate grids: 16 px tiles, each at the rate the eye needs there\n.*pass ao rate tiles .*wrote .*\\(96x64\\)")
+# The scene's GTAO runs on the rate grids too (issue 28), and the gaze
+# budget at half resolution with a frame divisor.
+add_test(NAME scene_file_render_multirate_gtao
+         COMMAND $<TARGET_FILE:fovea> render --scene every_key.json --build-dir ${scenes}
                  --res 64x36 --ao multirate --ao-estimator gtao
-                 --out ${CMAKE_CURRENT_BINARY_DIR}/never.png
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/every_key_multirate_gtao.png
          WORKING_DIRECTORY ${scenes})
-set_tests_properties(scene_file_render_multirate_refuses_gtao PROPERTIES LABELS gpu TIMEOUT 60)
+set_tests_properties(scene_file_render_multirate_gtao PROPERTIES LABELS gpu TIMEOUT 60
+  PASS_REGULAR_EXPRESSION "ao: multirate, view: final\n.*ao estimator: gtao.*pass gtao rate 1 .*wrote .*\\(64x36\\)")
+add_test(NAME scene_file_render_gaze_at_half_rate_divided
+         COMMAND $<TARGET_FILE:fovea> render --scene every_key.json --build-dir ${scenes}
+                 --res 64x36 --ao gaze --ao-rate 2 --ao-temporal --ao-frame-divisor 2
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/every_key_gaze_half.png
+         WORKING_DIRECTORY ${scenes})
+set_tests_properties(scene_file_render_gaze_at_half_rate_divided PROPERTIES LABELS gpu TIMEOUT 60
+  PASS_REGULAR_EXPRESSION "every tile at 1/2\n.*pass ao reproject .*pass gtao rate 2 .*pass ao temporal .*wrote .*\\(64x36\\)")
 add_test(NAME scene_file_render_full_at_half_rate
          COMMAND $<TARGET_FILE:fovea> render --scene every_key.json --build-dir ${scenes}
                  --res 96x64 --ao full --ao-rate 2 --ao-estimator hemisphere --view ao
@@ -60,4 +67,4 @@ add_test(NAME scene_file_render_temporal_history_view
                  --view history --out ${CMAKE_CURRENT_BINARY_DIR}/every_key_history.png
          WORKING_DIRECTORY ${scenes})
 set_tests_properties(scene_file_render_temporal_history_view PROPERTIES LABELS gpu TIMEOUT 60
-  PASS_REGULAR_EXPRESSION "ao: gaze, view: history\n.*ao temporal: 6 frames accumulated, cap 32 samples, frame divisor 1\n.*pass ao temporal .*wrote .*\\(96x64\\)")
+  PASS_REGULAR_EXPRESSION "ao: gaze, view: history\n.*ao temporal: 6 frames accumulated, cap 128 samples, frame divisor 1\n.*pass ao temporal .*wrote .*\\(96x64\\)")

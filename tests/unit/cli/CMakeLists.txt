@@ -63,9 +63,6 @@ cli_refuses(bad_number "fovea fake-tracker: --rate: expected a number from 1 to 
 cli_refuses(bad_choice "fovea render: --view: expected final, ao, .* or history, found \"nope\""
   ${fovea} render --scene s.json --out x.png --view nope)
 # The multi-rate mode's options: each refused where it has no meaning.
-cli_refuses(ao_rate_needs_full
-  "fovea render: --ao-rate 2 sets full mode's resolution: it needs --ao full"
-  ${fovea} render --scene s.json --out x.png --ao gaze --ao-rate 2)
 cli_refuses(bad_ao_rate "fovea render: --ao-rate: expected 1, 2 or 4, found \"3\""
   ${fovea} render --scene s.json --out x.png --ao-rate 3)
 cli_refuses(rate_view_needs_rate_grids

@@ -9,6 +9,5 @@ fovea_add_gtest(game_tests LABEL unit SOURCES
   screen_cover_test.cpp
   tour_report_test.cpp
   walk_options_test.cpp
-  walk_toggles_test.cpp
   walker_test.cpp
   LIBS fovea_game)
