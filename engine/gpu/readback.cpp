@@ -2,6 +2,12 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cctype>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
 
 #include "engine/gpu/framebuffer.hpp"
 #include "engine/gpu/gl.hpp"
@@ -18,6 +24,24 @@ std::vector<std::uint8_t> toUint8(std::span<const std::byte> bytes) {
 }
 
 }  // namespace
+
+void dumpReadback(std::string_view label, glm::ivec2 size, std::span<const std::byte> bytes) {
+  const char* dir = std::getenv("FOVEA_READBACK_DUMP_DIR");
+  if (!dir || !*dir) return;
+  static int count = 0;
+  std::string name(label);
+  // Labels hold spaces and slashes ("ssao rate 2"); a file name should not.
+  std::replace_if(
+      name.begin(), name.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); },
+      '_');
+  char prefix[16];
+  std::snprintf(prefix, sizeof prefix, "%05d-", count++);
+  const auto path = std::filesystem::path(dir) / (prefix + name + "-" + std::to_string(size.x) +
+                                                  "x" + std::to_string(size.y) + ".raw");
+  std::ofstream(path, std::ios::binary)
+      .write(reinterpret_cast<const char*>(bytes.data()),
+             static_cast<std::streamsize>(bytes.size()));
+}
 
 void flipRows(std::span<std::byte> pixels, std::size_t rowBytes) {
   assert(rowBytes > 0 && pixels.size() % rowBytes == 0);
@@ -43,6 +67,7 @@ std::vector<std::uint8_t> readRgba8(const Framebuffer& framebuffer, RowOrder row
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadnPixels(0, 0, size.x, size.y, GL_RGBA, GL_UNSIGNED_BYTE,
                 static_cast<GLsizei>(pixels.size()), pixels.data());
+  dumpReadback(framebuffer.id() == 0 ? "default framebuffer" : "framebuffer", size, pixels);
   if (rows == RowOrder::topFirst && !pixels.empty()) flipRows(pixels, rowBytes);
   return toUint8(pixels);
 }

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -32,5 +33,13 @@ std::vector<std::uint8_t> readRgba8(const Texture2D& texture, RowOrder rows);
 // Colour attachment 0 of `framebuffer`, as 4 bytes a pixel; for the default
 // framebuffer the back buffer (what the window shows after the next swap).
 std::vector<std::uint8_t> readRgba8(const Framebuffer& framebuffer, RowOrder rows);
+
+// With FOVEA_READBACK_DUMP_DIR set, every read-back above (and
+// Texture2D::readBytes / readFloats) also writes its bytes, as GL gave them
+// (rows bottom first), to NNNNN-LABEL-WxH.raw in that folder, NNNNN counting
+// the process's read-backs. A change meant to leave every image the tests
+// compare unchanged (issue 29) is checked by running the tests before and
+// after it and comparing the two folders byte for byte (docs/shaders.md).
+void dumpReadback(std::string_view label, glm::ivec2 size, std::span<const std::byte> bytes);
 
 }  // namespace fovea::gpu

@@ -87,6 +87,7 @@ std::vector<std::byte> Texture2D::readBytes(RowOrder rows) const {
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glGetTextureImage(id(), 0, info.pixelFormat, info.pixelType, static_cast<GLsizei>(pixels.size()),
                     pixels.data());
+  dumpReadback(label_, {desc_.width, desc_.height}, pixels);
   if (rows == RowOrder::topFirst)
     flipRows(pixels, pixels.size() / static_cast<size_t>(desc_.height));
   return pixels;
@@ -100,6 +101,7 @@ std::vector<float> Texture2D::readFloats(RowOrder rows) const {
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glGetTextureImage(id(), 0, info.pixelFormat, GL_FLOAT,
                     static_cast<GLsizei>(values.size() * sizeof(float)), values.data());
+  dumpReadback(label_, {desc_.width, desc_.height}, std::as_bytes(std::span(values)));
   if (rows == RowOrder::topFirst)
     flipRows(std::as_writable_bytes(std::span(values)),
              values.size() * sizeof(float) / static_cast<size_t>(desc_.height));
