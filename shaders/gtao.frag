@@ -10,6 +10,7 @@
 // mode) and becomes slices × steps (gtao_work.glsl).
 #version 450 core
 #include "ao_input.glsl"
+#include "common.glsl"
 #include "foveation.glsl"
 #include "gtao_work.glsl"
 
@@ -22,8 +23,6 @@ uniform float falloffInvWidthM;  // 1/(f·R); f = 0: a step at R (a very large s
 uniform float thicknessBlend;
 uniform float thicknessM;
 uniform uint frameIndex;
-
-const float PI = 3.14159265358979;
 
 // One step of one side's search (steps 6–8 of the specification): the
 // horizon cosine after the sample at screen position q. A step that does not

@@ -28,9 +28,8 @@ layout(binding = 1) uniform sampler2D historyCount;
 layout(binding = 0) uniform sampler2D aoInput;  // RGBA32F: view normal, view z (0: sky)
 layout(location = 0) out float ambientOcclusion;
 
-const int SSAO_MAX_KERNEL_SIZE = 64;
-uniform vec3 ssaoKernel[SSAO_MAX_KERNEL_SIZE];  // tangent frame, z along the normal
-uniform vec2 ssaoNoise[16];                     // (cos, sin) per pixel of the 4×4 tile
+uniform vec3 ssaoKernel[FOVEA_MAX_SAMPLES];  // tangent frame, z along the normal
+uniform vec2 ssaoNoise[16];                  // (cos, sin) per pixel of the 4×4 tile
 uniform int ssaoKernelSize;
 uniform float radiusM;
 uniform float biasM;

@@ -6,8 +6,9 @@
 namespace fovea::foveation {
 
 core::Result<void> FoveationSettings::validate(const std::string& source) const {
-  if (maxSamples < 1 || maxSamples > 64)
-    return core::fail(source, ": Nmax = ", maxSamples, "; expected 1 to 64 (the kernel size)");
+  if (maxSamples < 1 || maxSamples > kMaxSamples)
+    return core::fail(source, ": Nmax = ", maxSamples, "; expected 1 to ", kMaxSamples,
+                      " (the kernel size)");
   if (minSamples < 1 || minSamples > maxSamples)
     return core::fail(source, ": Nmin = ", minSamples, "; expected 1 to Nmax (", maxSamples, ")");
   if (!std::isfinite(scale) || scale < 1.0)

@@ -19,6 +19,11 @@ namespace fovea::foveation {
 
 inline constexpr double kFovealCutoffCpd = 43.1;             // E1
 inline constexpr double kHalfCutoffEccentricityDeg = 3.118;  // E2
+// Nmax's upper bound: the SSAO kernel's length and GTAO's largest budget
+// (ao::maxSsaoKernelSize, ao::gtaoMaxSamples; foveation may not include ao).
+// The shaders' copies of these three are in shaders/include/constants.glsl;
+// tests/unit/shaders/shader_constants_test.cpp holds each pair equal.
+inline constexpr int kMaxSamples = 64;
 
 struct FoveationSettings {
   int minSamples = 2;                       // Nmin
@@ -26,7 +31,7 @@ struct FoveationSettings {
   double scale = 1.0;                       // s, >= 1
   PixelGrid limitGrid = PixelGrid::render;  // where f_d is measured
 
-  // Nmin in [1, Nmax], Nmax in [Nmin, 64], s finite and >= 1; names `source`.
+  // Nmin in [1, Nmax], Nmax in [Nmin, kMaxSamples], s finite and >= 1; names `source`.
   core::Result<void> validate(const std::string& source) const;
 };
 

@@ -24,7 +24,8 @@
 
 namespace fovea::foveation {
 
-inline constexpr int kMaxThresholds = 64;
+// One threshold for each count above Nmin: at most Nmax's bound.
+inline constexpr int kMaxThresholds = kMaxSamples;
 
 // What the shader's foveation uniforms hold for one frame.
 struct SampleBudget {

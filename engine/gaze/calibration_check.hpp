@@ -14,6 +14,7 @@
 
 #include "engine/core/result.hpp"
 #include "engine/foveation/display_geometry.hpp"
+#include "engine/foveation/gd_csf.hpp"
 #include "engine/gaze/gaze_sample.hpp"
 
 namespace fovea::gaze {
@@ -22,8 +23,9 @@ struct CalibrationCheckSettings {
   double settleSec = 0.6;       // the eye finds the target; ignored
   double collectSec = 0.8;      // samples averaged
   double marginFraction = 0.1;  // targets at 10 %, 50 %, 90 % of width and height
-  double e1Cpd = 43.1;          // GD-CSF constants (paper Sect. 3.1)
-  double e2Deg = 3.118;
+  // GD-CSF constants (paper Sect. 3.1)
+  double e1Cpd = foveation::kFovealCutoffCpd;
+  double e2Deg = foveation::kHalfCutoffEccentricityDeg;
 };
 
 struct CalibrationResult {

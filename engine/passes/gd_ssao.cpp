@@ -3,6 +3,7 @@
 #include <cmath>
 #include <span>
 
+#include "engine/ao/ssao_kernel.hpp"
 #include "engine/passes/ao_input.hpp"
 #include "engine/passes/foveation_views.hpp"
 #include "engine/passes/multirate_ao.hpp"
@@ -145,8 +146,7 @@ int aoTemporalCapOf(const GdSsaoSettings& settings) {
 int aoKernelSize(const GdSsaoSettings& settings) {
   const int nmax = settings.foveation.maxSamples;
   if (!settings.temporal.enabled || settings.mode != AoMode::full) return nmax;
-  constexpr int kMostKernelSamples = 64;  // SSAO_MAX_KERNEL_SIZE
-  return std::min(kMostKernelSamples, std::max(nmax, aoTemporalCapOf(settings)));
+  return std::min(ao::maxSsaoKernelSize, std::max(nmax, aoTemporalCapOf(settings)));
 }
 
 namespace {

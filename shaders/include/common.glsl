@@ -4,7 +4,7 @@
 #ifndef FOVEA_COMMON_GLSL
 #define FOVEA_COMMON_GLSL
 
-const float PI = 3.14159265358979323846;
+#include "constants.glsl"
 
 float saturate(float x) { return clamp(x, 0.0, 1.0); }
 vec3 saturate(vec3 x) { return clamp(x, vec3(0.0), vec3(1.0)); }

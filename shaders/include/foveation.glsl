@@ -7,7 +7,7 @@
 #ifndef FOVEA_FOVEATION_GLSL
 #define FOVEA_FOVEATION_GLSL
 
-#define FOVEA_MAX_THRESHOLDS 64
+#include "constants.glsl"
 
 uniform vec2 foveaCmPerPx;
 uniform vec2 foveaHalfSizePx;
@@ -16,7 +16,7 @@ uniform vec3 foveaGazeCm;
 uniform int foveaMinSamples;
 uniform int foveaMaxSamples;
 // tan²(E_k) for k = Nmin+1 .. Nmax; -1 where N >= k is never reached.
-uniform float foveaTan2Thresholds[FOVEA_MAX_THRESHOLDS];
+uniform float foveaTan2Thresholds[FOVEA_MAX_SAMPLES];
 
 // pixel: integer pixel, origin top-left (+y down), as the CPU side counts.
 int foveatedSampleCount(ivec2 pixel) {
@@ -62,7 +62,8 @@ float foveaNormalizedResolution(ivec2 pixel) {
   vec3 a = vec3(((float(pixel.x) + 0.5) - foveaHalfSizePx.x) * foveaCmPerPx.x,
                 (foveaHalfSizePx.y - (float(pixel.y) + 0.5)) * foveaCmPerPx.y, -foveaDistanceCm);
   float eccentricityDeg = degrees(atan(length(cross(a, foveaGazeCm)), dot(a, foveaGazeCm)));
-  float cutoffCpd = 43.1 * 3.118 / (3.118 + eccentricityDeg);
+  float cutoffCpd = FOVEA_FOVEAL_CUTOFF_CPD * FOVEA_HALF_CUTOFF_ECCENTRICITY_DEG /
+                    (FOVEA_HALF_CUTOFF_ECCENTRICITY_DEG + eccentricityDeg);
   return clamp(foveaScale * cutoffCpd / foveaDisplayLimitCpd, 0.0, 1.0);
 }
 

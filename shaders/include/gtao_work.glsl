@@ -4,11 +4,11 @@
 #ifndef FOVEA_GTAO_WORK_GLSL
 #define FOVEA_GTAO_WORK_GLSL
 
-#define GTAO_MAX_SAMPLES 64
+#include "constants.glsl"
 
 // slices = ⌈N/32⌉, steps per side = max(1, round(N / 4·slices)).
 ivec2 gtaoWork(int samples) {
-  int n = clamp(samples, 1, GTAO_MAX_SAMPLES);
+  int n = clamp(samples, 1, FOVEA_MAX_SAMPLES);
   int slices = (n + 31) / 32;
   return ivec2(slices, max(1, (n + 2 * slices) / (4 * slices)));
 }

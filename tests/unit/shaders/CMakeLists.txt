@@ -13,3 +13,6 @@ endif()
 add_test(NAME glslang_validates_every_shader_variant
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validate_shaders.sh $<TARGET_FILE:fovea> ${GLSLANG_VALIDATOR})
 set_tests_properties(glslang_validates_every_shader_variant PROPERTIES LABELS unit)
+
+# shaders/include/constants.glsl against the C++ constants it mirrors.
+fovea_add_gtest(shader_constants_tests LABEL unit SOURCES shader_constants_test.cpp)
