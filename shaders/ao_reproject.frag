@@ -23,7 +23,7 @@ void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
   ivec2 size = textureSize(aoInput, 0);
   vec4 centre = texelFetch(aoInput, pixel, 0);
-  float n = float(max(foveatedSampleCount(ivec2(pixel.x, size.y - 1 - pixel.y)), 1));
+  float n = float(max(foveatedSampleCount(topLeftPixel(pixel, size.y)), 1));
   float rate = 1.0;
 #ifdef RATE_TILES
   rate = float(aoRateOfCode(aoRateTileCode(aoRateTiles, pixel, size.y)));

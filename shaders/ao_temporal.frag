@@ -42,7 +42,7 @@ void main() {
   vec4 centre = texelFetch(aoInput, pixel, 0);
   float current = texelFetch(currentAo, pixel, 0).r;
   // gl_FragCoord rows count from the bottom; the budget's from the top.
-  float n = float(max(foveatedSampleCount(ivec2(pixel.x, size.y - 1 - pixel.y)), 1));
+  float n = float(max(foveatedSampleCount(topLeftPixel(pixel, size.y)), 1));
   float rate = 1.0;
 #ifdef RATE_TILES
   rate = float(aoRateOfCode(aoRateTileCode(aoRateTiles, pixel, size.y)));

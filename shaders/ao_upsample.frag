@@ -14,6 +14,7 @@
 #version 450 core
 #include "ao_input.glsl"
 #include "ao_rate_tiles.glsl"
+#include "common.glsl"
 
 #ifndef AO_RATE
 #define AO_RATE 2
@@ -136,7 +137,7 @@ void main() {
   const uint code = aoRateTileCode(aoRateTiles, pixel, size.y);
   const float tileSize = float(aoRateTileSizePx);
   const float blendPx = 0.5 * tileSize;
-  const vec2 inTile = vec2(ivec2(pixel.x, size.y - 1 - pixel.y) % aoRateTileSizePx) + 0.5;
+  const vec2 inTile = vec2(topLeftPixel(pixel, size.y) % aoRateTileSizePx) + 0.5;
 #if AO_RATE == 4
   const float toHalf = distanceToNeighbours((code >> 16) & 0xffu, inTile, tileSize);
   if (toHalf < blendPx)

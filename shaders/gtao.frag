@@ -107,7 +107,7 @@ void main() {
     return;
   }
   // gl_FragCoord rows count from the bottom; the budget's from the top.
-  ivec2 work = gtaoWork(foveatedSampleCount(ivec2(pixel.x, int(size.y) - 1 - pixel.y)));
+  ivec2 work = gtaoWork(foveatedSampleCount(topLeftPixel(pixel, int(size.y))));
   float sliceNoise = gtaoSliceNoise(pixel, frameIndex);
   float stepNoise = gtaoStepNoise(pixel, frameIndex);
   vec2 centre = vec2(pixel) + 0.5;

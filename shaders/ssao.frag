@@ -72,8 +72,7 @@ void main() {
   if (dot(normal, position) > 0.0) normal = -normal;
 
   // gl_FragCoord rows count from the bottom; the budget's from the top.
-  int count = clamp(foveatedSampleCount(ivec2(pixel.x, int(size.y) - 1 - pixel.y)), 1,
-                    ssaoKernelSize);
+  int count = clamp(foveatedSampleCount(topLeftPixel(pixel, int(size.y))), 1, ssaoKernelSize);
 #ifdef FRAME_SAMPLES
   count = int(aoFrameSamples(float(count), texelFetch(historyCount, pixel, 0).r));
 #endif

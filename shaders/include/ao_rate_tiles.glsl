@@ -11,11 +11,13 @@
 #ifndef FOVEA_AO_RATE_TILES_GLSL
 #define FOVEA_AO_RATE_TILES_GLSL
 
+#include "common.glsl"
+
 uniform int aoRateTileSizePx;
 
 // `pixel`: a render pixel inside the image, GL rows; `heightPx`: the image's rows.
 uint aoRateTileCode(usampler2D tiles, ivec2 pixel, int heightPx) {
-  ivec2 tile = ivec2(pixel.x, heightPx - 1 - pixel.y) / aoRateTileSizePx;
+  ivec2 tile = topLeftPixel(pixel, heightPx) / aoRateTileSizePx;
   return texelFetch(tiles, clamp(tile, ivec2(0), textureSize(tiles, 0) - 1), 0).r;
 }
 
@@ -30,7 +32,8 @@ bool aoRateComputedIn(uint code, int rate) { return (code & (4u << uint(findLSB(
 // and the row i-th from the top at the row rate·i + rate/2 from the top.
 ivec2 aoRateSampleOffset(int rate, ivec2 sizePx) {
   const int rows = (sizePx.y + rate - 1) / rate;
-  return ivec2(rate / 2, sizePx.y - 1 - rate * (rows - 1) - rate / 2);
+  // Sample row 0 (GL's bottom) is row rows − 1 from the top.
+  return topLeftPixel(ivec2(rate / 2, rate * (rows - 1) + rate / 2), sizePx.y);
 }
 
 ivec2 aoRateRepresentative(ivec2 samplePx, int rate, ivec2 sizePx) {

@@ -25,4 +25,16 @@ vec3 srgbToLinear(vec3 srgb) {
   return mix(high, low, lessThanEqual(c, vec3(0.04045)));
 }
 
+// GL counts rows from the bottom (gl_FragCoord, texelFetch, images); the CPU
+// side, the sample budget, the rate tiles, the gaze and the labels count them
+// from the top (docs/ARCHITECTURE.md, coordinates). The flip between the two
+// is its own inverse. `pixel`: an integer pixel of an image `heightPx` rows
+// high, either way round.
+ivec2 topLeftPixel(ivec2 pixel, int heightPx) { return ivec2(pixel.x, heightPx - 1 - pixel.y); }
+
+// The top-left pixel of the fragment, from gl_FragCoord.
+ivec2 topLeftPixel(vec4 fragCoord, float heightPx) {
+  return topLeftPixel(ivec2(fragCoord.xy), int(heightPx));
+}
+
 #endif  // FOVEA_COMMON_GLSL

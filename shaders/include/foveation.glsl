@@ -7,7 +7,7 @@
 #ifndef FOVEA_FOVEATION_GLSL
 #define FOVEA_FOVEATION_GLSL
 
-#include "constants.glsl"
+#include "common.glsl"  // the constants; topLeftPixel, which the budget's callers need
 
 uniform vec2 foveaCmPerPx;
 uniform vec2 foveaHalfSizePx;
@@ -65,11 +65,6 @@ float foveaNormalizedResolution(ivec2 pixel) {
   float cutoffCpd = FOVEA_FOVEAL_CUTOFF_CPD * FOVEA_HALF_CUTOFF_ECCENTRICITY_DEG /
                     (FOVEA_HALF_CUTOFF_ECCENTRICITY_DEG + eccentricityDeg);
   return clamp(foveaScale * cutoffCpd / foveaDisplayLimitCpd, 0.0, 1.0);
-}
-
-// Top-left pixel of the fragment, from gl_FragCoord (bottom-left origin).
-ivec2 topLeftPixel(vec4 fragCoord, float heightPx) {
-  return ivec2(int(fragCoord.x), int(heightPx) - 1 - int(fragCoord.y));
 }
 
 #endif  // FOVEA_FOVEATION_GLSL
