@@ -10,6 +10,7 @@
 // mode) and becomes slices × steps (gtao_work.glsl).
 #version 450 core
 #include "ao_input.glsl"
+#include "ao_tangent_plane.glsl"
 #include "common.glsl"
 #include "foveation.glsl"
 #include "gtao_work.glsl"
@@ -35,10 +36,8 @@ float stepHorizon(vec2 q, bool counts, vec3 position, vec3 view, float start, fl
   // The eye ray through q met by the texel's tangent plane: samples of a
   // plane lie on the plane, whatever texel they snap to.
   vec3 ray = vec3((q - aoScreenOffset) * aoInverseScreenScale, -1.0);
-  vec3 stored = aoViewPosition(texel, scene.w);
-  float facing = dot(ray, scene.xyz);
-  float along = dot(stored, scene.xyz) / facing;
-  vec3 sampled = abs(facing) > 1e-6 * length(ray) && along > 0.0 ? along * ray : -scene.w * ray;
+  float along;
+  vec3 sampled = aoTangentPlaneHit(ray, texel, scene, along) ? along * ray : -scene.w * ray;
   vec3 front = sampled - position;
   // The occluder is the slab from the sample to thicknessM behind it along
   // the eye ray: its horizon point is the slab's first point within the

@@ -17,6 +17,7 @@
 #version 450 core
 #include "ao_input.glsl"
 #include "ao_rate_tiles.glsl"
+#include "ao_tangent_plane.glsl"
 #include "foveation.glsl"
 #ifdef FRAME_SAMPLES
 // Temporal accumulation's work reduction (passes/ao_temporal.hpp): the
@@ -108,18 +109,11 @@ void main() {
     ivec2 texel = ivec2(screen);
     vec4 scene = texelFetch(aoInput, texel, 0);
     if (isSkyTexel(scene)) continue;  // counted, unoccluded
-    // The stored surface under the sample is the texel's tangent plane met by
-    // the eye ray through the sample, not the texel centre's depth: at
-    // grazing angles a texel spans metres of depth, and its centre would
-    // self-occlude a flat floor.
-    vec3 texelPosition = aoViewPosition(texel, scene.w);
-    vec3 texelNormal = scene.xyz;
+    // The stored surface under the sample: the texel's tangent plane met by
+    // the eye ray through the sample.
     float sceneZ = scene.w;
-    float facing = dot(samplePosition, texelNormal);
-    if (abs(facing) > 1e-6 * length(samplePosition)) {
-      float along = dot(texelPosition, texelNormal) / facing;  // eye ray: along × samplePosition
-      if (along > 0.0) sceneZ = along * samplePosition.z;
-    }
+    float along;
+    if (aoTangentPlaneHit(samplePosition, texel, scene, along)) sceneZ = along * samplePosition.z;
     // Range check: full weight within the radius, none beyond twice it, so a
     // distant wall in front does not shadow.
     float range = 1.0 - smoothstep(radiusM, 2.0 * radiusM, abs(position.z - sceneZ));
