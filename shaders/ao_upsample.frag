@@ -14,6 +14,7 @@
 #version 450 core
 #include "ao_input.glsl"
 #include "ao_rate_tiles.glsl"
+#include "bilateral_weights.glsl"
 #include "common.glsl"
 
 #ifndef AO_RATE
@@ -46,14 +47,14 @@ void addSample(inout Upsampling u, sampler2D lowAo, int rate, ivec2 s, ivec2 siz
   const vec4 texel = texelFetch(aoInput, source, 0);
   if (isSkyTexel(texel)) return;
   const float ao = texelFetch(lowAo, clamped, 0).r;
-  const float planeDistance = abs(dot(aoViewPosition(source, texel.w) - u.position, u.normal));
+  const float planeDistance =
+      bilateralPlaneDistance(aoViewPosition(source, texel.w), u.position, u.normal);
   if (planeDistance < u.nearestDistance) {
     u.nearestDistance = planeDistance;
     u.nearestAo = ao;
   }
-  const float depthWeight = clamp(1.0 - planeDistance / u.planeTolerance, 0.0, 1.0);
-  const float normalWeight =
-      clamp((dot(u.normal, texel.xyz) - normalCosThreshold) / (1.0 - normalCosThreshold), 0.0, 1.0);
+  const float depthWeight = bilateralDepthWeight(planeDistance, u.planeTolerance);
+  const float normalWeight = bilateralNormalWeight(u.normal, texel.xyz, normalCosThreshold);
   const float w = bilinear * depthWeight * normalWeight;
   u.sum += w * ao;
   u.weights += w;
@@ -64,7 +65,7 @@ float upsample(sampler2D lowAo, int rate, ivec2 pixel, ivec2 size, vec4 centre) 
   Upsampling u;
   u.position = aoViewPosition(pixel, centre.w);
   u.normal = centre.xyz;
-  u.planeTolerance = relativeDepthThreshold * -u.position.z;
+  u.planeTolerance = bilateralPlaneTolerance(relativeDepthThreshold, u.position.z);
   u.sum = 0.0;
   u.weights = 0.0;
   u.nearestDistance = 3.4e38;

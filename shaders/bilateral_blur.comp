@@ -11,11 +11,11 @@
 // of pixels (1 to 4 each; the pass uses 4 × 4 in 8 × 8 groups). It fetches
 // the block's (BLOCK_WIDTH + 3) × (BLOCK_HEIGHT + 3) window of the decoded AO
 // input and the raw AO once, and computes each window texel's view position
-// once; then each output weighs its 15 neighbours with the arithmetic of the
-// fragment blur this replaced, which decoded depth and normals itself. The
-// AO input holds that blur's view z and normal bit for bit, and positions
-// come from viewPositionFromViewZ as they did then (not ao_input.glsl's
-// sparse form), so the output is identical to it.
+// once; then each output weighs its 15 neighbours (bilateral_weights.glsl)
+// with the arithmetic of the fragment blur this replaced, which decoded depth
+// and normals itself. The AO input holds that blur's view z and normal bit for
+// bit, and positions come from viewPositionFromViewZ as they did then (not
+// ao_input.glsl's sparse form), so the output is identical to it.
 //
 // The window lives in local arrays indexed by constants only: the macros
 // below unroll the loops, because llvmpipe keeps loops over the window
@@ -33,6 +33,7 @@
 #version 450 core
 #include "ao_input.glsl"
 #include "ao_rate_tiles.glsl"
+#include "bilateral_weights.glsl"
 #include "view_position.glsl"
 
 #ifndef BLOCK_WIDTH
@@ -120,17 +121,15 @@ const int windowSize = windowWidth * (BLOCK_HEIGHT + 3);
 
 // The neighbour at window index centre + offset of the output at `centre`
 // (sky and outside neighbours weigh 0, which adds exactly nothing).
-#define NEIGHBOUR(offset)                                                              \
-  {                                                                                    \
-    const int k = centre + (offset);                                                   \
-    const float planeDistance = abs(dot(position[k] - position[centre], normal));      \
-    const float depthWeight = clamp(1.0 - planeDistance / planeTolerance, 0.0, 1.0);   \
-    const float cosAngle = dot(normal, texel[k].xyz);                                  \
-    const float normalWeight =                                                         \
-        clamp((cosAngle - normalCosThreshold) / (1.0 - normalCosThreshold), 0.0, 1.0); \
-    const float w = used[k] ? depthWeight * normalWeight : 0.0;                        \
-    sum += w * (used[k] ? ao[k] : 0.0);                                                \
-    weights += w;                                                                      \
+#define NEIGHBOUR(offset)                                                                       \
+  {                                                                                             \
+    const int k = centre + (offset);                                                            \
+    const float depthWeight = bilateralDepthWeight(                                             \
+        bilateralPlaneDistance(position[k], position[centre], normal), planeTolerance);         \
+    const float normalWeight = bilateralNormalWeight(normal, texel[k].xyz, normalCosThreshold); \
+    const float w = used[k] ? depthWeight * normalWeight : 0.0;                                 \
+    sum += w * (used[k] ? ao[k] : 0.0);                                                         \
+    weights += w;                                                                               \
   }
 #define W windowWidth
 // Block pixel (bx, by): its window [−2, +1]², the centre weight 1. A store
@@ -139,7 +138,8 @@ const int windowSize = windowWidth * (BLOCK_HEIGHT + 3);
   {                                                                                     \
     const int centre = ((by) + 2) * windowWidth + (bx) + 2;                             \
     const vec3 normal = texel[centre].xyz;                                              \
-    const float planeTolerance = relativeDepthThreshold * -position[centre].z;          \
+    const float planeTolerance =                                                        \
+        bilateralPlaneTolerance(relativeDepthThreshold, position[centre].z);            \
     float sum = ao[centre], weights = 1.0;                                              \
     NEIGHBOUR(-2 * W - 2) NEIGHBOUR(-2 * W - 1) NEIGHBOUR(-2 * W) NEIGHBOUR(-2 * W + 1) \
     NEIGHBOUR(-W - 2) NEIGHBOUR(-W - 1) NEIGHBOUR(-W) NEIGHBOUR(-W + 1)                 \
