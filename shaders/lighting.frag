@@ -14,6 +14,7 @@
 
 #include "common.glsl"
 #include "octahedral.glsl"
+#include "view_position.glsl"
 
 layout(binding = 0) uniform sampler2D depthMap;
 layout(binding = 1) uniform sampler2D normalMap;
@@ -123,9 +124,11 @@ void main() {
     return;
   }
   Surface s;
-  vec2 ndc = gl_FragCoord.xy / outputSize * 2.0 - 1.0;
+  // Not viewZFromDepth: the lighting's CPU twin takes depth as it is, with no
+  // clamp to the near plane.
   float z = -nearM / depth;
-  s.position = vec3(-z * (ndc + projectionOffset) / projectionScale, z);
+  s.position =
+      viewPositionFromNdc(pixelCentreNdc(pixel, outputSize), z, projectionScale, projectionOffset);
   s.normal = octahedralDecode(texelFetch(normalMap, pixel, 0).rg);
   s.view = normalize(-s.position);
   s.albedo = texelFetch(albedoMap, pixel, 0).rgb;
