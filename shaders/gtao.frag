@@ -19,6 +19,8 @@
 #version 450 core
 #include "ao_input.glsl"
 #include "ao_rate_tiles.glsl"
+#include "ao_tangent_plane.glsl"
+#include "common.glsl"
 #include "foveation.glsl"
 #include "gtao_work.glsl"
 #ifdef FRAME_SAMPLES
@@ -36,8 +38,6 @@ uniform float thicknessBlend;
 uniform float thicknessM;
 uniform uint frameIndex;
 
-const float PI = 3.14159265358979;
-
 // One step of one side's search (steps 6–8 of the specification): the
 // horizon cosine after the sample at screen position q. A step that does not
 // count — q off screen (`counts` false), a sky texel, the centre itself, or
@@ -49,10 +49,8 @@ float stepHorizon(vec2 q, bool counts, vec3 position, vec3 view, float start, fl
   // The eye ray through q met by the texel's tangent plane: samples of a
   // plane lie on the plane, whatever texel they snap to.
   vec3 ray = vec3((q - aoScreenOffset) * aoInverseScreenScale, -1.0);
-  vec3 stored = aoViewPosition(texel, scene.w);
-  float facing = dot(ray, scene.xyz);
-  float along = dot(stored, scene.xyz) / facing;
-  vec3 sampled = abs(facing) > 1e-6 * length(ray) && along > 0.0 ? along * ray : -scene.w * ray;
+  float along;
+  vec3 sampled = aoTangentPlaneHit(ray, texel, scene, along) ? along * ray : -scene.w * ray;
   vec3 front = sampled - position;
   // The occluder is the slab from the sample to thicknessM behind it along
   // the eye ray: its horizon point is the slab's first point within the
@@ -126,7 +124,7 @@ void main() {
     return;
   }
   // gl_FragCoord rows count from the bottom; the budget's from the top.
-  int count = foveatedSampleCount(ivec2(pixel.x, int(size.y) - 1 - pixel.y));
+  int count = foveatedSampleCount(topLeftPixel(pixel, int(size.y)));
 #ifdef FRAME_SAMPLES
   count = int(aoFrameSamples(float(count), texelFetch(historyCount, pixel, 0).r));
 #endif

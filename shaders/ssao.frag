@@ -17,6 +17,7 @@
 #version 450 core
 #include "ao_input.glsl"
 #include "ao_rate_tiles.glsl"
+#include "ao_tangent_plane.glsl"
 #include "foveation.glsl"
 #ifdef FRAME_SAMPLES
 // Temporal accumulation's work reduction (passes/ao_temporal.hpp): the
@@ -28,9 +29,8 @@ layout(binding = 1) uniform sampler2D historyCount;
 layout(binding = 0) uniform sampler2D aoInput;  // RGBA32F: view normal, view z (0: sky)
 layout(location = 0) out float ambientOcclusion;
 
-const int SSAO_MAX_KERNEL_SIZE = 64;
-uniform vec3 ssaoKernel[SSAO_MAX_KERNEL_SIZE];  // tangent frame, z along the normal
-uniform vec2 ssaoNoise[16];                     // (cos, sin) per pixel of the 4×4 tile
+uniform vec3 ssaoKernel[FOVEA_MAX_SAMPLES];  // tangent frame, z along the normal
+uniform vec2 ssaoNoise[16];                  // (cos, sin) per pixel of the 4×4 tile
 uniform int ssaoKernelSize;
 uniform float radiusM;
 uniform float biasM;
@@ -73,8 +73,7 @@ void main() {
   if (dot(normal, position) > 0.0) normal = -normal;
 
   // gl_FragCoord rows count from the bottom; the budget's from the top.
-  int count = clamp(foveatedSampleCount(ivec2(pixel.x, int(size.y) - 1 - pixel.y)), 1,
-                    ssaoKernelSize);
+  int count = clamp(foveatedSampleCount(topLeftPixel(pixel, int(size.y))), 1, ssaoKernelSize);
 #ifdef FRAME_SAMPLES
   count = int(aoFrameSamples(float(count), texelFetch(historyCount, pixel, 0).r));
 #endif
@@ -110,18 +109,11 @@ void main() {
     ivec2 texel = ivec2(screen);
     vec4 scene = texelFetch(aoInput, texel, 0);
     if (isSkyTexel(scene)) continue;  // counted, unoccluded
-    // The stored surface under the sample is the texel's tangent plane met by
-    // the eye ray through the sample, not the texel centre's depth: at
-    // grazing angles a texel spans metres of depth, and its centre would
-    // self-occlude a flat floor.
-    vec3 texelPosition = aoViewPosition(texel, scene.w);
-    vec3 texelNormal = scene.xyz;
+    // The stored surface under the sample: the texel's tangent plane met by
+    // the eye ray through the sample.
     float sceneZ = scene.w;
-    float facing = dot(samplePosition, texelNormal);
-    if (abs(facing) > 1e-6 * length(samplePosition)) {
-      float along = dot(texelPosition, texelNormal) / facing;  // eye ray: along × samplePosition
-      if (along > 0.0) sceneZ = along * samplePosition.z;
-    }
+    float along;
+    if (aoTangentPlaneHit(samplePosition, texel, scene, along)) sceneZ = along * samplePosition.z;
     // Range check: full weight within the radius, none beyond twice it, so a
     // distant wall in front does not shadow.
     float range = 1.0 - smoothstep(radiusM, 2.0 * radiusM, abs(position.z - sceneZ));
