@@ -51,13 +51,14 @@ void PassTimer::beginFrame() {
   if (slot.pending) collect(slot, /*wait=*/true);
   slot.frame = frame_;
   slot.names.clear();
+  slot.kinds.clear();
 }
 
-void PassTimer::beginPass(const std::string& name) {
+void PassTimer::beginPass(const std::string& name, std::uint32_t kind) {
   if (mode_ == TimingMode::fenced) {
     glFinish();  // what came before is not this pass's cost
     passStartSec_ = core::steadySeconds();
-    recording_.passes.push_back({name, 0.0});
+    recording_.passes.push_back({name, 0.0, kind});
     return;
   }
   QueryFrame& slot = ring_[frame_ % ringSize];
@@ -70,6 +71,7 @@ void PassTimer::beginPass(const std::string& name) {
   }
   glBeginQuery(GL_TIME_ELAPSED, slot.queries[slot.names.size()]);
   slot.names.push_back(name);
+  slot.kinds.push_back(kind);
 }
 
 void PassTimer::endPass() {
@@ -106,7 +108,8 @@ void PassTimer::collect(QueryFrame& slot, bool wait) {
   for (size_t i = 0; i < slot.names.size(); ++i) {
     GLuint64 nanoseconds = 0;
     glGetQueryObjectui64v(slot.queries[i], GL_QUERY_RESULT, &nanoseconds);
-    timings.passes.push_back({slot.names[i], static_cast<double>(nanoseconds) * 1e-6});
+    timings.passes.push_back(
+        {slot.names[i], static_cast<double>(nanoseconds) * 1e-6, slot.kinds[i]});
   }
   slot.pending = false;
   publish(std::move(timings));
@@ -158,7 +161,7 @@ FrameTimings medianTimings(const std::vector<FrameTimings>& frames) {
     std::vector<double> values;
     for (const FrameTimings& f : frames)
       if (auto ms = f.passMs(pass.name)) values.push_back(*ms);
-    result.passes.push_back({pass.name, core::median(std::move(values))});
+    result.passes.push_back({pass.name, core::median(std::move(values)), pass.kind});
   }
   return result;
 }

@@ -28,6 +28,9 @@ TimingMode chooseTimingMode(const ContextInfo& info, std::optional<TimingMode> f
 struct PassTiming {
   std::string name;
   double milliseconds = 0.0;
+  // The pass's kind (graph::PassKind as a number; the timer does not read
+  // it): figures are summed by kind, so renaming a pass cannot drop it.
+  std::uint32_t kind = 0;
 };
 
 struct FrameTimings {
@@ -47,7 +50,7 @@ class PassTimer {
 
   TimingMode mode() const { return mode_; }
   void beginFrame();
-  void beginPass(const std::string& name);
+  void beginPass(const std::string& name, std::uint32_t kind = 0);
   void endPass();
   void endFrame();
   // The most recent frame whose times are complete (empty until one is).
@@ -66,6 +69,7 @@ class PassTimer {
   struct QueryFrame {
     std::uint64_t frame = 0;
     std::vector<std::string> names;
+    std::vector<std::uint32_t> kinds;
     std::vector<GLuint> queries;  // grown on demand, reused across frames
     bool pending = false;
   };

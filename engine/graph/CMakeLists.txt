@@ -1,6 +1,8 @@
 target_sources(fovea_engine PRIVATE
   executor.cpp
   graph_dump.cpp
+  history.cpp
+  pass_kind.cpp
   render_graph.cpp
   texture_desc.cpp
   texture_pool.cpp)

@@ -1,6 +1,7 @@
 // RenderGraph::dump() and dumpGraphviz(): the compiled graph for people.
 #include <sstream>
 
+#include "engine/graph/history.hpp"
 #include "engine/graph/render_graph.hpp"
 
 namespace fovea::graph {
@@ -25,7 +26,7 @@ std::string RenderGraph::dump() const {
   int position = 0;
   for (std::uint32_t p : compiled_.order) {
     const Pass& pass = passes_[p];
-    out << "  " << position++ << ". " << pass.name;
+    out << "  " << position++ << ". " << pass.name << " (" << passKindName(pass.kind) << ")";
     if (pass.sideEffect) out << " [side effect]";
     if (pass.keep) out << " [keep]";
     out << "\n";
@@ -58,6 +59,12 @@ std::string RenderGraph::dump() const {
   }
   for (const auto& resource : resources_)
     if (resource.imported) out << "  imported '" << resource.name << "'\n";
+  for (const auto& use : histories_)
+    out << "  history '" << use.history->name() << "': " << use.history->layers().size()
+        << " layers, two slots; written by "
+        << (use.writer >= 0 ? "'" + passes_[static_cast<size_t>(use.writer)].name + "'"
+                            : std::string("no pass"))
+        << "\n";
   return out.str();
 }
 
@@ -78,11 +85,14 @@ std::string RenderGraph::dumpGraphviz() const {
     for (const auto& t : compiled_.transients)
       if (t.name == resource.name) slot = t.slot;
     for (size_t v = 0; v < resource.versions.size(); ++v) {
-      if (v == 0 && !resource.imported) continue;
+      if (v == 0 && !resource.imported && !resource.historyPrevious) continue;
       std::string label = resource.name + " v" + std::to_string(v);
       if (slot >= 0) label += "\\n#" + std::to_string(slot);
       out << "  res" << r << "_" << v << " [shape=ellipse, label=" << dotQuote(label)
-          << (resource.imported ? ", style=filled, fillcolor=\"#ffe9b3\"" : "") << "];\n";
+          << (resource.imported       ? ", style=filled, fillcolor=\"#ffe9b3\""
+              : resource.history >= 0 ? ", style=filled, fillcolor=\"#e0d4ff\""
+                                      : "")
+          << "];\n";
       const Version& version = resource.versions[v];
       if (version.writer >= 0)
         out << "  pass" << version.writer << " -> res" << r << "_" << v << ";\n";

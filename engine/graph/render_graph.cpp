@@ -9,6 +9,7 @@
 #include "engine/gpu/framebuffer.hpp"
 #include "engine/gpu/texture.hpp"
 #include "engine/graph/executor.hpp"
+#include "engine/graph/history.hpp"
 
 namespace fovea::graph {
 namespace {
@@ -23,11 +24,12 @@ RenderGraph::~RenderGraph() = default;
 
 // ---- setup ------------------------------------------------------------------
 
-std::uint32_t RenderGraph::beginPass(const std::string& name,
+std::uint32_t RenderGraph::beginPass(const std::string& name, PassKind kind,
                                      std::unique_ptr<PassCallback> callback) {
   compiledOk_ = false;
   Pass pass;
   pass.name = name;
+  pass.kind = kind;
   pass.callback = std::move(callback);
   passes_.push_back(std::move(pass));
   return static_cast<std::uint32_t>(passes_.size() - 1);
@@ -94,6 +96,14 @@ Texture PassBuilder::read(Texture texture, const TextureNeeds& needs) {
 Texture PassBuilder::write(Texture texture) {
   if (!graph_.checkHandle(pass_, texture, "write")) return texture;
   auto& resource = graph_.resources_[texture.resource_];
+  if (resource.history >= 0) {
+    graph_.setupErrors_.push_back(core::concat(
+        "pass '", graph_.passes_[pass_].name, "' writes '", resource.name, "' of history '",
+        graph_.histories_[static_cast<size_t>(resource.history)].history->name(),
+        "' with write(); a history is written through writeHistory(), which gives this "
+        "frame's textures"));
+    return texture;
+  }
   const auto latest = static_cast<std::uint32_t>(resource.versions.size() - 1);
   if (texture.version_ != latest) {
     const auto& other =
@@ -109,6 +119,52 @@ Texture PassBuilder::write(Texture texture) {
   resource.versions.push_back(version);
   Texture written(graph_.id_, texture.resource_, latest + 1);
   graph_.passes_[pass_].writes.push_back(written);
+  return written;
+}
+
+bool RenderGraph::checkHistory(std::uint32_t pass, HistoryHandle history, const char* action) {
+  if (history.graph_ == id_ && history.index_ < histories_.size()) return true;
+  setupErrors_.push_back(core::concat(
+      "pass '", passes_[pass].name, "' ", action, "s ",
+      history.valid() ? "a history handle from another render graph" : "an empty history handle",
+      "; expected one from this graph's importHistory()"));
+  return false;
+}
+
+Texture PassBuilder::readHistory(HistoryHandle history, std::size_t layer,
+                                 const TextureNeeds& needs) {
+  if (!graph_.checkHistory(pass_, history, "read")) return {};
+  const RenderGraph::HistoryUse& use = graph_.histories_[history.index_];
+  if (layer >= use.previous.size()) {
+    graph_.setupErrors_.push_back(
+        core::concat("pass '", graph_.passes_[pass_].name, "' reads layer ", layer, " of history '",
+                     use.history->name(), "', which has ", use.previous.size(), " layers"));
+    return {};
+  }
+  return read(Texture(graph_.id_, use.previous[layer], 0), needs);
+}
+
+std::vector<Texture> PassBuilder::writeHistory(HistoryHandle history,
+                                               std::function<void()> onAdvance) {
+  if (!graph_.checkHistory(pass_, history, "write")) return {};
+  RenderGraph::HistoryUse& use = graph_.histories_[history.index_];
+  if (use.writer >= 0) {
+    graph_.setupErrors_.push_back(
+        core::concat("passes '", graph_.passes_[static_cast<size_t>(use.writer)].name, "' and '",
+                     graph_.passes_[pass_].name, "' both write history '", use.history->name(),
+                     "'; one pass writes a history each frame"));
+    return {};
+  }
+  use.writer = static_cast<int>(pass_);
+  use.onAdvance = std::move(onAdvance);
+  std::vector<Texture> written;
+  for (std::uint32_t r : use.next) {
+    RenderGraph::Version version;
+    version.writer = static_cast<int>(pass_);
+    graph_.resources_[r].versions.push_back(version);
+    written.push_back(Texture(graph_.id_, r, 1));
+    graph_.passes_[pass_].writes.push_back(written.back());
+  }
   return written;
 }
 
@@ -148,10 +204,42 @@ Texture RenderGraph::importFramebuffer(const std::string& name,
   return Texture(id_, static_cast<std::uint32_t>(resources_.size() - 1), 0);
 }
 
+HistoryHandle RenderGraph::importHistory(History& history) {
+  compiledOk_ = false;
+  for (std::uint32_t h = 0; h < histories_.size(); ++h)
+    if (histories_[h].history == &history) return HistoryHandle(id_, h);
+  history.resolveFor(outputSize_);
+  HistoryUse use;
+  use.history = &history;
+  const auto index = static_cast<int>(histories_.size());
+  for (bool previous : {true, false})
+    for (std::size_t l = 0; l < history.layers().size(); ++l) {
+      Resource resource;
+      resource.name = history.layers()[l].name + (previous ? " (last frame)" : "");
+      resource.desc = history.layers()[l].desc;
+      resource.history = index;
+      resource.layer = l;
+      resource.historyPrevious = previous;
+      resources_.push_back(std::move(resource));
+      (previous ? use.previous : use.next)
+          .push_back(static_cast<std::uint32_t>(resources_.size() - 1));
+    }
+  histories_.push_back(std::move(use));
+  return HistoryHandle(id_, static_cast<std::uint32_t>(index));
+}
+
 void RenderGraph::markOutput(Texture texture) {
   compiledOk_ = false;
   if (!texture.valid() || texture.graph_ != id_ || texture.resource_ >= resources_.size()) {
     setupErrors_.push_back("markOutput: the handle is empty or belongs to another render graph");
+    return;
+  }
+  if (resources_[texture.resource_].history >= 0) {
+    // Its content lives on in the history; an output would have to outlive
+    // the swap at the frame's end.
+    setupErrors_.push_back(core::concat("markOutput: '", resources_[texture.resource_].name,
+                                        "' is a history's texture, which cannot be an output; "
+                                        "expected a texture a pass writes"));
     return;
   }
   resources_[texture.resource_].outputVersions.push_back(texture.version_);
@@ -163,6 +251,7 @@ std::string RenderGraph::resourceName(Texture texture) const {
 }
 
 bool RenderGraph::isOutputVersion(const Resource& resource, std::uint32_t version) const {
+  if (resource.history >= 0) return false;  // kept for the next frame, not read after this one
   if (resource.imported) return version > 0;
   return std::find(resource.outputVersions.begin(), resource.outputVersions.end(), version) !=
          resource.outputVersions.end();
@@ -175,7 +264,8 @@ core::Result<void> RenderGraph::validate(const GraphLimits& limits) const {
   for (std::uint32_t r = 0; r < resources_.size(); ++r) {
     const Resource& resource = resources_[r];
     // Version 0 of a transient has no content: only a write gives it some.
-    if (!resource.imported) {
+    // (A history's textures are checked once per history, below.)
+    if (!resource.imported && resource.history < 0) {
       for (std::uint32_t reader : resource.versions[0].readers)
         errors.push_back(core::concat("pass '", passes_[reader].name, "' reads ", versionName(r, 0),
                                       " but no pass writes it before"));
@@ -196,12 +286,27 @@ core::Result<void> RenderGraph::validate(const GraphLimits& limits) const {
         errors.push_back(
             core::concat("markOutput: ", versionName(r, version), " is never written by any pass"));
   }
+  validateHistories(limits, errors);
   checkNeeds(errors);
   if (errors.empty()) return {};
   std::string message =
       core::concat("render graph: ", errors.size(), " error", errors.size() == 1 ? "" : "s", ":");
   for (const auto& error : errors) message += "\n  " + error;
   return core::fail(message);
+}
+
+void RenderGraph::validateHistories(const GraphLimits& limits,
+                                    std::vector<std::string>& errors) const {
+  for (const HistoryUse& use : histories_)
+    for (const HistoryLayer& layer : use.history->layers()) {
+      const auto size = layer.desc.resolve(outputSize_);
+      if (size.width <= 0 || size.height <= 0 || size.width > limits.maxTextureSize ||
+          size.height > limits.maxTextureSize)
+        errors.push_back(core::concat("history '", use.history->name(), "' layer '", layer.name,
+                                      "' has size ", size.width, "x", size.height,
+                                      "; expected 1x1 to ", limits.maxTextureSize, "x",
+                                      limits.maxTextureSize));
+    }
 }
 
 void RenderGraph::checkNeeds(std::vector<std::string>& errors) const {
@@ -224,6 +329,30 @@ void RenderGraph::checkNeeds(std::vector<std::string>& errors) const {
 }
 
 void RenderGraph::cull(std::vector<bool>& live) {
+  // A history's writes are not outputs, so its writer lives only for what
+  // the frame needs of it. But while another live pass reads last frame's
+  // content, the history is in use and its writer must advance it: that
+  // writer becomes a root and the counts start again (roots only grow, so
+  // this ends, after at most one round per history). Reading last frame's
+  // content is not a dependency on this frame's writer, which is why the
+  // temporal pass, which reads and writes its history, can still be culled.
+  std::vector<bool> roots(passes_.size(), false);
+  for (bool revived = true; revived;) {
+    cullFrom(roots, live);
+    revived = false;
+    for (const HistoryUse& use : histories_) {
+      if (use.writer < 0 || live[static_cast<size_t>(use.writer)]) continue;
+      for (std::uint32_t r : use.previous)
+        for (std::uint32_t reader : resources_[r].versions[0].readers)
+          if (static_cast<int>(reader) != use.writer && live[reader])
+            revived = roots[static_cast<size_t>(use.writer)] = true;
+    }
+  }
+  for (std::uint32_t p = 0; p < passes_.size(); ++p)
+    if (!live[p]) compiled_.culled.push_back({p, passes_[p].name, cullReason(p)});
+}
+
+void RenderGraph::cullFrom(const std::vector<bool>& roots, std::vector<bool>& live) {
   // Reference counting as in Filament / skaarj1989's FrameGraph: a version is
   // needed while a live pass reads it or it is an output; a pass is needed
   // while one of its written versions is, or it has a side effect.
@@ -240,7 +369,7 @@ void RenderGraph::cull(std::vector<bool>& live) {
   std::vector<std::uint32_t> unneeded;
   for (std::uint32_t p = 0; p < count; ++p) {
     const Pass& pass = passes_[p];
-    passRefs[p] = (pass.sideEffect || pass.keep) ? 1 : 0;
+    passRefs[p] = (pass.sideEffect || pass.keep || roots[p]) ? 1 : 0;
     for (const Texture& w : pass.writes) passRefs[p] += versionRefs[w.resource_][w.version_] > 0;
     if (passRefs[p] == 0) unneeded.push_back(p);
   }
@@ -249,20 +378,6 @@ void RenderGraph::cull(std::vector<bool>& live) {
     const std::uint32_t p = unneeded.back();
     unneeded.pop_back();
     live[p] = false;
-    std::string reason;
-    for (const Texture& w : passes_[p].writes) {
-      const auto& readers = resources_[w.resource_].versions[w.version_].readers;
-      std::string why = versionName(w.resource_, w.version_);
-      if (readers.empty()) {
-        why += " is read by no pass and is not an output";
-      } else {
-        why += " is read only by culled pass";
-        for (std::uint32_t reader : readers) why += " '" + passes_[reader].name + "'";
-      }
-      reason += (reason.empty() ? "" : "; ") + why;
-    }
-    if (reason.empty()) reason = "writes nothing and has no side effect";
-    compiled_.culled.push_back({p, passes_[p].name, reason});
     for (const Texture& read : passes_[p].reads) {
       if (--versionRefs[read.resource_][read.version_] > 0) continue;
       const int writer = resources_[read.resource_].versions[read.version_].writer;
@@ -271,9 +386,37 @@ void RenderGraph::cull(std::vector<bool>& live) {
         unneeded.push_back(static_cast<std::uint32_t>(writer));
     }
   }
-  // Report culled passes in declaration order.
-  std::sort(compiled_.culled.begin(), compiled_.culled.end(),
-            [](const CulledPass& a, const CulledPass& b) { return a.pass < b.pass; });
+}
+
+std::string RenderGraph::cullReason(std::uint32_t p) const {
+  std::string reason;
+  std::vector<int> historiesSaid;
+  for (const Texture& w : passes_[p].writes) {
+    const Resource& resource = resources_[w.resource_];
+    const auto& readers = resource.versions[w.version_].readers;
+    std::string why;
+    if (resource.history >= 0 && readers.empty()) {
+      // Once per history, not per layer.
+      if (std::find(historiesSaid.begin(), historiesSaid.end(), resource.history) !=
+          historiesSaid.end())
+        continue;
+      historiesSaid.push_back(resource.history);
+      why = core::concat("history '",
+                         histories_[static_cast<size_t>(resource.history)].history->name(),
+                         "' is read by no other live pass (a history is not an output)");
+    } else {
+      why = versionName(w.resource_, w.version_);
+      if (readers.empty()) {
+        why += " is read by no pass and is not an output";
+      } else {
+        why += " is read only by culled pass";
+        for (std::uint32_t reader : readers) why += " '" + passes_[reader].name + "'";
+      }
+    }
+    reason += (reason.empty() ? "" : "; ") + why;
+  }
+  if (reason.empty()) reason = "writes nothing and has no side effect";
+  return reason;
 }
 
 void RenderGraph::assignTextures(const std::vector<bool>& live) {
@@ -295,7 +438,7 @@ void RenderGraph::assignTextures(const std::vector<bool>& live) {
   std::vector<int> slotBusyUntil;
   for (std::uint32_t r = 0; r < resources_.size(); ++r) {
     const Resource& resource = resources_[r];
-    if (resource.imported || last[r] < 0) continue;
+    if (resource.imported || resource.history >= 0 || last[r] < 0) continue;
     TransientTexture transient;
     transient.name = resource.name;
     transient.desc = resource.desc.resolve(outputSize_);
@@ -328,7 +471,7 @@ void RenderGraph::assignTextures(const std::vector<bool>& live) {
   }
   size_t next = 0;
   for (std::uint32_t r = 0; r < resources_.size(); ++r)
-    if (!resources_[r].imported && last[r] >= 0)
+    if (!resources_[r].imported && resources_[r].history < 0 && last[r] >= 0)
       slotOfResource_[r] = compiled_.transients[next++].slot;
 }
 
@@ -351,6 +494,8 @@ core::Result<void> RenderGraph::compile(const GraphLimits& limits) {
 const gpu::Texture2D* RenderGraph::physicalTexture(std::uint32_t resource) const {
   const Resource& r = resources_[resource];
   if (r.imported) return r.externalTexture;
+  if (r.history >= 0)
+    return &histories_[static_cast<size_t>(r.history)].history->texture(r.historyPrevious, r.layer);
   const int slot = slotOfResource_[resource];
   if (slot < 0 || static_cast<size_t>(slot) >= slotTextures_.size()) return nullptr;
   return slotTextures_[static_cast<size_t>(slot)];
@@ -368,19 +513,37 @@ core::Result<void> RenderGraph::execute(Executor& executor) {
     if (!texture) return std::unexpected(texture.error());
     slotTextures_.push_back(*texture);
   }
+  // A history whose passes were all culled needs no textures this frame.
+  std::vector<bool> live(passes_.size(), false);
+  for (std::uint32_t p : compiled_.order) live[p] = true;
+  for (HistoryUse& use : histories_) {
+    bool used = use.writer >= 0 && live[static_cast<size_t>(use.writer)];
+    for (std::uint32_t r : use.previous)
+      for (std::uint32_t reader : resources_[r].versions[0].readers) used = used || live[reader];
+    if (!used) continue;
+    if (auto made = use.history->makeTextures(); !made) return made;
+  }
   gpu::PassTimer& timer = executor.timer();
   timer.beginFrame();
   {
     gpu::DebugGroup frameGroup("frame");
     for (std::uint32_t p : compiled_.order) {
       gpu::DebugGroup group(passes_[p].name);
-      timer.beginPass(passes_[p].name);
+      timer.beginPass(passes_[p].name, passKindTag(passes_[p].kind));
       PassResources resources(*this, executor, p);
       passes_[p].callback->execute(resources);
       timer.endPass();
     }
   }
   timer.endFrame();
+  // The frame is over: each history whose writer ran now holds this frame
+  // as last frame's (never inside a pass: a later pass of this frame may
+  // still read last frame's content).
+  for (HistoryUse& use : histories_) {
+    if (use.writer < 0 || !live[static_cast<size_t>(use.writer)]) continue;
+    use.history->advance();
+    if (use.onAdvance) use.onAdvance();
+  }
   return {};
 }
 

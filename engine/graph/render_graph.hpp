@@ -10,6 +10,9 @@
 //       [=](const BlurData& d, graph::PassResources& r) { ... draw into r.framebuffer({d.output})
 //       });
 //
+// An optional kind tag after the name (graph::PassKind, "ao blur") is what
+// timings are summed by; the name is for debug groups and dumps.
+//
 // Setup runs at once and only records: no GL. compile() validates (each
 // pass's declared needs against the textures it reads included), culls what
 // no output needs and assigns physical textures (transients whose lifetimes
@@ -18,6 +21,10 @@
 // pool. Declaration order is always a valid order: a pass can only read
 // versions that earlier passes wrote, and only write a texture's latest
 // version, so no pass can depend on a later one.
+//
+// State kept across frames is a History (history.hpp): imported once per
+// graph, read as last frame's content, written by one pass, advanced by the
+// graph after the frame, culled with its readers.
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -28,6 +35,7 @@
 #include <glm/glm.hpp>
 
 #include "engine/core/result.hpp"
+#include "engine/graph/pass_kind.hpp"
 #include "engine/graph/texture_desc.hpp"
 
 namespace fovea::gpu {
@@ -38,6 +46,7 @@ class Texture2D;
 namespace fovea::graph {
 
 class Executor;
+class History;
 class RenderGraph;
 
 // A versioned handle to a graph texture: each write makes a new version.
@@ -59,6 +68,21 @@ class Texture {
   std::uint32_t version_ = 0;
 };
 
+// A History imported into one graph (RenderGraph::importHistory).
+class HistoryHandle {
+ public:
+  HistoryHandle() = default;
+  bool valid() const { return graph_ != 0; }
+  bool operator==(const HistoryHandle&) const = default;
+
+ private:
+  friend class RenderGraph;
+  friend class PassBuilder;
+  HistoryHandle(std::uint32_t graph, std::uint32_t index) : graph_(graph), index_(index) {}
+  std::uint32_t graph_ = 0;
+  std::uint32_t index_ = 0;
+};
+
 // What a pass needs of a texture it reads; compile() fails, naming the pass
 // and the texture, when the texture is otherwise.
 struct TextureNeeds {
@@ -77,6 +101,18 @@ class PassBuilder {
   void sideEffect();
   // Keep the pass even when nothing uses its outputs (debugging, benchmarks).
   void keep();
+  // Last frame's content of one layer of a history (read it only where
+  // History::valid() said so at setup). Reading it does not keep this frame's
+  // writer alive by itself: a pass lives for what this frame needs of it.
+  Texture readHistory(HistoryHandle history, std::size_t layer, const TextureNeeds& needs = {});
+  // This frame's content of every layer, in layer order; the pass must write
+  // them all. One pass per graph writes a history. If the pass runs, the
+  // graph advances the history after the frame and then calls onAdvance
+  // (what the content depends on, such as the camera, is recorded there, not
+  // in execute). Writes to a history are not outputs: its writer is culled
+  // unless this frame needs its other outputs or another live pass reads
+  // the history's last frame.
+  std::vector<Texture> writeHistory(HistoryHandle history, std::function<void()> onAdvance = {});
   // The texture's format and size as declared (imported: as it is); for a
   // pass that adapts to its input. An invalid handle describes as 0 x 0.
   ResolvedTextureDesc describe(Texture texture) const;
@@ -144,7 +180,12 @@ class RenderGraph {
   RenderGraph& operator=(const RenderGraph&) = delete;
 
   template <class Data, class Setup, class Execute>
-  const Data& addPass(const std::string& name, Setup&& setup, Execute&& execute);
+  const Data& addPass(const std::string& name, PassKind kind, Setup&& setup, Execute&& execute);
+  template <class Data, class Setup, class Execute>
+  const Data& addPass(const std::string& name, Setup&& setup, Execute&& execute) {
+    return addPass<Data>(name, PassKind::other, std::forward<Setup>(setup),
+                         std::forward<Execute>(execute));
+  }
 
   // External textures: writes to them are the graph's outputs.
   Texture importTexture(const std::string& name, const gpu::Texture2D& texture);
@@ -152,6 +193,11 @@ class RenderGraph {
   // Keeps a transient alive after execute() so the caller can read it (tests,
   // debug views): the pass that writes this version becomes an output.
   void markOutput(Texture texture);
+  // A history for this frame; the same history again gives the same handle
+  // (one import per graph, however many passes use it). It must outlive
+  // execute(). A graph of another size than the history's textures drops
+  // its content here, so History::valid() is right from now on.
+  HistoryHandle importHistory(History& history);
 
   core::Result<void> compile(const GraphLimits& limits = {});
   core::Result<void> execute(Executor& executor);
@@ -165,6 +211,7 @@ class RenderGraph {
   glm::ivec2 outputSize() const { return outputSize_; }
   std::string resourceName(Texture texture) const;
   std::size_t passCount() const { return passes_.size(); }
+  PassKind passKind(std::uint32_t pass) const { return passes_[pass].kind; }
 
   // The compiled graph as text and as Graphviz (passes that ran, passes culled
   // and why, which transients share a texture).
@@ -200,6 +247,17 @@ class RenderGraph {
     int creator = -1;
     std::vector<Version> versions{1};
     std::vector<std::uint32_t> outputVersions;  // from markOutput
+    // A layer of a history (index into histories_), last frame's or this
+    // frame's: neither pooled nor an output.
+    int history = -1;
+    std::size_t layer = 0;
+    bool historyPrevious = false;
+  };
+  struct HistoryUse {
+    History* history = nullptr;
+    std::vector<std::uint32_t> previous, next;  // resources, one per layer
+    int writer = -1;
+    std::function<void()> onAdvance;
   };
   struct Need {
     Texture texture;
@@ -207,6 +265,7 @@ class RenderGraph {
   };
   struct Pass {
     std::string name;
+    PassKind kind = PassKind::other;
     std::vector<Texture> reads;
     std::vector<Need> needs;
     std::vector<Texture> writes;  // the new versions
@@ -216,13 +275,18 @@ class RenderGraph {
     std::unique_ptr<PassCallback> callback;
   };
 
-  std::uint32_t beginPass(const std::string& name, std::unique_ptr<PassCallback> callback);
+  std::uint32_t beginPass(const std::string& name, PassKind kind,
+                          std::unique_ptr<PassCallback> callback);
+  bool checkHistory(std::uint32_t pass, HistoryHandle history, const char* action);
   bool checkHandle(std::uint32_t pass, Texture texture, const char* action);
   bool isOutputVersion(const Resource& resource, std::uint32_t version) const;
   std::string versionName(std::uint32_t resource, std::uint32_t version) const;
   core::Result<void> validate(const GraphLimits& limits) const;
   void checkNeeds(std::vector<std::string>& errors) const;
   void cull(std::vector<bool>& live);
+  void cullFrom(const std::vector<bool>& roots, std::vector<bool>& live);
+  std::string cullReason(std::uint32_t pass) const;
+  void validateHistories(const GraphLimits& limits, std::vector<std::string>& errors) const;
   void assignTextures(const std::vector<bool>& live);
   const gpu::Texture2D* physicalTexture(std::uint32_t resource) const;
 
@@ -230,6 +294,7 @@ class RenderGraph {
   glm::ivec2 outputSize_;
   std::vector<Resource> resources_;
   std::vector<Pass> passes_;
+  std::vector<HistoryUse> histories_;
   std::vector<std::string> setupErrors_;
   CompiledGraph compiled_;
   bool compiledOk_ = false;
@@ -238,10 +303,11 @@ class RenderGraph {
 };
 
 template <class Data, class Setup, class Execute>
-const Data& RenderGraph::addPass(const std::string& name, Setup&& setup, Execute&& execute) {
+const Data& RenderGraph::addPass(const std::string& name, PassKind kind, Setup&& setup,
+                                 Execute&& execute) {
   auto callback = std::make_unique<TypedPass<Data, Execute>>(std::forward<Execute>(execute));
   Data& data = callback->data;
-  const std::uint32_t pass = beginPass(name, std::move(callback));
+  const std::uint32_t pass = beginPass(name, kind, std::move(callback));
   PassBuilder builder(*this, pass);
   setup(builder, data);
   return data;

@@ -34,7 +34,7 @@ core::Result<graph::Texture> addAoInputPass(graph::RenderGraph& graph, gpu::Shad
     graph::Texture depth, normals, decoded;
   };
   const auto& data = graph.addPass<AoInputData>(
-      "ao input",
+      "ao input", graph::PassKind::aoInput,
       [&](graph::PassBuilder& b, AoInputData& d) {
         d.depth =
             b.read(sources.depth, {.format = gpu::TextureFormat::depth32f, .outputSize = true});

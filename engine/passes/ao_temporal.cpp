@@ -12,46 +12,18 @@
 
 namespace fovea::passes {
 
-// The pass's access to the history's slots (AoHistory's friend).
-struct AoHistoryAccess {
-  // Textures for `size`; a new size drops the history.
-  static core::Result<void> prepare(AoHistory& h, glm::ivec2 size) {
-    if (h.size_ == size && h.slots_[0].accumulation) return {};
-    h.valid_ = false;
-    for (int i = 0; i < 2; ++i) {
-      AoHistory::Slot& slot = h.slots_[static_cast<std::size_t>(i)];
-      slot = {};
-      const std::string index = std::to_string(i);
-      auto accumulation = gpu::Texture2D::create("ao history " + index,
-                                                 {size.x, size.y, gpu::TextureFormat::rgba32f});
-      if (!accumulation) return std::unexpected(accumulation.error());
-      auto geometry = gpu::Texture2D::create("ao history input " + index,
-                                             {size.x, size.y, gpu::TextureFormat::rgba16f});
-      if (!geometry) return std::unexpected(geometry.error());
-      slot.accumulation = std::move(*accumulation);
-      slot.geometry = std::move(*geometry);
-    }
-    h.size_ = size;
-    return {};
-  }
-  static const AoHistory::Slot& slot(const AoHistory& h, int i) {
-    return h.slots_[static_cast<std::size_t>(i)];
-  }
-  static int current(const AoHistory& h) { return h.current_; }
-  static bool usable(const AoHistory& h, const glm::mat4& projection) {
-    return h.valid_ && h.projection_ == projection;
-  }
-  static const glm::mat4& view(const AoHistory& h) { return h.view_; }
-  // After the pass ran: slot `written` holds this frame.
-  static void advance(AoHistory& h, int written, const glm::mat4& view,
-                      const glm::mat4& projection) {
-    h.current_ = written;
-    h.view_ = view;
-    h.projection_ = projection;
-    h.valid_ = true;
-    ++h.frameIndex_;
-  }
-};
+AoHistory::AoHistory()
+    : frames_(
+          "ao history",
+          {{"ao history", graph::TextureDesc::sameAsOutput(gpu::TextureFormat::rgba32f)},
+           {"ao history input", graph::TextureDesc::sameAsOutput(gpu::TextureFormat::rgba16f)}}) {}
+
+std::function<void()> AoHistory::recordCamera(const glm::mat4& view, const glm::mat4& projection) {
+  return [this, view, projection] {
+    view_ = view;
+    projection_ = projection;
+  };
+}
 
 namespace {
 
@@ -108,9 +80,11 @@ foveation::SampleBudget budgetOf(const AoTemporalInputs& inputs) {
                        : foveation::uniformSampleBudget(std::max(1, inputs.sampleCount));
 }
 
-// The checks both passes make, and the history's textures for this size.
-core::Result<void> prepare(graph::RenderGraph& graph, const AoTemporalInputs& inputs,
-                           const AoTemporalSettings& settings, AoHistory& history) {
+// The checks both passes make, and the history in this graph (imported once
+// however many passes read it; a new size drops its content here).
+core::Result<graph::HistoryHandle> prepare(graph::RenderGraph& graph,
+                                           const AoTemporalInputs& inputs,
+                                           const AoTemporalSettings& settings, AoHistory& history) {
   if (!inputs.aoInput.valid()) return core::fail("AO temporal: needs the decoded AO input");
   if (auto ok = checkSettings(settings); !ok) return std::unexpected(ok.error());
   if (auto p = ao::reversedZProjection(inputs.projection); !p)
@@ -125,9 +99,7 @@ core::Result<void> prepare(graph::RenderGraph& graph, const AoTemporalInputs& in
   if (inputs.rateTiles.valid() && inputs.rateTileSizePx < 1)
     return core::fail("AO temporal: rate tile size ", inputs.rateTileSizePx,
                       " px; expected at least 1");
-  if (auto ok = AoHistoryAccess::prepare(history, graph.outputSize()); !ok)
-    return core::prefixed(ok.error(), "AO temporal: history textures: ");
-  return {};
+  return graph.importHistory(history.frames());
 }
 
 // The uniforms of ao_reproject.glsl, foveation.glsl and ao_input.glsl.
@@ -157,13 +129,13 @@ struct ReprojectionUniforms {
 ReprojectionUniforms reprojection(const AoTemporalInputs& inputs,
                                   const AoTemporalSettings& settings, const AoHistory& history) {
   // In double: the camera may be far from the origin.
-  const glm::mat4 lastViewFromView(glm::dmat4(AoHistoryAccess::view(history)) *
+  const glm::mat4 lastViewFromView(glm::dmat4(history.lastView()) *
                                    glm::inverse(glm::dmat4(inputs.view)));
   return {
       budgetOf(inputs),
       inputs.projection,
       lastViewFromView,
-      AoHistoryAccess::usable(history, inputs.projection),
+      history.usableWith(inputs.projection),
       static_cast<float>(aoTemporalCap(inputs, settings)),
       static_cast<float>(inputs.fullQualitySamples > 0
                              ? std::min(inputs.fullQualitySamples, aoTemporalCap(inputs, settings))
@@ -194,21 +166,21 @@ core::Result<graph::Texture> addAoReprojectPass(graph::RenderGraph& graph,
         "AO reproject: only for temporal accumulation with a frame sample divisor "
         "of 2 or more (enabled ",
         settings.enabled, ", divisor ", settings.frameSampleDivisor, ")");
-  if (auto ok = prepare(graph, inputs, settings, history); !ok) return std::unexpected(ok.error());
+  auto frames = prepare(graph, inputs, settings, history);
+  if (!frames) return std::unexpected(frames.error());
   const bool rateTiles = inputs.rateTiles.valid();
   auto program = shaders.program(aoReprojectProgram(rateTiles));
   if (!program) return std::unexpected(program.error());
-  const AoHistory::Slot& read = AoHistoryAccess::slot(history, AoHistoryAccess::current(history));
   struct ReprojectData {
     graph::Texture aoInput, lastHistory, lastGeometry, tiles, count;
   };
   const auto& data = graph.addPass<ReprojectData>(
-      "ao reproject",
+      "ao reproject", graph::PassKind::aoReproject,
       [&](graph::PassBuilder& b, ReprojectData& d) {
         d.aoInput =
             b.read(inputs.aoInput, {.format = gpu::TextureFormat::rgba32f, .outputSize = true});
-        d.lastHistory = b.read(graph.importTexture("ao history (last)", *read.accumulation), {});
-        d.lastGeometry = b.read(graph.importTexture("ao history input (last)", *read.geometry), {});
+        d.lastHistory = b.readHistory(*frames, AoHistory::accumulationLayer);
+        d.lastGeometry = b.readHistory(*frames, AoHistory::geometryLayer);
         if (rateTiles) d.tiles = b.read(inputs.rateTiles, {.format = gpu::TextureFormat::r32ui});
         d.count = b.write(b.create("ao history count",
                                    graph::TextureDesc::sameAsOutput(gpu::TextureFormat::r16f)));
@@ -234,7 +206,8 @@ core::Result<AoTemporalOutputs> addAoTemporalPass(graph::RenderGraph& graph,
                                                   AoHistory& history) {
   if (!settings.enabled) return AoTemporalOutputs{inputs.ao, {}};
   if (!inputs.ao.valid()) return core::fail("AO temporal accumulation needs the AO to accumulate");
-  if (auto ok = prepare(graph, inputs, settings, history); !ok) return std::unexpected(ok.error());
+  auto frames = prepare(graph, inputs, settings, history);
+  if (!frames) return std::unexpected(frames.error());
   const bool frameSamples = settings.frameSampleDivisor > 1;
   if (frameSamples && !inputs.historyCount.valid())
     return core::fail("AO temporal: frame sample divisor ", settings.frameSampleDivisor,
@@ -243,21 +216,18 @@ core::Result<AoTemporalOutputs> addAoTemporalPass(graph::RenderGraph& graph,
   auto program = shaders.program(aoTemporalProgram(rateTiles, frameSamples));
   if (!program) return std::unexpected(program.error());
 
-  const int last = AoHistoryAccess::current(history), next = 1 - last;
-  const AoHistory::Slot& read = AoHistoryAccess::slot(history, last);
-  const AoHistory::Slot& write = AoHistoryAccess::slot(history, next);
   struct TemporalData {
     graph::Texture aoInput, ao, lastHistory, lastGeometry, tiles, count;
     graph::Texture out, weight, history, geometry;
   };
   const auto& data = graph.addPass<TemporalData>(
-      "ao temporal",
+      "ao temporal", graph::PassKind::aoTemporal,
       [&](graph::PassBuilder& b, TemporalData& d) {
         d.aoInput =
             b.read(inputs.aoInput, {.format = gpu::TextureFormat::rgba32f, .outputSize = true});
         d.ao = b.read(inputs.ao, {.format = gpu::TextureFormat::r16f, .outputSize = true});
-        d.lastHistory = b.read(graph.importTexture("ao history (last)", *read.accumulation), {});
-        d.lastGeometry = b.read(graph.importTexture("ao history input (last)", *read.geometry), {});
+        d.lastHistory = b.readHistory(*frames, AoHistory::accumulationLayer);
+        d.lastGeometry = b.readHistory(*frames, AoHistory::geometryLayer);
         if (rateTiles) d.tiles = b.read(inputs.rateTiles, {.format = gpu::TextureFormat::r32ui});
         if (frameSamples)
           d.count =
@@ -265,12 +235,16 @@ core::Result<AoTemporalOutputs> addAoTemporalPass(graph::RenderGraph& graph,
         const auto r16f = graph::TextureDesc::sameAsOutput(gpu::TextureFormat::r16f);
         d.out = b.write(b.create("ao temporal", r16f));
         d.weight = b.write(b.create("ao history weight", r16f));
-        d.history = b.write(graph.importTexture("ao history", *write.accumulation));
-        d.geometry = b.write(graph.importTexture("ao history input", *write.geometry));
+        // The graph advances the history after the frame, recording the camera.
+        const std::vector<graph::Texture> next =
+            b.writeHistory(*frames, history.recordCamera(inputs.view, inputs.projection));
+        if (next.size() == 2) {
+          d.history = next[AoHistory::accumulationLayer];
+          d.geometry = next[AoHistory::geometryLayer];
+        }
       },
-      [program = *program, &history, uniforms = reprojection(inputs, settings, history), next,
-       projection = inputs.projection,
-       view = inputs.view](const TemporalData& d, graph::PassResources& r) {
+      [program = *program, uniforms = reprojection(inputs, settings, history)](
+          const TemporalData& d, graph::PassResources& r) {
         r.framebuffer({d.out, d.weight, d.history, d.geometry}).bind();
         glBindTextureUnit(0, r.texture(d.aoInput).id());
         glBindTextureUnit(1, r.texture(d.ao).id());
@@ -281,7 +255,6 @@ core::Result<AoTemporalOutputs> addAoTemporalPass(graph::RenderGraph& graph,
         uniforms.set(*program, r.size(d.out));
         program->use();
         r.drawFullscreenTriangle();
-        AoHistoryAccess::advance(history, next, view, projection);
       });
   return AoTemporalOutputs{data.out, data.weight};
 }

@@ -35,8 +35,8 @@
 //
 // The history keeps the blended AO in 32-bit float (the output is R16F), so
 // rounding does not accumulate over frames.
-#include <array>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -46,42 +46,46 @@
 #include "engine/foveation/sample_budget.hpp"
 #include "engine/gpu/program.hpp"
 #include "engine/gpu/texture.hpp"
+#include "engine/graph/history.hpp"
 #include "engine/graph/render_graph.hpp"
 #include "engine/passes/ssao.hpp"
 
 namespace fovea::passes {
 
-// Caller-owned, lives across frames: two ping-pong slots, each an
-// accumulation texture (RGBA32F: AO, accumulated count, that frame's n, that
+// Caller-owned, lives across frames: a graph::History of two layers, the
+// accumulation (RGBA32F: AO, accumulated count, that frame's n, that
 // frame's rate) and a copy of that frame's AO input (RGBA16F: view normal,
 // view z; half's 2^-11 relative precision is far inside the 2 % depth
-// tolerance, and halves the copy's bandwidth) for rejection; the last
-// frame's view and projection. One history
-// per view (eye, viewport); one addAoTemporalPass per executed frame.
+// tolerance, and halves the copy's bandwidth) for rejection, in two slots
+// the graph swaps after each frame whose temporal pass ran; and the view
+// and projection of the frame the content holds, recorded then. One
+// history per view (eye, viewport); one addAoTemporalPass per graph.
 class AoHistory {
  public:
+  static constexpr std::size_t accumulationLayer = 0, geometryLayer = 1;
+  AoHistory();
+
   // A camera cut: the next frame keeps no history anywhere.
-  void reset() { valid_ = false; }
-  bool valid() const { return valid_; }
-  glm::ivec2 size() const { return size_; }
+  void reset() { frames_.reset(); }
+  bool valid() const { return frames_.valid(); }
+  glm::ivec2 size() const { return frames_.size(); }
   // Frames accumulated since the history was made (for SsaoSettings::frameIndex).
-  std::uint32_t frameIndex() const { return frameIndex_; }
+  std::uint32_t frameIndex() const { return frames_.frameIndex(); }
+
+  // For the passes: the textures, and the camera of the frame they hold.
+  graph::History& frames() { return frames_; }
+  const glm::mat4& lastView() const { return view_; }
+  // Last frame's content is there and was made with this projection.
+  bool usableWith(const glm::mat4& projection) const {
+    return valid() && projection_ == projection;
+  }
+  // What the graph calls when it advances the history after a frame made
+  // with this camera (graph::PassBuilder::writeHistory's onAdvance).
+  std::function<void()> recordCamera(const glm::mat4& view, const glm::mat4& projection);
 
  private:
-  friend struct AoHistoryAccess;
-
- public:
-  struct Slot {
-    std::optional<gpu::Texture2D> accumulation, geometry;
-  };
-
- private:
-  std::array<Slot, 2> slots_;
-  int current_ = 0;  // the slot last frame wrote
-  glm::ivec2 size_{0};
+  graph::History frames_;
   glm::mat4 view_{1.0f}, projection_{1.0f};
-  bool valid_ = false;
-  std::uint32_t frameIndex_ = 0;
 };
 
 struct AoTemporalSettings {
@@ -147,9 +151,10 @@ SsaoFrameReduction ssaoFrameReduction(graph::Texture historyCount, const AoTempo
 // handles, a projection that is not reversed-Z infinite, a non-finite view,
 // bad settings (cap < 0, tolerance not > 0, cos outside [-1, 1], divisor
 // < 1, divisor > 1 without inputs.historyCount) or a shader
-// that does not compile. (Re)allocates the history's textures when the size
-// changes; the history advances (slot, view, projection, frame index) when
-// the pass executes.
+// that does not compile. The graph (re)makes the history's textures when the size
+// changes; the graph advances the history (slot, frame index, then view and
+// projection) at the end of a frame in which the pass ran, and culls the
+// pass (and with it the reprojection) when no one needs its AO.
 core::Result<AoTemporalOutputs> addAoTemporalPass(graph::RenderGraph& graph,
                                                   gpu::ShaderLibrary& shaders,
                                                   const AoTemporalInputs& inputs,

@@ -63,7 +63,7 @@ core::Result<graph::Texture> addAoUpsamplePass(graph::RenderGraph& graph,
     graph::Texture aoInput, codes, full, half, quarter, ao;
   };
   const auto& data = graph.addPass<UpsampleData>(
-      "ao upsample",
+      "ao upsample", graph::PassKind::aoUpsample,
       [&](graph::PassBuilder& b, UpsampleData& d) {
         d.aoInput =
             b.read(inputs.aoInput, {.format = gpu::TextureFormat::rgba32f, .outputSize = true});

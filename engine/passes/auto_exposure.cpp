@@ -38,7 +38,7 @@ core::Result<graph::Texture> addAutoExposurePass(graph::RenderGraph& graph,
     graph::Texture lit, exposure;
   };
   const auto& data = graph.addPass<Data>(
-      "auto exposure",
+      "auto exposure", graph::PassKind::exposure,
       [&](graph::PassBuilder& b, Data& d) {
         d.lit = b.read(lit, {.outputSize = true});
         d.exposure = b.write(

@@ -77,7 +77,7 @@ core::Result<BilateralBlurOutputs> addBlurPassOnGrid(graph::RenderGraph& graph,
   };
   const std::string suffix = grid ? " rate " + std::to_string(grid->rate) : "";
   const auto& data = graph.addPass<BlurData>(
-      "ao blur" + suffix,
+      "ao blur" + suffix, graph::PassKind::aoBlur,
       [&](graph::PassBuilder& b, BlurData& d) {
         d.raw = b.read(inputs.ao, {.outputSize = !grid});
         d.aoInput =

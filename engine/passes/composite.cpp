@@ -92,7 +92,7 @@ core::Result<CompositeOutputs> addCompositePass(graph::RenderGraph& graph,
     graph::Texture source, exposure, display;
   };
   const auto& data = graph.addPass<Data>(
-      "composite",
+      "composite", graph::PassKind::composite,
       [&](graph::PassBuilder& b, Data& d) {
         d.source = b.read(source, {.outputSize = true});  // fetched texel for texel
         if (automatic) d.exposure = b.read(inputs.exposure);

@@ -47,7 +47,8 @@ graph::Texture addClearedTexturePass(graph::RenderGraph& graph, const char* name
                                      const TextureDesc& desc, Clear clear) {
   return graph
       .addPass<Single>(
-          name, [&](graph::PassBuilder& b, Single& d) { d.output = b.write(b.create(name, desc)); },
+          name, graph::PassKind::debugView,
+          [&](graph::PassBuilder& b, Single& d) { d.output = b.write(b.create(name, desc)); },
           [clear](const Single& d, graph::PassResources& r) {
             r.framebuffer({d.output}).bind();
             clear();
@@ -82,7 +83,7 @@ core::Result<graph::Texture> addSampleCountMapPass(graph::RenderGraph& graph,
   if (!program) return std::unexpected(program.error());
   return graph
       .addPass<Single>(
-          "sample count map",
+          "sample count map", graph::PassKind::debugView,
           [](graph::PassBuilder& b, Single& d) {
             d.output =
                 b.write(b.create("sample counts", TextureDesc::sameAsOutput(TextureFormat::r32ui)));
@@ -106,7 +107,7 @@ core::Result<graph::Texture> addSampleHeatMapPass(graph::RenderGraph& graph,
   if (!program) return std::unexpected(program.error());
   return graph
       .addPass<Filter>(
-          "sample heat map",
+          "sample heat map", graph::PassKind::debugView,
           [&](graph::PassBuilder& b, Filter& d) {
             d.input = b.read(sampleCounts, {.format = TextureFormat::r32ui, .outputSize = true});
             d.output = b.write(
@@ -130,7 +131,7 @@ core::Result<graph::Texture> addRoiMaskPass(graph::RenderGraph& graph, gpu::Shad
   if (!program) return std::unexpected(program.error());
   return graph
       .addPass<Single>(
-          "roi mask",
+          "roi mask", graph::PassKind::debugView,
           [](graph::PassBuilder& b, Single& d) {
             d.output =
                 b.write(b.create("roi mask", TextureDesc::sameAsOutput(TextureFormat::rgba8)));
@@ -152,7 +153,7 @@ core::Result<graph::Texture> addAoRateTileViewPass(graph::RenderGraph& graph,
   if (!program) return std::unexpected(program.error());
   return graph
       .addPass<Filter>(
-          "ao rate view",
+          "ao rate view", graph::PassKind::debugView,
           [&](graph::PassBuilder& b, Filter& d) {
             d.input = b.read(rateTiles, {.format = TextureFormat::r32ui, .outputSize = false});
             d.output =
@@ -204,7 +205,7 @@ core::Result<graph::Texture> addGazeOverlayPass(graph::RenderGraph& graph,
   if (!shownPx) return image;
   return graph
       .addPass<Filter>(
-          "gaze overlay",
+          "gaze overlay", graph::PassKind::debugView,
           [&](graph::PassBuilder& b, Filter& d) {
             d.input = b.read(image, {.outputSize = true});
             d.output =

@@ -149,7 +149,7 @@ core::Result<GBufferOutputs> addGBufferPass(graph::RenderGraph& graph, gpu::Shad
   };
   using gpu::TextureFormat;
   const auto& data = graph.addPass<Data>(
-      "gbuffer",
+      "gbuffer", graph::PassKind::gbuffer,
       [&](graph::PassBuilder& b, Data& d) {
         d.depth =
             b.write(b.create("depth", graph::TextureDesc::sameAsOutput(TextureFormat::depth32f)));

@@ -1,7 +1,6 @@
 #include "engine/passes/gd_ssao.hpp"
 
 #include <cmath>
-#include <span>
 
 #include "engine/passes/ao_input.hpp"
 #include "engine/passes/foveation_views.hpp"
@@ -12,26 +11,6 @@ namespace fovea::passes {
 namespace {
 
 constexpr AoMode kAoModes[] = {AoMode::off, AoMode::full, AoMode::gaze, AoMode::multirate};
-
-// The passes of the chain, by kind: at the render resolution, per rate
-// grid (addMultiRateAoPass), and the rest of the multi-rate node and the
-// temporal accumulation.
-constexpr const char* kEstimatorPasses[] = {"ssao", "gtao"};
-constexpr const char* kRateGridEstimatorPasses[] = {"ssao rate 1", "ssao rate 2", "ssao rate 4"};
-constexpr const char* kRateGridBlurPasses[] = {"ao blur rate 1", "ao blur rate 2",
-                                               "ao blur rate 4"};
-// "ao reproject" runs before the estimator with a frame sample divisor
-// (ao_temporal.hpp): the chain's cost, though it takes no samples.
-constexpr const char* kOtherChainPasses[] = {"ao input",    "ao blur",      "ao rate tiles",
-                                             "ao upsample", "ao reproject", "ao temporal"};
-
-std::optional<double> sumPassMs(const gpu::FrameTimings& timings,
-                                std::span<const char* const> passes) {
-  std::optional<double> sum;
-  for (const char* pass : passes)
-    if (auto ms = timings.passMs(pass)) sum = sum.value_or(0.0) + *ms;
-  return sum;
-}
 
 }  // namespace
 
@@ -72,26 +51,17 @@ const char* aoEstimatorPassName(AoEstimator estimator) {
   return estimator == AoEstimator::gtao ? "gtao" : "ssao";
 }
 
+// By the passes' kind tags (graph/pass_kind.hpp), never their names.
 std::optional<double> aoEstimatorMs(const gpu::FrameTimings& timings) {
-  for (AoEstimator estimator : {AoEstimator::hemisphere, AoEstimator::gtao})
-    if (auto ms = timings.passMs(aoEstimatorPassName(estimator))) return ms;
-  return sumPassMs(timings, kRateGridEstimatorPasses);
+  return graph::passKindMs(timings, {graph::PassKind::aoEstimator});
 }
 
 std::optional<double> aoBlurMs(const gpu::FrameTimings& timings) {
-  if (auto ms = timings.passMs("ao blur")) return ms;
-  return sumPassMs(timings, kRateGridBlurPasses);
+  return graph::passKindMs(timings, {graph::PassKind::aoBlur});
 }
 
 std::optional<double> aoChainMs(const gpu::FrameTimings& timings) {
-  std::optional<double> sum;
-  for (std::span<const char* const> passes :
-       {std::span<const char* const>(kEstimatorPasses),
-        std::span<const char* const>(kRateGridEstimatorPasses),
-        std::span<const char* const>(kRateGridBlurPasses),
-        std::span<const char* const>(kOtherChainPasses)})
-    if (auto ms = sumPassMs(timings, passes)) sum = sum.value_or(0.0) + *ms;
-  return sum;
+  return graph::aoChainKindsMs(timings);
 }
 
 core::Result<AoGazeBudget> resolveAoGazeBudget(const foveation::DisplayGeometry& display,

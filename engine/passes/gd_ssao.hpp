@@ -138,14 +138,15 @@ struct GdSsaoOutputs {
 // (the AO input, the estimator (SSAO or GTAO) and the blur; on rate grids
 // the rate tiles, each rate's SSAO and blur and the upsampling; with
 // temporal accumulation the reprojection and the blend), summed; none when
-// the frame ran none of them.
+// the frame ran none of them. Summed by the passes' kind tags
+// (graph::PassKind, every ao* kind), not by their names.
 std::optional<double> aoChainMs(const gpu::FrameTimings& timings);
 // The render-graph pass an estimator runs as at the render resolution
-// ("ssao", "gtao"), and the time of whichever of them a frame ran (on rate
-// grids: every rate's SSAO, summed).
+// ("ssao", "gtao": a name for people), and the time of the estimator passes
+// a frame ran (PassKind::aoEstimator; on rate grids every rate's, summed).
 const char* aoEstimatorPassName(AoEstimator estimator);
 std::optional<double> aoEstimatorMs(const gpu::FrameTimings& timings);
-// The blur's time in a frame ("ao blur", or on rate grids every rate's, summed).
+// The blur's time in a frame (PassKind::aoBlur; on rate grids every rate's, summed).
 std::optional<double> aoBlurMs(const gpu::FrameTimings& timings);
 
 // What a scene file or a command line chose (ao::AoChoice), over `settings`:

@@ -80,7 +80,7 @@ core::Result<GtaoOutputs> addGtaoPass(graph::RenderGraph& graph, gpu::ShaderLibr
     graph::Texture aoInput, ao;
   };
   const auto& data = graph.addPass<GtaoData>(
-      "gtao",
+      "gtao", graph::PassKind::aoEstimator,
       [&](graph::PassBuilder& b, GtaoData& d) {
         d.aoInput =
             b.read(inputs.aoInput, {.format = gpu::TextureFormat::rgba32f, .outputSize = true});

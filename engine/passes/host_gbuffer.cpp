@@ -61,7 +61,7 @@ core::Result<ImportedGBuffer> importHostGBuffer(graph::RenderGraph& graph,
     out.depth =
         graph
             .addPass<Convert>(
-                "import depth",
+                "import depth", graph::PassKind::gbuffer,
                 [&](graph::PassBuilder& b, Convert& d) {
                   d.input = b.read(host.depth, {.outputSize = true});
                   d.output = b.write(b.create(
@@ -91,7 +91,7 @@ core::Result<ImportedGBuffer> importHostGBuffer(graph::RenderGraph& graph,
     out.normals =
         graph
             .addPass<Convert>(
-                "import normals",
+                "import normals", graph::PassKind::gbuffer,
                 [&](graph::PassBuilder& b, Convert& d) {
                   d.input = b.read(host.normals, {.outputSize = true});
                   d.output = b.write(b.create(

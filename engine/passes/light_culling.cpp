@@ -93,7 +93,7 @@ core::Result<LightTiles> addLightCullingPass(graph::RenderGraph& graph, gpu::Sha
     graph::Texture depth, counts;
   };
   const auto& data = graph.addPass<Data>(
-      "light culling",
+      "light culling", graph::PassKind::lightCulling,
       [&](graph::PassBuilder& b, Data& d) {
         d.depth =
             b.read(inputs.depth, {.format = gpu::TextureFormat::depth32f, .outputSize = true});

@@ -158,7 +158,7 @@ core::Result<LightingOutputs> addLightingPass(graph::RenderGraph& graph,
     graph::Texture depth, normals, albedo, specular, ao, tileCounts, lit;
   };
   const auto& data = graph.addPass<Data>(
-      "lighting",
+      "lighting", graph::PassKind::lighting,
       [&](graph::PassBuilder& b, Data& d) {
         // Every input is read texel for texel at the output's size.
         using gpu::TextureFormat;

@@ -103,7 +103,7 @@ AoRateTileTextures addAoRateTilesPass(graph::RenderGraph& graph,
     graph::Texture codes, lists;
   };
   const auto& data = graph.addPass<TilesData>(
-      "ao rate tiles",
+      "ao rate tiles", graph::PassKind::aoRateTiles,
       [&](graph::PassBuilder& b, TilesData& d) {
         d.codes = b.write(b.create(
             "ao rate tiles", graph::TextureDesc::absolute(gpu::TextureFormat::r32ui,

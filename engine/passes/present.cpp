@@ -11,7 +11,7 @@ graph::Texture addPresentPass(graph::RenderGraph& graph, graph::Texture picture,
   };
   return graph
       .addPass<Data>(
-          "present",
+          "present", graph::PassKind::present,
           [&](graph::PassBuilder& b, Data& d) {
             d.picture = b.read(picture);
             d.target = b.write(target);

@@ -152,7 +152,7 @@ core::Result<SsaoOutputs> addSsaoPassOnGrid(graph::RenderGraph& graph, gpu::Shad
   };
   const std::string suffix = grid ? " rate " + std::to_string(grid->rate) : "";
   const auto& data = graph.addPass<SsaoData>(
-      "ssao" + suffix,
+      "ssao" + suffix, graph::PassKind::aoEstimator,
       [&](graph::PassBuilder& b, SsaoData& d) {
         // The input is read texel for texel; the AO is sized as the output
         // (or its rate's grid).

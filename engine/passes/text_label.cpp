@@ -88,7 +88,7 @@ core::Result<graph::Texture> addTextLabelPass(graph::RenderGraph& graph,
   if (!program) return std::unexpected(program.error());
   return graph
       .addPass<Filter>(
-          "text label",
+          "text label", graph::PassKind::debugView,
           [&](graph::PassBuilder& b, Filter& d) {
             d.input = b.read(image, {.outputSize = true});
             d.output = b.write(

@@ -22,7 +22,9 @@
 #include "engine/gpu/headless_context.hpp"
 #include "engine/gpu/timer.hpp"
 #include "engine/graph/executor.hpp"
+#include "engine/graph/pass_kind.hpp"
 #include "engine/passes/deferred_frame.hpp"
+#include "engine/passes/gd_ssao.hpp"
 #include "engine/render/frame_lists.hpp"
 #include "engine/scene/camera.hpp"
 #include "engine/scene/scene_file.hpp"
@@ -157,10 +159,12 @@ int run(glm::ivec2 size, int frames, int onlyCamera, const std::vector<int>& til
           variant.meanListed = lit ? sum / lit : 0.0;
         }
         const gpu::FrameTimings& t = executor.timings();
-        const double cull = t.passMs("light culling").value_or(0.0);
+        // By kind tag (graph/pass_kind.hpp), not by pass name.
+        const double cull = graph::passKindMs(t, {graph::PassKind::lightCulling}).value_or(0.0);
         variant.cullMs.push_back(cull);
-        variant.lightingMs.push_back(t.passMs("lighting").value_or(0.0) + cull);
-        variant.ssaoMs.push_back(t.passMs("ssao").value_or(0.0));
+        variant.lightingMs.push_back(
+            graph::passKindMs(t, {graph::PassKind::lighting}).value_or(0.0) + cull);
+        variant.ssaoMs.push_back(passes::aoEstimatorMs(t).value_or(0.0));
       }
     }
     std::printf("camera %zu (%zu point lights):\n", c, lists->lights.points.size());

@@ -45,15 +45,12 @@ struct Variant {
   std::function<core::Result<graph::Texture>(graph::RenderGraph&)> add;
   std::unique_ptr<graph::Executor> executor;
   std::vector<double> ms{};
-  std::vector<double> estimatorMs{};  // per run: the passes named "ssao…" (fenced timer)
+  std::vector<double> estimatorMs{};  // per run: the estimator passes (fenced timer)
 };
 
-// The estimator's share of a frame: every pass whose name begins "ssao".
+// The estimator's share of a frame: every pass tagged PassKind::aoEstimator.
 double estimatorMs(const gpu::FrameTimings& timings) {
-  double sum = 0.0;
-  for (const auto& pass : timings.passes)
-    if (pass.name.rfind("ssao", 0) == 0) sum += pass.milliseconds;
-  return sum;
+  return passes::aoEstimatorMs(timings).value_or(0.0);
 }
 
 double median(std::vector<double> v) {

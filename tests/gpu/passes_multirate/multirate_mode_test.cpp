@@ -185,34 +185,55 @@ TEST_F(MultiRateMode, WhatHasNoMeaningIsRefused) {
   EXPECT_NE(refusal(s).find("tile size 24 px; expected a multiple of 16"), std::string::npos);
 }
 
+// A pass's time as the timer records it: name, ms and kind tag.
+gpu::PassTiming timed(const char* name, double ms, graph::PassKind kind = graph::PassKind::other) {
+  return {name, ms, graph::passKindTag(kind)};
+}
+
 TEST(AoChainTime, SumsThePassesOfEitherPathAndOnlyThem) {
-  const gpu::FrameTimings atRenderSize{
-      .passes = {{"gbuffer", 5.0}, {"ao input", 1.0}, {"ssao", 4.0}, {"ao blur", 2.0}}};
+  using graph::PassKind;
+  const gpu::FrameTimings atRenderSize{.passes = {timed("gbuffer", 5.0, PassKind::gbuffer),
+                                                  timed("ao input", 1.0, PassKind::aoInput),
+                                                  timed("ssao", 4.0, PassKind::aoEstimator),
+                                                  timed("ao blur", 2.0, PassKind::aoBlur)}};
   EXPECT_EQ(aoChainMs(atRenderSize), 7.0);
   EXPECT_EQ(aoEstimatorMs(atRenderSize), 4.0);
-  const gpu::FrameTimings onRateGrids{.passes = {{"gbuffer", 5.0},
-                                                 {"ao rate tiles", 0.5},
-                                                 {"ao input", 1.0},
-                                                 {"ssao rate 1", 2.0},
-                                                 {"ssao rate 2", 1.0},
-                                                 {"ao blur rate 1", 0.25},
-                                                 {"ao blur rate 2", 0.25},
-                                                 {"ao upsample", 1.0},
-                                                 {"lighting", 3.0}}};
+  const gpu::FrameTimings onRateGrids{.passes = {timed("gbuffer", 5.0, PassKind::gbuffer),
+                                                 timed("ao rate tiles", 0.5, PassKind::aoRateTiles),
+                                                 timed("ao input", 1.0, PassKind::aoInput),
+                                                 timed("ssao rate 1", 2.0, PassKind::aoEstimator),
+                                                 timed("ssao rate 2", 1.0, PassKind::aoEstimator),
+                                                 timed("ao blur rate 1", 0.25, PassKind::aoBlur),
+                                                 timed("ao blur rate 2", 0.25, PassKind::aoBlur),
+                                                 timed("ao upsample", 1.0, PassKind::aoUpsample),
+                                                 timed("lighting", 3.0, PassKind::lighting)}};
   EXPECT_EQ(aoChainMs(onRateGrids), 6.0);
   EXPECT_EQ(aoEstimatorMs(onRateGrids), 3.0);
   EXPECT_EQ(aoBlurMs(atRenderSize), 2.0);
   EXPECT_EQ(aoBlurMs(onRateGrids), 0.5);
-  EXPECT_EQ(aoChainMs(gpu::FrameTimings{.passes = {{"gbuffer", 5.0}}}), std::nullopt);
+  EXPECT_EQ(aoChainMs(gpu::FrameTimings{.passes = {timed("gbuffer", 5.0, PassKind::gbuffer)}}),
+            std::nullopt);
   // Temporal accumulation with a frame sample divisor: the reprojection
   // before the estimator and the blend after it are the chain's too.
-  const gpu::FrameTimings temporal{.passes = {{"ao input", 1.0},
-                                              {"ao reproject", 0.5},
-                                              {"ssao", 2.0},
-                                              {"ao blur", 1.0},
-                                              {"ao temporal", 0.25},
-                                              {"composite", 3.0}}};
+  const gpu::FrameTimings temporal{.passes = {timed("ao input", 1.0, PassKind::aoInput),
+                                              timed("ao reproject", 0.5, PassKind::aoReproject),
+                                              timed("ssao", 2.0, PassKind::aoEstimator),
+                                              timed("ao blur", 1.0, PassKind::aoBlur),
+                                              timed("ao temporal", 0.25, PassKind::aoTemporal),
+                                              timed("composite", 3.0, PassKind::composite)}};
   EXPECT_EQ(aoChainMs(temporal), 4.75);
+}
+
+TEST(AoChainTime, GoesByTheKindTagsNotTheNames) {
+  using graph::PassKind;
+  // Renamed passes still count; an untagged pass named like an AO pass does not.
+  const gpu::FrameTimings renamed{.passes = {timed("depth-normal decode", 1.0, PassKind::aoInput),
+                                             timed("hemisphere ao", 4.0, PassKind::aoEstimator),
+                                             timed("joint bilateral", 2.0, PassKind::aoBlur),
+                                             timed("ssao", 8.0)}};
+  EXPECT_EQ(aoChainMs(renamed), 7.0);
+  EXPECT_EQ(aoEstimatorMs(renamed), 4.0);
+  EXPECT_EQ(aoBlurMs(renamed), 2.0);
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "engine/graph/pass_kind.hpp"
+
 using namespace fovea;
 using namespace fovea::game;
 
@@ -11,7 +13,8 @@ gpu::FrameTimings timings(double ssao, double rest) {
   gpu::FrameTimings t;
   t.mode = gpu::TimingMode::fenced;
   t.frame = 1;
-  t.passes = {{"gbuffer", rest}, {"ssao", ssao}};
+  t.passes = {{"gbuffer", rest, graph::passKindTag(graph::PassKind::gbuffer)},
+              {"ssao", ssao, graph::passKindTag(graph::PassKind::aoEstimator)}};
   return t;
 }
 
