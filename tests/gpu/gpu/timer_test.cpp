@@ -95,6 +95,38 @@ TEST(PassTimer, QueryModeFinishHandsOverEveryFrameOnce) {
   EXPECT_TRUE(timer.takeFinished().empty());
 }
 
+// The kind tag (graph::PassKind, a number to the timer) comes back with each
+// pass in either mode, and medians keep it: sums by kind rely on it.
+TEST(PassTimer, BothModesKeepEachPassesKindTag) {
+  auto target = Texture2D::create("timed", {64, 64, TextureFormat::rgba8});
+  ASSERT_TRUE(target);
+  for (TimingMode mode : {TimingMode::fenced, TimingMode::gpuQueries}) {
+    SCOPED_TRACE(timingModeName(mode));
+    PassTimer timer(mode);
+    for (int frame = 0; frame < 3; ++frame) {
+      timer.beginFrame();
+      timer.beginPass("tagged", 7u);
+      work(*target);
+      timer.endPass();
+      timer.beginPass("untagged");
+      timer.endPass();
+      timer.endFrame();
+    }
+    timer.finish();
+    const std::vector<FrameTimings> frames = timer.takeFinished();
+    ASSERT_EQ(frames.size(), 3u);
+    for (const FrameTimings& t : frames) {
+      ASSERT_EQ(t.passes.size(), 2u);
+      EXPECT_EQ(t.passes[0].kind, 7u);
+      EXPECT_EQ(t.passes[1].kind, 0u);
+    }
+    const FrameTimings median = medianTimings(frames);
+    ASSERT_EQ(median.passes.size(), 2u);
+    EXPECT_EQ(median.passes[0].kind, 7u);
+    EXPECT_EQ(median.passes[1].kind, 0u);
+  }
+}
+
 TEST(PassTimer, FencedModeHandsOverEachFrameAsItEnds) {
   PassTimer timer(TimingMode::fenced);
   for (int frame = 0; frame < 3; ++frame) {
