@@ -110,7 +110,7 @@ core::Result<GtaoOutputs> addGtaoPassOnGrid(graph::RenderGraph& graph, gpu::Shad
   };
   const std::string suffix = grid ? " rate " + std::to_string(grid->rate) : "";
   const auto& data = graph.addPass<GtaoData>(
-      "gtao" + suffix,
+      "gtao" + suffix, graph::PassKind::aoEstimator,
       [&](graph::PassBuilder& b, GtaoData& d) {
         d.aoInput =
             b.read(inputs.aoInput, {.format = gpu::TextureFormat::rgba32f, .outputSize = true});
