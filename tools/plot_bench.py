@@ -103,7 +103,7 @@ def curves(rows):
             (f"{gd} Nmax 32 (s)", styles[1], scales, lambda r: f"s={r['scale']:g}"),
             (f"{gd} s=1, Nmax 8..32", styles[2], budgets, lambda r: f"N={r['samples']}"),
         ]
-        # Beyond the paper (hemisphere only): full-frame at half resolution
+        # Beyond the paper (either estimator): full-frame at half resolution
         # over n, and the multi-rate mode over s and, at s = 1, over Nmax.
         half = [r for r in mine if r["method"] == "half"]
         multi_scales = [r for r in mine if r["method"] == "multirate" and r["samples"] == 32]

@@ -12,10 +12,10 @@ const std::vector<double> kGazeScales{1.0, 1.5, 2.0};
 // GD-SSAO at s = 1 with smaller budgets: where it stands between full-frame
 // SSAO's sample counts in error (and JND) against time.
 const std::vector<int> kGazeBudgets{8, 12, 16, 24};
-// Beyond the paper (issue 16), hemisphere only (the multi-rate node has no
-// GTAO): the uniform alternative at half resolution, through the same
-// upsampler, over the sample count; and the multi-rate mode at each scale
-// and, at s = 1, two smaller budgets, for its error-against-time curve.
+// Beyond the paper (issue 16), for either estimator (GTAO runs on rate grids
+// since issue 28): the uniform alternative at half resolution, through the
+// same upsampler, over the sample count; and the multi-rate mode at each
+// scale and, at s = 1, two smaller budgets, for its error-against-time curve.
 const std::vector<int> kHalfRateSamples{4, 8, 16, 32, 64};
 const std::vector<int> kMultiRateBudgets{8, 16};
 // With temporal accumulation: full-frame and half resolution over n with
@@ -47,15 +47,12 @@ void appendVariants(std::vector<Variant>& variants, const passes::DeferredFrameS
     variants.push_back(std::move(v));
   };
   for (int n : kFullSamples) fullVariant("full", n, 1);
-  const bool beyond = estimator == passes::AoEstimator::hemisphere;
-  if (beyond) {
-    for (int n : kHalfRateSamples) fullVariant("half", n, 2);
-    for (int n : kTemporalSamples) {
-      fullVariant("full-temporal", n, 1);
-      accumulate(variants.back().settings.ao);
-      fullVariant("half-temporal", n, 2);
-      accumulate(variants.back().settings.ao);
-    }
+  for (int n : kHalfRateSamples) fullVariant("half", n, 2);
+  for (int n : kTemporalSamples) {
+    fullVariant("full-temporal", n, 1);
+    accumulate(variants.back().settings.ao);
+    fullVariant("half-temporal", n, 2);
+    accumulate(variants.back().settings.ao);
   }
   const auto gazeVariant = [&](const char* method, passes::AoMode mode, std::size_t g,
                                int maxSamples, double s) {
@@ -77,7 +74,6 @@ void appendVariants(std::vector<Variant>& variants, const passes::DeferredFrameS
   for (std::size_t g = 0; g < gazes.size(); ++g) {
     for (double s : kGazeScales) gazeVariant("gaze", passes::AoMode::gaze, g, kReferenceSamples, s);
     for (int n : kGazeBudgets) gazeVariant("gaze", passes::AoMode::gaze, g, n, 1.0);
-    if (!beyond) continue;
     for (double s : kGazeScales)
       gazeVariant("multirate", passes::AoMode::multirate, g, kReferenceSamples, s);
     for (int n : kMultiRateBudgets) gazeVariant("multirate", passes::AoMode::multirate, g, n, 1.0);

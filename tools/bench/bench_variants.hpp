@@ -2,10 +2,10 @@
 // The methods `fovea bench` compares on each view (docs/bench.md), for each
 // AO estimator asked for (hemisphere SSAO, GTAO): full-frame at n = 2 … 64
 // samples, and for each gaze GD-SSAO at Nmax = 32 with s = 1, 1.5, 2 and at
-// s = 1 with Nmax = 8, 12, 16, 24. With the hemisphere estimator also the
-// methods beyond the paper (issue 16): "half", full-frame at half
-// resolution (n = 4 … 64), and "multirate" at the gaze-s1 … s2 budgets and
-// s = 1 with Nmax = 8, 16. A
+// s = 1 with Nmax = 8, 12, 16, 24. With either estimator also the methods
+// beyond the paper (issue 16): "half", full-frame at half resolution (n = 4
+// … 64), "multirate" at the gaze-s1 … s2 budgets and s = 1 with Nmax = 8,
+// 16, and the temporal methods. A
 // Variant is one method's settings and executor and, once its frames are
 // rendered (bench_measurement), their times and its AO.
 #include <array>

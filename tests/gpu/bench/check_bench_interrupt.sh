@@ -20,7 +20,7 @@ wait "$pid"
 rc=$?
 [ "$rc" -eq 130 ] || { echo "exit $rc after SIGINT, expected 130"; cat "$out.log"; exit 1; }
 rows=$(wc -l < "$out/results.csv")
-[ "$rows" -eq 49 ] || { echo "results.csv has $rows lines, expected the first view's 48 (15 methods x 2 estimators, 18 beyond the paper) + header"; exit 1; }
+[ "$rows" -eq 67 ] || { echo "results.csv has $rows lines, expected the first view's 66 (15 methods and 18 beyond the paper, x 2 estimators) + header"; exit 1; }
 grep -q '"complete": false' "$out/results.json" || { echo "results.json not marked incomplete"; exit 1; }
 grep -q 'interrupted' "$out/report.md" || { echo "report.md does not say it was interrupted"; exit 1; }
 echo "interrupted cleanly, first view kept"

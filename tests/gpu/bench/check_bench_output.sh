@@ -10,12 +10,12 @@ for f in results.csv results.json report.md; do
   test -s "$out/$f" || { echo "missing $out/$f"; exit 1; }
 done
 # 15 methods (full n = 2..64, GD-SSAO s = 1, 1.5, 2 and s = 1 at Nmax = 8, 12, 16, 24)
-# for each of the two estimators (the default), 10 more beyond the paper for the
-# hemisphere estimator (half n = 4..64, multirate s = 1, 1.5, 2 and s = 1 at Nmax = 8, 16)
-# and 8 temporal ones (full and half at n = 4, 8, 16, gaze and multirate s = 1) + the header.
+# for each of the two estimators (the default), and for each 10 more beyond the paper
+# (half n = 4..64, multirate s = 1, 1.5, 2 and s = 1 at Nmax = 8, 16) and 8 temporal
+# ones (full and half at n = 4, 8, 16, gaze and multirate s = 1) + the header.
 rows=$(wc -l < "$out/results.csv")
-test "$rows" -eq 49 || { echo "results.csv has $rows lines, expected 49"; exit 1; }
-for e in hemisphere:33 gtao:15; do
+test "$rows" -eq 67 || { echo "results.csv has $rows lines, expected 67"; exit 1; }
+for e in hemisphere:33 gtao:33; do
   n=$(grep -c "^[^,]*,[^,]*,[^,]*,[^,]*,[^,]*,[^,]*,[^,]*,[^,]*,${e%:*}," "$out/results.csv")
   test "$n" -eq "${e#*:}" || { echo "results.csv has $n ${e%:*} rows, expected ${e#*:}"; exit 1; }
 done

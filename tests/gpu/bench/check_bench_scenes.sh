@@ -18,8 +18,8 @@ def rows(run):
 alone = rows("alone")
 scene = alone[0]["scene"]
 after = [r for r in rows("after") if r["scene"] == scene]
-# 15 methods x 2 estimators, 18 beyond the paper
-assert len(after) == len(alone) == 48, (len(after), len(alone))
+# 15 methods and 18 beyond the paper, x 2 estimators
+assert len(after) == len(alone) == 66, (len(after), len(alone))
 columns = [c for c in alone[0] if c.endswith("_rmse") or c.endswith("_ssim")]
 for a, b in zip(alone, after):
     for c in columns:

@@ -2,9 +2,9 @@
 # check_bench_timing.sh OUT WARMUP FRAMES FOVEA bench ...: runs
 # `fovea bench --timing-only --warmup WARMUP --frames FRAMES` and checks what
 # it promises: timing.csv and timing.md and nothing of a full run (no
-# results.csv, no images); one row per method (15 per estimator run, and the
-# hemisphere's 18 beyond the paper: half-N and multirate-*, whose estimator
-# and blur run on rate grids, and the temporal ones) with a
+# results.csv, no images); one row per method (15 per estimator run, and
+# each estimator's 18 beyond the paper: half-N and multirate-*, whose
+# estimator and blur run on rate grids, and the temporal ones) with a
 # median for every pass the frame runs (the estimator's: ssao or gtao) and the
 # three ratios, each estimator's full-32's being exactly 1; every
 # row timed on frames WARMUP+1..WARMUP+FRAMES, never a warm-up frame; and the
@@ -35,34 +35,42 @@ path, warmup, frames = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
 rows = list(csv.DictReader(open(path)))
 fail = []
 estimators = sorted({r["estimator"] for r in rows})
-expected = sum(33 if e == "hemisphere" else 15 for e in estimators)
+expected = 33 * len(estimators)
 if len(rows) != expected:
-    fail.append(f"{len(rows)} rows, expected {expected}: 15 methods for each of {estimators} and "
-                "18 beyond the paper for the hemisphere estimator")
+    fail.append(f"{len(rows)} rows, expected {expected}: 15 methods and 18 beyond the paper for "
+                f"each of {estimators}")
 for r in rows:
     # Temporal methods time their accumulation, the others none.
     if ("-temporal-" in r["method"]) != bool(r.get("ao_temporal_ms")):
         fail.append(f"{r['method']}: ao_temporal_ms = {r.get('ao_temporal_ms')!r}")
 pass_of = {"hemisphere": "ssao_ms", "gtao": "gtao_ms"}
 passes = ["gbuffer_ms", "ao_input_ms", "lighting_ms", "composite_ms"]
+rate_pass_of = {"hemisphere": "ssao_rate_", "gtao": "gtao_rate_"}
 for r in rows:
     m = r["method"]
-    if m.startswith(("half-", "multirate-")):
-        # Rate grids: the tiles, each rate's SSAO and blur, the upsampling.
-        rates = [k for k in r if k.startswith("ssao_rate_") and r[k]]
+    # GTAO's labels are the hemisphere's with a "gtao-" prefix.
+    bare = m[len("gtao-"):] if m.startswith("gtao-") else m
+    if bare.startswith(("half-", "multirate-")):
+        # Rate grids: the tiles, each rate's estimator and blur, the upsampling.
+        grid_pass = rate_pass_of.get(r["estimator"], "?")
+        rates = [k for k in r if k.startswith(grid_pass) and r[k]]
+        other_rates = [k for k in r if k.startswith(tuple(rate_pass_of.values())) and
+                       not k.startswith(grid_pass) and r[k]]
+        if other_rates:
+            fail.append(f"{m}: {other_rates} timed, not the {r['estimator']} estimator's")
         for p in passes + ["ao_rate_tiles_ms", "ao_upsample_ms", "estimator_ms", "ao_chain_ms",
                            "frame_ms", "estimator_ratio", "ao_chain_ratio", "frame_ratio"]:
             if p not in r or r[p] == "" or not float(r[p]) > 0:
                 fail.append(f"{m}: {p} = {r.get(p)!r}, expected a positive number")
         if not rates:
-            fail.append(f"{m}: no ssao_rate_N_ms timed")
+            fail.append(f"{m}: no {grid_pass}N_ms timed")
         elif abs(sum(float(r[k]) for k in rates) - float(r["estimator_ms"] or 0)) > 1e-5:
             fail.append(f"{m}: estimator_ms {r['estimator_ms']} is not the sum of {rates}")
         for p in ("ssao_ms", "gtao_ms", "ao_blur_ms"):
             if r.get(p):
                 fail.append(f"{m}: {p} timed on rate grids")
-        if m.startswith("half-") and any(k != "ssao_rate_2_ms" for k in rates):
-            fail.append(f"{m}: {rates} timed, expected only ssao_rate_2_ms")
+        if bare.startswith("half-") and any(k != f"{grid_pass}2_ms" for k in rates):
+            fail.append(f"{m}: {rates} timed, expected only {grid_pass}2_ms")
         continue
     passes_here = passes + ["ao_blur_ms"]
     if (r["estimator"] == "gtao") != m.startswith("gtao-"):

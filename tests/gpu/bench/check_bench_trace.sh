@@ -16,7 +16,7 @@ mkdir -p "$out"
 import csv, sys
 out = sys.argv[1]
 rows = list(csv.DictReader(open(f"{out}/bench/results.csv")))
-assert len(rows) == 48, f"{len(rows)} rows, expected 48 (one per method and estimator)"
+assert len(rows) == 66, f"{len(rows)} rows, expected 66 (one per method and estimator)"
 assert all(r["gaze"] == "trace-walk" for r in rows), {r["gaze"] for r in rows}
 last = [l.split(",") for l in open(f"{out}/walk.csv") if l[0].isdigit()][-1]
 x, y = float(last[1]) * 128 / 1280, float(last[2]) * 72 / 720

@@ -19,7 +19,7 @@ is all hemisphere; GTAO's labels are the hemisphere's prefixed `gtao-`):
   (at the test's 320 x 180, s = 1.5 and 2 widen the fovea over the whole
   screen even from a corner, docs/bench.md);
 - every JND figure is finite and ≥ 0;
-- the methods beyond the paper (hemisphere only), each family absent (a
+- the methods beyond the paper (either estimator), each family absent (a
   bench from before it) or all there: uniform half resolution and the
   temporal uniform rows take n samples per estimator pixel (mean N = n);
   multirate and the temporal GD-SSAO rows follow GD-SSAO's rules (mean N at
