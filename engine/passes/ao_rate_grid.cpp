@@ -24,4 +24,25 @@ void drawAoRateTileRuns(const graph::PassResources& resources, const AoRateTileR
   glDisable(GL_SCISSOR_TEST);
 }
 
+std::string aoRateSuffix(const std::optional<AoRateGrid>& grid) {
+  return grid ? " rate " + std::to_string(grid->rate) : "";
+}
+
+graph::TextureDesc aoRawTextureDesc(glm::ivec2 renderSizePx,
+                                    const std::optional<AoRateGrid>& grid) {
+  if (!grid) return graph::TextureDesc::sameAsOutput(gpu::TextureFormat::r16f);
+  const glm::ivec2 size = aoRateGridSize(renderSizePx, grid->rate);
+  return graph::TextureDesc::absolute(gpu::TextureFormat::r16f, size.x, size.y);
+}
+
+void drawAoOnGrid(const graph::PassResources& resources, const std::optional<AoRateGrid>& grid,
+                  glm::ivec2 renderSizePx) {
+  if (!grid) {
+    resources.drawFullscreenTriangle();
+    return;
+  }
+  // Only the runs of tiles that compute this rate.
+  drawAoRateTileRuns(resources, grid->runs(), grid->rate, renderSizePx, grid->tiles.tileSizePx);
+}
+
 }  // namespace fovea::passes

@@ -5,6 +5,8 @@
 // codes, and the lists of tiles each pass draws or dispatches over
 // (shaders/include/ao_rate_tiles.glsl).
 #include <array>
+#include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -63,6 +65,15 @@ struct AoRateGrid {
 // turns the scissor test off again.
 void drawAoRateTileRuns(const graph::PassResources& resources, const AoRateTileRuns& runs, int rate,
                         glm::ivec2 renderSizePx, int tileSizePx);
+
+// What the estimator passes (SSAO, GTAO) share about where they run: at the
+// render size, or on `grid`'s rate grid (none: the render size). The pass's
+// name suffix (" rate N" or none), its raw AO's texture (R16F), and the draw
+// of the bound program (the fullscreen triangle, or the grid's runs).
+std::string aoRateSuffix(const std::optional<AoRateGrid>& grid);
+graph::TextureDesc aoRawTextureDesc(glm::ivec2 renderSizePx, const std::optional<AoRateGrid>& grid);
+void drawAoOnGrid(const graph::PassResources& resources, const std::optional<AoRateGrid>& grid,
+                  glm::ivec2 renderSizePx);
 
 inline glm::ivec2 aoRateGridSize(glm::ivec2 targetPx, int rate) {
   return (targetPx + (rate - 1)) / rate;

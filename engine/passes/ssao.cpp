@@ -136,7 +136,7 @@ core::Result<SsaoOutputs> addSsaoPassOnGrid(graph::RenderGraph& graph, gpu::Shad
   struct SsaoData {
     graph::Texture aoInput, historyCount, ao;
   };
-  const std::string suffix = grid ? " rate " + std::to_string(grid->rate) : "";
+  const std::string suffix = aoRateSuffix(grid);
   const auto& data = graph.addPass<SsaoData>(
       "ssao" + suffix, graph::PassKind::aoEstimator,
       [&](graph::PassBuilder& b, SsaoData& d) {
@@ -147,12 +147,7 @@ core::Result<SsaoOutputs> addSsaoPassOnGrid(graph::RenderGraph& graph, gpu::Shad
         if (inputs.reduction)
           d.historyCount = b.read(inputs.reduction->historyCount,
                                   {.format = gpu::TextureFormat::r16f, .outputSize = true});
-        graph::TextureDesc desc = graph::TextureDesc::sameAsOutput(gpu::TextureFormat::r16f);
-        if (grid) {
-          const glm::ivec2 size = aoRateGridSize(graph.outputSize(), grid->rate);
-          desc = graph::TextureDesc::absolute(gpu::TextureFormat::r16f, size.x, size.y);
-        }
-        d.ao = b.write(b.create("ao raw" + suffix, desc));
+        d.ao = b.write(b.create("ao raw" + suffix, aoRawTextureDesc(graph.outputSize(), grid)));
       },
       [state, grid](const SsaoData& d, graph::PassResources& r) {
         r.framebuffer({d.ao}).bind();
@@ -160,12 +155,7 @@ core::Result<SsaoOutputs> addSsaoPassOnGrid(graph::RenderGraph& graph, gpu::Shad
         if (d.historyCount.valid()) glBindTextureUnit(1, r.texture(d.historyCount).id());
         uploadUniforms(*state);
         state->program->use();
-        if (!grid) {
-          r.drawFullscreenTriangle();
-          return;
-        }
-        // Only the runs of tiles that compute this rate.
-        drawAoRateTileRuns(r, grid->runs(), grid->rate, state->size, grid->tiles.tileSizePx);
+        drawAoOnGrid(r, grid, state->size);
       });
   return SsaoOutputs{data.ao};
 }
