@@ -8,6 +8,7 @@ target_sources(fovea_engine PRIVATE
   framebuffer.cpp
   headless_context.cpp
   keys.cpp
+  live_objects.cpp
   program.cpp
   readback.cpp
   sampler.cpp

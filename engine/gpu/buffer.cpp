@@ -19,7 +19,7 @@ Buffer::Buffer(const std::string& label, std::size_t sizeBytes, bool dynamic) : 
 void Buffer::allocate(const std::string& label, const void* data, bool dynamic) {
   GLuint name = 0;
   glCreateBuffers(1, &name);
-  handle_ = GlHandle<destroy>(name);
+  handle_ = Handle(name);
   // A zero-sized store is not allowed; one byte keeps an empty buffer valid.
   glNamedBufferStorage(name, static_cast<GLsizeiptr>(std::max<std::size_t>(size_, 1)), data,
                        dynamic ? GL_DYNAMIC_STORAGE_BIT : 0);
@@ -35,7 +35,7 @@ void Buffer::update(std::size_t offsetBytes, std::span<const std::byte> data) {
 BufferTexture::BufferTexture(const std::string& label, const Buffer& buffer, GLenum format) {
   GLuint name = 0;
   glCreateTextures(GL_TEXTURE_BUFFER, 1, &name);
-  handle_ = GlHandle<destroy>(name);
+  handle_ = Handle(name);
   glTextureBuffer(name, format, buffer.id());
   labelObject(GL_TEXTURE, name, label);
 }

@@ -28,7 +28,8 @@ class Buffer {
  private:
   void allocate(const std::string& label, const void* data, bool dynamic);
   static void destroy(GLuint name) { glDeleteBuffers(1, &name); }
-  GlHandle<destroy> handle_;
+  using Handle = GlHandle<GlObjectKind::buffer, destroy>;
+  Handle handle_;
   std::size_t size_ = 0;
 };
 
@@ -43,7 +44,8 @@ class BufferTexture {
 
  private:
   static void destroy(GLuint name) { glDeleteTextures(1, &name); }
-  GlHandle<destroy> handle_;
+  using Handle = GlHandle<GlObjectKind::texture, destroy>;
+  Handle handle_;
 };
 // GL_MAX_TEXTURE_BUFFER_SIZE of the current context (at least 65536 by the spec).
 std::size_t maxBufferTextureTexels();

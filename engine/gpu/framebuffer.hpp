@@ -33,7 +33,7 @@ class Framebuffer {
  private:
   Framebuffer(GLuint name, int width, int height) : handle_(name), width_(width), height_(height) {}
   static void destroy(GLuint name) { glDeleteFramebuffers(1, &name); }
-  GlHandle<destroy> handle_;
+  GlHandle<GlObjectKind::framebuffer, destroy> handle_;
   int width_ = 0;
   int height_ = 0;
 };

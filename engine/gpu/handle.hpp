@@ -1,19 +1,25 @@
 #pragma once
-// A move-only owner of one GL object name. Each wrapper supplies how its kind
-// of object is deleted; a moved-from handle owns nothing.
+// A move-only owner of one GL object name. Each wrapper supplies its kind of
+// object (for the live counts, live_objects.hpp) and how it is deleted; a
+// moved-from handle owns nothing.
 #include <utility>
 
 #include "engine/gpu/gl.hpp"
+#include "engine/gpu/live_objects.hpp"
 
 namespace fovea::gpu {
 
-template <void (*Delete)(GLuint)>
+template <GlObjectKind Kind, void (*Delete)(GLuint)>
 class GlHandle {
  public:
   GlHandle() = default;
-  explicit GlHandle(GLuint name) : name_(name) {}
+  // Takes ownership of `name` (0: none, not counted).
+  explicit GlHandle(GLuint name) : name_(name) {
+    if (name_ != 0) detail::countGlObject(Kind, +1);
+  }
   GlHandle(const GlHandle&) = delete;
   GlHandle& operator=(const GlHandle&) = delete;
+  // Moves hand the name (and so the count) over; only reset() gives it up.
   GlHandle(GlHandle&& other) noexcept : name_(std::exchange(other.name_, 0)) {}
   GlHandle& operator=(GlHandle&& other) noexcept {
     if (this != &other) {
@@ -27,7 +33,9 @@ class GlHandle {
   GLuint get() const { return name_; }
   explicit operator bool() const { return name_ != 0; }
   void reset() {
-    if (name_ != 0) Delete(std::exchange(name_, 0));
+    if (name_ == 0) return;
+    Delete(std::exchange(name_, 0));
+    detail::countGlObject(Kind, -1);
   }
 
  private:

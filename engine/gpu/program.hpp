@@ -45,7 +45,7 @@ class Program {
  private:
   Program(GLuint name, std::string label) : handle_(name), name_(std::move(label)) {}
   static void destroy(GLuint name) { glDeleteProgram(name); }
-  GlHandle<destroy> handle_;
+  GlHandle<GlObjectKind::program, destroy> handle_;
   std::string name_;
   mutable std::map<std::string, GLint, std::less<>> locations_;
 };

@@ -20,7 +20,8 @@ class Sampler {
 
  private:
   static void destroy(GLuint name) { glDeleteSamplers(1, &name); }
-  GlHandle<destroy> handle_;
+  using Handle = GlHandle<GlObjectKind::sampler, destroy>;
+  Handle handle_;
 };
 
 }  // namespace fovea::gpu

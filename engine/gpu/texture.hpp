@@ -62,7 +62,7 @@ class Texture2D {
  private:
   Texture2D(GLuint name, const std::string& label, const TextureDesc2D& desc);
   static void destroy(GLuint name);
-  GlHandle<destroy> handle_;
+  GlHandle<GlObjectKind::texture, destroy> handle_;
   TextureDesc2D desc_;
   std::string label_;
   GLuint borrowed_ = 0;  // a name owned elsewhere (borrow())

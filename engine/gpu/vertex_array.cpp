@@ -7,7 +7,7 @@ namespace fovea::gpu {
 VertexArray::VertexArray(const std::string& label) {
   GLuint name = 0;
   glCreateVertexArrays(1, &name);
-  handle_ = GlHandle<destroy>(name);
+  handle_ = Handle(name);
   labelObject(GL_VERTEX_ARRAY, name, label);
 }
 

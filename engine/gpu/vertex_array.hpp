@@ -20,7 +20,8 @@ class VertexArray {
 
  private:
   static void destroy(GLuint name) { glDeleteVertexArrays(1, &name); }
-  GlHandle<destroy> handle_;
+  using Handle = GlHandle<GlObjectKind::vertexArray, destroy>;
+  Handle handle_;
 };
 
 }  // namespace fovea::gpu

@@ -4,4 +4,5 @@ fovea_add_gtest(gpu_tests LABEL gpu SOURCES
   readback_test.cpp
   program_test.cpp
   timer_test.cpp
-  debug_test.cpp)
+  debug_test.cpp
+  live_objects_test.cpp)
