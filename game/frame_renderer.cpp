@@ -73,6 +73,17 @@ core::Result<RenderedFrame> FrameRenderer::render(scene::LoadedScene& scene, con
   return frame;
 }
 
+core::Result<void> FrameRenderer::uploadScene(const scene::LoadedScene& scene) {
+  const scene::SceneAssets& assets = scene.assets;
+  for (std::uint32_t i = 0; i < assets.meshes.size(); ++i) gpuScene_.meshes.get({i}, assets);
+  if (!scene.textured || assets.textures.empty()) return {};
+  for (std::uint32_t i = 0; i < assets.textures.size(); ++i)
+    if (auto texture = gpuScene_.textures.get({i}, assets); !texture)
+      return std::unexpected(texture.error());
+  gpuScene_.textures.sampler();
+  return {};
+}
+
 double meanSamplesPerPixel(const RenderedFrame& frame, const passes::GdSsaoSettings& ao,
                            glm::ivec2 size) {
   const passes::DeferredFrameOutputs& out = frame.outputs;

@@ -51,6 +51,11 @@ class FrameRenderer {
                                      passes::DeferredFrameSettings settings,
                                      graph::Executor& executor,
                                      const gpu::Framebuffer* window = nullptr);
+  // Uploads every mesh (and, in a textured scene, every base-colour
+  // texture) of `scene` now; frames otherwise upload each on the first frame
+  // that draws it. The soak run calls it first, so no upload falls after
+  // its baseline however far the cameras have yet to go.
+  core::Result<void> uploadScene(const scene::LoadedScene& scene);
 
  private:
   // The AO's history for temporal accumulation, where the caller's settings

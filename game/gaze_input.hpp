@@ -21,6 +21,8 @@ class GazeInput {
   const foveation::FoveaGaze& foveaGaze() const { return tracker_->foveaGaze(); }
   const gaze::Gaze& gaze() const { return tracker_->gaze(); }
   std::string describe() const { return tracker_->device().describe(); }
+  // The device's counts (samples, reconnects, connected), for the soak's report.
+  gaze::GazeDeviceStats deviceStats() const { return tracker_->device().stats(); }
 
  private:
   explicit GazeInput(std::unique_ptr<gaze::GazeTracker> tracker) : tracker_(std::move(tracker)) {}

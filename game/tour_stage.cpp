@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "engine/core/clock.hpp"
 #include "engine/gpu/debug.hpp"
 #include "engine/gpu/headless_context.hpp"
 #include "engine/scene/mesh_renderer.hpp"
@@ -12,22 +13,33 @@ namespace fovea::game {
 
 namespace fs = std::filesystem;
 
-core::Result<std::unique_ptr<TourStage>> TourStage::open(const WalkOptions& options) {
+core::Result<std::unique_ptr<TourStage>> TourStage::open(const WalkOptions& options,
+                                                         GazeClock gazeClock) {
   std::unique_ptr<TourStage> stage(new TourStage(options));
+  stage->gazeClock_ = gazeClock;
   if (auto loaded = loadWalkScene(options.scene, options.buildDir, stage->scene_); !loaded)
     return std::unexpected(loaded.error());
-  auto found = anim::findCameraPath(stage->scene_.paths, *options.camera);
-  if (!found) return core::fail("--camera: ", found.error().message);
-  stage->path_ = *found;
+  if (options.camera) {
+    auto found = anim::findCameraPath(stage->scene_.paths, *options.camera);
+    if (!found) return core::fail("--camera: ", found.error().message);
+    stage->path_ = *found;
+  } else if (!stage->scene_.paths.empty()) {
+    stage->path_ = &stage->scene_.paths.front();
+  } else {
+    return core::fail(options.scene.string(), ": the scene has no camera path to ride");
+  }
 
   auto display = walkDisplay(options, stage->scene_.display, options.size);
   if (!display) return std::unexpected(display.error());
   stage->display_ = *display;
   // The gaze device sees the tour's virtual time, so a trace or the
-  // synthetic observer plays back the same on every machine.
+  // synthetic observer plays back the same on every machine; a tracker
+  // process streams in real time and sees the steady clock.
   stage->gazeClockSec_ = stage->timesOf(0).gazeSec;
   const double* clock = &stage->gazeClockSec_;
-  auto gaze = GazeInput::open(options.gaze, stage->display_, [clock] { return *clock; });
+  gaze::Clock deviceClock = [clock] { return *clock; };
+  if (gazeClock == GazeClock::steady) deviceClock = gaze::steadyClock();
+  auto gaze = GazeInput::open(options.gaze, stage->display_, std::move(deviceClock));
   if (!gaze) return std::unexpected(gaze.error());
   stage->gaze_.emplace(std::move(*gaze));
 
@@ -71,7 +83,7 @@ const foveation::FoveaGaze& TourStage::advance(const TourFrameTimes& times) {
   scene::updateWorldTransforms(scene_.world);
   scene::updateWorldBounds(scene_.world);
   gazeClockSec_ = times.gazeSec;
-  return gaze_->update(times.gazeSec);
+  return gaze_->update(gazeClock_ == GazeClock::steady ? core::steadySeconds() : times.gazeSec);
 }
 
 TourFrame TourStage::startFrame(int frame) {
@@ -85,8 +97,12 @@ TourFrame TourStage::startFrame(int frame) {
 }
 
 FrameView TourStage::viewAt(const TourFrameTimes& times) const {
+  return viewOn(*path_, times.cameraSec);
+}
+
+FrameView TourStage::viewOn(const anim::CameraPath& path, double cameraSec) const {
   FrameView view;
-  view.pose = path_->at(times.cameraSec);
+  view.pose = path.at(cameraSec);
   view.size = options_.size;
   if (lens_) {
     view.verticalFovRad = lens_->verticalFovRad;

@@ -10,6 +10,11 @@
 // the scene holds at that time too (the lamp mid-swing, the flames frozen),
 // while the gaze runs on at --fps frames a second, so the gaze is the only
 // thing that changes between frames.
+//
+// The gaze runs on the tour's virtual clock (GazeClock::tour: a trace or the
+// synthetic observer plays back the same everywhere), or on the steady clock
+// (GazeClock::steady: the soak run's tracker is a real process on loopback,
+// streaming in real time, game/soak_run.hpp).
 #include <memory>
 #include <optional>
 #include <string>
@@ -42,18 +47,25 @@ struct TourFrame {
   passes::DeferredFrameSettings settings;
 };
 
+enum class GazeClock { tour, steady };
+
 class TourStage {
  public:
   // Built on the heap and never moved: the gaze device's clock reads gazeClockSec_.
-  static core::Result<std::unique_ptr<TourStage>> open(const WalkOptions& options);
+  // Without --camera the camera path is the scene's first.
+  static core::Result<std::unique_ptr<TourStage>> open(const WalkOptions& options,
+                                                       GazeClock gazeClock = GazeClock::tour);
   TourStage(const TourStage&) = delete;
   TourStage& operator=(const TourStage&) = delete;
 
   TourFrameTimes timesOf(int frame) const;
   // Animates the scene at times.sceneSec and drains the gaze device up to
-  // times.gazeSec: the frame's gaze, through the game's filter and widening.
+  // times.gazeSec (on the steady clock: up to now): the frame's gaze,
+  // through the game's filter and widening.
   const foveation::FoveaGaze& advance(const TourFrameTimes& times);
   FrameView viewAt(const TourFrameTimes& times) const;
+  // The view from any of the scene's paths at `cameraSec` on its clock.
+  FrameView viewOn(const anim::CameraPath& path, double cameraSec) const;
   // timesOf(i), then advance() and viewAt() at those times.
   TourFrame startFrame(int frame);
   // "scene "…", camera path "…" (… m, … s), N frames at WxH, gaze …" or, still,
@@ -65,6 +77,7 @@ class TourStage {
   // The walk's AO: the scene's and the command line's choice (walkAoSettings).
   const passes::GdSsaoSettings& ao() const { return ao_; }
   const gpu::ContextInfo& contextInfo() const { return context_->info(); }
+  const GazeInput& gaze() const { return *gaze_; }
   scene::LoadedScene& scene() { return scene_; }
   FrameRenderer& renderer() { return renderer_; }
 
@@ -76,6 +89,7 @@ class TourStage {
   const anim::CameraPath* path_ = nullptr;  // in scene_.paths
   foveation::DisplayGeometry display_;
   passes::GdSsaoSettings ao_;
+  GazeClock gazeClock_ = GazeClock::tour;
   double gazeClockSec_ = 0.0;
   std::optional<GazeInput> gaze_;
   std::optional<NamedCamera> lens_;  // the scene's first camera: field of view and near plane
