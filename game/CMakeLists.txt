@@ -17,9 +17,14 @@ add_library(fovea_game STATIC
   player_start.cpp
   pooled_percentile.cpp
   screen_cover.cpp
+  resident_memory.cpp
   screenshot.cpp
+  soak_report.cpp
+  soak_run.cpp
+  soak_schedule.cpp
   tour_report.cpp
   tour_stage.cpp
+  tracker_process.cpp
   walk_input.cpp
   walk_options.cpp
   walk_scene.cpp

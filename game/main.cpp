@@ -6,6 +6,7 @@
 #include "engine/core/log.hpp"
 #include "engine/gpu/debug.hpp"
 #include "game/headless_tour.hpp"
+#include "game/soak_run.hpp"
 #include "game/walk_options.hpp"
 #include "game/windowed_game.hpp"
 
@@ -21,8 +22,9 @@ int main(int argc, char** argv) {
     return 0;
   }
   const game::WalkOptions& options = commandLine->options;
-  const auto done =
-      options.headless ? game::runHeadlessTour(options) : game::runWindowedGame(options);
+  const auto done = options.soak       ? game::runSoak(options)
+                    : options.headless ? game::runHeadlessTour(options)
+                                       : game::runWindowedGame(options);
   if (!done) std::fprintf(stderr, "fovea-walk: %s\n", done.error().message.c_str());
   return gpu::exitStatusAfterGlErrors("fovea-walk", done ? 0 : 1);
 }

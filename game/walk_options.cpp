@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "engine/gpu/shader_source.hpp"
+#include "game/soak_schedule.hpp"
 #include "game/walk_scene.hpp"
 
 namespace fovea::game {
@@ -34,6 +35,26 @@ core::Result<void> checkHeadless(const WalkOptions& options) {
         "--flicker measures frame-to-frame change with the camera still; add --still");
   if (options.flicker && options.frames < 2)
     return core::fail("--flicker needs --frames N with N ≥ 2 (frame t is compared with t − 1)");
+  return {};
+}
+
+// The soak run's checks (game/soak_run.hpp, game/soak_schedule.hpp).
+core::Result<void> checkSoak(const WalkOptions& options) {
+  if (options.out.empty()) return core::fail("--soak needs --out DIR (for soak.txt)");
+  if (options.camera)
+    return core::fail("--soak rides every camera path of the scene; leave out --camera");
+  if (options.stillCamera || options.flicker || options.script)
+    return core::fail("--soak runs alone: not with --still, --flicker or --script");
+  const int cycle = kSoakCycleFrames;
+  if (options.soakBaseline < cycle || options.soakBaseline % cycle != 0)
+    return core::fail("--soak-baseline: expected a multiple of ", cycle,
+                      " (the soak's cycle: every AO cell, then the checkpoint block), found ",
+                      options.soakBaseline);
+  if (options.frames <= options.soakBaseline || options.frames % cycle != 0)
+    return core::fail("--frames: the soak needs a multiple of ", cycle, " above --soak-baseline ",
+                      options.soakBaseline, ", found ", options.frames);
+  if (options.trackerEvery < 3)
+    return core::fail("--tracker-every: expected at least 3 frames, found ", options.trackerEvery);
   return {};
 }
 
@@ -161,6 +182,21 @@ core::Result<WalkCommandLine> parseWalkCommandLine(int argc, char** argv) {
   app.add_flag("--flicker", options.flicker,
                "headless --still: the JND of each frame against the one before, for full-32 and "
                "GD-SSAO at s = 1, 1.5, 2 (flicker.csv, flicker.txt)");
+  app.add_flag("--soak", options.soak,
+               "headless: every AO cell and camera path with a loopback tracker killed every "
+               "--tracker-every frames; fails if GL objects or memory grow (soak.txt; default "
+               "10000 frames at 160x90)");
+  app.add_option("--soak-baseline", options.soakBaseline,
+                 "--soak: the frame whose memory and GL objects the last frame's must match")
+      ->type_name("N");
+  app.add_option("--tracker-every", options.trackerEvery,
+                 "--soak: kill the fake tracker every N frames (it comes back 30 frames later)")
+      ->type_name("N");
+  std::optional<std::filesystem::path> trackerExe;
+  app.add_option("--tracker-exe", trackerExe,
+                 "--soak: the fovea binary whose fake-tracker serves the gaze (default: "
+                 "<build dir>/tools/fovea)")
+      ->type_name("FILE");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -171,6 +207,16 @@ core::Result<WalkCommandLine> parseWalkCommandLine(int argc, char** argv) {
   }
   options.vsync = !noVsync;
   options.buildDir = std::filesystem::absolute(options.buildDir);
+  if (options.soak) {
+    if (gaze)
+      return core::fail("--soak serves its own gaze (fovea fake-tracker); leave out --gaze");
+    options.headless = true;
+    if (!frames) frames = 10000;
+    if (app.count("--width") == 0) options.size.x = 160;
+    if (app.count("--height") == 0) options.size.y = 90;
+    options.trackerExe = trackerExe.value_or(options.buildDir / "tools/fovea");
+    gaze = "opengaze";  // replaced by the tracker's port when it listens
+  }
   options.gaze = gaze.value_or(options.headless ? "synthetic" : "mouse");
   options.frames = frames.value_or(options.headless ? 120 : 0);
   options.ao = *passes::parseAoMode(ao);
@@ -181,8 +227,11 @@ core::Result<WalkCommandLine> parseWalkCommandLine(int argc, char** argv) {
   options.stillFps = fps.value_or(options.stillFps);
   if (!options.headless && (options.stillCamera || options.flicker))
     return core::fail("--still and --flicker belong to the headless tour; add --headless");
-  if (options.headless)
+  if (options.soak) {
+    if (auto ok = checkSoak(options); !ok) return std::unexpected(ok.error());
+  } else if (options.headless) {
     if (auto ok = checkHeadless(options); !ok) return std::unexpected(ok.error());
+  }
   return parsed;
 }
 

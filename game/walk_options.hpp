@@ -39,6 +39,13 @@ struct WalkOptions {
   bool flicker = false;
   // Window: a scripted input file for tests and demos (see docs/game.md).
   std::optional<std::filesystem::path> script;
+  // --soak (game/soak_run.hpp): headless, every AO cell and camera path, the
+  // tracker killed every trackerEvery frames; the live GL objects and the
+  // resident memory after frame soakBaseline compared with the last frame's.
+  bool soak = false;
+  int soakBaseline = 1000;
+  int trackerEvery = 500;
+  std::filesystem::path trackerExe;  // default: <build dir>/tools/fovea
 };
 
 // The command line read (by CLI11): the options to run with, unless --help

@@ -38,6 +38,28 @@ add_test(NAME fovea_walk_headless_tour
 set_tests_properties(fovea_walk_headless_tour PROPERTIES LABELS gpu TIMEOUT 120
   PASS_REGULAR_EXPRESSION "times: median of frames 1.+3 of frames.csv, after 1 warm-up frame.*AO pass: +full [0-9.]+ ms, gaze [0-9.]+ ms, ratio gaze/full [0-9.]+.*wrote 6 PNG frames.*contact sheet: [^ ]*/contact_sheet.png \\(320x194; rows: frames 0, 2, 3;")
 
+# The soak run, short (docs/game.md "The soak run"; tools/soak.sh runs the
+# 10,000 frames): 500 frames at 160x90, every AO cell and camera path in the
+# first 216, the loopback fake tracker killed every 100 frames and started
+# again 30 later; the live GL textures, buffers, framebuffers and programs
+# after frame 250 and after frame 500 must be the same, and the resident
+# memory may grow by at most 2 MB between them. fovea-walk's exit code
+# decides (1 on FAIL). glibc's mmap threshold is pinned here: by default it
+# rises after the first large frees, so blocks that the first cycle took
+# from mmap (and gave back) come from the heap in the second, which keeps
+# its high-water mark; measured, +7.9 MB from frame 250 to 500 by default,
+# flat from then on (the 10,000-frame run's baseline is frame 1,000), and
+# -0.01 MB with the threshold pinned. It changes where memory comes from,
+# not what is kept: a leaked 256 KB every 25 frames still fails the check.
+add_test(NAME fovea_walk_soak_short
+         COMMAND fovea-walk --soak --frames 500 --soak-baseline 250 --tracker-every 100
+                 --display 2.5,1.40625,65 --tracker-exe $<TARGET_FILE:fovea>
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/soak_short
+                 --scene ${PROJECT_SOURCE_DIR}/assets/scenes/cathedral.json
+                 --build-dir ${CMAKE_BINARY_DIR})
+set_tests_properties(fovea_walk_soak_short PROPERTIES LABELS gpu TIMEOUT 300
+                     ENVIRONMENT MALLOC_MMAP_THRESHOLD_=131072)
+
 # The still-camera flicker tour (docs/game.md): 8 frames at 128x72 with full-32
 # and GD-SSAO at s = 1, 1.5, 2. Full-32 must not flicker at all, GD-SSAO's
 # JND figures must be finite and ≥ 0, and GD-SSAO at s = 1 must flicker in

@@ -7,6 +7,8 @@ fovea_add_gtest(game_tests LABEL unit SOURCES
   input_script_test.cpp
   pooled_percentile_test.cpp
   screen_cover_test.cpp
+  soak_report_test.cpp
+  soak_schedule_test.cpp
   tour_report_test.cpp
   walk_options_test.cpp
   walker_test.cpp
