@@ -1,5 +1,6 @@
 #include "game/walk_options.hpp"
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -126,4 +127,38 @@ TEST(WalkOptions, DisplayOverridesTheScenesAndBadOnesAreRefused) {
             "--display: expected \"paper\" or W_CM,H_CM,D_CM (e.g. 51,28.5,65), found \"51,28.5\" "
             "(see `fovea-walk --help`)");
   EXPECT_NE(errorOf({"--display", "0,1,65"}).find("--display"), std::string::npos);
+}
+
+TEST(WalkOptions, SoakDefaultsToTheIssuesRun) {
+  auto parsed = parse({"--soak", "--out", "/tmp/x", "--build-dir", "/b"});
+  ASSERT_TRUE(parsed) << parsed.error().message;
+  const WalkOptions& o = parsed->options;
+  EXPECT_TRUE(o.soak);
+  EXPECT_TRUE(o.headless);
+  EXPECT_EQ(o.frames, 10000);
+  EXPECT_EQ(o.size, glm::ivec2(160, 90));
+  EXPECT_EQ(o.soakBaseline, 1000);
+  EXPECT_EQ(o.trackerEvery, 500);
+  EXPECT_EQ(o.trackerExe, std::filesystem::path("/b/tools/fovea"));
+  auto sized = parse(
+      {"--soak", "--out", "/tmp/x", "--width", "320", "--frames", "500", "--soak-baseline", "250"});
+  ASSERT_TRUE(sized) << sized.error().message;
+  EXPECT_EQ(sized->options.size, glm::ivec2(320, 90));
+}
+
+TEST(WalkOptions, SoakRefusesWhatWouldMakeItsComparisonMeaningless) {
+  auto refused = [](std::vector<std::string> more) {
+    std::vector<std::string> args{"--soak", "--out", "/tmp/x"};
+    args.insert(args.end(), more.begin(), more.end());
+    return errorOf(args);
+  };
+  EXPECT_NE(refused({"--frames", "1100"}).find("--frames: the soak needs a multiple of 250"),
+            std::string::npos);
+  EXPECT_NE(refused({"--frames", "1000"}).find("above --soak-baseline 1000"), std::string::npos);
+  EXPECT_NE(refused({"--soak-baseline", "900"}).find("--soak-baseline: expected a multiple of 250"),
+            std::string::npos);
+  EXPECT_NE(refused({"--gaze", "synthetic"}).find("leave out --gaze"), std::string::npos);
+  EXPECT_NE(refused({"--camera", "tour"}).find("leave out --camera"), std::string::npos);
+  EXPECT_NE(refused({"--still"}).find("--soak runs alone"), std::string::npos);
+  EXPECT_NE(errorOf({"--soak"}).find("--soak needs --out DIR"), std::string::npos);
 }
