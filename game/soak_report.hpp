@@ -3,8 +3,10 @@
 // Pass: resident memory grows by at most kSoakRssGrowthLimitBytes from the
 // baseline checkpoint to the end, and the live GL textures, buffers,
 // framebuffers and programs (gpu/live_objects.hpp) are the same at both;
-// samplers and vertex arrays are reported beside them. Counted, never timed:
-// the wall time is printed and judged by nothing.
+// samplers and vertex arrays are reported beside them, and so is how often
+// the gaze came back after a restart (that depends on real time: a loaded
+// machine may render few frames before the next kill). Counted, never
+// timed: the wall time is printed and judged by nothing.
 #include <cstdint>
 #include <string>
 #include <vector>

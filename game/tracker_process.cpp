@@ -22,6 +22,9 @@ namespace {
 // Generous: a loaded 2-core machine can take seconds to start a process. A
 // guard against a tracker that never comes up, not a measurement.
 constexpr int kListeningTimeoutMs = 30000;
+// Each start serves one stretch between kills; should fovea-walk itself be
+// killed, the orphaned tracker ends on its own within the hour.
+constexpr const char* kServeSeconds = "3600";
 
 }  // namespace
 
@@ -34,7 +37,7 @@ core::Result<void> TrackerProcess::start() {
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, pipeFds[1], STDOUT_FILENO);
   std::vector<std::string> args{exe_.string(), "fake-tracker",        "--protocol", "opengaze",
-                                "--port",      std::to_string(port_), "--seconds",  "1e9"};
+                                "--port",      std::to_string(port_), "--seconds",  kServeSeconds};
   std::vector<char*> argv;
   for (std::string& arg : args) argv.push_back(arg.data());
   argv.push_back(nullptr);

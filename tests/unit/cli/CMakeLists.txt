@@ -40,7 +40,8 @@ cli_help(shaders ${fovea} shaders -- "Usage: fovea shaders" --list --emit --root
 cli_help(version ${fovea} version -- "Usage: fovea version")
 cli_help(walk ${walk} -- "Usage: fovea-walk" --scene --gaze --camera --ao --ao-estimator
   hemisphere|gtao --ao-radius --ao-intensity --width --height
-  --fullscreen --no-vsync --frames --script --out --build-dir --headless --every)
+  --fullscreen --no-vsync --frames --script --out --build-dir --headless --every --soak
+  --soak-baseline --tracker-every --tracker-exe)
 
 # cli_refuses_NAME: the command fails (no crash) with a message matching REGEX.
 function(cli_refuses name regex)
@@ -82,6 +83,8 @@ cli_refuses(bad_camera_list "fovea bench: --cameras: expected all or camera indi
 cli_refuses(walk_unknown_option "fovea-walk: .*not expected: --bogus" ${walk} --bogus)
 cli_refuses(walk_bad_width "fovea-walk: --width: Value 10 not in range 16 to 8192" ${walk} --width 10)
 cli_refuses(walk_bad_ao "fovea-walk: --ao: expected off, full, gaze or multirate, found \"x\"" ${walk} --ao x)
+cli_refuses(walk_soak_bad_frames "fovea-walk: --frames: the soak needs a multiple of 250 above --soak-baseline 1000, found 1100"
+  ${walk} --soak --out /tmp --frames 1100)
 
 # The AO choice: one reader per value (engine/ao/ao_choice.hpp) behind both
 # programs' options and the scene file's "ao".
