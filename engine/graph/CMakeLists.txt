@@ -1,4 +1,5 @@
 target_sources(fovea_engine PRIVATE
+  buffer_pool.cpp
   executor.cpp
   graph_dump.cpp
   history.cpp

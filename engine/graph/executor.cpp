@@ -9,6 +9,7 @@ Executor::Executor(const gpu::ContextInfo& context, std::optional<gpu::TimingMod
 
 void Executor::beginFrame() {
   pool_.beginFrame();
+  bufferPool_.beginFrame();
   const std::uint64_t frame = pool_.frame();
   std::erase_if(framebuffers_, [&](const auto& entry) {
     return frame - entry.second.lastUsedFrame > static_cast<std::uint64_t>(pool_.retainFrames());

@@ -1,5 +1,5 @@
 #pragma once
-// What outlives a frame's RenderGraph: the texture pool, framebuffers over
+// What outlives a frame's RenderGraph: the texture and buffer pools, framebuffers over
 // pooled textures, the pass timer (GPU timer queries finish frames later) and
 // the one fullscreen triangle every fullscreen pass draws.
 #include <cstdint>
@@ -11,6 +11,7 @@
 #include "engine/gpu/framebuffer.hpp"
 #include "engine/gpu/fullscreen_triangle.hpp"
 #include "engine/gpu/timer.hpp"
+#include "engine/graph/buffer_pool.hpp"
 #include "engine/graph/render_graph.hpp"
 #include "engine/graph/texture_pool.hpp"
 
@@ -21,6 +22,7 @@ class Executor {
   explicit Executor(const gpu::ContextInfo& context, std::optional<gpu::TimingMode> forced = {});
 
   TexturePool& pool() { return pool_; }
+  BufferPool& bufferPool() { return bufferPool_; }
   gpu::PassTimer& timer() { return timer_; }
   // Per-pass milliseconds of the latest finished frame, with the timing mode.
   const gpu::FrameTimings& timings() const { return timer_.latest(); }
@@ -35,6 +37,7 @@ class Executor {
 
  private:
   TexturePool pool_;
+  BufferPool bufferPool_;
   gpu::PassTimer timer_;
   int maxTextureSize_;
   gpu::FullscreenTriangle triangle_;

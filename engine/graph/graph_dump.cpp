@@ -1,4 +1,5 @@
 // RenderGraph::dump() and dumpGraphviz(): the compiled graph for people.
+#include <algorithm>
 #include <sstream>
 
 #include "engine/graph/history.hpp"
@@ -21,7 +22,11 @@ std::string RenderGraph::dump() const {
   out << "render graph " << id_ << ": output " << outputSize_.x << "x" << outputSize_.y << ", "
       << passes_.size() << " passes (" << compiled_.order.size() << " run, "
       << compiled_.culled.size() << " culled), " << compiled_.transients.size()
-      << " transient textures in " << compiled_.slots.size() << " physical\n";
+      << " transient textures in " << compiled_.slots.size() << " physical";
+  if (!compiled_.bufferTransients.empty())
+    out << ", " << compiled_.bufferTransients.size() << " transient buffers in "
+        << compiled_.bufferSlots.size() << " physical";
+  out << "\n";
   out << "passes, in order:\n";
   int position = 0;
   for (std::uint32_t p : compiled_.order) {
@@ -58,13 +63,34 @@ std::string RenderGraph::dump() const {
     out << "\n";
   }
   for (const auto& resource : resources_)
-    if (resource.imported) out << "  imported '" << resource.name << "'\n";
+    if (resource.imported && !resource.isBuffer) out << "  imported '" << resource.name << "'\n";
   for (const auto& use : histories_)
     out << "  history '" << use.history->name() << "': " << use.history->layers().size()
         << " layers, two slots; written by "
         << (use.writer >= 0 ? "'" + passes_[static_cast<size_t>(use.writer)].name + "'"
                             : std::string("no pass"))
         << "\n";
+  if (!compiled_.bufferSlots.empty() ||
+      std::any_of(resources_.begin(), resources_.end(),
+                  [](const Resource& r) { return r.isBuffer && r.imported; })) {
+    out << "physical buffers:\n";
+    for (size_t s = 0; s < compiled_.bufferSlots.size(); ++s) {
+      out << "  #" << s << " " << compiled_.bufferSlots[s].describe() << ":";
+      int users = 0;
+      for (const auto& b : compiled_.bufferTransients)
+        if (b.slot == static_cast<int>(s)) {
+          out << (users++ ? ", " : " ") << "'" << b.name << "' (passes " << b.firstUse << "-"
+              << (b.lastUse >= static_cast<int>(compiled_.order.size()) ? std::string("end")
+                                                                        : std::to_string(b.lastUse))
+              << ")";
+        }
+      if (users > 1) out << "  <- shared";
+      out << "\n";
+    }
+    for (const auto& resource : resources_)
+      if (resource.imported && resource.isBuffer)
+        out << "  imported '" << resource.name << "' (" << resource.bufferDesc.describe() << ")\n";
+  }
   return out.str();
 }
 
@@ -82,13 +108,21 @@ std::string RenderGraph::dumpGraphviz() const {
   for (size_t r = 0; r < resources_.size(); ++r) {
     const Resource& resource = resources_[r];
     int slot = -1;
-    for (const auto& t : compiled_.transients)
-      if (t.name == resource.name) slot = t.slot;
+    if (resource.isBuffer) {
+      for (const auto& b : compiled_.bufferTransients)
+        if (b.name == resource.name) slot = b.slot;
+    } else {
+      for (const auto& t : compiled_.transients)
+        if (t.name == resource.name) slot = t.slot;
+    }
     for (size_t v = 0; v < resource.versions.size(); ++v) {
-      if (v == 0 && !resource.imported && !resource.historyPrevious) continue;
+      if (v == 0 && !resource.imported && !resource.uploaded && !resource.historyPrevious) continue;
       std::string label = resource.name + " v" + std::to_string(v);
-      if (slot >= 0) label += "\\n#" + std::to_string(slot);
-      out << "  res" << r << "_" << v << " [shape=ellipse, label=" << dotQuote(label)
+      // Buffers and textures are numbered apart, as in dump().
+      if (slot >= 0) label += (resource.isBuffer ? "\\nbuffer #" : "\\n#") + std::to_string(slot);
+      // Buffers are drawn as cylinders, textures as ellipses.
+      out << "  res" << r << "_" << v << " [shape=" << (resource.isBuffer ? "cylinder" : "ellipse")
+          << ", label=" << dotQuote(label)
           << (resource.imported       ? ", style=filled, fillcolor=\"#ffe9b3\""
               : resource.history >= 0 ? ", style=filled, fillcolor=\"#e0d4ff\""
                                       : "")

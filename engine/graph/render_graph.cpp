@@ -4,7 +4,10 @@
 #include <atomic>
 #include <cassert>
 #include <limits>
+#include <span>
+#include <string_view>
 
+#include "engine/gpu/buffer.hpp"
 #include "engine/gpu/debug.hpp"
 #include "engine/gpu/framebuffer.hpp"
 #include "engine/gpu/texture.hpp"
@@ -39,20 +42,28 @@ std::string RenderGraph::versionName(std::uint32_t resource, std::uint32_t versi
   return core::concat("'", resources_[resource].name, "' v", version);
 }
 
-bool RenderGraph::checkHandle(std::uint32_t pass, Texture texture, const char* action) {
+bool RenderGraph::checkHandle(std::uint32_t pass, Texture texture, const char* action,
+                              const char* kind) {
   const std::string& passName = passes_[pass].name;
   if (!texture.valid()) {
     setupErrors_.push_back(
-        core::concat("pass '", passName, "' ", action, "s an empty texture handle"));
+        core::concat("pass '", passName, "' ", action, "s an empty ", kind, " handle"));
     return false;
   }
   if (texture.graph_ != id_ || texture.resource_ >= resources_.size()) {
-    setupErrors_.push_back(core::concat("pass '", passName, "' ", action,
-                                        "s a texture handle from another render graph (graph ",
-                                        texture.graph_, ", this is graph ", id_, ")"));
+    setupErrors_.push_back(core::concat("pass '", passName, "' ", action, "s a ", kind,
+                                        " handle from another render graph (graph ", texture.graph_,
+                                        ", this is graph ", id_, ")"));
     return false;
   }
+  // The handle types keep the kinds apart; a mismatch is a graph bug.
+  assert(resources_[texture.resource_].isBuffer == (std::string_view(kind) == "buffer"));
   return true;
+}
+
+std::uint32_t RenderGraph::addResource(Resource resource) {
+  resources_.push_back(std::move(resource));
+  return static_cast<std::uint32_t>(resources_.size() - 1);
 }
 
 Texture PassBuilder::create(const std::string& name, const TextureDesc& desc) {
@@ -60,14 +71,46 @@ Texture PassBuilder::create(const std::string& name, const TextureDesc& desc) {
   resource.name = name;
   resource.desc = desc;
   resource.creator = static_cast<int>(pass_);
-  graph_.resources_.push_back(std::move(resource));
-  const auto index = static_cast<std::uint32_t>(graph_.resources_.size() - 1);
+  const std::uint32_t index = graph_.addResource(std::move(resource));
   graph_.passes_[pass_].creates.push_back(index);
   return Texture(graph_.id_, index, 0);
 }
 
+Buffer PassBuilder::create(const std::string& name, const BufferDesc& desc) {
+  RenderGraph::Resource resource;
+  resource.name = name;
+  resource.isBuffer = true;
+  resource.bufferDesc = desc;
+  resource.creator = static_cast<int>(pass_);
+  const std::uint32_t index = graph_.addResource(std::move(resource));
+  graph_.passes_[pass_].creates.push_back(index);
+  return Buffer(graph_.id_, index, 0);
+}
+
 Texture PassBuilder::read(Texture texture, const TextureNeeds& needs) {
-  if (!graph_.checkHandle(pass_, texture, "read")) return texture;
+  if (!readResource(texture, "texture").valid()) return texture;
+  if (needs.format || needs.outputSize) graph_.passes_[pass_].needs.push_back({texture, needs});
+  return texture;
+}
+
+Buffer PassBuilder::read(Buffer buffer, const BufferNeeds& needs) {
+  const Texture ref(buffer.graph_, buffer.resource_, buffer.version_);
+  if (!readResource(ref, "buffer").valid()) return buffer;
+  if (needs.minSizeBytes > 0) graph_.passes_[pass_].bufferNeeds.push_back({ref, needs});
+  return buffer;
+}
+
+Texture PassBuilder::write(Texture texture) { return writeResource(texture, "texture"); }
+
+Buffer PassBuilder::write(Buffer buffer) {
+  const Texture written =
+      writeResource(Texture(buffer.graph_, buffer.resource_, buffer.version_), "buffer");
+  return Buffer(written.graph_, written.resource_, written.version_);
+}
+
+// Returns an invalid handle when the read was refused (the error is recorded).
+Texture PassBuilder::readResource(Texture texture, const char* kind) {
+  if (!graph_.checkHandle(pass_, texture, "read", kind)) return {};
   const auto& resource = graph_.resources_[texture.resource_];
   const auto latest = static_cast<std::uint32_t>(resource.versions.size() - 1);
   if (resource.versions[texture.version_].writer == static_cast<int>(pass_)) {
@@ -75,7 +118,7 @@ Texture PassBuilder::read(Texture texture, const TextureNeeds& needs) {
         core::concat("pass '", graph_.passes_[pass_].name, "' reads ",
                      graph_.versionName(texture.resource_, texture.version_),
                      ", which it writes itself: a pass cannot read its own output"));
-    return texture;
+    return {};
   }
   if (texture.version_ < latest) {
     // Passes run in an order that respects their dependencies; a read of an
@@ -85,16 +128,15 @@ Texture PassBuilder::read(Texture texture, const TextureNeeds& needs) {
         "pass '", graph_.passes_[pass_].name, "' reads ",
         graph_.versionName(texture.resource_, texture.version_), " but pass '", overwriter.name,
         "' has already written ", graph_.versionName(texture.resource_, latest)));
-    return texture;
+    return {};
   }
   graph_.resources_[texture.resource_].versions[texture.version_].readers.push_back(pass_);
   graph_.passes_[pass_].reads.push_back(texture);
-  if (needs.format || needs.outputSize) graph_.passes_[pass_].needs.push_back({texture, needs});
   return texture;
 }
 
-Texture PassBuilder::write(Texture texture) {
-  if (!graph_.checkHandle(pass_, texture, "write")) return texture;
+Texture PassBuilder::writeResource(Texture texture, const char* kind) {
+  if (!graph_.checkHandle(pass_, texture, "write", kind)) return texture;
   auto& resource = graph_.resources_[texture.resource_];
   if (resource.history >= 0) {
     graph_.setupErrors_.push_back(core::concat(
@@ -171,6 +213,13 @@ std::vector<Texture> PassBuilder::writeHistory(HistoryHandle history,
 void PassBuilder::sideEffect() { graph_.passes_[pass_].sideEffect = true; }
 void PassBuilder::keep() { graph_.passes_[pass_].keep = true; }
 
+BufferDesc PassBuilder::describe(Buffer buffer) const {
+  if (!buffer.valid() || buffer.graph_ != graph_.id_ ||
+      buffer.resource_ >= graph_.resources_.size())
+    return {};
+  return graph_.resources_[buffer.resource_].bufferDesc;
+}
+
 ResolvedTextureDesc PassBuilder::describe(Texture texture) const {
   if (!texture.valid() || texture.graph_ != graph_.id_ ||
       texture.resource_ >= graph_.resources_.size())
@@ -202,6 +251,38 @@ Texture RenderGraph::importFramebuffer(const std::string& name,
       TextureDesc::absolute(gpu::TextureFormat::rgba8, framebuffer.width(), framebuffer.height());
   resources_.push_back(std::move(resource));
   return Texture(id_, static_cast<std::uint32_t>(resources_.size() - 1), 0);
+}
+
+Buffer RenderGraph::importBuffer(const std::string& name, const gpu::Buffer& buffer) {
+  compiledOk_ = false;
+  Resource resource;
+  resource.name = name;
+  resource.imported = true;
+  resource.isBuffer = true;
+  resource.externalBuffer = &buffer;
+  resource.bufferDesc = {buffer.sizeBytes()};
+  return Buffer(id_, addResource(std::move(resource)), 0);
+}
+
+Buffer RenderGraph::uploadBuffer(const std::string& name, std::vector<std::byte> content) {
+  compiledOk_ = false;
+  Resource resource;
+  resource.name = name;
+  resource.isBuffer = true;
+  resource.uploaded = true;
+  resource.bufferDesc = {content.size()};
+  resource.content = std::move(content);
+  return Buffer(id_, addResource(std::move(resource)), 0);
+}
+
+void RenderGraph::markOutput(Buffer buffer) {
+  compiledOk_ = false;
+  if (!buffer.valid() || buffer.graph_ != id_ || buffer.resource_ >= resources_.size()) {
+    setupErrors_.push_back(
+        "markOutput: the buffer handle is empty or belongs to another render graph");
+    return;
+  }
+  resources_[buffer.resource_].outputVersions.push_back(buffer.version_);
 }
 
 HistoryHandle RenderGraph::importHistory(History& history) {
@@ -245,6 +326,10 @@ void RenderGraph::markOutput(Texture texture) {
   resources_[texture.resource_].outputVersions.push_back(texture.version_);
 }
 
+std::string RenderGraph::resourceName(Buffer buffer) const {
+  return resourceName(Texture(buffer.graph_, buffer.resource_, buffer.version_));
+}
+
 std::string RenderGraph::resourceName(Texture texture) const {
   if (texture.graph_ != id_ || texture.resource_ >= resources_.size()) return "(foreign handle)";
   return resources_[texture.resource_].name;
@@ -263,12 +348,23 @@ core::Result<void> RenderGraph::validate(const GraphLimits& limits) const {
   std::vector<std::string> errors = setupErrors_;
   for (std::uint32_t r = 0; r < resources_.size(); ++r) {
     const Resource& resource = resources_[r];
-    // Version 0 of a transient has no content: only a write gives it some.
-    // (A history's textures are checked once per history, below.)
-    if (!resource.imported && resource.history < 0) {
+    // Version 0 of a transient has no content: only a write gives it some
+    // (or the graph's upload). A history's textures are checked once per
+    // history, below.
+    if (!resource.imported && !resource.uploaded && resource.history < 0)
       for (std::uint32_t reader : resource.versions[0].readers)
         errors.push_back(core::concat("pass '", passes_[reader].name, "' reads ", versionName(r, 0),
                                       " but no pass writes it before"));
+    if (resource.isBuffer && !resource.imported && resource.bufferDesc.sizeBytes == 0) {
+      const std::string by =
+          resource.creator >= 0
+              ? core::concat("created by pass '",
+                             passes_[static_cast<size_t>(resource.creator)].name, "'")
+              : std::string("uploaded");
+      errors.push_back(core::concat("buffer '", resource.name, "' (", by,
+                                    ") has size 0 bytes; expected at least 1"));
+    }
+    if (!resource.imported && !resource.isBuffer && resource.history < 0) {
       const auto size = resource.desc.resolve(outputSize_);
       const std::string creator =
           resource.creator >= 0 ? passes_[static_cast<size_t>(resource.creator)].name : "?";
@@ -282,7 +378,8 @@ core::Result<void> RenderGraph::validate(const GraphLimits& limits) const {
                                       ", above GL_MAX_TEXTURE_SIZE ", limits.maxTextureSize));
     }
     for (std::uint32_t version : resource.outputVersions)
-      if (version >= resource.versions.size() || (version == 0 && !resource.imported))
+      if (version >= resource.versions.size() ||
+          (version == 0 && !resource.imported && !resource.uploaded))
         errors.push_back(
             core::concat("markOutput: ", versionName(r, version), " is never written by any pass"));
   }
@@ -310,6 +407,14 @@ void RenderGraph::validateHistories(const GraphLimits& limits,
 }
 
 void RenderGraph::checkNeeds(std::vector<std::string>& errors) const {
+  for (const Pass& pass : passes_)
+    for (const BufferNeed& need : pass.bufferNeeds) {
+      const Resource& resource = resources_[need.buffer.resource_];
+      if (resource.bufferDesc.sizeBytes >= need.needs.minSizeBytes) continue;
+      errors.push_back(core::concat("pass '", pass.name, "' needs buffer '", resource.name,
+                                    "' of at least ", need.needs.minSizeBytes, " bytes; it is ",
+                                    resource.bufferDesc.describe()));
+    }
   for (const Pass& pass : passes_)
     for (const Need& need : pass.needs) {
       const Resource& resource = resources_[need.texture.resource_];
@@ -419,6 +524,38 @@ std::string RenderGraph::cullReason(std::uint32_t p) const {
   return reason;
 }
 
+namespace {
+
+// Greedy interval assignment in order of first use: a slot of the same
+// descriptor is reused once its previous occupant's last use is over. The
+// same rule for textures and buffers.
+template <class Transient, class Desc>
+void assignSlots(std::vector<Transient>& transients, std::vector<Desc>& slots) {
+  std::vector<int> slotBusyUntil;
+  std::vector<size_t> byFirstUse(transients.size());
+  for (size_t i = 0; i < byFirstUse.size(); ++i) byFirstUse[i] = i;
+  std::stable_sort(byFirstUse.begin(), byFirstUse.end(), [&](size_t a, size_t b) {
+    return transients[a].firstUse < transients[b].firstUse;
+  });
+  for (size_t i : byFirstUse) {
+    Transient& transient = transients[i];
+    for (size_t s = 0; s < slots.size(); ++s) {
+      if (slots[s] == transient.desc && slotBusyUntil[s] < transient.firstUse) {
+        transient.slot = static_cast<int>(s);
+        break;
+      }
+    }
+    if (transient.slot < 0) {
+      slots.push_back(transient.desc);
+      slotBusyUntil.push_back(-1);
+      transient.slot = static_cast<int>(slots.size() - 1);
+    }
+    slotBusyUntil[static_cast<size_t>(transient.slot)] = transient.lastUse;
+  }
+}
+
+}  // namespace
+
 void RenderGraph::assignTextures(const std::vector<bool>& live) {
   const int end = static_cast<int>(compiled_.order.size());
   std::vector<int> first(resources_.size(), std::numeric_limits<int>::max());
@@ -435,44 +572,34 @@ void RenderGraph::assignTextures(const std::vector<bool>& live) {
   }
   (void)live;
   slotOfResource_.assign(resources_.size(), -1);
-  std::vector<int> slotBusyUntil;
+  auto transient = [&](std::uint32_t r) {
+    const Resource& resource = resources_[r];
+    return !resource.imported && resource.history < 0 && last[r] >= 0;
+  };
   for (std::uint32_t r = 0; r < resources_.size(); ++r) {
     const Resource& resource = resources_[r];
-    if (resource.imported || resource.history >= 0 || last[r] < 0) continue;
-    TransientTexture transient;
-    transient.name = resource.name;
-    transient.desc = resource.desc.resolve(outputSize_);
-    transient.firstUse = first[r];
-    // Outputs are read after the frame, so their texture is never reused in it.
-    transient.lastUse = resource.outputVersions.empty() ? last[r] : end;
-    compiled_.transients.push_back(transient);
+    if (!transient(r)) continue;
+    // Outputs are read after the frame, so their resource is never reused in it.
+    const int lastUse = resource.outputVersions.empty() ? last[r] : end;
+    if (resource.isBuffer)
+      // An uploaded buffer is filled before the first pass, so it is busy from then.
+      compiled_.bufferTransients.push_back({.name = resource.name,
+                                            .desc = resource.bufferDesc,
+                                            .firstUse = resource.uploaded ? 0 : first[r],
+                                            .lastUse = lastUse});
+    else
+      compiled_.transients.push_back({.name = resource.name,
+                                      .desc = resource.desc.resolve(outputSize_),
+                                      .firstUse = first[r],
+                                      .lastUse = lastUse});
   }
-  // Greedy interval assignment in order of first use: a slot of the same
-  // descriptor is reused once its previous occupant's last use is over.
-  std::vector<size_t> byFirstUse(compiled_.transients.size());
-  for (size_t i = 0; i < byFirstUse.size(); ++i) byFirstUse[i] = i;
-  std::stable_sort(byFirstUse.begin(), byFirstUse.end(), [&](size_t a, size_t b) {
-    return compiled_.transients[a].firstUse < compiled_.transients[b].firstUse;
-  });
-  for (size_t i : byFirstUse) {
-    TransientTexture& transient = compiled_.transients[i];
-    for (size_t s = 0; s < compiled_.slots.size(); ++s) {
-      if (compiled_.slots[s] == transient.desc && slotBusyUntil[s] < transient.firstUse) {
-        transient.slot = static_cast<int>(s);
-        break;
-      }
-    }
-    if (transient.slot < 0) {
-      compiled_.slots.push_back(transient.desc);
-      slotBusyUntil.push_back(-1);
-      transient.slot = static_cast<int>(compiled_.slots.size() - 1);
-    }
-    slotBusyUntil[static_cast<size_t>(transient.slot)] = transient.lastUse;
-  }
-  size_t next = 0;
+  assignSlots(compiled_.transients, compiled_.slots);
+  assignSlots(compiled_.bufferTransients, compiled_.bufferSlots);
+  size_t nextTexture = 0, nextBuffer = 0;
   for (std::uint32_t r = 0; r < resources_.size(); ++r)
-    if (!resources_[r].imported && resources_[r].history < 0 && last[r] >= 0)
-      slotOfResource_[r] = compiled_.transients[next++].slot;
+    if (transient(r))
+      slotOfResource_[r] = resources_[r].isBuffer ? compiled_.bufferTransients[nextBuffer++].slot
+                                                  : compiled_.transients[nextTexture++].slot;
 }
 
 core::Result<void> RenderGraph::compile(const GraphLimits& limits) {
@@ -491,8 +618,17 @@ core::Result<void> RenderGraph::compile(const GraphLimits& limits) {
 
 // ---- execute ----------------------------------------------------------------
 
+const gpu::Buffer* RenderGraph::physicalBuffer(std::uint32_t resource) const {
+  const Resource& r = resources_[resource];
+  if (r.imported) return r.externalBuffer;
+  const int slot = slotOfResource_[resource];
+  if (slot < 0 || static_cast<size_t>(slot) >= slotBuffers_.size()) return nullptr;
+  return slotBuffers_[static_cast<size_t>(slot)];
+}
+
 const gpu::Texture2D* RenderGraph::physicalTexture(std::uint32_t resource) const {
   const Resource& r = resources_[resource];
+  assert(!r.isBuffer);
   if (r.imported) return r.externalTexture;
   if (r.history >= 0)
     return &histories_[static_cast<size_t>(r.history)].history->texture(r.historyPrevious, r.layer);
@@ -513,6 +649,18 @@ core::Result<void> RenderGraph::execute(Executor& executor) {
     if (!texture) return std::unexpected(texture.error());
     slotTextures_.push_back(*texture);
   }
+  slotBuffers_.clear();
+  for (size_t s = 0; s < compiled_.bufferSlots.size(); ++s) {
+    std::string label = "graph:";
+    for (const auto& transient : compiled_.bufferTransients)
+      if (transient.slot == static_cast<int>(s)) label += " " + transient.name;
+    slotBuffers_.push_back(executor.bufferPool().acquire(compiled_.bufferSlots[s], label));
+  }
+  // Uploads: each live uploaded buffer gets its content before the first pass.
+  for (std::uint32_t r = 0; r < resources_.size(); ++r)
+    if (resources_[r].uploaded && slotOfResource_[r] >= 0)
+      slotBuffers_[static_cast<size_t>(slotOfResource_[r])]->update(
+          0, std::span<const std::byte>(resources_[r].content));
   // A history whose passes were all culled needs no textures this frame.
   std::vector<bool> live(passes_.size(), false);
   for (std::uint32_t p : compiled_.order) live[p] = true;
@@ -555,21 +703,35 @@ const gpu::Texture2D& RenderGraph::outputTexture(Texture texture) const {
   return *physical;
 }
 
+const gpu::Buffer& RenderGraph::outputBuffer(Buffer buffer) const {
+  assert(buffer.graph_ == id_ && buffer.resource_ < resources_.size());
+  const gpu::Buffer* physical = physicalBuffer(buffer.resource_);
+  assert(physical &&
+         "outputBuffer: not an imported buffer or a marked output of an executed graph");
+  return *physical;
+}
+
 // ---- pass resources ---------------------------------------------------------
 
-void PassResources::checkDeclared(Texture handle) const {
+void PassResources::checkDeclared(std::uint32_t resource) const {
   const auto& pass = graph_.passes_[pass_];
-  const bool declared =
-      std::any_of(pass.reads.begin(), pass.reads.end(),
-                  [&](const Texture& t) { return t.resource() == handle.resource(); }) ||
-      std::any_of(pass.writes.begin(), pass.writes.end(),
-                  [&](const Texture& t) { return t.resource() == handle.resource(); });
+  const bool declared = std::any_of(pass.reads.begin(), pass.reads.end(),
+                                    [&](const Texture& t) { return t.resource() == resource; }) ||
+                        std::any_of(pass.writes.begin(), pass.writes.end(),
+                                    [&](const Texture& t) { return t.resource() == resource; });
   (void)declared;
-  assert(declared && "a pass used a texture it did not declare in setup");
+  assert(declared && "a pass used a resource it did not declare in setup");
+}
+
+const gpu::Buffer& PassResources::buffer(Buffer handle) const {
+  checkDeclared(handle.resource());
+  const gpu::Buffer* physical = graph_.physicalBuffer(handle.resource());
+  assert(physical && "buffer() of a resource the graph gave no buffer");
+  return *physical;
 }
 
 const gpu::Texture2D& PassResources::texture(Texture handle) const {
-  checkDeclared(handle);
+  checkDeclared(handle.resource());
   const gpu::Texture2D* physical = graph_.physicalTexture(handle.resource());
   assert(physical && "texture() of an imported framebuffer; use framebuffer()");
   return *physical;
@@ -587,7 +749,7 @@ void PassResources::drawFullscreenTriangle() const { executor_.fullscreenTriangl
 const gpu::Framebuffer& PassResources::framebuffer(const std::vector<Texture>& colors,
                                                    Texture depth) {
   if (colors.size() == 1 && !depth.valid()) {
-    checkDeclared(colors[0]);
+    checkDeclared(colors[0].resource());
     if (const auto* external = graph_.resources_[colors[0].resource()].externalFramebuffer)
       return *external;
   }

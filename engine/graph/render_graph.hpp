@@ -22,9 +22,15 @@
 // versions that earlier passes wrote, and only write a texture's latest
 // version, so no pass can depend on a later one.
 //
+// Buffers (SSBOs, uniform blocks, indirect arguments: light lists, tile
+// lists) are resources of their own kind, graph::Buffer, created, read,
+// written, validated, culled, pooled and aliased by the same rules as
+// textures; the graph knows only their size (buffer_desc.hpp).
+//
 // State kept across frames is a History (history.hpp): imported once per
 // graph, read as last frame's content, written by one pass, advanced by the
 // graph after the frame, culled with its readers.
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -35,10 +41,12 @@
 #include <glm/glm.hpp>
 
 #include "engine/core/result.hpp"
+#include "engine/graph/buffer_desc.hpp"
 #include "engine/graph/pass_kind.hpp"
 #include "engine/graph/texture_desc.hpp"
 
 namespace fovea::gpu {
+class Buffer;
 class Framebuffer;
 class Texture2D;
 }  // namespace fovea::gpu
@@ -62,6 +70,29 @@ class Texture {
   friend class RenderGraph;
   friend class PassBuilder;
   Texture(std::uint32_t graph, std::uint32_t resource, std::uint32_t version)
+      : graph_(graph), resource_(resource), version_(version) {}
+  std::uint32_t graph_ = 0;
+  std::uint32_t resource_ = 0;
+  std::uint32_t version_ = 0;
+};
+
+// A versioned handle to a graph buffer, as Texture is to a texture. Inside
+// the graph both kinds share one list of resources, so a Buffer is a
+// Texture's fields under another type: the types keep a pass from binding
+// one as the other.
+class Buffer {
+ public:
+  Buffer() = default;
+  bool valid() const { return graph_ != 0; }
+  std::uint32_t resource() const { return resource_; }
+  std::uint32_t version() const { return version_; }
+  bool operator==(const Buffer&) const = default;
+
+ private:
+  friend class RenderGraph;
+  friend class PassBuilder;
+  friend class PassResources;
+  Buffer(std::uint32_t graph, std::uint32_t resource, std::uint32_t version)
       : graph_(graph), resource_(resource), version_(version) {}
   std::uint32_t graph_ = 0;
   std::uint32_t resource_ = 0;
@@ -97,6 +128,10 @@ class PassBuilder {
   Texture read(Texture texture, const TextureNeeds& needs = {});
   // Returns the new version; later readers must use it.
   Texture write(Texture texture);
+  // Buffers, by the same rules as textures.
+  Buffer create(const std::string& name, const BufferDesc& desc);
+  Buffer read(Buffer buffer, const BufferNeeds& needs = {});
+  Buffer write(Buffer buffer);
   // The pass does something outside the graph (a read-back, a file): never culled.
   void sideEffect();
   // Keep the pass even when nothing uses its outputs (debugging, benchmarks).
@@ -116,11 +151,15 @@ class PassBuilder {
   // The texture's format and size as declared (imported: as it is); for a
   // pass that adapts to its input. An invalid handle describes as 0 x 0.
   ResolvedTextureDesc describe(Texture texture) const;
+  BufferDesc describe(Buffer buffer) const;  // an invalid handle: 0 bytes
   glm::ivec2 outputSize() const;
 
  private:
   friend class RenderGraph;
   PassBuilder(RenderGraph& graph, std::uint32_t pass) : graph_(graph), pass_(pass) {}
+  // The checks and records both kinds share; `kind` names it in errors.
+  Texture readResource(Texture ref, const char* kind);
+  Texture writeResource(Texture ref, const char* kind);
   RenderGraph& graph_;
   std::uint32_t pass_;
 };
@@ -130,6 +169,7 @@ class PassResources {
  public:
   const gpu::Texture2D& texture(Texture handle) const;
   glm::ivec2 size(Texture handle) const;
+  const gpu::Buffer& buffer(Buffer handle) const;
   // A framebuffer over the given targets (cached across frames by the Executor).
   // An imported framebuffer (e.g. the window's) is returned as it is.
   const gpu::Framebuffer& framebuffer(const std::vector<Texture>& colors, Texture depth = {});
@@ -141,7 +181,7 @@ class PassResources {
   friend class RenderGraph;
   PassResources(RenderGraph& graph, Executor& executor, std::uint32_t pass)
       : graph_(graph), executor_(executor), pass_(pass) {}
-  void checkDeclared(Texture handle) const;
+  void checkDeclared(std::uint32_t resource) const;
   RenderGraph& graph_;
   Executor& executor_;
   std::uint32_t pass_;
@@ -165,11 +205,21 @@ struct TransientTexture {
   int slot = -1;     // physical texture; equal slots share one texture
 };
 
+struct TransientBuffer {
+  std::string name;
+  BufferDesc desc;
+  int firstUse = 0;  // 0 for an uploaded buffer: the graph fills it before the first pass
+  int lastUse = 0;   // order.size() when it is a graph output
+  int slot = -1;     // physical buffer; equal slots share one buffer
+};
+
 struct CompiledGraph {
   std::vector<std::uint32_t> order;  // live passes in declaration order (their indices)
   std::vector<CulledPass> culled;
-  std::vector<TransientTexture> transients;  // live transients, by resource index
-  std::vector<ResolvedTextureDesc> slots;    // one physical texture each
+  std::vector<TransientTexture> transients;       // live transient textures, by resource index
+  std::vector<ResolvedTextureDesc> slots;         // one physical texture each
+  std::vector<TransientBuffer> bufferTransients;  // live transient buffers, by resource index
+  std::vector<BufferDesc> bufferSlots;            // one physical buffer each
 };
 
 class RenderGraph {
@@ -198,6 +248,14 @@ class RenderGraph {
   // execute(). A graph of another size than the history's textures drops
   // its content here, so History::valid() is right from now on.
   HistoryHandle importHistory(History& history);
+  // An external buffer: writes to it are outputs, as to an imported texture.
+  Buffer importBuffer(const std::string& name, const gpu::Buffer& buffer);
+  // A buffer whose version 0 holds `content` (per-frame data such as the
+  // point lights): the graph keeps the bytes and uploads them into a pooled
+  // buffer when it executes, so setup makes no GL call. Not an output; a
+  // graph in which no live pass reads it uploads nothing.
+  Buffer uploadBuffer(const std::string& name, std::vector<std::byte> content);
+  void markOutput(Buffer buffer);
 
   core::Result<void> compile(const GraphLimits& limits = {});
   core::Result<void> execute(Executor& executor);
@@ -205,11 +263,13 @@ class RenderGraph {
   // After execute(): the texture behind an imported handle or a marked output,
   // valid until the executor runs its next graph.
   const gpu::Texture2D& outputTexture(Texture texture) const;
+  const gpu::Buffer& outputBuffer(Buffer buffer) const;
 
   const CompiledGraph& compiled() const { return compiled_; }
   bool isCompiled() const { return compiledOk_; }
   glm::ivec2 outputSize() const { return outputSize_; }
   std::string resourceName(Texture texture) const;
+  std::string resourceName(Buffer buffer) const;
   std::size_t passCount() const { return passes_.size(); }
   PassKind passKind(std::uint32_t pass) const { return passes_[pass].kind; }
 
@@ -247,6 +307,12 @@ class RenderGraph {
     int creator = -1;
     std::vector<Version> versions{1};
     std::vector<std::uint32_t> outputVersions;  // from markOutput
+    // A buffer (its reads and writes are Textures inside the graph: see Buffer).
+    bool isBuffer = false;
+    BufferDesc bufferDesc;
+    const gpu::Buffer* externalBuffer = nullptr;
+    bool uploaded = false;  // uploadBuffer: version 0 holds `content`
+    std::vector<std::byte> content;
     // A layer of a history (index into histories_), last frame's or this
     // frame's: neither pooled nor an output.
     int history = -1;
@@ -263,11 +329,16 @@ class RenderGraph {
     Texture texture;
     TextureNeeds needs;
   };
+  struct BufferNeed {
+    Texture buffer;  // the buffer's reference inside the graph
+    BufferNeeds needs;
+  };
   struct Pass {
     std::string name;
     PassKind kind = PassKind::other;
-    std::vector<Texture> reads;
+    std::vector<Texture> reads;  // of both kinds (see Buffer)
     std::vector<Need> needs;
+    std::vector<BufferNeed> bufferNeeds;
     std::vector<Texture> writes;  // the new versions
     std::vector<std::uint32_t> creates;
     bool sideEffect = false;
@@ -278,7 +349,9 @@ class RenderGraph {
   std::uint32_t beginPass(const std::string& name, PassKind kind,
                           std::unique_ptr<PassCallback> callback);
   bool checkHistory(std::uint32_t pass, HistoryHandle history, const char* action);
-  bool checkHandle(std::uint32_t pass, Texture texture, const char* action);
+  bool checkHandle(std::uint32_t pass, Texture texture, const char* action,
+                   const char* kind = "texture");
+  std::uint32_t addResource(Resource resource);
   bool isOutputVersion(const Resource& resource, std::uint32_t version) const;
   std::string versionName(std::uint32_t resource, std::uint32_t version) const;
   core::Result<void> validate(const GraphLimits& limits) const;
@@ -289,6 +362,7 @@ class RenderGraph {
   void validateHistories(const GraphLimits& limits, std::vector<std::string>& errors) const;
   void assignTextures(const std::vector<bool>& live);
   const gpu::Texture2D* physicalTexture(std::uint32_t resource) const;
+  const gpu::Buffer* physicalBuffer(std::uint32_t resource) const;
 
   std::uint32_t id_;
   glm::ivec2 outputSize_;
@@ -300,6 +374,7 @@ class RenderGraph {
   bool compiledOk_ = false;
   std::vector<int> slotOfResource_;            // -1 when not a live transient
   std::vector<gpu::Texture2D*> slotTextures_;  // during and after execute
+  std::vector<gpu::Buffer*> slotBuffers_;      // likewise, for buffers
 };
 
 template <class Data, class Setup, class Execute>

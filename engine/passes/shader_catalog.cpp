@@ -31,7 +31,8 @@ std::vector<gpu::ShaderProgramDesc> declaredShaderPrograms() {
   append(hostGBufferShaderPrograms());
   // The render-graph gpu tests' pattern passes (tests/gpu/graph).
   append({gpu::fullscreenProgram("test_fill", "test/fill_pattern.frag"),
-          gpu::fullscreenProgram("test_combine", "test/combine_pattern.frag", {{"SCALE", "3u"}})});
+          gpu::fullscreenProgram("test_combine", "test/combine_pattern.frag", {{"SCALE", "3u"}}),
+          {.name = "test_buffer_combine", .computePath = "test/buffer_combine.comp"}});
   return programs;
 }
 
