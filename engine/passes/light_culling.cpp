@@ -15,26 +15,25 @@ struct GpuPointLight {
   glm::vec4 radianceCosInner;
   glm::vec4 spotDirectionCosOuter;
 };
-static_assert(sizeof(GpuPointLight) == 48);
+static_assert(sizeof(GpuPointLight) == pointLightBytes);
 
 constexpr GLuint pointLightBinding = 0;  // point_lights.glsl
 constexpr GLuint tileListBinding = 1;    // light_culling.comp
 
 struct CullingState {
   const gpu::Program* program = nullptr;
-  PointLightBuffer lights;
-  std::shared_ptr<TileLightLists> lists;
+  int lightCount = 0;
   glm::ivec2 tiles{0};
   int tileSizePx = 0;
   int capacity = 0;
   glm::mat4 projection{1.0f};
   float rangeMargin = 0.0f;
-  bool listTexture = false;
 };
 
 }  // namespace
 
-PointLightBuffer uploadPointLights(std::span<const render::PointLight> lights, int paddedCount) {
+PointLightBuffer uploadPointLights(graph::RenderGraph& graph,
+                                   std::span<const render::PointLight> lights, int paddedCount) {
   std::vector<GpuPointLight> packed;
   packed.reserve(std::max(lights.size(), std::size_t(std::max(paddedCount, 0))));
   for (const render::PointLight& light : lights)
@@ -43,8 +42,8 @@ PointLightBuffer uploadPointLights(std::span<const render::PointLight> lights, i
                       glm::vec4(light.spotDirectionView, light.cosOuter)});
   const int count = static_cast<int>(packed.size());
   if (count < paddedCount) packed.resize(std::size_t(paddedCount), GpuPointLight{});
-  return {std::make_shared<const gpu::Buffer>(
-              gpu::Buffer::fromSpan("point lights", std::span<const GpuPointLight>(packed))),
+  const auto bytes = std::as_bytes(std::span<const GpuPointLight>(packed));
+  return {graph.uploadBuffer("point lights", std::vector<std::byte>(bytes.begin(), bytes.end())),
           count};
 }
 
@@ -67,7 +66,7 @@ std::vector<gpu::ShaderProgramDesc> lightCullingShaderPrograms() {
 core::Result<LightTiles> addLightCullingPass(graph::RenderGraph& graph, gpu::ShaderLibrary& shaders,
                                              const LightCullingInputs& inputs,
                                              const LightCullingSettings& settings) {
-  if (inputs.lights.count <= 0 || !inputs.lights.buffer)
+  if (inputs.lights.count <= 0 || !inputs.lights.buffer.valid())
     return core::fail("light culling: no point or spot lights to cull");
   if (settings.maxLightsPerTile < 1)
     return core::fail("light culling: maxLightsPerTile is ", settings.maxLightsPerTile,
@@ -80,17 +79,18 @@ core::Result<LightTiles> addLightCullingPass(graph::RenderGraph& graph, gpu::Sha
 
   auto state = std::make_shared<CullingState>();
   state->program = *program;
-  state->lights = inputs.lights;
-  state->lists = std::make_shared<TileLightLists>();
+  state->lightCount = inputs.lights.count;
   state->tiles = lightTileCount(graph.outputSize(), settings.tileSizePx);
   state->tileSizePx = settings.tileSizePx;
   state->capacity = std::min(inputs.lights.count, settings.maxLightsPerTile);
   state->projection = inputs.projection;
   state->rangeMargin = settings.rangeMargin;
-  state->listTexture = settings.listTexture;
+  const std::size_t entries =
+      std::size_t(state->tiles.x) * std::size_t(state->tiles.y) * std::size_t(state->capacity);
 
   struct Data {
     graph::Texture depth, counts;
+    graph::Buffer lights, lists;
   };
   const auto& data = graph.addPass<Data>(
       "light culling", graph::PassKind::lightCulling,
@@ -100,24 +100,18 @@ core::Result<LightTiles> addLightCullingPass(graph::RenderGraph& graph, gpu::Sha
         d.counts = b.write(b.create("tile light counts",
                                     graph::TextureDesc::absolute(gpu::TextureFormat::r32ui,
                                                                  state->tiles.x, state->tiles.y)));
+        d.lights = b.read(inputs.lights.buffer,
+                          {.minSizeBytes = std::size_t(state->lightCount) * pointLightBytes});
+        d.lists = b.write(
+            b.create("tile light lists", graph::BufferDesc{entries * sizeof(std::uint32_t)}));
       },
       [state](const Data& d, graph::PassResources& r) {
-        // The lists are made only when the pass runs (a culled pass allocates nothing).
-        const std::size_t entries = std::size_t(state->tiles.x) * std::size_t(state->tiles.y) *
-                                    std::size_t(state->capacity);
-        state->lists->texture.reset();  // the old frame's view of the old buffer
-        state->lists->indices = std::make_unique<gpu::Buffer>(
-            "tile light lists", entries * sizeof(std::uint32_t), /*dynamic=*/false);
-        state->lists->texture = state->listTexture
-                                    ? std::make_unique<gpu::BufferTexture>(
-                                          "tile light lists", *state->lists->indices, GL_R32UI)
-                                    : nullptr;
         const gpu::Program& shader = *state->program;
         shader.use();
         glBindTextureUnit(0, r.texture(d.depth).id());
         gpu::bindImage(0, r.texture(d.counts), gpu::ImageAccess::write);
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, pointLightBinding, state->lights.buffer->id());
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, tileListBinding, state->lists->indices->id());
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, pointLightBinding, r.buffer(d.lights).id());
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, tileListBinding, r.buffer(d.lists).id());
         const glm::mat4& p = state->projection;
         shader.set("projectionScale", glm::vec2(p[0][0], p[1][1]));
         shader.set("projectionOffset", glm::vec2(p[2][0], p[2][1]));
@@ -125,7 +119,7 @@ core::Result<LightTiles> addLightCullingPass(graph::RenderGraph& graph, gpu::Sha
         shader.set("outputSize", r.outputSize());
         shader.set("tileCapacity", static_cast<unsigned>(state->capacity));
         shader.set("rangeMargin", state->rangeMargin);
-        shader.set("pointLightCount", state->lights.count);
+        shader.set("pointLightCount", state->lightCount);
         // One invocation per tile, 8 × 8 tiles a group (light_culling.comp).
         gpu::dispatchCovering(state->tiles, glm::ivec2(8));
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, pointLightBinding, 0);
@@ -133,17 +127,17 @@ core::Result<LightTiles> addLightCullingPass(graph::RenderGraph& graph, gpu::Sha
         glBindImageTexture(0, 0, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32UI);
       });
   return LightTiles{.counts = data.counts,
-                    .lists = state->lists,
+                    .lists = data.lists,
                     .tiles = state->tiles,
                     .tileSizePx = state->tileSizePx,
                     .capacity = state->capacity};
 }
 
-std::vector<std::uint32_t> readTileLights(const LightTiles& tiles,
+std::vector<std::uint32_t> readTileLights(const LightTiles& tiles, const gpu::Buffer& lists,
                                           std::span<const std::uint32_t> counts, glm::ivec2 tile,
                                           int lightCount) {
   const std::size_t index = std::size_t(tile.y) * std::size_t(tiles.tiles.x) + std::size_t(tile.x);
-  assert(index < counts.size() && tiles.lists && tiles.lists->indices);
+  assert(index < counts.size());
   std::vector<std::uint32_t> lights;
   if (counts[index] == tileLightsOverflow) {
     for (int i = 0; i < lightCount; ++i) lights.push_back(static_cast<std::uint32_t>(i));
@@ -152,7 +146,7 @@ std::vector<std::uint32_t> readTileLights(const LightTiles& tiles,
   lights.resize(counts[index]);
   if (!lights.empty())
     glGetNamedBufferSubData(
-        tiles.lists->indices->id(),
+        lists.id(),
         static_cast<GLintptr>(index * std::size_t(tiles.capacity) * sizeof(std::uint32_t)),
         static_cast<GLsizeiptr>(lights.size() * sizeof(std::uint32_t)), lights.data());
   return lights;

@@ -22,14 +22,13 @@
 // is never shortened: its count is the overflow marker and lighting shades it
 // with every light.
 //
-// The graph tracks textures only, so the per-tile counts are a graph texture
-// (R32UI, one texel per tile) that the lighting pass reads: when lighting is
-// culled, nothing reads the counts and the graph culls this pass too. The
-// index SSBO is made when the pass runs and is shared with the lighting pass
-// the way the light buffer is (with `listTexture`, through a buffer texture
-// over it: lighting's cheap path on llvmpipe).
+// The per-tile counts are a graph texture (R32UI, one texel per tile), the
+// lists and the point lights graph buffers (the lights uploaded by the graph,
+// uploadPointLights), all read by the lighting pass: when lighting is
+// culled, nothing reads them and the graph culls this pass too. Lighting
+// reads the lists as an SSBO or, on its cheap path on llvmpipe, through a
+// buffer texture it makes over them.
 #include <cstdint>
-#include <memory>
 #include <span>
 #include <vector>
 
@@ -52,12 +51,15 @@ inline constexpr std::uint32_t tileLightsOverflow = 0xFFFFFFFFu;
 
 // The frame's point and spot lights on the GPU (std430, shaders/include/point_lights.glsl).
 struct PointLightBuffer {
-  std::shared_ptr<const gpu::Buffer> buffer;
+  graph::Buffer buffer;  // uploaded by the graph when it executes
   int count = 0;
 };
+// Bytes one light takes in the buffer.
+inline constexpr std::size_t pointLightBytes = 48;
 // `paddedCount`: the buffer holds at least this many lights (zeros after the
 // real ones), for a reader that declares a fixed-size array (a uniform block).
-PointLightBuffer uploadPointLights(std::span<const render::PointLight> lights, int paddedCount = 0);
+PointLightBuffer uploadPointLights(graph::RenderGraph& graph,
+                                   std::span<const render::PointLight> lights, int paddedCount = 0);
 
 struct LightCullingInputs {
   graph::Texture depth;  // DEPTH32F, reversed Z, at the output's size
@@ -69,19 +71,13 @@ struct LightCullingSettings {
   int tileSizePx = 16;  // one of lightTileSizesPx
   int maxLightsPerTile = 256;
   float rangeMargin = 1e-3f;  // the sphere grows by this × (range + distance to the eye)
-  bool listTexture = false;   // also a GL_R32UI buffer texture over the lists (TileLightLists)
-};
-
-// The index SSBO, filled when the pass runs: tile t's lights are entries
-// [t·capacity, t·capacity + count) with t = y · tiles.x + x.
-struct TileLightLists {
-  std::unique_ptr<gpu::Buffer> indices;
-  std::unique_ptr<gpu::BufferTexture> texture;  // over indices, with settings.listTexture
 };
 
 struct LightTiles {
   graph::Texture counts;  // R32UI, tiles.x × tiles.y: lights listed, or tileLightsOverflow
-  std::shared_ptr<TileLightLists> lists;
+  // The lists, uint indices: tile t's lights are entries [t·capacity,
+  // t·capacity + count) with t = y · tiles.x + x (only those are written).
+  graph::Buffer lists;
   glm::ivec2 tiles{0};
   int tileSizePx = 0;
   int capacity = 0;
@@ -96,9 +92,10 @@ core::Result<LightTiles> addLightCullingPass(graph::RenderGraph& graph, gpu::Sha
                                              const LightCullingInputs& inputs,
                                              const LightCullingSettings& settings = {});
 
-// The list of one tile after the graph ran (tests, debugging): the light
-// indices, or every index when the tile overflowed.
-std::vector<std::uint32_t> readTileLights(const LightTiles& tiles,
+// The list of one tile after the graph ran (tests, debugging; `lists` is
+// the graph's output buffer for tiles.lists): the light indices, or every
+// index when the tile overflowed.
+std::vector<std::uint32_t> readTileLights(const LightTiles& tiles, const gpu::Buffer& lists,
                                           std::span<const std::uint32_t> counts, glm::ivec2 tile,
                                           int lightCount);
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <span>
 
 #include "engine/ao/ao_choice.hpp"
@@ -26,8 +27,8 @@ bool hasSpotLight(const std::vector<render::PointLight>& lights) {
 
 struct LightingState {
   const gpu::Program* program = nullptr;
-  PointLightBuffer pointLights;
-  std::shared_ptr<TileLightLists> tileLists;
+  int pointLightCount = 0;
+  bool tileListTexture = false;  // the lists through a buffer texture, not an SSBO
   int tileCapacity = 0;
   int tileSizePx = 0;
   bool lightBlock = false;  // the lights bound as a uniform block, not an SSBO
@@ -115,8 +116,8 @@ core::Result<LightingOutputs> addLightingPass(graph::RenderGraph& graph,
       std::size_t(tileCount.x) * std::size_t(tileCount.y) *
       std::size_t(
           std::min<std::size_t>(points.size(), std::size_t(std::max(culling.maxLightsPerTile, 1))));
-  culling.listTexture = tiled && !points.empty() && paths.tileListTexture &&
-                        listTexels <= gpu::maxBufferTextureTexels();
+  const bool listTexture = tiled && !points.empty() && paths.tileListTexture &&
+                           listTexels <= gpu::maxBufferTextureTexels();
   const LightingVariant variant{
       .ao = inputs.ao.valid(),
       .aoOnAllTerms = settings.aoOnAllTerms,
@@ -125,7 +126,7 @@ core::Result<LightingOutputs> addLightingPass(graph::RenderGraph& graph,
       .tiledLights = tiled,
       .spotLights = !paths.spotCodeOnlyForSpots || hasSpotLight(points),
       .lightBlock = paths.uniformBlock && points.size() <= std::size_t(maxUniformBlockLights),
-      .tileListTexture = culling.listTexture,
+      .tileListTexture = listTexture,
       .bottomTestedLoops = paths.bottomTestedLoops};
   auto program = shaders.program(lightingProgram(variant));
   if (!program) return std::unexpected(program.error());
@@ -137,18 +138,19 @@ core::Result<LightingOutputs> addLightingPass(graph::RenderGraph& graph,
   state->aoIntensity = inputs.aoIntensity;
   state->settings = settings;
   LightTiles tiles;
+  PointLightBuffer pointLights;
   if (variant.pointLights) {
     // A uniform block is read to its declared size: the buffer is padded to it.
-    state->pointLights = uploadPointLights(points, variant.lightBlock ? maxUniformBlockLights : 0);
+    pointLights = uploadPointLights(graph, points, variant.lightBlock ? maxUniformBlockLights : 0);
+    state->pointLightCount = pointLights.count;
     state->lightBlock = variant.lightBlock;
     if (variant.tiledLights) {
       auto culled = addLightCullingPass(
           graph, shaders,
-          {.depth = inputs.depth, .projection = inputs.projection, .lights = state->pointLights},
-          culling);
+          {.depth = inputs.depth, .projection = inputs.projection, .lights = pointLights}, culling);
       if (!culled) return std::unexpected(culled.error());
       tiles = *culled;
-      state->tileLists = tiles.lists;
+      state->tileListTexture = variant.tileListTexture;
       state->tileCapacity = tiles.capacity;
       state->tileSizePx = tiles.tileSizePx;
     }
@@ -156,6 +158,7 @@ core::Result<LightingOutputs> addLightingPass(graph::RenderGraph& graph,
 
   struct Data {
     graph::Texture depth, normals, albedo, specular, ao, tileCounts, lit;
+    graph::Buffer pointLights, tileLists;
   };
   const auto& data = graph.addPass<Data>(
       "lighting", graph::PassKind::lighting,
@@ -168,9 +171,16 @@ core::Result<LightingOutputs> addLightingPass(graph::RenderGraph& graph,
         // Without the specular term the specular target is not read at all.
         if (settings.specular) d.specular = b.read(inputs.specular, {.outputSize = true});
         if (inputs.ao.valid()) d.ao = b.read(inputs.ao, {.outputSize = true});
-        // Reading the counts is what keeps the cull pass alive (and culls it with this one).
-        if (tiles.counts.valid())
+        // Reading the counts and lists is what keeps the cull pass alive (and
+        // culls it with this one).
+        if (tiles.counts.valid()) {
           d.tileCounts = b.read(tiles.counts, {.format = gpu::TextureFormat::r32ui});
+          d.tileLists = b.read(tiles.lists);
+        }
+        if (pointLights.buffer.valid())
+          d.pointLights =
+              b.read(pointLights.buffer,
+                     {.minSizeBytes = std::size_t(pointLights.count) * pointLightBytes});
         d.lit =
             b.write(b.create("lit", graph::TextureDesc::sameAsOutput(gpu::TextureFormat::rgba16f)));
       },
@@ -184,15 +194,19 @@ core::Result<LightingOutputs> addLightingPass(graph::RenderGraph& graph,
         if (d.specular.valid()) glBindTextureUnit(3, r.texture(d.specular).id());
         if (d.ao.valid()) glBindTextureUnit(4, r.texture(d.ao).id());
         const GLenum lightTarget = state->lightBlock ? GL_UNIFORM_BUFFER : GL_SHADER_STORAGE_BUFFER;
-        if (state->pointLights.buffer)
-          glBindBufferBase(lightTarget, pointLightBinding, state->pointLights.buffer->id());
+        if (d.pointLights.valid())
+          glBindBufferBase(lightTarget, pointLightBinding, r.buffer(d.pointLights).id());
+        // The view over this frame's lists lives for this draw only (the pool
+        // may hand the buffer to another pass next frame).
+        std::optional<gpu::BufferTexture> listView;
         if (d.tileCounts.valid()) {
           glBindTextureUnit(5, r.texture(d.tileCounts).id());
-          if (state->tileLists->texture)
-            glBindTextureUnit(tileListUnit, state->tileLists->texture->id());
-          else
-            glBindBufferBase(GL_SHADER_STORAGE_BUFFER, tileListBinding,
-                             state->tileLists->indices->id());
+          if (state->tileListTexture) {
+            listView.emplace("tile light lists", r.buffer(d.tileLists), GL_R32UI);
+            glBindTextureUnit(tileListUnit, listView->id());
+          } else {
+            glBindBufferBase(GL_SHADER_STORAGE_BUFFER, tileListBinding, r.buffer(d.tileLists).id());
+          }
           shader.set("tileCapacity", static_cast<unsigned>(state->tileCapacity));
           shader.set("tileSizePx", state->tileSizePx);
         }
@@ -208,7 +222,7 @@ core::Result<LightingOutputs> addLightingPass(graph::RenderGraph& graph,
         shader.set("skyColor", state->settings.skyColor);
         if (d.ao.valid()) shader.set("aoIntensity", state->aoIntensity);
         shader.set("minLightDistance", state->settings.minLightDistanceM);
-        shader.set("pointLightCount", state->pointLights.count);
+        shader.set("pointLightCount", state->pointLightCount);
         shader.set("directionalCount", static_cast<int>(state->directional.size()));
         for (std::size_t i = 0; i < state->directional.size(); ++i) {
           shader.set(core::concat("directionalDirection[", i, "]"),
@@ -218,7 +232,7 @@ core::Result<LightingOutputs> addLightingPass(graph::RenderGraph& graph,
         r.drawFullscreenTriangle();
         glBindBufferBase(lightTarget, pointLightBinding, 0);
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, tileListBinding, 0);
-        if (d.tileCounts.valid() && state->tileLists->texture) glBindTextureUnit(tileListUnit, 0);
+        if (listView) glBindTextureUnit(tileListUnit, 0);
       });
   return LightingOutputs{.lit = data.lit, .tiles = tiles};
 }

@@ -309,26 +309,29 @@ TEST(LightCulling, TileListsAreConservativeAndCullWhatIsClearlyOutside) {
   graph::Executor executor(test::glContext().info());
   graph::RenderGraph graph(size);
   const graph::Texture depthHandle = graph.importTexture("depth", *texture);
-  auto tiles = addLightCullingPass(
-      graph, shaders,
-      {.depth = depthHandle, .projection = projection, .lights = uploadPointLights(lights.points)});
+  auto tiles = addLightCullingPass(graph, shaders,
+                                   {.depth = depthHandle,
+                                    .projection = projection,
+                                    .lights = uploadPointLights(graph, lights.points)});
   ASSERT_TRUE(tiles) << tiles.error().message;
   ASSERT_EQ(tiles->tiles, glm::ivec2(4, 3));
   graph.markOutput(tiles->counts);
+  graph.markOutput(tiles->lists);
   ASSERT_TRUE(graph.compile(executor.limits()));
   ASSERT_TRUE(graph.execute(executor));
   const auto counts = countsOf(graph.outputTexture(tiles->counts));
+  const gpu::Buffer& lists = graph.outputBuffer(tiles->lists);
   const int n = int(lights.points.size());
   using List = std::vector<std::uint32_t>;
-  EXPECT_EQ(readTileLights(*tiles, counts, {1, 0}, n), (List{0, 2, 4, 5}));
-  const List left = readTileLights(*tiles, counts, {0, 0}, n);
+  EXPECT_EQ(readTileLights(*tiles, lists, counts, {1, 0}, n), (List{0, 2, 4, 5}));
+  const List left = readTileLights(*tiles, lists, counts, {0, 0}, n);
   EXPECT_NE(std::find(left.begin(), left.end(), 0u), left.end());
   EXPECT_NE(std::find(left.begin(), left.end(), 1u), left.end());
   EXPECT_TRUE(std::is_sorted(left.begin(), left.end()));
   for (int x = 0; x < 4; ++x) {
-    const List sky = readTileLights(*tiles, counts, {x, 2}, n);
+    const List sky = readTileLights(*tiles, lists, counts, {x, 2}, n);
     EXPECT_TRUE(sky.empty()) << "sky tile " << x << " lists " << sky.size() << " lights";
-    const List row1 = readTileLights(*tiles, counts, {x, 1}, n);
+    const List row1 = readTileLights(*tiles, lists, counts, {x, 1}, n);
     EXPECT_NE(std::find(row1.begin(), row1.end(), 4u), row1.end()) << "unlimited range";
     EXPECT_EQ(std::find(row1.begin(), row1.end(), 3u), row1.end());
   }
