@@ -137,8 +137,7 @@ bool insideWhiteSpot(const GdSsaoOutputs& out, int x, int y, int margin, int rat
     for (int dx = -margin; dx <= margin; ++dx) {
       const int px = std::clamp(x + dx, 0, kSize.x - 1);
       const int py = std::clamp(y + dy, 0, kSize.y - 1);
-      if (foveation::sampleCountAt(budget, px, kSize.y - 1 - py) != budget.maxSamples)
-        return false;
+      if (foveation::sampleCountAt(budget, px, kSize.y - 1 - py) != budget.maxSamples) return false;
     }
   const foveation::AoRateTiles& tiles = out.rateTileClasses;
   if (tiles.rates.empty()) return rate == 1;
