@@ -91,7 +91,8 @@ struct GdSsaoSettings {
   GtaoTuning gtao;
   bool blur = true;
   BilateralBlurSettings blurSettings;
-  // multirate: the side of a rate tile, px (a multiple of 16).
+  // On rate grids (multirate, a rate above 1, given tiles): the side of a rate tile, px (a multiple
+  // of 16).
   int rateTileSizePx = foveation::kAoRateTileSizePx;
   // The finest rate any tile computes at, in render pixels per sample along
   // each axis: 1 (the render resolution), 2 or 4. In full and gaze mode
